@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+# ITK's CMake config needs the C language enabled as well.
+project(tubecast VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TUBECAST_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TUBECAST_BUILD_UI "Build the GLFW/ImGui window" ON)
+option(TUBECAST_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
+option(TUBECAST_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+# Warnings apply to our targets only (third-party headers are included as SYSTEM).
+add_library(tubecast_warnings INTERFACE)
+target_compile_options(tubecast_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${TUBECAST_WARNINGS_AS_ERRORS}>:-Werror>
+  # Reproducible floating point for golden images: no fused multiply-add contraction.
+  -ffp-contract=off)
+if(TUBECAST_SANITIZE)
+  target_compile_options(tubecast_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(tubecast_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(EXPAT REQUIRED)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM)
+
+add_subdirectory(model)
+add_subdirectory(renderer)
+if(TUBECAST_BUILD_UI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(TUBECAST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

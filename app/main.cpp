@@ -1,0 +1,46 @@
+// tubecast: selective volume rendering of segmented vessels.
+// Exit codes: 0 success, 1 usage error, 2 bad input (a file or a value), 3 internal error.
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <new>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "model/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tubecast: volume rendering through segmented vessels"};
+  app.require_subcommand(0, 1);
+  std::map<std::string, tc::Command> commands;
+  try {
+    commands["info"] = tc::addInfoCommand(app);
+    commands["phantom"] = tc::addPhantomCommand(app);
+    commands["render"] = tc::addRenderCommand(app);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tubecast: %s\n", e.what());
+    return 3;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (const auto& [name, run] : commands)
+      if (app.got_subcommand(name)) return run();
+    std::printf("%s", app.help().c_str());
+    return 0;
+  } catch (const tc::InputError& e) {
+    std::fprintf(stderr, "tubecast: %s\n", e.what());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "tubecast: out of memory\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tubecast: internal error: %s\n", e.what());
+    return 3;
+  }
+}

@@ -1,0 +1,62 @@
+// `tubecast phantom`: writes the built-in phantom, or a synthetic angiogram around a real tree.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "commands.h"
+#include "model/input_error.h"
+#include "model/io/tree_io.h"
+#include "model/io/volume_io.h"
+#include "model/phantom.h"
+
+namespace tc {
+
+Command addPhantomCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("phantom", "Write the built-in phantom (.mha + .tre), or an angiogram around a real tree");
+  struct Options {
+    std::string outDir;
+    int size = 128;
+    std::string fromTree;
+    double spacingMm = 0.5;
+    std::uint64_t seed = 20011;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("-o,--output", o->outDir, "Output folder")->required();
+  cmd->add_option("--size", o->size, "Voxels along x (volume size x size x size/2); 512 is brain scale")->capture_default_str()->check(CLI::Range(8, 2048));
+  cmd->add_option("--from-tree", o->fromTree, "Rasterize this tree (.tre .vtp .swc .vtk) instead of the phantom's");
+  cmd->add_option("--spacing", o->spacingMm, "Voxel spacing in mm for --from-tree")->capture_default_str()->check(CLI::Range(0.01, 100.0));
+  cmd->add_option("--seed", o->seed, "Noise and tree seed")->capture_default_str();
+  return [o] {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(o->outDir, ec);
+    if (ec) throw InputError(o->outDir + ": cannot create folder: " + ec.message());
+    const auto t0 = std::chrono::steady_clock::now();
+    Scene scene;
+    std::string stem = "phantom";
+    if (o->fromTree.empty()) {
+      PhantomOptions po;
+      po.size = o->size;
+      po.seed = o->seed;
+      scene = makePhantom(po);
+    } else {
+      VesselTree tree = readTree(o->fromTree);
+      scene = makeAngiogramAround(std::move(tree), o->spacingMm, o->seed);
+      stem = fs::path(o->fromTree).stem().string() + "-angiogram";
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    const std::string volumePath = (fs::path(o->outDir) / (stem + ".mha")).string();
+    const std::string treePath = (fs::path(o->outDir) / (stem + ".tre")).string();
+    writeVolume(volumePath, scene.volume);
+    writeTree(treePath, scene.tree);
+    const auto t2 = std::chrono::steady_clock::now();
+    const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    std::printf("wrote %s (%lld x %lld x %lld voxels) and %s (%zu vessels, %zu points); generated in %.0f ms, written in %.0f ms\n",
+                volumePath.c_str(), static_cast<long long>(scene.volume.dims[0]), static_cast<long long>(scene.volume.dims[1]),
+                static_cast<long long>(scene.volume.dims[2]), treePath.c_str(), scene.tree.vesselCount(), scene.tree.pointCount(), ms(t0, t1),
+                ms(t1, t2));
+    return 0;
+  };
+}
+
+}  // namespace tc

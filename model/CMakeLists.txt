@@ -1,0 +1,30 @@
+# The scene model: volumes, vessel trees, their readers and writers, the built-in phantom.
+# Depends on nothing of ours. ITK is confined to io/itk_volume_io.cpp (its own object library)
+# so that no other file sees ITK's headers.
+add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp)
+target_link_libraries(tubecast_model_itk PRIVATE ${ITK_LIBRARIES} glm::glm tubecast_warnings)
+target_include_directories(tubecast_model_itk SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+set_target_properties(tubecast_model_itk PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(tubecast_model STATIC
+  load_limits.cpp
+  volume.cpp
+  vessel_tree.cpp
+  centerline_tree_builder.cpp
+  tubes_frame.cpp
+  phantom.cpp
+  tree_rasterizer.cpp
+  io/file_access.cpp
+  io/encoded_data.cpp
+  io/metaimage_io.cpp
+  io/volume_io.cpp
+  io/tree_io.cpp
+  io/tre_io.cpp
+  io/swc_io.cpp
+  io/vtp_io.cpp
+  io/vtk_arrays.cpp
+  io/vtk_legacy_io.cpp
+  scene_loader.cpp
+  $<TARGET_OBJECTS:tubecast_model_itk>)
+target_include_directories(tubecast_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tubecast_model PUBLIC glm::glm PRIVATE ${ITK_LIBRARIES} ZLIB::ZLIB EXPAT::EXPAT Threads::Threads tubecast_warnings)

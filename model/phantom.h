@@ -1,0 +1,37 @@
+#pragma once
+// The built-in phantom, the default scene: a deterministic branching vessel tree (roots of
+// ~3.5 mm radius branching over several generations down to ~0.3 mm, curved, crossing in
+// projection) rasterized into an MRA-like volume, with a bright clot beside some vessels and an
+// aneurysm bulge on one vessel that the tree does not include (so it shows only with wider
+// fuzzy margins, as in the paper's figure 4).
+#include <cstdint>
+
+#include "tree_rasterizer.h"
+#include "vessel_tree.h"
+#include "volume.h"
+
+namespace tc {
+
+struct PhantomOptions {
+  int size = 128;            // voxels along x; the volume is size x size x size/2
+  double spacingMm = 0.4;    // isotropic
+  std::uint64_t seed = 20011;
+};
+
+struct Scene {
+  Volume volume;
+  VesselTree tree;
+};
+
+// Number of roots and generations grow with the size: 128 gives 62 vessels, 512 (brain
+// scale: 512x512x256) gives >= 200 vessels and >= 20k points.
+Scene makePhantom(const PhantomOptions& options = {});
+
+// The tree alone (fast; used by tests that need no volume).
+VesselTree makePhantomTree(const PhantomOptions& options, AngiogramStyle* pathology = nullptr);
+
+// A synthetic angiogram of a real tree that has no image (e.g. the BraVa cerebral arteries):
+// the volume box around it at `spacingMm`, with a clot placed beside one of its larger vessels.
+Scene makeAngiogramAround(VesselTree tree, double spacingMm, std::uint64_t seed = 20011);
+
+}  // namespace tc

@@ -1,0 +1,180 @@
+#include "volume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <sstream>
+
+namespace tc {
+
+const char* elementTypeName(ElementType type) {
+  switch (type) {
+    case ElementType::UInt8: return "uint8";
+    case ElementType::Int8: return "int8";
+    case ElementType::UInt16: return "uint16";
+    case ElementType::Int16: return "int16";
+    case ElementType::UInt32: return "uint32";
+    case ElementType::Int32: return "int32";
+    case ElementType::UInt64: return "uint64";
+    case ElementType::Int64: return "int64";
+    case ElementType::Float32: return "float32";
+    case ElementType::Float64: return "float64";
+  }
+  return "?";
+}
+
+std::size_t elementTypeBytes(ElementType type) {
+  switch (type) {
+    case ElementType::UInt8:
+    case ElementType::Int8: return 1;
+    case ElementType::UInt16:
+    case ElementType::Int16: return 2;
+    case ElementType::UInt32:
+    case ElementType::Int32:
+    case ElementType::Float32: return 4;
+    case ElementType::UInt64:
+    case ElementType::Int64:
+    case ElementType::Float64: return 8;
+  }
+  return 1;
+}
+
+float Volume::sampleStored(const glm::dvec3& index) const {
+  std::int64_t i0[3], i1[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a) {
+    const double hi = static_cast<double>(dims[a] - 1);
+    const double c = std::clamp(index[a], 0.0, hi);
+    const double fl = std::floor(c);
+    i0[a] = static_cast<std::int64_t>(fl);
+    i1[a] = std::min<std::int64_t>(i0[a] + 1, dims[a] - 1);
+    f[a] = c - fl;
+  }
+  const auto v = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+    return static_cast<double>(at(x, y, z));
+  };
+  const double c00 = v(i0[0], i0[1], i0[2]) * (1 - f[0]) + v(i1[0], i0[1], i0[2]) * f[0];
+  const double c10 = v(i0[0], i1[1], i0[2]) * (1 - f[0]) + v(i1[0], i1[1], i0[2]) * f[0];
+  const double c01 = v(i0[0], i0[1], i1[2]) * (1 - f[0]) + v(i1[0], i0[1], i1[2]) * f[0];
+  const double c11 = v(i0[0], i1[1], i1[2]) * (1 - f[0]) + v(i1[0], i1[1], i1[2]) * f[0];
+  const double c0 = c00 * (1 - f[1]) + c10 * f[1];
+  const double c1 = c01 * (1 - f[1]) + c11 * f[1];
+  return static_cast<float>(c0 * (1 - f[2]) + c1 * f[2]);
+}
+
+void Volume::updateStoredRange() {
+  const auto s = stored();
+  if (s.empty()) {
+    storedMin = storedMax = 0;
+    return;
+  }
+  const auto [lo, hi] = std::minmax_element(s.begin(), s.end());
+  storedMin = *lo;
+  storedMax = *hi;
+}
+
+std::string Volume::describe() const {
+  std::ostringstream out;
+  out << dims[0] << "x" << dims[1] << "x" << dims[2] << " spacing " << spacingMm.x << ","
+      << spacingMm.y << "," << spacingMm.z << " mm, " << elementTypeName(sourceType)
+      << ", value = " << valueOffset << " + " << valueScale << " * stored";
+  return out.str();
+}
+
+namespace {
+
+template <typename T>
+T loadElement(const unsigned char* bytes, std::uint64_t i) {
+  T v;
+  std::memcpy(&v, bytes + i * sizeof(T), sizeof(T));
+  return v;
+}
+
+inline void storeStored(unsigned char* bytes, std::uint64_t i, std::uint16_t v) {
+  std::memcpy(bytes + i * 2, &v, 2);
+}
+
+template <typename T>
+void quantizeTyped(Volume& volume, unsigned char* bytes, std::uint64_t count) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  bool allIntegral = true;
+  std::uint64_t nonFinite = 0;
+  for (std::uint64_t i = 0; i < count; ++i) {
+    const double v = static_cast<double>(loadElement<T>(bytes, i));
+    if (!std::isfinite(v)) {
+      ++nonFinite;
+      continue;
+    }
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+    if constexpr (!std::is_integral_v<T>) allIntegral = allIntegral && v == std::floor(v);
+  }
+  if (nonFinite == count) lo = hi = 0.0;  // all NaN/Inf: a blank volume, counted below
+
+  double offset = lo;
+  double scale = 1.0;
+  if (!(allIntegral && hi - lo <= 65535.0) && hi > lo) scale = (hi - lo) / 65535.0;
+  const double invScale = 1.0 / scale;
+  const double topStored = std::round((hi - offset) * invScale);
+
+  double maxError = 0.0;
+  const auto convert = [&](std::uint64_t i) {
+    const double v = static_cast<double>(loadElement<T>(bytes, i));
+    double q;
+    if (std::isnan(v)) {
+      q = 0.0;
+    } else if (std::isinf(v)) {
+      q = v > 0 ? topStored : 0.0;
+    } else {
+      q = std::clamp(std::round((v - offset) * invScale), 0.0, 65535.0);
+      maxError = std::max(maxError, std::abs(v - (offset + scale * q)));
+    }
+    storeStored(bytes, i, static_cast<std::uint16_t>(q));
+  };
+  // Writing element i (2 bytes at 2i) never overwrites an unread source element: forwards for
+  // elements of 2 bytes or more, backwards for 1-byte elements.
+  if constexpr (sizeof(T) >= 2) {
+    for (std::uint64_t i = 0; i < count; ++i) convert(i);
+  } else {
+    for (std::uint64_t i = count; i-- > 0;) convert(i);
+  }
+  volume.valueOffset = offset;
+  volume.valueScale = scale;
+  volume.quantizationErrorMax = maxError;
+  volume.nonFiniteCount = nonFinite;
+}
+
+}  // namespace
+
+void* allocateConversionBuffer(ElementType type, std::uint64_t count) {
+  const std::uint64_t bytes = std::max<std::uint64_t>(count * std::max<std::size_t>(elementTypeBytes(type), 2), 2);
+  void* p = std::malloc(bytes);
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+
+void adoptAndQuantize(Volume& volume, void* buffer, ElementType type, std::uint64_t count) {
+  auto* bytes = static_cast<unsigned char*>(buffer);
+  switch (type) {
+    case ElementType::UInt8: quantizeTyped<std::uint8_t>(volume, bytes, count); break;
+    case ElementType::Int8: quantizeTyped<std::int8_t>(volume, bytes, count); break;
+    case ElementType::UInt16: quantizeTyped<std::uint16_t>(volume, bytes, count); break;
+    case ElementType::Int16: quantizeTyped<std::int16_t>(volume, bytes, count); break;
+    case ElementType::UInt32: quantizeTyped<std::uint32_t>(volume, bytes, count); break;
+    case ElementType::Int32: quantizeTyped<std::int32_t>(volume, bytes, count); break;
+    case ElementType::UInt64: quantizeTyped<std::uint64_t>(volume, bytes, count); break;
+    case ElementType::Int64: quantizeTyped<std::int64_t>(volume, bytes, count); break;
+    case ElementType::Float32: quantizeTyped<float>(volume, bytes, count); break;
+    case ElementType::Float64: quantizeTyped<double>(volume, bytes, count); break;
+  }
+  // Shrinking a large block is done in place by glibc (mremap), so no second copy is made.
+  void* shrunk = std::realloc(buffer, std::max<std::uint64_t>(count * 2, 2));
+  volume.voxels.reset(static_cast<std::uint16_t*>(shrunk ? shrunk : buffer));
+  volume.sourceType = type;
+  volume.updateStoredRange();
+}
+
+}  // namespace tc
