@@ -114,7 +114,9 @@ void quantizeTyped(Volume& volume, unsigned char* bytes, std::uint64_t count) {
   }
   if (nonFinite == count) lo = hi = 0.0;  // all NaN/Inf: a blank volume, counted below
 
-  double offset = lo;
+  // Unsigned 16-bit-range integers are stored as they are; other integral data shift by their
+  // minimum; anything else is mapped linearly onto 0..65535.
+  double offset = allIntegral && lo >= 0.0 && hi <= 65535.0 ? 0.0 : lo;
   double scale = 1.0;
   if (!(allIntegral && hi - lo <= 65535.0) && hi > lo) scale = (hi - lo) / 65535.0;
   const double invScale = 1.0 / scale;

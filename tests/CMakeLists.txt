@@ -1,1 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Tests read real data from ../shared/data beside the repository (never copied in).
+get_filename_component(TUBECAST_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+add_executable(tubecast_tests
+  volume_test.cpp
+  vessel_tree_test.cpp
+  real_data_test.cpp
+  round_trip_test.cpp
+  phantom_test.cpp
+  malformed_input_test.cpp)
+target_link_libraries(tubecast_tests PRIVATE tubecast_model GTest::gtest_main ${ITK_LIBRARIES} tubecast_warnings)
+target_include_directories(tubecast_tests SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+target_compile_definitions(tubecast_tests PRIVATE
+  TUBECAST_SHARED_DATA="${TUBECAST_SHARED_DATA}"
+  TUBECAST_BINARY="$<TARGET_FILE:tubecast>")
+add_dependencies(tubecast_tests tubecast)
+gtest_discover_tests(tubecast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

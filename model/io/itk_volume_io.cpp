@@ -74,7 +74,8 @@ Volume readSingleFile(const std::string& path, itk::ImageIOBase* io, const LoadL
   const ElementType type = fromItk(io->GetComponentType(), path);
   Volume v;
   setGeometry(v, *io);
-  const std::uint64_t count = v.voxelCount();
+  const std::uint64_t count = checkedMul(checkedMul(static_cast<std::uint64_t>(v.dims[0]), static_cast<std::uint64_t>(v.dims[1]), path, "image size"),
+                                         static_cast<std::uint64_t>(v.dims[2]), path, "image size");
   const std::uint64_t bytes = checkedMul(count, elementTypeBytes(type), path, "image size");
   checkAllocation(limits, std::max<std::uint64_t>(bytes, 2 * count), path, "image size");
   itk::ImageIORegion region(nd);

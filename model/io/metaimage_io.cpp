@@ -190,7 +190,8 @@ Volume readMetaImage(const std::string& path, const LoadLimits& limits, const Pr
   const bool msb = boolField(h, "BinaryDataByteOrderMSB", false) || boolField(h, "ElementByteOrderMSB", false);
   const bool compressed = boolField(h, "CompressedData", false);
 
-  const std::uint64_t count = volume.voxelCount();
+  const std::uint64_t count = checkedMul(checkedMul(static_cast<std::uint64_t>(volume.dims[0]), static_cast<std::uint64_t>(volume.dims[1]), path, "DimSize"),
+                                         static_cast<std::uint64_t>(volume.dims[2]), path, "DimSize");
   const std::uint64_t rawBytes = checkedMul(count, elementTypeBytes(type), path, "DimSize x element size");
   checkAllocation(limits, std::max<std::uint64_t>(rawBytes, count * 2), path, "DimSize");
 
@@ -203,7 +204,11 @@ Volume readMetaImage(const std::string& path, const LoadLimits& limits, const Pr
     if (dataFile.find('%') != std::string::npos || lowercase(dataFile).starts_with("list"))
       throw InputError(path + ": ElementDataFile: '" + dataFile.substr(0, 60) + "': file lists and patterns are not supported");
     dataPath = (std::filesystem::path(path).parent_path() / dataFile).string();
-    dataFileSize = regularFileSize(dataPath);
+    try {
+      dataFileSize = regularFileSize(dataPath);
+    } catch (const InputError& e) {
+      throw InputError(path + ": ElementDataFile: " + e.what());
+    }
     dataOffset = 0;
     f.reset(std::fopen(dataPath.c_str(), "rb"));
     if (!f) throw InputError(dataPath + ": cannot open: " + std::strerror(errno));

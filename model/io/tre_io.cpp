@@ -3,6 +3,7 @@
 // A tube point in world mm = the chain of object transforms (TransformMatrix, Offset), from the
 // tube up through its ParentIDs, applied to ElementSpacing (.) (x, y, z); its radius is
 // r * ElementSpacing[0] (ITK's convention).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -150,7 +151,7 @@ VesselTree parseTre(const std::string& bytes, const std::string& name) {
     int guard = 0;
     for (int cur = id; cur >= 0;) {
       const auto it = transforms.find(cur);
-      if (it == transforms.end()) break;
+      if (it == transforms.end() || it->second.parentId == cur) break;  // a self-parent is reported below
       p = it->second.matrix * p + it->second.offset;
       cur = it->second.parentId;
       if (cur == id || ++guard > static_cast<int>(transforms.size()))
