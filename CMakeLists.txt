@@ -34,7 +34,9 @@ find_package(EXPAT REQUIRED)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(OpenImageIO REQUIRED)
+# OpenImageIO's CMake config names an OpenCV include folder Debian does not install; use pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM)
 
 add_subdirectory(model)

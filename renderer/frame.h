@@ -1,0 +1,27 @@
+#pragma once
+// What a cast produces per pixel, row-major from the top-left: the MIP value (stored units of
+// the volume; NaN where no ray was cast), the depth of the chosen sample (mm from the eye along
+// the ray; NaN if none), and the vessel and point ids (-1 where none).
+#include <cstdint>
+#include <vector>
+
+namespace tc {
+
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<float> value;
+  std::vector<float> depthMm;
+  std::vector<std::int32_t> vesselId;
+  std::vector<std::int32_t> pointId;
+
+  void resize(int w, int h);
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
+};
+
+struct CastStats {
+  std::uint64_t raysCast = 0;
+  std::uint64_t samples = 0;
+  double castMs = 0.0;
+};
+
+}  // namespace tc
