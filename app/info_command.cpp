@@ -1,6 +1,9 @@
 // `tubecast info FILE...`: what a volume or a tree holds, and, for a volume with a tree, whether
 // the two share one frame.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <unistd.h>
 #include <sys/resource.h>
 
 #include "commands.h"
@@ -30,6 +33,26 @@ double peakRssMb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+double currentRssMb() {
+  long pages = 0, resident = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e6 * (1e6 / 1048576.0);
+}
+
+// Times a load and reports how far it raised the process's resident high-water mark.
+template <typename F>
+auto measuredLoad(const std::string& path, F&& load) {
+  const double before = currentRssMb();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto result = load();
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("%s: read in %.1f ms, peak memory while reading +%.1f MB\n", path.c_str(), ms, std::max(0.0, peakRssMb() - before));
+  return result;
 }
 
 void printVolume(const std::string& path, const Volume& v) {
@@ -73,11 +96,11 @@ Command addInfoCommand(CLI::App& app) {
     std::string volumePath, treePath;
     for (const std::string& f : *files) {
       if (looksLikeTree(f)) {
-        tree = readTree(f);
+        tree = measuredLoad(f, [&] { return readTree(f); });
         treePath = f;
         printTree(f, *tree);
       } else {
-        volume = readVolume(f);
+        volume = measuredLoad(f, [&] { return readVolume(f); });
         volumePath = f;
         printVolume(f, *volume);
       }

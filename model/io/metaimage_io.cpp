@@ -252,7 +252,7 @@ Volume readMetaImage(const std::string& path, const LoadLimits& limits, const Pr
   auto* out = static_cast<std::uint8_t*>(buffer.get());
   constexpr std::size_t kChunk = 1 << 22;
   if (compressed) {
-    std::vector<std::uint8_t> staging(std::min<std::uint64_t>(kChunk, compressedBytes));
+    std::vector<std::uint8_t> staging(std::min<std::uint64_t>(1 << 18, compressedBytes));  // small: it adds to the load peak
     std::uint64_t left = compressedBytes;
     inflateStreamInto(
         [&](const std::uint8_t*& chunk) -> std::size_t {
