@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
@@ -79,6 +80,13 @@ Command addRenderCommand(CLI::App& app) {
     SceneRequest req;
     req.volumePath = o->volume;
     req.treePath = o->tubes;
+    // Long loads show their progress on a terminal, one updating line.
+    if (isatty(STDERR_FILENO))
+      req.progress = [last = -1](double f) mutable {
+        const int pct = static_cast<int>(100 * f);
+        if (pct / 10 != last / 10) std::fprintf(stderr, "\rloading %d%%%s", pct, pct >= 100 ? "\n" : "");
+        last = pct;
+      };
     if (o->frame != "auto") {
       const auto f = parseTubesFrame(o->frame);
       if (!f) throw InputError("--tubes-frame: '" + o->frame + "', expected lps, ras, vtk, index or auto");
