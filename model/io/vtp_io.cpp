@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -218,6 +219,8 @@ VesselTree parseVtp(const std::string& bytes, const std::string& file, const Loa
   XML_SetElementHandler(parser, onStart, onEnd);
   XML_SetCharacterDataHandler(parser, onText);
   const bool final = appendedTag == std::string::npos;
+  if (xmlEnd > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw InputError(file + ": the XML part is larger than 2 GiB, which the XML parser cannot take");
   if (XML_Parse(parser, bytes.data(), static_cast<int>(xmlEnd), final) == XML_STATUS_ERROR) {
     const std::string msg = std::string(XML_ErrorString(XML_GetErrorCode(parser))) + " at line " +
                             std::to_string(XML_GetCurrentLineNumber(parser)) + ", byte " +
