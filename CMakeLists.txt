@@ -41,9 +41,7 @@ find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOMeta ITKI
 
 add_subdirectory(model)
 add_subdirectory(renderer)
-if(TUBECAST_BUILD_UI)
-  add_subdirectory(ui)
-endif()
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(TUBECAST_BUILD_TESTS)

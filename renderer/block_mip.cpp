@@ -6,54 +6,66 @@
 #include <limits>
 #include <vector>
 
-#include "tile_pool.h"
+#include "volume_sampler.h"
 
 namespace tc {
 
 namespace {
 
-// Clips the ray o + t d (index space, d not unit) to the box [lo, hi]; false if it misses.
-bool clipToBox(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo, const glm::dvec3& hi, double& t0, double& t1) {
-  for (int a = 0; a < 3; ++a) {
-    if (d[a] == 0.0) {  // parallel to this slab (+0 or -0): inside it or a miss
-      if (o[a] < lo[a] || o[a] > hi[a]) return false;
-      continue;
-    }
-    const double inv = 1.0 / d[a];
-    double ta = (lo[a] - o[a]) * inv, tb = (hi[a] - o[a]) * inv;
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  return t0 < t1;
-}
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Trilinear sample of stored values at index position p, already clamped to [0, n-1].
-inline float trilinear(const std::uint16_t* v, std::int64_t sx, std::int64_t sy, const std::int64_t n[3], double px, double py,
-                       double pz) {
-  const auto x0 = static_cast<std::int64_t>(px), y0 = static_cast<std::int64_t>(py), z0 = static_cast<std::int64_t>(pz);
-  const float fx = static_cast<float>(px - static_cast<double>(x0)), fy = static_cast<float>(py - static_cast<double>(y0)),
-              fz = static_cast<float>(pz - static_cast<double>(z0));
-  const std::int64_t dx = x0 + 1 < n[0] ? 1 : 0, dy = y0 + 1 < n[1] ? sx : 0, dz = z0 + 1 < n[2] ? sy : 0;
-  const std::uint16_t* c = v + x0 + sx * y0 + sy * z0;
-  const float c00 = c[0] + fx * (static_cast<float>(c[dx]) - c[0]);
-  const float c10 = c[dy] + fx * (static_cast<float>(c[dy + dx]) - c[dy]);
-  const float c01 = c[dz] + fx * (static_cast<float>(c[dz + dx]) - c[dz]);
-  const float c11 = c[dz + dy] + fx * (static_cast<float>(c[dz + dy + dx]) - c[dz + dy]);
-  const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
-  return c0 + fz * (c1 - c0);
+// MIP along [t0, t1) with brick skipping: same samples, same order, same answer as mipAlong.
+void mipWithBricks(const VolumeSampler& s, const MinMaxBricks& bricks, const IndexRay& r, double t0, double t1, double step,
+                   MipSample& m) {
+  const std::int64_t* n = s.dims();
+  const double maxPos[3] = {static_cast<double>(n[0] - 1), static_cast<double>(n[1] - 1), static_cast<double>(n[2] - 1)};
+  // Rounding in trilinear interpolation can exceed a corner by a few ulps of 65535.
+  constexpr float kSlack = 0.0625f;
+  std::size_t current = static_cast<std::size_t>(-1);
+  for (double k = 0, t = t0 + 0.5 * step; t < t1; k += 1.0, t = t0 + (k + 0.5) * step) {
+    const glm::dvec3 p = r.origin + t * r.direction;
+    std::int64_t b[3];
+    for (int a = 0; a < 3; ++a) b[a] = static_cast<std::int64_t>(std::clamp(p[a], 0.0, maxPos[a])) >> MinMaxBricks::kShift;
+    const std::size_t bi = bricks.index(b[0], b[1], b[2]);
+    if (bi != current) {
+      current = bi;
+      if (static_cast<float>(bricks.max(bi)) + kSlack <= m.value) {
+        // Leave the brick: the first t where a coordinate crosses the brick's far face (edge
+        // bricks extend to infinity, as samples beyond the volume clamp into them).
+        double exit = kInf;
+        for (int a = 0; a < 3; ++a) {
+          const double d = r.direction[a];
+          if (d > 0 && b[a] + 1 < bricks.bricks(a)) exit = std::min(exit, (static_cast<double>((b[a] + 1) << MinMaxBricks::kShift) - r.origin[a]) / d);
+          if (d < 0 && b[a] > 0) exit = std::min(exit, (static_cast<double>(b[a] << MinMaxBricks::kShift) - r.origin[a]) / d);
+        }
+        if (exit >= t1) return;
+        const double next = std::ceil((exit - t0) / step - 0.5);
+        if (next > k) {
+          k = next - 1.0;  // the loop's increment lands on `next`
+          current = static_cast<std::size_t>(-1);
+          continue;
+        }
+      }
+    }
+    const float v = s.sample(p);
+    ++m.samples;
+    if (v > m.value) {
+      m.value = v;
+      m.t = t;
+    }
+  }
 }
 
 }  // namespace
 
-CastStats castBlockMip(const Volume& volume, const VesselTree* tree, const Camera& camera, const BlockMipOptions& o, Frame& frame) {
+CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const VesselTree* tree, const Camera& camera,
+                       const BlockMipOptions& o, TilePool& pool, Frame& frame) {
   const auto start = std::chrono::steady_clock::now();
-  frame.resize(camera.width, camera.height);
+  if (frame.width != camera.width || frame.height != camera.height) frame.resize(camera.width, camera.height);
   const RayGenerator rays(camera);
-  const glm::dmat3 indexFromWorld = glm::inverse(volume.worldFromIndexLinear());
-  const double minSpacing = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
-  const double stepMm = std::max(1e-6, o.stepVoxels) * minSpacing;
-  glm::dvec3 lo(-0.5), hi = glm::dvec3(volume.dims[0], volume.dims[1], volume.dims[2]) - 0.5;
+  const VolumeSampler sampler(volume);
+  const double stepMm = std::max(1e-6, o.stepVoxels) * sampler.minSpacingMm();
+  glm::dvec3 lo = sampler.boxLo(), hi = sampler.boxHi();
   if (o.vesselBox && tree && !tree->empty()) {
     // The tree's box, in index space (all eight corners, for oblique volumes), within the volume.
     const Bounds b = tree->bounds(true);
@@ -67,37 +79,27 @@ CastStats castBlockMip(const Volume& volume, const VesselTree* tree, const Camer
     lo = glm::max(lo, ilo);
     hi = glm::min(hi, ihi);
   }
-  const std::int64_t n[3] = {volume.dims[0], volume.dims[1], volume.dims[2]};
-  const std::int64_t sx = n[0], sy = n[0] * n[1];
-  const std::uint16_t* voxels = volume.voxels.get();
-  const int threads = o.threads > 0 ? o.threads : defaultThreadCount();
-  std::vector<CastStats> perThread(static_cast<std::size_t>(threads));
-  forEachTile(camera.width, camera.height, o.tileSize, threads, [&](const Tile& tile, int thread) {
+  const bool skip = bricks && !bricks->empty();
+  std::vector<CastStats> perThread(static_cast<std::size_t>(pool.threads()));
+  pool.forEachTile(camera.width, camera.height, o.tileSize, [&](const Tile& tile, int thread) {
     CastStats& st = perThread[static_cast<std::size_t>(thread)];
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x) {
         const std::size_t i = frame.index(x, y);
-        const Ray r = rays.ray(x, y);
-        const glm::dvec3 oi = indexFromWorld * (r.origin - volume.originMm);
-        const glm::dvec3 di = indexFromWorld * r.direction;  // index units per mm
-        double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
-        if (!clipToBox(oi, di, lo, hi, t0, t1)) continue;
+        frame.value[i] = frame.depthMm[i] = std::numeric_limits<float>::quiet_NaN();
+        frame.vesselId[i] = frame.pointId[i] = -1;
+        const Ray world = rays.ray(x, y);
+        const IndexRay r = sampler.toIndex(world);
+        double t0 = rays.nearT(world), t1 = kInf;
+        if (!VolumeSampler::clipToBox(r, lo, hi, t0, t1)) continue;
         ++st.raysCast;
-        float best = -1.0f;
-        double bestT = std::numeric_limits<double>::quiet_NaN();
-        const double nx1 = static_cast<double>(n[0] - 1), ny1 = static_cast<double>(n[1] - 1), nz1 = static_cast<double>(n[2] - 1);
-        for (double t = t0 + 0.5 * stepMm; t < t1; t += stepMm) {
-          const glm::dvec3 p = oi + t * di;
-          const float s = trilinear(voxels, sx, sy, n, std::clamp(p.x, 0.0, nx1), std::clamp(p.y, 0.0, ny1), std::clamp(p.z, 0.0, nz1));
-          ++st.samples;
-          if (s > best) {
-            best = s;
-            bestT = t;
-          }
-        }
-        if (best >= 0.0f) {
-          frame.value[i] = best;
-          frame.depthMm[i] = static_cast<float>(bestT);
+        MipSample m;
+        if (skip) mipWithBricks(sampler, *bricks, r, t0, t1, stepMm, m);
+        else mipAlong(sampler, r, t0, t1, stepMm, t0, t1, false, m);
+        st.samples += m.samples;
+        if (m.value >= 0.0f) {
+          frame.value[i] = m.value;
+          frame.depthMm[i] = static_cast<float>(m.t);
         }
       }
   });
@@ -108,16 +110,6 @@ CastStats castBlockMip(const Volume& volume, const VesselTree* tree, const Camer
   }
   total.castMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return total;
-}
-
-void Frame::resize(int w, int h) {
-  width = w;
-  height = h;
-  const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  value.assign(n, std::numeric_limits<float>::quiet_NaN());
-  depthMm.assign(n, std::numeric_limits<float>::quiet_NaN());
-  vesselId.assign(n, -1);
-  pointId.assign(n, -1);
 }
 
 }  // namespace tc

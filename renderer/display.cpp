@@ -5,28 +5,44 @@
 
 namespace tc {
 
+// Keep in step with shaders/display.frag.
+void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3]) {
+  if (vesselId < 0 && std::isnan(value)) {
+    std::copy(o.background, o.background + 3, rgb);
+    return;
+  }
+  if (std::isnan(value)) {
+    // A vessel with no image data under it (outside the volume): a dim slate, so it can still
+    // be seen and picked.
+    rgb[0] = 0.16f;
+    rgb[1] = 0.18f;
+    rgb[2] = 0.24f;
+  } else {
+    const float lo = static_cast<float>(o.level - 0.5 * o.window);
+    const float g = std::clamp((value - lo) / static_cast<float>(std::max(o.window, 1e-12)), 0.0f, 1.0f);
+    rgb[0] = rgb[1] = rgb[2] = g;
+    if (o.depthCue && !std::isnan(depthMm)) {
+      // Near is warm (orange), far is cool (blue), modulating the grey value.
+      const float d = std::clamp(static_cast<float>((depthMm - o.depthNearMm) / std::max(o.depthFarMm - o.depthNearMm, 1e-9)), 0.0f, 1.0f);
+      rgb[0] = g * (1.0f - 0.7f * d);
+      rgb[1] = g * (0.75f - 0.15f * d);
+      rgb[2] = g * (0.35f + 0.65f * d);
+    }
+  }
+  if (o.highlightVesselId >= 0 && vesselId == o.highlightVesselId) {
+    // Selected vessel: blend towards yellow, keeping its shading visible.
+    rgb[0] = 0.5f * rgb[0] + 0.5f;
+    rgb[1] = 0.5f * rgb[1] + 0.45f;
+    rgb[2] = 0.5f * rgb[2];
+  }
+}
+
 std::vector<std::uint8_t> displayFrame(const Frame& f, const DisplayOptions& o) {
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height) * 3);
-  const double lo = o.level - 0.5 * o.window;
-  const double inv = 1.0 / std::max(o.window, 1e-12);
-  const double depthInv = 1.0 / std::max(o.depthFarMm - o.depthNearMm, 1e-9);
   for (std::size_t i = 0; i < f.value.size(); ++i) {
-    std::uint8_t* px = &rgb[3 * i];
-    const float v = f.value[i];
-    if (std::isnan(v)) {
-      std::copy(o.background, o.background + 3, px);
-      continue;
-    }
-    const double g = std::clamp((v - lo) * inv, 0.0, 1.0);
-    double c[3] = {g, g, g};
-    if (o.depthCue && !std::isnan(f.depthMm[i])) {
-      // Near is warm (orange), far is cool (blue), modulating the grey value.
-      const double d = std::clamp((f.depthMm[i] - o.depthNearMm) * depthInv, 0.0, 1.0);
-      c[0] = g * (1.0 - 0.7 * d);
-      c[1] = g * (0.75 - 0.15 * d);
-      c[2] = g * (0.35 + 0.65 * d);
-    }
-    for (int k = 0; k < 3; ++k) px[k] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c[k], 0.0, 1.0)));
+    float c[3] = {0.0f, 0.0f, 0.0f};
+    displayPixel(f.value[i], f.depthMm[i], f.vesselId[i], o, c);
+    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(c[k], 0.0f, 1.0f)));
   }
   return rgb;
 }

@@ -1,6 +1,7 @@
 #pragma once
-// The display pass on the CPU: window/level to 8-bit grey, an optional depth cue, background
-// where no ray was cast. (The GLSL version of this pass is in shaders/.)
+// The display pass on the CPU (the fallback of the GLSL pass in shaders/display.frag, which
+// it matches within one grey level): window/level to 8 bits, an optional depth cue, the
+// highlight of a selected vessel, and background where no ray was cast.
 #include <cstdint>
 #include <vector>
 
@@ -12,8 +13,12 @@ struct DisplayOptions {
   double window = 1.0, level = 0.5;  // in the Frame's value units
   bool depthCue = false;             // colour by depth of the maximum: near warm, far cool
   double depthNearMm = 0.0, depthFarMm = 1.0;
-  std::uint8_t background[3] = {0, 0, 0};
+  int highlightVesselId = -1;        // tinted; -1 none
+  float background[3] = {0.0f, 0.0f, 0.0f};  // 0..1
 };
+
+// The colour of one pixel, 0..1 (shared by the CPU pass and documented for the shader).
+void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3]);
 
 // RGB, 3 bytes per pixel, row-major from the top.
 std::vector<std::uint8_t> displayFrame(const Frame& frame, const DisplayOptions& options);

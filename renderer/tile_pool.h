@@ -1,7 +1,12 @@
 #pragma once
-// Runs a function over the tiles of an image on a fixed number of threads. Each tile is
-// written by one thread only, so the image is the same for any thread count and tile size.
-#include <functional>
+// A fixed pool of worker threads that runs the tiles of an image. Threads are created once and
+// reused by every frame. Each tile is written by one thread only and tiles never share pixels,
+// so the image is the same, bit for bit, for any thread count and tile size.
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 namespace tc {
 
@@ -9,8 +14,55 @@ struct Tile {
   int x0, y0, x1, y1;  // half-open pixel rectangle
 };
 
-void forEachTile(int width, int height, int tileSize, int threads, const std::function<void(const Tile&, int thread)>& work);
+class TilePool {
+ public:
+  explicit TilePool(int threads = 0);  // 0: all cores
+  ~TilePool();
+  TilePool(const TilePool&) = delete;
+  TilePool& operator=(const TilePool&) = delete;
+
+  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+
+  // Calls work(tile, thread) for every tile of a width x height image; thread is in [0, threads()).
+  // The caller's thread takes part. Returns when all tiles are done.
+  template <class Work>
+  void forEachTile(int width, int height, int tileSize, Work&& work) {
+    tileSize = tileSize < 1 ? 1 : tileSize;
+    const int tilesX = (width + tileSize - 1) / tileSize, tilesY = (height + tileSize - 1) / tileSize;
+    run(tilesX * tilesY, [&](int t, int thread) {
+      const int tx = t % tilesX, ty = t / tilesX;
+      const Tile tile{tx * tileSize, ty * tileSize, std::min(width, (tx + 1) * tileSize), std::min(height, (ty + 1) * tileSize)};
+      work(tile, thread);
+    });
+  }
+
+  // Calls task(i, thread) for i in [0, count).
+  template <class Task>
+  void run(int count, Task&& task) {
+    runErased(count, [](void* ctx, int i, int thread) { (*static_cast<Task*>(ctx))(i, thread); }, &task);
+  }
+
+ private:
+  using TaskFn = void (*)(void*, int, int);
+  void runErased(int count, TaskFn fn, void* ctx);
+  void workerLoop(int thread);
+  void drain(int thread);
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::uint64_t generation_ = 0;
+  bool stop_ = false;
+  TaskFn fn_ = nullptr;
+  void* ctx_ = nullptr;
+  int count_ = 0;
+  int next_ = 0;     // next task index (guarded by mutex_)
+  int busy_ = 0;     // workers still inside the current job
+};
 
 int defaultThreadCount();
+
+// A process-wide pool for callers that do not keep their own (command line renders, tests).
+TilePool& sharedPool(int threads);
 
 }  // namespace tc

@@ -12,8 +12,10 @@ add_executable(tubecast_tests
   phantom_test.cpp
   malformed_input_test.cpp
   vtp_encoding_test.cpp
-  tre_reader_test.cpp)
-target_link_libraries(tubecast_tests PRIVATE tubecast_model GTest::gtest_main ${ITK_LIBRARIES} tubecast_warnings)
+  tre_reader_test.cpp
+  round_cone_test.cpp
+  footprint_test.cpp)
+target_link_libraries(tubecast_tests PRIVATE tubecast_gl tubecast_renderer tubecast_model GTest::gtest_main ${ITK_LIBRARIES} tubecast_warnings)
 target_include_directories(tubecast_tests SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_compile_definitions(tubecast_tests PRIVATE
   TUBECAST_SHARED_DATA="${TUBECAST_SHARED_DATA}"

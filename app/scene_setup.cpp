@@ -1,0 +1,36 @@
+#include "scene_setup.h"
+
+#include <cstdio>
+#include <unistd.h>
+
+#include "model/input_error.h"
+#include "model/io/tree_io.h"
+
+namespace tc {
+
+LoadedScene loadSceneForCommand(const std::string& volumePath, const std::string& treePath, const std::string& frame) {
+  SceneRequest req;
+  req.volumePath = volumePath;
+  req.treePath = treePath;
+  // Long loads show their progress on a terminal, one updating line.
+  if (isatty(STDERR_FILENO))
+    req.progress = [last = -1](double f) mutable {
+      const int pct = static_cast<int>(100 * f);
+      if (pct / 10 != last / 10) std::fprintf(stderr, "\rloading %d%%%s", pct, pct >= 100 ? "\n" : "");
+      last = pct;
+    };
+  if (frame != "auto") {
+    const auto f = parseTubesFrame(frame);
+    if (!f) throw InputError("--tubes-frame: '" + frame + "', expected lps, ras, vtk, index or auto");
+    req.frame = f;
+  }
+  LoadedScene loaded = loadScene(req);
+  if (frame == "auto" && !treePath.empty() && !volumePath.empty()) {
+    req.frame = bestFrame(readTree(treePath), loaded.scene.volume);
+    loaded = loadScene(req);
+  }
+  for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "tubecast: warning: %s\n", warning.c_str());
+  return loaded;
+}
+
+}  // namespace tc

@@ -1,0 +1,187 @@
+#include "footprint.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace tc {
+
+void Footprint::resize(int w, int h) {
+  width = w;
+  height = h;
+  const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  tIn.assign(n, std::numeric_limits<float>::quiet_NaN());
+  tOut.assign(n, std::numeric_limits<float>::quiet_NaN());
+  vessel.assign(n, -1);
+  point.assign(n, -1);
+}
+
+std::uint64_t Footprint::coveredCount() const {
+  return static_cast<std::uint64_t>(std::count_if(vessel.begin(), vessel.end(), [](std::int32_t v) { return v >= 0; }));
+}
+
+TubeSolids buildTubeSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const FootprintOptions& o) {
+  TubeSolids s;
+  const auto radius = [&](const TubePoint& p) { return std::max(0.0, o.margin * p.radiusMm + o.extraMm); };
+  for (int v = 0; v < static_cast<int>(tree.vesselCount()); ++v) {
+    if (!visible.empty() && !visible[static_cast<std::size_t>(v)]) continue;
+    const auto pts = tree.pointsOf(v);
+    const auto add = [&](std::size_t i, std::size_t j) {
+      s.cones.push_back(RoundCone::make(pts[i].positionMm, radius(pts[i]), pts[j].positionMm, radius(pts[j])));
+      s.vessel.push_back(v);
+      s.point0.push_back(static_cast<std::int32_t>(i));
+      s.point1.push_back(static_cast<std::int32_t>(j));
+    };
+    if (pts.size() == 1) add(0, 0);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) add(i, i + 1);
+  }
+  return s;
+}
+
+namespace {
+// Lexicographic (tIn, tOut, point): the hit that starts a vessel's interval.
+bool startsBefore(const PixelHit& a, const PixelHit& b) {
+  if (a.tIn != b.tIn) return a.tIn < b.tIn;
+  if (a.tOut != b.tOut) return a.tOut < b.tOut;
+  return a.point < b.point;
+}
+}  // namespace
+
+bool resolvePixel(std::span<VesselHit> hits, std::int32_t& vessel, PixelHit& result) {
+  bool found = false;
+  for (std::size_t i = 0; i < hits.size();) {
+    const std::int32_t v = hits[i].vessel;
+    std::size_t j = i + 1;
+    while (j < hits.size() && hits[j].vessel == v) ++j;
+    // This vessel's hits are [i, j). Start from its first entry, then grow the interval by
+    // every hit that overlaps it until nothing changes (the connected set of intervals).
+    PixelHit merged = hits[i].hit;
+    for (std::size_t k = i + 1; k < j; ++k)
+      if (startsBefore(hits[k].hit, merged)) merged = hits[k].hit;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (std::size_t k = i; k < j; ++k)
+        if (hits[k].hit.tIn <= merged.tOut && hits[k].hit.tOut > merged.tOut) {
+          merged.tOut = hits[k].hit.tOut;
+          grew = true;
+        }
+    }
+    if (!found || merged.tIn < result.tIn || (merged.tIn == result.tIn && v < vessel)) {
+      found = true;
+      vessel = v;
+      result = merged;
+    }
+    i = j;
+  }
+  return found;
+}
+
+ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
+                                    const FootprintOptions& o, TilePool& pool, Footprint& out) {
+  const auto start = std::chrono::steady_clock::now();
+  ProjectStats stats;
+  const int W = camera.width, H = camera.height;
+  if (out.width != W || out.height != H) out.resize(W, H);
+  const RayGenerator rays(camera);
+  solids_ = buildTubeSolids(tree, visible, o);
+
+  // Per-frame screen primitives, culled.
+  prims_.clear();
+  for (std::size_t i = 0; i < solids_.cones.size(); ++i) {
+    ScreenPrimitive p = projectPrimitive(solids_.cones[i], rays);
+    if (p.culled()) continue;
+    p.vessel = solids_.vessel[i];
+    p.point0 = solids_.point0[i];
+    p.point1 = solids_.point1[i];
+    prims_.push_back(p);
+  }
+  stats.primitives = prims_.size();
+
+  // Bin primitives to tiles (CSR: count, prefix sum, fill), in primitive order.
+  const int ts = std::max(1, o.tileSize);
+  const int tilesX = (W + ts - 1) / ts, tilesY = (H + ts - 1) / ts;
+  binStart_.assign(static_cast<std::size_t>(tilesX) * tilesY + 1, 0);
+  for (const ScreenPrimitive& p : prims_)
+    for (int ty = p.y0 / ts; ty <= p.y1 / ts; ++ty)
+      for (int tx = p.x0 / ts; tx <= p.x1 / ts; ++tx) ++binStart_[static_cast<std::size_t>(ty) * tilesX + tx + 1];
+  for (std::size_t i = 1; i < binStart_.size(); ++i) binStart_[i] += binStart_[i - 1];
+  binItems_.resize(binStart_.back());
+  {
+    std::vector<std::uint32_t>& fill = binFill_;
+    fill.assign(binStart_.begin(), binStart_.end() - 1);
+    for (std::uint32_t i = 0; i < prims_.size(); ++i) {
+      const ScreenPrimitive& p = prims_[i];
+      for (int ty = p.y0 / ts; ty <= p.y1 / ts; ++ty)
+        for (int tx = p.x0 / ts; tx <= p.x1 / ts; ++tx) binItems_[fill[static_cast<std::size_t>(ty) * tilesX + tx]++] = i;
+    }
+  }
+
+  scratch_.resize(static_cast<std::size_t>(pool.threads()));
+  for (Scratch& s : scratch_) s.tests = 0;
+  pool.forEachTile(W, H, ts, [&](const Tile& tile, int thread) {
+    Scratch& s = scratch_[static_cast<std::size_t>(thread)];
+    const int tw = tile.x1 - tile.x0, th = tile.y1 - tile.y0;
+    const std::size_t tilePixels = static_cast<std::size_t>(tw) * th;
+    // Rays of the tile, once.
+    s.rays.resize(tilePixels);
+    s.tNear.resize(tilePixels);
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        const std::size_t k = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
+        s.rays[k] = rays.ray(x, y);
+        s.tNear[k] = rays.nearT(s.rays[k]);
+      }
+    s.hits.clear();
+    s.pixelOf.clear();
+    std::uint64_t tests = 0;  // counted locally: the scratch of another thread may share a cache line
+    const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
+    for (std::uint32_t b = binStart_[bin]; b < binStart_[bin + 1]; ++b) {
+      const ScreenPrimitive& p = prims_[binItems_[b]];
+      const int x0 = std::max(p.x0, tile.x0), x1 = std::min(p.x1, tile.x1 - 1);
+      const int y0 = std::max(p.y0, tile.y0), y1 = std::min(p.y1, tile.y1 - 1);
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+          const std::size_t k = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
+          PixelHit h;
+          ++tests;
+          if (testPixel(p, s.rays[k], s.tNear[k], x, y, p.mayBeThin, h)) {
+            s.hits.push_back({p.vessel, h});
+            s.pixelOf.push_back(static_cast<std::uint32_t>(k));
+          }
+        }
+    }
+    s.tests += tests;
+    // Group the hits by pixel (counting sort), then resolve each pixel.
+    s.start.assign(tilePixels + 1, 0);
+    for (std::uint32_t k : s.pixelOf) ++s.start[k + 1];
+    for (std::size_t k = 1; k <= tilePixels; ++k) s.start[k] += s.start[k - 1];
+    s.order.assign(s.start.begin(), s.start.end() - 1);
+    std::vector<VesselHit>& sorted = s.grouped;
+    sorted.resize(s.hits.size());
+    for (std::size_t h = 0; h < s.hits.size(); ++h) sorted[s.order[s.pixelOf[h]]++] = s.hits[h];
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        const std::size_t k = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
+        const std::size_t i = out.index(x, y);
+        std::int32_t v;
+        PixelHit r;
+        if (resolvePixel(std::span<VesselHit>(sorted.data() + s.start[k], s.start[k + 1] - s.start[k]), v, r)) {
+          out.vessel[i] = v;
+          out.point[i] = r.point;
+          out.tIn[i] = static_cast<float>(r.tIn);
+          out.tOut[i] = static_cast<float>(r.tOut);
+        } else {
+          out.vessel[i] = -1;
+          out.point[i] = -1;
+          out.tIn[i] = out.tOut[i] = std::numeric_limits<float>::quiet_NaN();
+        }
+      }
+  });
+  for (const Scratch& s : scratch_) stats.pixelTests += s.tests;
+  stats.covered = out.coveredCount();
+  stats.projectMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return stats;
+}
+
+}  // namespace tc

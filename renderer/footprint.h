@@ -1,0 +1,85 @@
+#pragma once
+// The projection pass, the paper's modified z-buffer: per pixel, the nearest visible vessel
+// whose solid the pixel's ray meets, the interval [tIn, tOut] of that vessel along the ray
+// (its overlapping primitives merged), and the point nearest the entry.
+//
+// Resolution per pixel, from all hits (vessel, tIn, tOut, point) of the pixel:
+//  - per vessel, start from its nearest entry and merge the hits that overlap, in entry order,
+//    into one interval (a vessel that curves back into the ray later is not merged);
+//  - the vessel with the nearest entry wins; on a tie, the smaller vessel index.
+// The result depends only on a pixel's hits, so it is the same for any tiling and thread count.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "camera.h"
+#include "model/vessel_tree.h"
+#include "screen_primitive.h"
+#include "tile_pool.h"
+
+namespace tc {
+
+struct Footprint {
+  int width = 0, height = 0;
+  std::vector<float> tIn, tOut;      // mm along the ray from the eye; NaN where not covered
+  std::vector<std::int32_t> vessel;  // vessel index, -1 where not covered
+  std::vector<std::int32_t> point;   // point index within that vessel, -1 where not covered
+
+  void resize(int w, int h);
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
+  std::uint64_t coveredCount() const;
+};
+
+struct FootprintOptions {
+  double margin = 1.0;    // radius multiplier (the paper's fuzzy margins: 1.0, 2.0, 2.5)
+  double extraMm = 0.0;   // added to every radius after the multiplier
+  int tileSize = 32;
+};
+
+struct ProjectStats {
+  std::uint64_t primitives = 0;    // round cones in front of the eye and in view
+  std::uint64_t pixelTests = 0;    // pixel x primitive tests
+  std::uint64_t covered = 0;       // pixels with a footprint
+  double projectMs = 0.0;
+};
+
+// The solids of the visible vessels: one round cone per pair of consecutive points (a sphere
+// for a vessel of one point), radius margin * r + extraMm.
+struct TubeSolids {
+  std::vector<RoundCone> cones;
+  std::vector<std::int32_t> vessel, point0, point1;  // per cone: vessel index, indices of its end points
+};
+TubeSolids buildTubeSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const FootprintOptions& options);
+
+// Resolves the hits of one pixel into its footprint, by the rule above; false if there is
+// none. Each vessel's hits must be contiguous (primitives come in vessel order); their order
+// within a vessel does not matter.
+struct VesselHit {
+  std::int32_t vessel;
+  PixelHit hit;
+};
+bool resolvePixel(std::span<VesselHit> hits, std::int32_t& vessel, PixelHit& result);
+
+// Holds its buffers between frames, so that a frame allocates nothing once sizes settle.
+class TubeProjector {
+ public:
+  // `visible` is one flag per vessel index (empty: all visible).
+  ProjectStats project(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
+                       const FootprintOptions& options, TilePool& pool, Footprint& out);
+
+ private:
+  TubeSolids solids_;
+  std::vector<ScreenPrimitive> prims_;
+  std::vector<std::uint32_t> binStart_, binItems_, binFill_;
+  struct alignas(64) Scratch {
+    std::vector<Ray> rays;
+    std::vector<double> tNear;
+    std::vector<std::uint32_t> pixelOf;  // per hit, its pixel within the tile
+    std::vector<VesselHit> hits, grouped;
+    std::vector<std::uint32_t> order, start;
+    std::uint64_t tests = 0;
+  };
+  std::vector<Scratch> scratch_;
+};
+
+}  // namespace tc

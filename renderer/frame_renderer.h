@@ -1,0 +1,55 @@
+#pragma once
+// One frame from a view state, for the window, the command line and the benchmark alike:
+// project the visible tubes, cast through them (selective path), or cast the block. Holds the
+// per-volume bricks and the projector's buffers between frames.
+#include <cstdint>
+#include <span>
+
+#include "block_mip.h"
+#include "camera.h"
+#include "footprint.h"
+#include "frame.h"
+#include "min_max_bricks.h"
+#include "model/phantom.h"
+#include "tile_pool.h"
+
+namespace tc {
+
+enum class RenderPath { Selective, Block };
+
+struct ViewSettings {
+  RenderPath path = RenderPath::Selective;
+  double margin = 1.0;         // fuzzy margin: radius multiplier
+  double extraMarginMm = 0.0;  // added to every radius
+  double stepVoxels = 0.5;     // sample step, units of the smallest voxel spacing
+  bool blockVesselBox = false; // block path: the vessels' box instead of the volume's
+  int tileSize = 32;
+};
+
+struct RenderStats {
+  ProjectStats project;
+  CastStats cast;
+};
+
+class FrameRenderer {
+ public:
+  explicit FrameRenderer(TilePool& pool) : pool_(&pool) {}
+
+  // `visible`: one flag per vessel index, empty for all. The scene must outlive the renderer's
+  // use of it; call forgetVolume() when the volume changes.
+  RenderStats render(const Scene& scene, std::span<const std::uint8_t> visible, const Camera& camera, const ViewSettings& view,
+                     Frame& frame);
+  void forgetVolume() { bricksFor_ = nullptr; }
+
+  const Footprint& footprint() const { return footprint_; }
+  TilePool& pool() { return *pool_; }
+
+ private:
+  TilePool* pool_;
+  TubeProjector projector_;
+  Footprint footprint_;
+  MinMaxBricks bricks_;
+  const std::uint16_t* bricksFor_ = nullptr;
+};
+
+}  // namespace tc

@@ -1,0 +1,62 @@
+#include "reference_renderer.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "selective_mip.h"
+#include "volume_sampler.h"
+
+namespace tc {
+
+void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
+                        const FootprintOptions& o, int stride, TilePool& pool, Footprint& fp) {
+  fp.resize(camera.width, camera.height);
+  const RayGenerator rays(camera);
+  const TubeSolids solids = buildTubeSolids(tree, visible, o);
+  std::vector<ScreenPrimitive> prims;
+  prims.reserve(solids.cones.size());
+  for (std::size_t i = 0; i < solids.cones.size(); ++i) {
+    // projectPrimitive is used only for the projected centreline of the thin-vessel rule; its
+    // pixel bound is ignored here.
+    ScreenPrimitive p = projectPrimitive(solids.cones[i], rays);
+    p.vessel = solids.vessel[i];
+    p.point0 = solids.point0[i];
+    p.point1 = solids.point1[i];
+    prims.push_back(p);
+  }
+  stride = std::max(1, stride);
+  const int rows = (camera.height + stride - 1) / stride;
+  pool.run(rows, [&](int row, int) {
+    const int y = row * stride;
+    std::vector<VesselHit> hits;
+    for (int x = 0; x < camera.width; x += stride) {
+      const Ray r = rays.ray(x, y);
+      const double tNear = rays.nearT(r);
+      hits.clear();
+      for (const ScreenPrimitive& p : prims) {
+        PixelHit h;
+        if (testPixel(p, r, tNear, x, y, true, h)) hits.push_back({p.vessel, h});
+      }
+      std::int32_t v;
+      PixelHit res;
+      const std::size_t i = fp.index(x, y);
+      if (resolvePixel(hits, v, res)) {
+        fp.vessel[i] = v;
+        fp.point[i] = res.point;
+        fp.tIn[i] = static_cast<float>(res.tIn);
+        fp.tOut[i] = static_cast<float>(res.tOut);
+      }
+    }
+  });
+}
+
+void renderReferenceSelective(const Volume& volume, const VesselTree& tree, std::span<const std::uint8_t> visible,
+                              const Camera& camera, const ReferenceOptions& o, TilePool& pool, Footprint& fp, Frame& frame) {
+  referenceFootprint(tree, visible, camera, o.footprint, o.stride, pool, fp);
+  CastOptions co;
+  co.stepVoxels = o.stepVoxels;
+  castSelectiveMip(volume, tree, fp, camera, co, pool, frame);
+}
+
+}  // namespace tc

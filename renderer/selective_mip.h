@@ -1,0 +1,23 @@
+#pragma once
+// The cast pass of the selective path: only pixels with a footprint cast a ray, and only
+// through their vessel's interval [tIn, tOut]; MIP value and the depth of the maximum, plus
+// the footprint's vessel id and point id. Samples outside the volume are skipped: a vessel
+// outside the image keeps its ids (it can be picked) but has no value (NaN).
+#include "camera.h"
+#include "footprint.h"
+#include "frame.h"
+#include "model/vessel_tree.h"
+#include "model/volume.h"
+#include "tile_pool.h"
+
+namespace tc {
+
+struct CastOptions {
+  double stepVoxels = 0.5;  // in units of the smallest voxel spacing
+  int tileSize = 32;
+};
+
+CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const Footprint& footprint, const Camera& camera,
+                           const CastOptions& options, TilePool& pool, Frame& frame);
+
+}  // namespace tc

@@ -1,0 +1,27 @@
+#pragma once
+// Defaults a clinician expects on opening a scene: the camera fits the vessel tree (or the
+// volume when there is none), near/far enclose the whole scene, the window/level spans the
+// volume's median to its 99.9th percentile, and the depth cue spans the fitted sphere.
+#include "camera.h"
+#include "display.h"
+#include "frame.h"
+#include "model/phantom.h"
+
+namespace tc {
+
+Bounds volumeBounds(const Volume& v);       // the volume's box in world mm
+Bounds fitBounds(const Scene& s);           // the tree (with radii), else the volume
+Bounds sceneBounds(const Scene& s);         // both
+
+// window/level in value units (NaN: automatic), converted to stored units for display.
+DisplayOptions defaultDisplay(const Scene& s, const Camera& camera, double windowValue, double levelValue);
+
+// A window/level spanning the frame's values from the `low` to the `high` quantile (stored
+// units), over the pixels that have a value; false if none has. Selective frames hold vessels
+// only, so their own values give a window that shows the vessels, not the background.
+bool autoWindowFromFrame(const Frame& frame, double low, double high, DisplayOptions& options);
+
+// Vessel index of a vessel id, or InputError naming `what` (e.g. "--hide").
+int vesselIndexOrThrow(const VesselTree& tree, int id, const std::string& what);
+
+}  // namespace tc

@@ -1,0 +1,30 @@
+#include "volume_sampler.h"
+
+namespace tc {
+
+VolumeSampler::VolumeSampler(const Volume& v)
+    : indexFromWorld_(glm::inverse(v.worldFromIndexLinear())),
+      originMm_(v.originMm),
+      n_{v.dims[0], v.dims[1], v.dims[2]},
+      max_{static_cast<double>(v.dims[0] - 1), static_cast<double>(v.dims[1] - 1), static_cast<double>(v.dims[2] - 1)},
+      sy_(v.dims[0]),
+      sz_(v.dims[0] * v.dims[1]),
+      voxels_(v.voxels.get()),
+      minSpacing_(std::min({v.spacingMm.x, v.spacingMm.y, v.spacingMm.z})) {}
+
+bool VolumeSampler::clipToBox(const IndexRay& r, const glm::dvec3& lo, const glm::dvec3& hi, double& t0, double& t1) {
+  for (int a = 0; a < 3; ++a) {
+    if (r.direction[a] == 0.0) {  // parallel to this slab: inside it or a miss
+      if (r.origin[a] < lo[a] || r.origin[a] > hi[a]) return false;
+      continue;
+    }
+    const double inv = 1.0 / r.direction[a];
+    double ta = (lo[a] - r.origin[a]) * inv, tb = (hi[a] - r.origin[a]) * inv;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 < t1;
+}
+
+}  // namespace tc

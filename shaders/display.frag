@@ -1,0 +1,39 @@
+#version 330 core
+// The display pass of a Frame (keep in step with renderer/display.cpp, the CPU fallback):
+// window/level to grey, optional depth cue (near warm, far cool), a dim slate where a vessel
+// has no image data, the highlight of the selected vessel, background where no ray was cast.
+uniform sampler2D valueTex;    // stored units; NaN where no value
+uniform sampler2D depthTex;    // mm from the eye; NaN where none
+uniform isampler2D vesselTex;  // vessel id; -1 where none
+uniform ivec2 frameSize;       // Frame pixels (row 0 at the top)
+uniform ivec2 viewOrigin;      // lower-left corner of the viewport in window pixels
+uniform float windowWidth, windowLevel;
+uniform bool depthCue;
+uniform float depthNear, depthFar;
+uniform int highlightId;
+uniform vec3 background;
+out vec4 colour;
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy) - viewOrigin;
+  ivec2 texel = ivec2(p.x, frameSize.y - 1 - p.y);
+  float value = texelFetch(valueTex, texel, 0).r;
+  float depth = texelFetch(depthTex, texel, 0).r;
+  int vessel = texelFetch(vesselTex, texel, 0).r;
+  vec3 c;
+  if (vessel < 0 && isnan(value)) {
+    c = background;
+  } else if (isnan(value)) {
+    c = vec3(0.16, 0.18, 0.24);
+  } else {
+    float lo = windowLevel - 0.5 * windowWidth;
+    float g = clamp((value - lo) / max(windowWidth, 1e-12), 0.0, 1.0);
+    c = vec3(g);
+    if (depthCue && !isnan(depth)) {
+      float d = clamp((depth - depthNear) / max(depthFar - depthNear, 1e-9), 0.0, 1.0);
+      c = g * vec3(1.0 - 0.7 * d, 0.75 - 0.15 * d, 0.35 + 0.65 * d);
+    }
+  }
+  if (highlightId >= 0 && vessel == highlightId) c = 0.5 * c + vec3(0.5, 0.45, 0.0);
+  colour = vec4(c, 1.0);
+}

@@ -1,0 +1,6 @@
+#version 330 core
+// A full-screen triangle from the vertex id alone (no buffers).
+void main() {
+  vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
+  gl_Position = vec4(p, 0.0, 1.0);
+}

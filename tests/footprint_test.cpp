@@ -1,0 +1,162 @@
+// Properties of the projection pass: it equals the brute-force definition, for any camera,
+// thread count and tile size; hiding removes exactly a subtree.
+#include <cstring>
+#include <random>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "render_fixtures.h"
+#include "renderer/footprint.h"
+#include "renderer/reference_renderer.h"
+#include "renderer/visibility.h"
+
+namespace tc {
+namespace {
+
+using test::randomTree;
+
+Camera randomCamera(std::mt19937_64& rng, const Bounds& b) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int w = 17 + static_cast<int>(rng() % 48), h = 17 + static_cast<int>(rng() % 48);
+  const double fov = 1.0 + 119.0 * u(rng) * u(rng);
+  const bool parallel = u(rng) < 0.2;
+  // Zoom up to 6x puts the eye inside the tree's box (and often inside a vessel).
+  const double zoom = 0.3 + 5.7 * u(rng) * u(rng);
+  Camera c = Camera::fitted(b, 360 * u(rng), 180 * u(rng) - 90, zoom, fov, w, h, parallel);
+  c.clipTo(b);
+  return c;
+}
+
+TEST(Footprint, MatchesBruteForceOn200RandomCameras) {
+  TilePool pool(2);
+  TubeProjector projector;
+  std::mt19937_64 rng(2001);
+  std::uint64_t pixels = 0, differ = 0, unexplained = 0, covered = 0;
+  for (int k = 0; k < 200; ++k) {
+    const VesselTree tree = randomTree(100 + k / 20, 12);
+    const Camera camera = randomCamera(rng, tree.bounds(true));
+    FootprintOptions o;
+    o.margin = std::array{1.0, 2.0, 2.5}[k % 3];
+    o.tileSize = 8 + static_cast<int>(rng() % 40);
+    Footprint fast, ref;
+    projector.project(tree, {}, camera, o, pool, fast);
+    referenceFootprint(tree, {}, camera, o, 1, pool, ref);
+    for (std::size_t i = 0; i < fast.vessel.size(); ++i) {
+      ++pixels;
+      covered += ref.vessel[i] >= 0;
+      if (fast.vessel[i] == ref.vessel[i]) {
+        if (ref.vessel[i] >= 0) {
+          EXPECT_EQ(fast.tIn[i], ref.tIn[i]) << "camera " << k << " pixel " << i;
+          EXPECT_EQ(fast.tOut[i], ref.tOut[i]) << "camera " << k << " pixel " << i;
+          EXPECT_EQ(fast.point[i], ref.point[i]) << "camera " << k << " pixel " << i;
+        }
+        continue;
+      }
+      ++differ;
+      // A tie: both cover the pixel and their entries coincide.
+      const bool tie = fast.vessel[i] >= 0 && ref.vessel[i] >= 0 && std::abs(fast.tIn[i] - ref.tIn[i]) < 1e-4f * (1 + std::abs(ref.tIn[i]));
+      if (!tie) {
+        ++unexplained;
+        ADD_FAILURE() << "camera " << k << " (" << camera.toString() << ") pixel " << i % camera.width << "," << i / camera.width
+                      << ": fast vessel " << fast.vessel[i] << " reference " << ref.vessel[i];
+      }
+    }
+  }
+  RecordProperty("pixels", std::to_string(pixels));
+  EXPECT_GT(covered, pixels / 20) << "the cameras should see the trees";
+  EXPECT_LE(differ * 1000, pixels) << differ << " of " << pixels << " pixels differ";
+  EXPECT_EQ(unexplained, 0u);
+}
+
+TEST(Footprint, SameForAnyThreadCountAndTileSize) {
+  const Scene& s = test::smallPhantom();
+  const Camera camera = Camera::fitted(s.tree.bounds(true), 30, 20, 1.3, 20, 97, 83);
+  Footprint first;
+  bool haveFirst = false;
+  for (int threads : {1, 2, 3}) {
+    TilePool pool(threads);
+    for (int tile : {7, 16, 32, 64}) {
+      TubeProjector projector;
+      FootprintOptions o;
+      o.tileSize = tile;
+      o.margin = 2.0;
+      Footprint f;
+      projector.project(s.tree, {}, camera, o, pool, f);
+      if (!haveFirst) {
+        first = f;
+        haveFirst = true;
+        EXPECT_GT(first.coveredCount(), 500u);
+        continue;
+      }
+      EXPECT_EQ(f.vessel, first.vessel) << threads << " threads, tile " << tile;
+      EXPECT_EQ(f.point, first.point);
+      EXPECT_EQ(std::memcmp(f.tIn.data(), first.tIn.data(), f.tIn.size() * sizeof(float)), 0);
+      EXPECT_EQ(std::memcmp(f.tOut.data(), first.tOut.data(), f.tOut.size() * sizeof(float)), 0);
+    }
+  }
+}
+
+TEST(Footprint, HidingASubtreeRemovesExactlyItsVessels) {
+  const Scene& s = test::smallPhantom();
+  const Camera camera = Camera::fitted(s.tree.bounds(true), 0, 0, 1.0, 20, 120, 120);
+  TilePool pool(2);
+  TubeProjector projector;
+  Footprint all, hidden;
+  projector.project(s.tree, {}, camera, {}, pool, all);
+  // Hide the subtree of the first root that has children.
+  int target = -1;
+  for (int r : s.tree.roots())
+    if (!s.tree.children(r).empty()) target = target < 0 ? r : target;
+  ASSERT_GE(target, 0);
+  Visibility vis(s.tree);
+  const int changed = vis.hideSubtree(s.tree, target);
+  const std::vector<int> sub = s.tree.subtree(target);
+  EXPECT_EQ(changed, static_cast<int>(sub.size()));
+  const std::set<int> gone(sub.begin(), sub.end());
+  projector.project(s.tree, vis.mask(), camera, {}, pool, hidden);
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < all.vessel.size(); ++i) {
+    EXPECT_EQ(gone.count(hidden.vessel[i]), 0u) << "hidden vessel still drawn at pixel " << i;
+    if (all.vessel[i] >= 0 && !gone.count(all.vessel[i])) {
+      EXPECT_EQ(hidden.vessel[i], all.vessel[i]) << "pixel " << i;
+    }
+    removed += all.vessel[i] >= 0 && gone.count(all.vessel[i]);
+  }
+  EXPECT_GT(removed, 0u);
+  // Isolate keeps only the subtree; show all brings everything back.
+  Visibility iso(s.tree);
+  iso.isolateSubtree(s.tree, target);
+  EXPECT_EQ(iso.visibleCount(), static_cast<int>(sub.size()));
+  Footprint isolated;
+  projector.project(s.tree, iso.mask(), camera, {}, pool, isolated);
+  for (std::int32_t v : isolated.vessel) EXPECT_TRUE(v < 0 || gone.count(v));
+  vis.showAll();
+  EXPECT_EQ(vis, Visibility(s.tree));
+}
+
+TEST(Footprint, WiderMarginsCoverMore) {
+  const Scene& s = test::smallPhantom();
+  const Camera camera = Camera::fitted(s.tree.bounds(true), 10, 10, 1.0, 20, 100, 100);
+  TilePool pool(2);
+  TubeProjector projector;
+  std::uint64_t last = 0;
+  for (double m : {1.0, 2.0, 2.5, 3.0}) {
+    FootprintOptions o;
+    o.margin = m;
+    Footprint f;
+    projector.project(s.tree, {}, camera, o, pool, f);
+    EXPECT_GT(f.coveredCount(), last) << "margin " << m;
+    last = f.coveredCount();
+  }
+  FootprintOptions extra;
+  extra.extraMm = 1.0;
+  Footprint f;
+  projector.project(s.tree, {}, camera, extra, pool, f);
+  Footprint plain;
+  projector.project(s.tree, {}, camera, {}, pool, plain);
+  EXPECT_GT(f.coveredCount(), plain.coveredCount());
+}
+
+}  // namespace
+}  // namespace tc

@@ -1,0 +1,88 @@
+#include "headless_gl.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/osmesa.h>
+
+namespace tc {
+
+namespace {
+
+class OsMesaContext final : public HeadlessGl {
+ public:
+  OsMesaContext() {
+    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (!context_) throw std::runtime_error("OSMesa: cannot create an OpenGL 3.3 core context");
+    // We draw into our own framebuffer object; OSMesa still wants a buffer to be current.
+    buffer_.resize(16 * 16 * 4);
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 16, 16)) {
+      OSMesaDestroyContext(context_);
+      throw std::runtime_error("OSMesa: cannot make the context current");
+    }
+    gl_.load([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
+  }
+  ~OsMesaContext() override { OSMesaDestroyContext(context_); }
+
+ private:
+  OSMesaContext context_ = nullptr;
+  std::vector<unsigned char> buffer_;
+};
+
+class EglContext final : public HeadlessGl {
+ public:
+  EglContext() {
+    const auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (getPlatformDisplay) display_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (display_ == EGL_NO_DISPLAY) display_ = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+    EGLint major = 0, minor = 0;
+    if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor))
+      throw std::runtime_error("EGL: no display (error " + std::to_string(eglGetError()) + ")");
+    if (!eglBindAPI(EGL_OPENGL_API)) fail("EGL: desktop OpenGL is not available");
+    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    EGLConfig config;
+    EGLint count = 0;
+    if (!eglChooseConfig(display_, configAttribs, &config, 1, &count) || count < 1) fail("EGL: no OpenGL config");
+    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                     EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttribs);
+    if (context_ == EGL_NO_CONTEXT) fail("EGL: cannot create an OpenGL 3.3 core context");
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) fail("EGL: cannot make the context current (surfaceless)");
+    gl_.load([](const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); });
+  }
+  ~EglContext() override { release(); }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) {
+    const EGLint e = eglGetError();
+    release();
+    throw std::runtime_error(what + " (error " + std::to_string(e) + ")");
+  }
+  void release() {
+    if (display_ == EGL_NO_DISPLAY) return;
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+    display_ = EGL_NO_DISPLAY;
+  }
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+  EGLContext context_ = EGL_NO_CONTEXT;
+};
+
+}  // namespace
+
+std::unique_ptr<HeadlessGl> HeadlessGl::create(HeadlessBackend backend) {
+  if (backend == HeadlessBackend::Egl) return std::make_unique<EglContext>();
+  return std::make_unique<OsMesaContext>();
+}
+
+std::string HeadlessGl::renderer() const {
+  const auto* s = reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
+  return s ? s : "unknown";
+}
+
+}  // namespace tc
