@@ -106,9 +106,7 @@ Command addRenderCommand(CLI::App& app) {
     Frame frame;
     const RenderStats stats = renderer.render(s, visibility.mask(), camera, view, frame);
 
-    DisplayOptions d = defaultDisplay(s, camera, o->window, o->level);
-    // Without an explicit window, fit it to this frame: vessels (selective) or the block's range.
-    if (std::isnan(o->window) && std::isnan(o->level)) autoWindowFromFrame(frame, path == RenderPath::Selective ? 0.01 : 0.5, 0.998, d);
+    DisplayOptions d = displayForFrame(s, camera, frame, path == RenderPath::Selective, o->window, o->level);
     d.depthCue = o->depthCue;
     d.highlightVesselId = o->highlight;
     const auto displayStart = std::chrono::steady_clock::now();

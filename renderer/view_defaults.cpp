@@ -62,6 +62,13 @@ bool autoWindowFromFrame(const Frame& frame, double low, double high, DisplayOpt
   return true;
 }
 
+DisplayOptions displayForFrame(const Scene& s, const Camera& camera, const Frame& frame, bool selective, double windowValue,
+                               double levelValue) {
+  DisplayOptions d = defaultDisplay(s, camera, windowValue, levelValue);
+  if (std::isnan(windowValue) && std::isnan(levelValue)) autoWindowFromFrame(frame, selective ? 0.01 : 0.5, 0.998, d);
+  return d;
+}
+
 int vesselIndexOrThrow(const VesselTree& tree, int id, const std::string& what) {
   const int i = tree.indexOfId(id);
   if (i < 0) {

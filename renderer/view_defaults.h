@@ -21,6 +21,11 @@ DisplayOptions defaultDisplay(const Scene& s, const Camera& camera, double windo
 // only, so their own values give a window that shows the vessels, not the background.
 bool autoWindowFromFrame(const Frame& frame, double low, double high, DisplayOptions& options);
 
+// The display a render starts with: defaultDisplay, then, unless the caller gave a window or
+// level, the window fitted to the frame (1st (selective) or 50th (block) to 99.8th percentile).
+DisplayOptions displayForFrame(const Scene& s, const Camera& camera, const Frame& frame, bool selective, double windowValue,
+                               double levelValue);
+
 // Vessel index of a vessel id, or InputError naming `what` (e.g. "--hide").
 int vesselIndexOrThrow(const VesselTree& tree, int id, const std::string& what);
 

@@ -14,11 +14,18 @@ add_executable(tubecast_tests
   vtp_encoding_test.cpp
   tre_reader_test.cpp
   round_cone_test.cpp
-  footprint_test.cpp)
-target_link_libraries(tubecast_tests PRIVATE tubecast_gl tubecast_renderer tubecast_model GTest::gtest_main ${ITK_LIBRARIES} tubecast_warnings)
+  footprint_test.cpp
+  selective_mip_test.cpp
+  hard_cases_test.cpp
+  display_test.cpp
+  camera_test.cpp
+  golden_test.cpp
+  render_command_test.cpp)
+target_link_libraries(tubecast_tests PRIVATE tubecast_gl tubecast_renderer tubecast_model PkgConfig::OIIO GTest::gtest_main ${ITK_LIBRARIES} tubecast_warnings)
 target_include_directories(tubecast_tests SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_compile_definitions(tubecast_tests PRIVATE
   TUBECAST_SHARED_DATA="${TUBECAST_SHARED_DATA}"
+  TUBECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TUBECAST_BINARY="$<TARGET_FILE:tubecast>")
 add_dependencies(tubecast_tests tubecast)
 gtest_discover_tests(tubecast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -13,10 +13,14 @@
 #include <gtest/gtest.h>
 
 #include "model/io/encoded_data.h"
+#include "run_tubecast.h"
 #include "test_paths.h"
 
 namespace tc {
 namespace {
+
+using test::RunResult;
+using test::runTubecast;
 
 struct Case {
   std::string name;      // file name, its extension picks the reader
@@ -123,24 +127,6 @@ std::vector<Case> corpus() {
                "POINT_DATA 2\nSCALARS radii double\nLOOKUP_TABLE default\n1 1\n",
                "names point 5"});
   return c;
-}
-
-struct RunResult {
-  int status = -1;
-  std::string output;
-};
-
-RunResult runTubecast(const std::string& args) {
-  RunResult r;
-  const std::string cmd = std::string("timeout 60 ") + TUBECAST_BINARY + " " + args + " 2>&1";
-  std::FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
 }
 
 TEST(MalformedInput, EveryFileGetsOneClearLineAndExitStatus2) {

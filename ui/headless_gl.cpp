@@ -43,10 +43,12 @@ class EglContext final : public HeadlessGl {
     if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor))
       throw std::runtime_error("EGL: no display (error " + std::to_string(eglGetError()) + ")");
     if (!eglBindAPI(EGL_OPENGL_API)) fail("EGL: desktop OpenGL is not available");
-    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-    EGLConfig config;
+    // We draw into our own framebuffer object: any config that renders OpenGL will do (a
+    // surfaceless display offers pbuffer configs only), or none where EGL allows it.
+    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
+    EGLConfig config = nullptr;  // EGL_NO_CONFIG_KHR
     EGLint count = 0;
-    if (!eglChooseConfig(display_, configAttribs, &config, 1, &count) || count < 1) fail("EGL: no OpenGL config");
+    if (!eglChooseConfig(display_, configAttribs, &config, 1, &count) || count < 1) config = nullptr;
     const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttribs);

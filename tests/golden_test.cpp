@@ -1,0 +1,108 @@
+// Golden images: the built-in phantom and the real aorta pair, selective and block, with and
+// without depth cue, and with a hidden subtree. Per-pixel tolerance: 99.5% of channel values
+// within 2 grey levels of the golden. Regenerate with TUBECAST_UPDATE_GOLDEN=1 (then look at
+// them before committing).
+#include <cstdlib>
+#include <filesystem>
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include "model/scene_loader.h"
+#include "renderer/frame_renderer.h"
+#include "renderer/view_defaults.h"
+#include "renderer/visibility.h"
+#include "test_paths.h"
+
+namespace tc {
+namespace {
+
+const std::string kGoldenDir = std::string(TUBECAST_SOURCE_DIR) + "/tests/golden/";
+
+const Scene& phantom() {
+  static const Scene s = loadScene({}).scene;
+  return s;
+}
+
+const Scene& aorta() {
+  static const Scene s = [] {
+    SceneRequest r;
+    r.volumePath = test::dataPath("vmtk-aorta-cta/aorta.mha");
+    r.treePath = test::dataPath("vmtk-aorta-cta/aorta-centerline-branches.vtp");
+    r.frame = TubesFrame::Ras;
+    return loadScene(r).scene;
+  }();
+  return s;
+}
+
+struct GoldenCase {
+  const char* name;
+  const Scene& (*scene)();
+  RenderPath path;
+  bool depthCue;
+  bool hideFirstSubtree;
+  double elevation;
+};
+
+std::vector<std::uint8_t> render(const GoldenCase& g) {
+  const Scene& s = g.scene();
+  const Camera camera = Camera::fitted(fitBounds(s), 30, g.elevation, 1.0, 20, 160, 160);
+  Visibility vis(s.tree);
+  if (g.hideFirstSubtree)
+    for (int r : s.tree.roots())
+      if (!s.tree.children(r).empty()) {
+        vis.hideSubtree(s.tree, s.tree.children(r)[0]);
+        break;
+      }
+  TilePool pool(2);
+  FrameRenderer renderer(pool);
+  ViewSettings view;
+  view.path = g.path;
+  Frame f;
+  renderer.render(s, vis.mask(), camera, view, f);
+  DisplayOptions d = displayForFrame(s, camera, f, g.path == RenderPath::Selective, NAN, NAN);
+  d.depthCue = g.depthCue;
+  return displayFrame(f, d);
+}
+
+class Golden : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(Golden, MatchesWithinTolerance) {
+  const GoldenCase& g = GetParam();
+  const auto rgb = render(g);
+  const std::string path = kGoldenDir + g.name + ".png";
+  if (std::getenv("TUBECAST_UPDATE_GOLDEN")) {
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out && out->open(path, OIIO::ImageSpec(160, 160, 3, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, rgb.data()));
+    out->close();
+    GTEST_SKIP() << "wrote " << path;
+  }
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in) << "missing golden " << path << " (run with TUBECAST_UPDATE_GOLDEN=1)";
+  ASSERT_EQ(in->spec().width, 160);
+  std::vector<std::uint8_t> golden(rgb.size());
+  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, golden.data()));
+  std::size_t off = 0;
+  int worst = 0;
+  for (std::size_t i = 0; i < rgb.size(); ++i) {
+    const int d = std::abs(int(rgb[i]) - int(golden[i]));
+    off += d > 2;
+    worst = std::max(worst, d);
+  }
+  EXPECT_LE(off * 200, rgb.size()) << off << " channel values differ by more than 2 (worst " << worst << ") from " << path;
+}
+
+INSTANTIATE_TEST_SUITE_P(Images, Golden,
+                         ::testing::Values(GoldenCase{"phantom_selective", phantom, RenderPath::Selective, false, false, 20},
+                                           GoldenCase{"phantom_selective_depth", phantom, RenderPath::Selective, true, false, 20},
+                                           GoldenCase{"phantom_block", phantom, RenderPath::Block, false, false, 20},
+                                           GoldenCase{"phantom_block_depth", phantom, RenderPath::Block, true, false, 20},
+                                           GoldenCase{"phantom_hidden_subtree", phantom, RenderPath::Selective, false, true, 20},
+                                           GoldenCase{"aorta_selective", aorta, RenderPath::Selective, false, false, 80},
+                                           GoldenCase{"aorta_block", aorta, RenderPath::Block, false, false, 80},
+                                           GoldenCase{"aorta_selective_depth", aorta, RenderPath::Selective, true, false, 80}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace tc
