@@ -12,5 +12,6 @@ using Command = std::function<int()>;
 Command addInfoCommand(CLI::App& app);
 Command addPhantomCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
+Command addBenchCommand(CLI::App& app);
 
 }  // namespace tc

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     commands["info"] = tc::addInfoCommand(app);
     commands["phantom"] = tc::addPhantomCommand(app);
     commands["render"] = tc::addRenderCommand(app);
+    commands["bench"] = tc::addBenchCommand(app);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tubecast: %s\n", e.what());
     return 3;

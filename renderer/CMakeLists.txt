@@ -15,5 +15,6 @@ add_library(tubecast_renderer STATIC
   reference_renderer.cpp
   frame_renderer.cpp
   view_defaults.cpp
+  frame_compare.cpp
   display.cpp)
 target_link_libraries(tubecast_renderer PUBLIC tubecast_model Threads::Threads PRIVATE nlohmann_json::nlohmann_json tubecast_warnings)

@@ -88,6 +88,7 @@ CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const V
         const std::size_t i = frame.index(x, y);
         frame.value[i] = frame.depthMm[i] = std::numeric_limits<float>::quiet_NaN();
         frame.vesselId[i] = frame.pointId[i] = -1;
+        if (o.stride > 1 && (x % o.stride || y % o.stride)) continue;
         const Ray world = rays.ray(x, y);
         const IndexRay r = sampler.toIndex(world);
         double t0 = rays.nearT(world), t1 = kInf;

@@ -19,6 +19,7 @@ struct BlockMipOptions {
   double stepVoxels = 0.5;   // in units of the smallest voxel spacing
   bool vesselBox = false;    // clip to the tree's bounding box (with radii) instead of the volume
   int tileSize = 32;
+  int stride = 1;            // cast only pixels whose x and y are multiples of this (references)
 };
 
 // `bricks` may be null or empty (no skipping).

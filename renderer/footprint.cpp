@@ -40,10 +40,9 @@ TubeSolids buildTubeSolids(const VesselTree& tree, std::span<const std::uint8_t>
 }
 
 namespace {
-// Lexicographic (tIn, tOut, point): the hit that starts a vessel's interval.
+// Lexicographic (tIn, point): the hit that starts a vessel's interval (and names its point).
 bool startsBefore(const PixelHit& a, const PixelHit& b) {
   if (a.tIn != b.tIn) return a.tIn < b.tIn;
-  if (a.tOut != b.tOut) return a.tOut < b.tOut;
   return a.point < b.point;
 }
 }  // namespace
@@ -84,27 +83,42 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
   const int W = camera.width, H = camera.height;
   if (out.width != W || out.height != H) out.resize(W, H);
   const RayGenerator rays(camera);
-  solids_ = buildTubeSolids(tree, visible, o);
-
-  // Per-frame screen primitives, culled.
-  prims_.clear();
-  for (std::size_t i = 0; i < solids_.cones.size(); ++i) {
-    ScreenPrimitive p = projectPrimitive(solids_.cones[i], rays);
-    if (p.culled()) continue;
-    p.vessel = solids_.vessel[i];
-    p.point0 = solids_.point0[i];
-    p.point1 = solids_.point1[i];
-    prims_.push_back(p);
+  // The solids change only with the tree, the visibility or the margins, not with the camera.
+  const bool sameSolids = solidsTree_ == &tree && solidsPoints_ == tree.points().data() && solidsMargin_ == o.margin &&
+                          solidsExtra_ == o.extraMm && std::equal(visible.begin(), visible.end(), solidsVisible_.begin(), solidsVisible_.end());
+  if (!sameSolids) {
+    solids_ = buildTubeSolids(tree, visible, o);
+    solidsTree_ = &tree;
+    solidsPoints_ = tree.points().data();
+    solidsMargin_ = o.margin;
+    solidsExtra_ = o.extraMm;
+    solidsVisible_.assign(visible.begin(), visible.end());
   }
-  stats.primitives = prims_.size();
+
+  // Per-frame screen primitives, in parallel chunks; culled ones are left out of the bins.
+  const std::size_t n = solids_.cones.size();
+  prims_.resize(n);
+  constexpr std::size_t kChunk = 1024;
+  pool.run(static_cast<int>((n + kChunk - 1) / kChunk), [&](int chunk, int) {
+    for (std::size_t i = static_cast<std::size_t>(chunk) * kChunk; i < std::min(n, (static_cast<std::size_t>(chunk) + 1) * kChunk); ++i) {
+      ScreenPrimitive& p = prims_[i];
+      p = projectPrimitive(solids_.cones[i], rays);
+      p.vessel = solids_.vessel[i];
+      p.point0 = solids_.point0[i];
+      p.point1 = solids_.point1[i];
+    }
+  });
 
   // Bin primitives to tiles (CSR: count, prefix sum, fill), in primitive order.
   const int ts = std::max(1, o.tileSize);
   const int tilesX = (W + ts - 1) / ts, tilesY = (H + ts - 1) / ts;
   binStart_.assign(static_cast<std::size_t>(tilesX) * tilesY + 1, 0);
-  for (const ScreenPrimitive& p : prims_)
+  for (const ScreenPrimitive& p : prims_) {
+    if (p.culled()) continue;
+    ++stats.primitives;
     for (int ty = p.y0 / ts; ty <= p.y1 / ts; ++ty)
       for (int tx = p.x0 / ts; tx <= p.x1 / ts; ++tx) ++binStart_[static_cast<std::size_t>(ty) * tilesX + tx + 1];
+  }
   for (std::size_t i = 1; i < binStart_.size(); ++i) binStart_[i] += binStart_[i - 1];
   binItems_.resize(binStart_.back());
   {
@@ -112,13 +126,14 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
     fill.assign(binStart_.begin(), binStart_.end() - 1);
     for (std::uint32_t i = 0; i < prims_.size(); ++i) {
       const ScreenPrimitive& p = prims_[i];
+      if (p.culled()) continue;
       for (int ty = p.y0 / ts; ty <= p.y1 / ts; ++ty)
         for (int tx = p.x0 / ts; tx <= p.x1 / ts; ++tx) binItems_[fill[static_cast<std::size_t>(ty) * tilesX + tx]++] = i;
     }
   }
 
   scratch_.resize(static_cast<std::size_t>(pool.threads()));
-  for (Scratch& s : scratch_) s.tests = 0;
+  for (Scratch& s : scratch_) s.tests = s.hitCount = 0;
   pool.forEachTile(W, H, ts, [&](const Tile& tile, int thread) {
     Scratch& s = scratch_[static_cast<std::size_t>(thread)];
     const int tw = tile.x1 - tile.x0, th = tile.y1 - tile.y0;
@@ -134,7 +149,8 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
       }
     s.hits.clear();
     s.pixelOf.clear();
-    std::uint64_t tests = 0;  // counted locally: the scratch of another thread may share a cache line
+    s.last.assign(tilePixels, -1);
+    std::uint64_t tests = 0, met = 0;  // counted locally: the scratch of another thread may share a cache line
     const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
     for (std::uint32_t b = binStart_[bin]; b < binStart_[bin + 1]; ++b) {
       const ScreenPrimitive& p = prims_[binItems_[b]];
@@ -145,13 +161,30 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
           const std::size_t k = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
           PixelHit h;
           ++tests;
-          if (testPixel(p, s.rays[k], s.tNear[k], x, y, p.mayBeThin, h)) {
-            s.hits.push_back({p.vessel, h});
-            s.pixelOf.push_back(static_cast<std::uint32_t>(k));
+          if (!testPixel(p, s.rays[k], s.tNear[k], x, y, p.mayBeThin, h)) continue;
+          ++met;
+          // Consecutive cones of a vessel overlap along most rays: merge a hit into the pixel's
+          // last piece when it is the same vessel and overlaps (the union, and so the resolved
+          // interval, is unchanged), which keeps about one piece per vessel and pixel.
+          const std::int32_t last = s.last[k];
+          if (last >= 0) {
+            PixelHit& m = s.hits[static_cast<std::size_t>(last)].hit;
+            if (s.hits[static_cast<std::size_t>(last)].vessel == p.vessel && h.tIn <= m.tOut && h.tOut >= m.tIn) {
+              if (startsBefore(h, m)) {
+                m.tIn = h.tIn;
+                m.point = h.point;
+              }
+              m.tOut = std::max(m.tOut, h.tOut);
+              continue;
+            }
           }
+          s.last[k] = static_cast<std::int32_t>(s.hits.size());
+          s.hits.push_back({p.vessel, h});
+          s.pixelOf.push_back(static_cast<std::uint32_t>(k));
         }
     }
     s.tests += tests;
+    s.hitCount += met;
     // Group the hits by pixel (counting sort), then resolve each pixel.
     s.start.assign(tilePixels + 1, 0);
     for (std::uint32_t k : s.pixelOf) ++s.start[k + 1];
@@ -178,7 +211,10 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
         }
       }
   });
-  for (const Scratch& s : scratch_) stats.pixelTests += s.tests;
+  for (const Scratch& s : scratch_) {
+    stats.pixelTests += s.tests;
+    stats.pixelHits += s.hitCount;
+  }
   stats.covered = out.coveredCount();
   stats.projectMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return stats;

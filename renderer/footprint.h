@@ -6,7 +6,8 @@
 // Resolution per pixel, from all hits (vessel, tIn, tOut, point) of the pixel:
 //  - per vessel, start from its nearest entry and merge the hits that overlap, in entry order,
 //    into one interval (a vessel that curves back into the ray later is not merged);
-//  - the vessel with the nearest entry wins; on a tie, the smaller vessel index.
+//  - the vessel with the nearest entry wins; on a tie, the smaller vessel index. The point is
+//    that of the hit that starts the interval (on a tie, the smaller point index).
 // The result depends only on a pixel's hits, so it is the same for any tiling and thread count.
 #include <cstdint>
 #include <span>
@@ -39,6 +40,7 @@ struct FootprintOptions {
 struct ProjectStats {
   std::uint64_t primitives = 0;    // round cones in front of the eye and in view
   std::uint64_t pixelTests = 0;    // pixel x primitive tests
+  std::uint64_t pixelHits = 0;     // tests that met the primitive
   std::uint64_t covered = 0;       // pixels with a footprint
   double projectMs = 0.0;
 };
@@ -69,6 +71,11 @@ class TubeProjector {
 
  private:
   TubeSolids solids_;
+  // What solids_ was built from.
+  const VesselTree* solidsTree_ = nullptr;
+  const TubePoint* solidsPoints_ = nullptr;
+  double solidsMargin_ = -1, solidsExtra_ = -1;
+  std::vector<std::uint8_t> solidsVisible_;
   std::vector<ScreenPrimitive> prims_;
   std::vector<std::uint32_t> binStart_, binItems_, binFill_;
   struct alignas(64) Scratch {
@@ -77,7 +84,8 @@ class TubeProjector {
     std::vector<std::uint32_t> pixelOf;  // per hit, its pixel within the tile
     std::vector<VesselHit> hits, grouped;
     std::vector<std::uint32_t> order, start;
-    std::uint64_t tests = 0;
+    std::vector<std::int32_t> last;  // per tile pixel: its latest piece in hits, -1 none
+    std::uint64_t tests = 0, hitCount = 0;
   };
   std::vector<Scratch> scratch_;
 };

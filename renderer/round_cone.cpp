@@ -24,8 +24,10 @@ inline void sphereInterval(const glm::dvec3& o, const glm::dvec3& d, const glm::
 }
 
 // The part of the line inside the cone (f(t) = A t^2 + 2 B t + C <= 0) and the slab [s0, s1];
-// widens [lo, hi] by it.
-void frustumPiece(double A, double B, double C, double s0, double s1, double& lo, double& hi) {
+// widens [lo, hi] by it. Returns true when the piece enters and leaves through the cone's
+// side, strictly between the slab's planes: that side is the hull's own boundary, so the piece
+// is then the whole interval through the (convex) hull and the spheres need no test.
+bool frustumPiece(double A, double B, double C, double s0, double s1, double& lo, double& hi) {
   double p0 = kInf, p1 = -kInf;
   const auto addPiece = [&](double x0, double x1) {
     x0 = std::max(x0, s0);
@@ -63,7 +65,9 @@ void frustumPiece(double A, double B, double C, double s0, double s1, double& lo
   if (p0 <= p1 && std::isfinite(p0) && std::isfinite(p1)) {
     lo = std::min(lo, p0);
     hi = std::max(hi, p1);
+    return p0 > s0 && p1 < s1;
   }
+  return false;
 }
 
 // Sphere test from precomputed origin terms: w = origin - centre, w2 = |w|^2.
@@ -101,8 +105,6 @@ bool RoundCone::intersect(const FromOrigin& f, const glm::dvec3& d, double& tIn,
   } else {
     const double bc = glm::dot(f.wc, d);
     if (f.wc2 - bc * bc > boundRadius * boundRadius) return false;
-    sphereIntervalFrom(f.wa, f.wa2, d, ra, lo, hi);
-    sphereIntervalFrom(f.wb, f.wb2, d, rb, lo, hi);
     const double hd = glm::dot(d, u);
     double s0 = -kInf, s1 = kInf;
     bool inSlab = true;
@@ -113,10 +115,15 @@ bool RoundCone::intersect(const FromOrigin& f, const glm::dvec3& d, double& tIn,
     } else {
       inSlab = f.hw >= h0 && f.hw <= h1;
     }
+    bool whole = false;
     if (inSlab) {
       // As in the general test; |d across the axis|^2 = 1 - hd^2 and wp is across the axis.
       const double q1 = k * hd;
-      frustumPiece(std::max(0.0, 1.0 - hd * hd) - q1 * q1, glm::dot(f.wp, d) - f.q0 * q1, f.C, s0, s1, lo, hi);
+      whole = frustumPiece(std::max(0.0, 1.0 - hd * hd) - q1 * q1, glm::dot(f.wp, d) - f.q0 * q1, f.C, s0, s1, lo, hi);
+    }
+    if (!whole) {
+      sphereIntervalFrom(f.wa, f.wa2, d, ra, lo, hi);
+      sphereIntervalFrom(f.wb, f.wb2, d, rb, lo, hi);
     }
   }
   if (!(lo < hi)) return false;

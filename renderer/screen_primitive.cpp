@@ -78,7 +78,7 @@ bool segmentMeetsSquare(double au, double av, double bu, double bv, int x, int y
 
 ScreenPrimitive projectPrimitive(const RoundCone& cone, const RayGenerator& rays) {
   ScreenPrimitive p;
-  p.cone = cone;
+  p.cone = &cone;
   p.perspective = !rays.parallel();
   if (p.perspective) p.fromEye = cone.prepare(rays.eye());
   const glm::dvec3 ca = toCamera(rays, cone.a), cb = toCamera(rays, cone.b);
@@ -141,7 +141,7 @@ ScreenPrimitive projectPrimitive(const RoundCone& cone, const RayGenerator& rays
 }
 
 bool testPixel(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, int y, bool thinRule, PixelHit& hit) {
-  const RoundCone& c = p.cone;
+  const RoundCone& c = *p.cone;
   double t0, t1;
   const bool met = p.perspective ? c.intersect(p.fromEye, ray.direction, t0, t1) : c.intersect(ray.origin, ray.direction, t0, t1);
   if (met && t1 > tNear) {

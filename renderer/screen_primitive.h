@@ -22,7 +22,7 @@ struct PixelHit {
 };
 
 struct ScreenPrimitive {
-  RoundCone cone;
+  const RoundCone* cone = nullptr;  // owned by the caller's TubeSolids
   RoundCone::FromOrigin fromEye;  // perspective: all rays start at the eye
   bool perspective = true;
   std::int32_t vessel = -1;   // vessel index
@@ -37,7 +37,8 @@ struct ScreenPrimitive {
   bool culled() const { return x1 < x0 || y1 < y0; }
 };
 
-// Projects a cone for this camera. An empty bound means it cannot cover any pixel.
+// Projects a cone for this camera (keeps a pointer to it). An empty bound means it cannot
+// cover any pixel.
 ScreenPrimitive projectPrimitive(const RoundCone& cone, const RayGenerator& rays);
 
 // The coverage test of one pixel (definition above). `thinRule` false skips the second part

@@ -1,0 +1,313 @@
+// `tubecast bench`: speed against error. For each scene and configuration, a full turn of N
+// frames (perspective, 20 degrees, fitted to the tree) gives median / p10 / p90 ms per frame
+// and the split into passes; the first frame is compared with the reference renderer (the
+// same definition brute force at step 1/16 voxel) for the error figures.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "bench_scenes.h"
+#include "commands.h"
+#include "model/input_error.h"
+#include "renderer/display.h"
+#include "renderer/frame_compare.h"
+#include "renderer/frame_renderer.h"
+#include "renderer/reference_renderer.h"
+#include "renderer/view_defaults.h"
+#include "system_info.h"
+
+namespace tc {
+
+namespace {
+
+struct Config {
+  std::string mode;  // selective, block-vessels, block-volume
+  int size = 500;
+  double step = 0.5, margin = 1.0;
+  int threads = 2;
+  std::string key() const {
+    std::ostringstream o;
+    o << mode << "/" << size << "/" << step << "/" << margin << "/" << threads;
+    return o.str();
+  }
+};
+
+struct Result {
+  Config config;
+  int frames = 0;
+  double medianMs = 0, p10Ms = 0, p90Ms = 0, projectMs = 0, castMs = 0, displayMs = 0;
+  double coveredPx = 0, rays = 0, samples = 0, nsPerSampleCore = 0;
+  FrameError error;
+  double peakRssMb = 0;
+};
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double k = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(k)), hi = static_cast<std::size_t>(std::ceil(k));
+  return v[lo] + (k - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+std::vector<double> parseList(const std::string& s, const char* what) {
+  std::vector<double> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      out.push_back(std::stod(item));
+    } catch (const std::exception&) {
+      throw InputError(std::string(what) + ": '" + item + "' is not a number");
+    }
+  }
+  if (out.empty()) throw InputError(std::string(what) + ": empty list");
+  return out;
+}
+
+// The sweeps: each parameter varied about the default (500 px, step 0.5, margin 1, all cores).
+std::vector<Config> configurations(const std::vector<double>& sizes, const std::vector<double>& steps, const std::vector<double>& margins,
+                                   const std::vector<double>& threads, int defaultThreads, int defaultSize) {
+  std::vector<Config> out;
+  std::map<std::string, bool> seen;
+  const auto add = [&](Config c) {
+    if (!seen[c.key()]) {
+      seen[c.key()] = true;
+      out.push_back(c);
+    }
+  };
+  for (const char* mode : {"selective", "block-vessels", "block-volume"}) {
+    for (double s : steps) add({mode, defaultSize, s, 1.0, defaultThreads});
+    for (double px : sizes) add({mode, static_cast<int>(px), 0.5, 1.0, defaultThreads});
+    for (double t : threads) add({mode, defaultSize, 0.5, 1.0, static_cast<int>(t)});
+  }
+  for (double m : margins) add({"selective", defaultSize, 0.5, m, defaultThreads});
+  return out;
+}
+
+Camera turnCamera(const Scene& s, int frame, int frames, int size) {
+  return Camera::fitted(fitBounds(s), 360.0 * frame / frames, 20.0, 1.0, 20.0, size, size);
+}
+
+ViewSettings viewFor(const Config& c) {
+  ViewSettings v;
+  v.path = c.mode == "selective" ? RenderPath::Selective : RenderPath::Block;
+  v.blockVesselBox = c.mode == "block-vessels";
+  v.stepVoxels = c.step;
+  v.margin = c.margin;
+  return v;
+}
+
+// The reference frame of the first camera, brute force at step 1/16, strided so that it stays
+// affordable (about 2e9 pixel x primitive tests, or 250k rays for the block).
+struct Reference {
+  Frame frame;
+  int stride = 1;
+  double seconds = 0;
+};
+
+Reference makeReference(const BenchScene& scene, const Config& c, TilePool& pool) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Reference ref;
+  const Camera camera = turnCamera(scene.scene, 0, 1, c.size);
+  const double pixels = static_cast<double>(c.size) * c.size;
+  if (c.mode == "selective") {
+    std::size_t prims = 0;
+    for (const Vessel& v : scene.scene.tree.vessels()) prims += std::max<std::size_t>(1, v.pointCount - 1);
+    ref.stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(prims) * pixels / 2e9))));
+    ReferenceOptions o;
+    o.footprint.margin = c.margin;
+    o.stride = ref.stride;
+    Footprint fp;
+    renderReferenceSelective(scene.scene.volume, scene.scene.tree, {}, camera, o, pool, fp, ref.frame);
+  } else {
+    ref.stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(pixels / 250000.0))));
+    // The same cast without bricks at step 1/16, on the strided pixels only.
+    BlockMipOptions o;
+    o.stepVoxels = 1.0 / 16.0;
+    o.vesselBox = c.mode == "block-vessels";
+    o.stride = ref.stride;
+    castBlockMip(scene.scene.volume, nullptr, &scene.scene.tree, camera, o, pool, ref.frame);
+  }
+  ref.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return ref;
+}
+
+Result runConfig(const BenchScene& scene, const Config& c, int frames, const Reference& ref, TilePool& pool) {
+  Result r;
+  r.config = c;
+  r.frames = frames;
+  FrameRenderer renderer(pool);
+  const ViewSettings view = viewFor(c);
+  Frame frame;
+  std::vector<double> total, project, cast, display;
+  double covered = 0, rays = 0, samples = 0;
+  DisplayOptions d;
+  for (int k = 0; k < frames; ++k) {
+    const Camera camera = turnCamera(scene.scene, k, frames, c.size);
+    const auto t0 = std::chrono::steady_clock::now();
+    const RenderStats st = renderer.render(scene.scene, {}, camera, view, frame);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (k == 0) d = displayForFrame(scene.scene, camera, frame, view.path == RenderPath::Selective, NAN, NAN);
+    const auto rgb = displayFrame(frame, d);
+    const auto t2 = std::chrono::steady_clock::now();
+    const double renderMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    const double displayMs = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    total.push_back(renderMs + displayMs);
+    project.push_back(st.project.projectMs);
+    cast.push_back(st.cast.castMs);
+    display.push_back(displayMs);
+    covered += static_cast<double>(view.path == RenderPath::Selective ? st.project.covered : st.cast.raysCast);
+    rays += static_cast<double>(st.cast.raysCast);
+    samples += static_cast<double>(st.cast.samples);
+    if (k == 0) r.error = compareFrames(frame, ref.frame, scene.scene.volume.storedMax - scene.scene.volume.storedMin, ref.stride);
+  }
+  r.medianMs = quantile(total, 0.5);
+  r.p10Ms = quantile(total, 0.1);
+  r.p90Ms = quantile(total, 0.9);
+  r.projectMs = quantile(project, 0.5);
+  r.castMs = quantile(cast, 0.5);
+  r.displayMs = quantile(display, 0.5);
+  r.coveredPx = covered / frames;
+  r.rays = rays / frames;
+  r.samples = samples / frames;
+  r.nsPerSampleCore = r.samples > 0 ? r.castMs * 1e6 * pool.threads() / r.samples : 0;
+  r.peakRssMb = peakResidentMb();
+  return r;
+}
+
+nlohmann::ordered_json toJson(const std::string& scene, const Result& r) {
+  return {{"scene", scene},
+          {"mode", r.config.mode},
+          {"width", r.config.size},
+          {"height", r.config.size},
+          {"step_vox", r.config.step},
+          {"margin", r.config.margin},
+          {"threads", r.config.threads},
+          {"frames", r.frames},
+          {"median_ms", r.medianMs},
+          {"p10_ms", r.p10Ms},
+          {"p90_ms", r.p90Ms},
+          {"project_ms", r.projectMs},
+          {"cast_ms", r.castMs},
+          {"display_ms", r.displayMs},
+          {"covered_px", r.coveredPx},
+          {"rays", r.rays},
+          {"samples", r.samples},
+          {"ns_per_sample_core", r.nsPerSampleCore},
+          {"err_mean_pct", r.error.meanPct},
+          {"err_p99_pct", r.error.p99Pct},
+          {"err_max_pct", r.error.maxPct},
+          {"coverage_mismatch_pct", r.error.coverageMismatchPct()},
+          {"depth_err_mm", r.error.depthMeanMm},
+          {"peak_rss_mb", r.peakRssMb}};
+}
+
+}  // namespace
+
+Command addBenchCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("bench", "Speed against error: full turns of each scene, against the brute-force reference");
+  struct Options {
+    std::string scenes = "aorta,brava,brain", sizes = "250,500,1000,2000", steps = "0.25,0.5,1,2", margins = "1,2,2.5",
+                threads = "1,2", json, csv, volume, tubes, frame = "lps", data = TUBECAST_SHARED_DATA;
+    int frames = 36;
+    bool quick = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("volume", o->volume, "Also bench this volume (with --tubes)");
+  cmd->add_option("--tubes", o->tubes, "Vessel tree for the volume");
+  cmd->add_option("--tubes-frame", o->frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
+  cmd->add_option("--scenes", o->scenes, "Built-in scenes: aorta (real CTA + VMTK tree), brava (angiogram around the BraVa tree), brain (512x512x256 phantom), phantom")
+      ->capture_default_str();
+  cmd->add_option("--sizes", o->sizes, "Square image sizes")->capture_default_str();
+  cmd->add_option("--steps", o->steps, "Sample steps in voxels")->capture_default_str();
+  cmd->add_option("--margins", o->margins, "Fuzzy margins (selective)")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Thread counts")->capture_default_str();
+  cmd->add_option("--frames", o->frames, "Frames per full turn")->check(CLI::Range(1, 3600))->capture_default_str();
+  cmd->add_option("--json", o->json, "Write results as JSON");
+  cmd->add_option("--csv", o->csv, "Write results as CSV");
+  cmd->add_option("--data", o->data, "Folder of the shared data (for the aorta and BraVa scenes)")->capture_default_str();
+  cmd->add_flag("--quick", o->quick, "A small subset in under a minute: phantom and aorta, 250 px, 6 frames");
+  return [o] {
+    if (o->quick) {
+      o->scenes = "phantom,aorta";
+      o->sizes = "250";
+      o->steps = "0.5,1";
+      o->margins = "1,2";
+      o->threads = std::to_string(defaultThreadCount());
+      o->frames = 6;
+    }
+    const auto sizes = parseList(o->sizes, "--sizes"), steps = parseList(o->steps, "--steps"), margins = parseList(o->margins, "--margins"),
+               threads = parseList(o->threads, "--threads");
+    for (double s : sizes)
+      if (s < 1 || s > 8192) throw InputError("--sizes: " + std::to_string(s) + " is outside 1..8192");
+    for (double t : threads)
+      if (t < 1 || t > 256) throw InputError("--threads: " + std::to_string(t) + " is outside 1..256");
+    const int defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));
+    const int defaultSize = o->quick ? 250 : 500;
+    const std::vector<Config> configs = configurations(sizes, steps, margins, threads, defaultThreads, defaultSize);
+
+    std::vector<std::string> names;
+    {
+      std::stringstream in(o->scenes);
+      std::string item;
+      while (std::getline(in, item, ','))
+        if (!item.empty()) names.push_back(item);
+    }
+    nlohmann::ordered_json results = nlohmann::ordered_json::array();
+    std::printf("%-8s %-13s %5s %5s %6s %3s %9s %9s %9s %8s %9s %9s %9s %9s %8s\n", "scene", "mode", "size", "step", "margin", "thr",
+                "median_ms", "project", "cast", "rays_k", "err_mean%", "err_p99%", "err_max%", "cover_mm%", "depth_mm");
+    const auto runScene = [&](const BenchScene& scene) {
+      std::map<std::string, Reference> references;
+      for (const Config& c : configs) {
+        TilePool& pool = sharedPool(c.threads);
+        std::ostringstream refKey;
+        refKey << c.mode << "/" << c.size << "/" << c.margin;
+        auto it = references.find(refKey.str());
+        if (it == references.end()) {
+          std::fprintf(stderr, "bench: %s: reference for %s...\n", scene.name.c_str(), refKey.str().c_str());
+          it = references.emplace(refKey.str(), makeReference(scene, c, sharedPool(defaultThreadCount()))).first;
+        }
+        const Result r = runConfig(scene, c, o->frames, it->second, pool);
+        std::printf("%-8s %-13s %5d %5.2f %6.2f %3d %9.2f %9.2f %9.2f %8.1f %9.3f %9.3f %9.3f %9.3f %8.3f\n", scene.name.c_str(), c.mode.c_str(),
+                    c.size, c.step, c.margin, c.threads, r.medianMs, r.projectMs, r.castMs, r.rays / 1000, r.error.meanPct, r.error.p99Pct,
+                    r.error.maxPct, r.error.coverageMismatchPct(), r.error.depthMeanMm);
+        std::fflush(stdout);
+        results.push_back(toJson(scene.name, r));
+      }
+    };
+    for (const std::string& name : names) runScene(makeBenchScene(name, o->data));
+    if (!o->volume.empty()) runScene(loadBenchScene(o->volume, o->tubes, o->frame));
+
+    const nlohmann::ordered_json top = {{"machine", machineDescription()}, {"commit", sourceCommit()}, {"results", results}};
+    if (!o->json.empty()) {
+      std::ofstream out(o->json);
+      if (!out) throw InputError(o->json + ": cannot write");
+      out << top.dump(2) << "\n";
+      std::printf("wrote %s\n", o->json.c_str());
+    }
+    if (!o->csv.empty()) {
+      std::ofstream out(o->csv);
+      if (!out) throw InputError(o->csv + ": cannot write");
+      bool header = true;
+      for (const auto& r : results) {
+        if (header) {
+          for (auto it = r.begin(); it != r.end(); ++it) out << (it == r.begin() ? "" : ",") << it.key();
+          out << "\n";
+          header = false;
+        }
+        for (auto it = r.begin(); it != r.end(); ++it) out << (it == r.begin() ? "" : ",") << (it->is_string() ? it->get<std::string>() : it->dump());
+        out << "\n";
+      }
+      std::printf("wrote %s\n", o->csv.c_str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace tc

@@ -1,0 +1,23 @@
+#pragma once
+// Error of a frame against a reference frame of the same camera (the brute-force definition at
+// a fine step): value error in % of the volume's stored range over pixels where both have a
+// value, pixels whose coverage or vessel id differs, and the depth of the maximum.
+#include <cstdint>
+
+#include "frame.h"
+
+namespace tc {
+
+struct FrameError {
+  std::uint64_t compared = 0;        // pixels with a value in both
+  std::uint64_t referenceCovered = 0;  // pixels the reference covers (a vessel id, or a value for block frames)
+  std::uint64_t coverageMismatch = 0;  // pixels whose vessel id (or value presence) differs
+  double meanPct = 0, p99Pct = 0, maxPct = 0;
+  double depthMeanMm = 0, depthP99Mm = 0;
+  double coverageMismatchPct() const { return referenceCovered ? 100.0 * coverageMismatch / referenceCovered : 0.0; }
+};
+
+// Only pixels with x and y multiples of `stride` are compared (the reference may be strided).
+FrameError compareFrames(const Frame& frame, const Frame& reference, double valueRange, int stride = 1);
+
+}  // namespace tc
