@@ -16,6 +16,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# Link-time optimisation lets the per-pixel tests inline across files (screen primitive ->
+# round cone -> footprint tile loop).
+include(CheckIPOSupported)
+check_ipo_supported(RESULT TUBECAST_IPO OUTPUT TUBECAST_IPO_ERROR)
+if(TUBECAST_IPO AND NOT TUBECAST_SANITIZE)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+endif()
 
 # Warnings apply to our targets only (third-party headers are included as SYSTEM).
 add_library(tubecast_warnings INTERFACE)

@@ -49,8 +49,8 @@ bool frustumPiece(double A, double B, double C, double s0, double s1, double& lo
     const double disc = B * B - A * C;
     if (A > 0) {
       if (disc >= 0) {
-        const double s = std::sqrt(disc);
-        addPiece((-B - s) / A, (-B + s) / A);
+        const double s = std::sqrt(disc), inv = 1.0 / A;
+        addPiece((-B - s) * inv, (-B + s) * inv);
       }
     } else if (disc < 0) {
       addPiece(-kInf, kInf);
@@ -109,8 +109,9 @@ bool RoundCone::intersect(const FromOrigin& f, const glm::dvec3& d, double& tIn,
     double s0 = -kInf, s1 = kInf;
     bool inSlab = true;
     if (std::abs(hd) > 1e-15) {
-      s0 = (h0 - f.hw) / hd;
-      s1 = (h1 - f.hw) / hd;
+      const double inv = 1.0 / hd;
+      s0 = (h0 - f.hw) * inv;
+      s1 = (h1 - f.hw) * inv;
       if (s0 > s1) std::swap(s0, s1);
     } else {
       inSlab = f.hw >= h0 && f.hw <= h1;
