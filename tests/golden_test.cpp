@@ -101,7 +101,9 @@ INSTANTIATE_TEST_SUITE_P(Images, Golden,
                                            GoldenCase{"phantom_hidden_subtree", phantom, RenderPath::Selective, false, true, 20},
                                            GoldenCase{"aorta_selective", aorta, RenderPath::Selective, false, false, 80},
                                            GoldenCase{"aorta_block", aorta, RenderPath::Block, false, false, 80},
-                                           GoldenCase{"aorta_selective_depth", aorta, RenderPath::Selective, true, false, 80}),
+                                           GoldenCase{"aorta_selective_depth", aorta, RenderPath::Selective, true, false, 80},
+                                           GoldenCase{"aorta_block_depth", aorta, RenderPath::Block, true, false, 80},
+                                           GoldenCase{"aorta_hidden_subtree", aorta, RenderPath::Selective, false, true, 80}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
