@@ -26,7 +26,7 @@ Command addRenderCommand(CLI::App& app) {
   struct Options {
     std::string volume, tubes, output, frame = "lps", size = "500x500", path = "selective", mode = "mip", blockBox = "volume";
     std::string valueOut, depthOut, idsOut, cameraIn, cameraOut, gl = "osmesa";
-    double fov = 20, azimuth = 0, elevation = 0, zoom = 1, step = 0.5, margin = 1.0, extraMargin = 0.0;
+    double fov = 20, azimuth = 0, elevation = 0, zoom = 1, step = 0.5, margin = 1.0, extraMargin = 0.0, simplify = ViewSettings{}.simplifyTolerance;
     double window = std::nan(""), level = std::nan("");
     std::vector<int> hide;
     int isolate = -1, highlight = -1;
@@ -52,6 +52,8 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--camera-out", o->cameraOut, "Write the camera used as JSON (VTK's fields)");
   cmd->add_option("--margin", o->margin, "Fuzzy margin: radius multiplier (the paper used 1.0, 2.0, 2.5)")->check(CLI::Range(0.1, 50.0))->capture_default_str();
   cmd->add_option("--extra-margin", o->extraMargin, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
+  cmd->add_option("--simplify", o->simplify, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
+      ->check(CLI::Range(0.0, 0.5))->capture_default_str();
   cmd->add_option("--step", o->step, "Sample step in units of the smallest voxel spacing")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
   cmd->add_option("--window", o->window, "Display window (value units; default: the frame's 1st (selective) or 50th (block) to 99.8th percentile)");
   cmd->add_option("--level", o->level, "Display level (value units)");
@@ -100,6 +102,7 @@ Command addRenderCommand(CLI::App& app) {
     view.margin = o->margin;
     view.extraMarginMm = o->extraMargin;
     view.stepVoxels = o->step;
+    view.simplifyTolerance = o->simplify;
     view.blockVesselBox = o->blockBox == "vessels";
     TilePool& pool = sharedPool(o->threads);
     FrameRenderer renderer(pool);

@@ -7,6 +7,7 @@ add_library(tubecast_renderer STATIC
   round_cone.cpp
   screen_primitive.cpp
   footprint.cpp
+  tube_simplify.cpp
   visibility.cpp
   volume_sampler.cpp
   selective_mip.cpp

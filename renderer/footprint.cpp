@@ -1,5 +1,7 @@
 #include "footprint.h"
 
+#include "tube_simplify.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,18 +25,22 @@ std::uint64_t Footprint::coveredCount() const {
 
 TubeSolids buildTubeSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const FootprintOptions& o) {
   TubeSolids s;
+  std::vector<double> radii;
   const auto radius = [&](const TubePoint& p) { return std::max(0.0, o.margin * p.radiusMm + o.extraMm); };
   for (int v = 0; v < static_cast<int>(tree.vesselCount()); ++v) {
     if (!visible.empty() && !visible[static_cast<std::size_t>(v)]) continue;
     const auto pts = tree.pointsOf(v);
+    radii.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) radii[i] = radius(pts[i]);
     const auto add = [&](std::size_t i, std::size_t j) {
-      s.cones.push_back(RoundCone::make(pts[i].positionMm, radius(pts[i]), pts[j].positionMm, radius(pts[j])));
+      s.cones.push_back(RoundCone::make(pts[i].positionMm, radii[i], pts[j].positionMm, radii[j]));
       s.vessel.push_back(v);
       s.point0.push_back(static_cast<std::int32_t>(i));
       s.point1.push_back(static_cast<std::int32_t>(j));
     };
     if (pts.size() == 1) add(0, 0);
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) add(i, i + 1);
+    const std::vector<std::size_t> kept = simplifiedPoints(pts, radii, o.simplifyTolerance);
+    for (std::size_t k = 0; k + 1 < kept.size(); ++k) add(kept[k], kept[k + 1]);
   }
   return s;
 }
@@ -85,13 +91,14 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
   const RayGenerator rays(camera);
   // The solids change only with the tree, the visibility or the margins, not with the camera.
   const bool sameSolids = solidsTree_ == &tree && solidsPoints_ == tree.points().data() && solidsMargin_ == o.margin &&
-                          solidsExtra_ == o.extraMm && std::equal(visible.begin(), visible.end(), solidsVisible_.begin(), solidsVisible_.end());
+                          solidsExtra_ == o.extraMm && solidsSimplify_ == o.simplifyTolerance && std::equal(visible.begin(), visible.end(), solidsVisible_.begin(), solidsVisible_.end());
   if (!sameSolids) {
     solids_ = buildTubeSolids(tree, visible, o);
     solidsTree_ = &tree;
     solidsPoints_ = tree.points().data();
     solidsMargin_ = o.margin;
     solidsExtra_ = o.extraMm;
+    solidsSimplify_ = o.simplifyTolerance;
     solidsVisible_.assign(visible.begin(), visible.end());
   }
 
@@ -138,6 +145,17 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
     Scratch& s = scratch_[static_cast<std::size_t>(thread)];
     const int tw = tile.x1 - tile.x0, th = tile.y1 - tile.y0;
     const std::size_t tilePixels = static_cast<std::size_t>(tw) * th;
+    const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
+    if (binStart_[bin] == binStart_[bin + 1]) {  // nothing projects here: clear and go
+      for (int y = tile.y0; y < tile.y1; ++y) {
+        const std::size_t i = out.index(tile.x0, y);
+        std::fill_n(out.vessel.begin() + static_cast<std::ptrdiff_t>(i), tw, -1);
+        std::fill_n(out.point.begin() + static_cast<std::ptrdiff_t>(i), tw, -1);
+        std::fill_n(out.tIn.begin() + static_cast<std::ptrdiff_t>(i), tw, std::numeric_limits<float>::quiet_NaN());
+        std::fill_n(out.tOut.begin() + static_cast<std::ptrdiff_t>(i), tw, std::numeric_limits<float>::quiet_NaN());
+      }
+      return;
+    }
     // Rays of the tile, once.
     s.rays.resize(tilePixels);
     s.tNear.resize(tilePixels);
@@ -151,7 +169,6 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
     s.pixelOf.clear();
     s.last.assign(tilePixels, -1);
     std::uint64_t tests = 0, met = 0;  // counted locally: the scratch of another thread may share a cache line
-    const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
     for (std::uint32_t b = binStart_[bin]; b < binStart_[bin + 1]; ++b) {
       const ScreenPrimitive& p = prims_[binItems_[b]];
       const int x0 = std::max(p.x0, tile.x0), x1 = std::min(p.x1, tile.x1 - 1);

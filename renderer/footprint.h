@@ -34,6 +34,9 @@ struct Footprint {
 struct FootprintOptions {
   double margin = 1.0;    // radius multiplier (the paper's fuzzy margins: 1.0, 2.0, 2.5)
   double extraMm = 0.0;   // added to every radius after the multiplier
+  // Projection only: drop centreline points whose sphere lies within this fraction of its
+  // radius of the simplified tube (tube_simplify.h); 0 projects the exact definition.
+  double simplifyTolerance = 0.0;
   int tileSize = 32;
 };
 
@@ -45,8 +48,8 @@ struct ProjectStats {
   double projectMs = 0.0;
 };
 
-// The solids of the visible vessels: one round cone per pair of consecutive points (a sphere
-// for a vessel of one point), radius margin * r + extraMm.
+// The solids of the visible vessels: one round cone per pair of consecutive (kept) points (a
+// sphere for a vessel of one point), radius margin * r + extraMm.
 struct TubeSolids {
   std::vector<RoundCone> cones;
   std::vector<std::int32_t> vessel, point0, point1;  // per cone: vessel index, indices of its end points
@@ -74,7 +77,7 @@ class TubeProjector {
   // What solids_ was built from.
   const VesselTree* solidsTree_ = nullptr;
   const TubePoint* solidsPoints_ = nullptr;
-  double solidsMargin_ = -1, solidsExtra_ = -1;
+  double solidsMargin_ = -1, solidsExtra_ = -1, solidsSimplify_ = -1;
   std::vector<std::uint8_t> solidsVisible_;
   std::vector<ScreenPrimitive> prims_;
   std::vector<std::uint32_t> binStart_, binItems_, binFill_;

@@ -12,6 +12,7 @@ RenderStats FrameRenderer::render(const Scene& scene, std::span<const std::uint8
     fo.margin = view.margin;
     fo.extraMm = view.extraMarginMm;
     fo.tileSize = view.tileSize;
+    fo.simplifyTolerance = view.simplifyTolerance;
     stats.project = projector_.project(scene.tree, visible, camera, fo, *pool_, footprint_);
     CastOptions co;
     co.stepVoxels = view.stepVoxels;

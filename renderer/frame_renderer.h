@@ -22,6 +22,7 @@ struct ViewSettings {
   double margin = 1.0;         // fuzzy margin: radius multiplier
   double extraMarginMm = 0.0;  // added to every radius
   double stepVoxels = 0.5;     // sample step, units of the smallest voxel spacing
+  double simplifyTolerance = 0.001;  // projection: see FootprintOptions (0: exact)
   bool blockVesselBox = false; // block path: the vessels' box instead of the volume's
   int tileSize = 32;
 };

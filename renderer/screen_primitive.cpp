@@ -74,6 +74,11 @@ bool segmentMeetsSquare(double au, double av, double bu, double bv, int x, int y
   return true;
 }
 
+// The centreline point nearest axial fraction f of the cone (a simplified cone spans several).
+inline std::int32_t pointAt(const ScreenPrimitive& p, double f) {
+  return p.point0 + static_cast<std::int32_t>(std::lround(std::clamp(f, 0.0, 1.0) * (p.point1 - p.point0)));
+}
+
 }  // namespace
 
 ScreenPrimitive projectPrimitive(const RoundCone& cone, const RayGenerator& rays) {
@@ -151,7 +156,7 @@ bool testPixel(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, in
       hit.point = c.sphereIsB ? p.point1 : p.point0;
     } else {
       const glm::dvec3 entry = ray.origin + hit.tIn * ray.direction;
-      hit.point = glm::dot(entry - c.a, c.u) < 0.5 * c.length ? p.point0 : p.point1;
+      hit.point = pointAt(p, glm::dot(entry - c.a, c.u) / c.length);
     }
     return true;
   }
@@ -175,7 +180,7 @@ bool testPixel(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, in
   if (t + r <= tNear) return false;
   hit.tIn = std::max(t - r, tNear);
   hit.tOut = t + r;
-  hit.point = s < 0.5 ? p.point0 : p.point1;
+  hit.point = pointAt(p, s);
   if (c.sphereOnly) hit.point = c.sphereIsB ? p.point1 : p.point0;
   return true;
 }

@@ -65,6 +65,79 @@ struct MipSample {
   std::uint64_t samples = 0;
 };
 
+// The samples of one ray: s_k = t0 + k step for k in [0, count). When every sample lies within
+// the voxel centres (and the volume is at least 2 wide on each axis) they are taken in float
+// without clamping (`fast`); otherwise in double with clamping at the faces. Block casts with
+// and without bricks take exactly these samples, so skipping cannot change a bit.
+struct SampleRun {
+  double t0 = 0, step = 1;
+  int count = 0;
+  bool fast = false;
+  glm::vec3 p0f{0.0f}, dpf{0.0f};
+  glm::dvec3 origin{0.0}, direction{0.0};
+};
+
+// The run of samples s_k = tStart + (k + 1/2) step with s_k < tEnd that lie in [boxT0, boxT1].
+inline SampleRun sampleRun(const VolumeSampler& s, const IndexRay& r, double tStart, double tEnd, double step, double boxT0, double boxT1) {
+  SampleRun run;
+  run.step = step;
+  run.origin = r.origin;
+  run.direction = r.direction;
+  const double end = std::min(tEnd, boxT1);
+  const double kFirst = std::max(0.0, std::ceil((boxT0 - tStart) / step - 0.5));
+  const double kEnd = std::max(kFirst, std::ceil((end - tStart) / step - 0.5));  // s_k < end for k < kEnd
+  run.count = static_cast<int>(std::min(kEnd - kFirst, 1e9));
+  run.t0 = tStart + (kFirst + 0.5) * step;
+  if (run.count <= 0) return run;
+  const glm::dvec3 p0 = r.origin + run.t0 * r.direction, p1 = r.origin + (run.t0 + (run.count - 1) * step) * r.direction;
+  const std::int64_t* n = s.dims();
+  bool inside = n[0] >= 2 && n[1] >= 2 && n[2] >= 2;
+  for (int a = 0; a < 3 && inside; ++a)
+    inside = std::min(p0[a], p1[a]) >= 0.0 && std::max(p0[a], p1[a]) <= static_cast<double>(n[a] - 1);
+  run.fast = inside;
+  run.p0f = glm::vec3(p0);
+  run.dpf = glm::vec3(step * r.direction);
+  return run;
+}
+
+// Sample k of a run. The fast form clamps only the cell index (rounding can put a sample a
+// float ulp past the last voxel centre; its fraction then stays within [0, 1]).
+inline float sampleOf(const VolumeSampler& s, const SampleRun& run, int k) {
+  if (!run.fast) return s.sample(run.origin + (run.t0 + k * run.step) * run.direction);
+  const glm::vec3 p = run.p0f + static_cast<float>(k) * run.dpf;
+  const std::int64_t* n = s.dims();
+  const std::int64_t sy = n[0], sz = n[0] * n[1];
+  const int x0 = std::clamp(static_cast<int>(p.x), 0, static_cast<int>(n[0] - 2));
+  const int y0 = std::clamp(static_cast<int>(p.y), 0, static_cast<int>(n[1] - 2));
+  const int z0 = std::clamp(static_cast<int>(p.z), 0, static_cast<int>(n[2] - 2));
+  const float fx = p.x - static_cast<float>(x0), fy = p.y - static_cast<float>(y0), fz = p.z - static_cast<float>(z0);
+  const std::uint16_t* c = s.voxels() + x0 + sy * y0 + sz * z0;
+  const float c000 = c[0], c100 = c[1], c010 = c[sy], c110 = c[sy + 1];
+  const float c001 = c[sz], c101 = c[sz + 1], c011 = c[sz + sy], c111 = c[sz + sy + 1];
+  const float c00 = c000 + fx * (c100 - c000), c10 = c010 + fx * (c110 - c010);
+  const float c01 = c001 + fx * (c101 - c001), c11 = c011 + fx * (c111 - c011);
+  const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
+  return c0 + fz * (c1 - c0);
+}
+
+// The MIP of a run: the first strict maximum.
+inline void mipOfRun(const VolumeSampler& s, const SampleRun& run, MipSample& m) {
+  int bestK = -1;
+  float best = m.value;
+  for (int k = 0; k < run.count; ++k) {
+    const float v = sampleOf(s, run, k);
+    if (v > best) {
+      best = v;
+      bestK = k;
+    }
+  }
+  m.samples += static_cast<std::uint64_t>(std::max(0, run.count));
+  if (bestK >= 0) {
+    m.value = best;
+    m.t = run.t0 + bestK * run.step;
+  }
+}
+
 // Samples s_k = tStart + (k + 1/2) step for s_k < tEnd, keeping those in [boxT0, boxT1] (the
 // volume box along the ray); the first strict maximum wins. With `atLeastOne`, an interval too
 // short for any sample gets one at its middle (thin vessels keep a value).
@@ -82,16 +155,7 @@ inline void mipAlong(const VolumeSampler& s, const IndexRay& r, double tStart, d
     }
     return;
   }
-  const double end = std::min(tEnd, boxT1);
-  double k = std::max(0.0, std::ceil((boxT0 - tStart) / step - 0.5));
-  for (double t = tStart + (k + 0.5) * step; t < end; k += 1.0, t = tStart + (k + 0.5) * step) {
-    const float v = s.sample(r.origin + t * r.direction);
-    ++m.samples;
-    if (v > m.value) {
-      m.value = v;
-      m.t = t;
-    }
-  }
+  mipOfRun(s, sampleRun(s, r, tStart, tEnd, step, boxT0, boxT1), m);
 }
 
 }  // namespace tc
