@@ -1,9 +1,9 @@
 get_filename_component(TUBECAST_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
-add_executable(tubecast main.cpp info_command.cpp phantom_command.cpp render_command.cpp bench_command.cpp
-  bench_scenes.cpp scene_setup.cpp image_output.cpp system_info.cpp)
+add_executable(tubecast main.cpp info_command.cpp phantom_command.cpp render_command.cpp bench_command.cpp view_command.cpp
+  bench_scenes.cpp scene_setup.cpp system_info.cpp)
 target_compile_definitions(tubecast PRIVATE
   TUBECAST_SHARED_DATA="${TUBECAST_SHARED_DATA}"
   TUBECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TUBECAST_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-target_link_libraries(tubecast PRIVATE tubecast_gl tubecast_renderer tubecast_model CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(tubecast PRIVATE $<$<TARGET_EXISTS:tubecast_viewer>:tubecast_viewer> tubecast_ui_core tubecast_gl tubecast_renderer tubecast_model CLI11::CLI11 nlohmann_json::nlohmann_json
   PkgConfig::OIIO tubecast_warnings)

@@ -1,4 +1,5 @@
 // tubecast: selective volume rendering of segmented vessels.
+// With no subcommand it opens the window (`view`).
 // Exit codes: 0 success, 1 usage error, 2 bad input (a file or a value), 3 internal error.
 #include <cstdio>
 #include <exception>
@@ -15,11 +16,13 @@ int main(int argc, char** argv) {
   CLI::App app{"tubecast: volume rendering through segmented vessels"};
   app.require_subcommand(0, 1);
   std::map<std::string, tc::Command> commands;
+  tc::Command view;  // `view`, and what runs without a subcommand
   try {
     commands["info"] = tc::addInfoCommand(app);
     commands["phantom"] = tc::addPhantomCommand(app);
     commands["render"] = tc::addRenderCommand(app);
     commands["bench"] = tc::addBenchCommand(app);
+    view = tc::addViewCommand(app);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tubecast: %s\n", e.what());
     return 3;
@@ -32,8 +35,7 @@ int main(int argc, char** argv) {
   try {
     for (const auto& [name, run] : commands)
       if (app.got_subcommand(name)) return run();
-    std::printf("%s", app.help().c_str());
-    return 0;
+    return view();
   } catch (const tc::InputError& e) {
     std::fprintf(stderr, "tubecast: %s\n", e.what());
     return 2;

@@ -8,7 +8,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "commands.h"
-#include "image_output.h"
+#include "ui/image_output.h"
 #include "model/input_error.h"
 #include "model/io/tree_io.h"
 #include "model/scene_loader.h"

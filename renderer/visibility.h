@@ -18,6 +18,7 @@ class Visibility {
   int hideSubtree(const VesselTree& tree, int vesselIndex);
   int isolateSubtree(const VesselTree& tree, int vesselIndex);  // only that subtree stays visible
   int showAll();
+  void setOne(int vesselIndex, bool visible) { visible_[static_cast<std::size_t>(vesselIndex)] = visible ? 1 : 0; }
 
   bool visible(int vesselIndex) const { return visible_[static_cast<std::size_t>(vesselIndex)] != 0; }
   std::span<const std::uint8_t> mask() const { return visible_; }

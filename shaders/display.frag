@@ -7,6 +7,7 @@ uniform sampler2D depthTex;    // mm from the eye; NaN where none
 uniform isampler2D vesselTex;  // vessel id; -1 where none
 uniform ivec2 frameSize;       // Frame pixels (row 0 at the top)
 uniform ivec2 viewOrigin;      // lower-left corner of the viewport in window pixels
+uniform ivec2 viewSize;        // the viewport's size (a reduced-resolution frame is stretched)
 uniform float windowWidth, windowLevel;
 uniform bool depthCue;
 uniform float depthNear, depthFar;
@@ -16,7 +17,8 @@ out vec4 colour;
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy) - viewOrigin;
-  ivec2 texel = ivec2(p.x, frameSize.y - 1 - p.y);
+  ivec2 q = ivec2((vec2(p) + 0.5) * vec2(frameSize) / vec2(viewSize));
+  ivec2 texel = ivec2(clamp(q.x, 0, frameSize.x - 1), frameSize.y - 1 - clamp(q.y, 0, frameSize.y - 1));
   float value = texelFetch(valueTex, texel, 0).r;
   float depth = texelFetch(depthTex, texel, 0).r;
   int vessel = texelFetch(vesselTex, texel, 0).r;

@@ -11,9 +11,26 @@ add_custom_command(OUTPUT "${EMBEDDED}"
   DEPENDS "${PROJECT_SOURCE_DIR}/shaders/display.vert" "${PROJECT_SOURCE_DIR}/shaders/display.frag" embed_shaders.cmake
   COMMENT "Embedding shaders" VERBATIM)
 
-find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 
 add_library(tubecast_gl STATIC gl_functions.cpp gl_display.cpp headless_gl.cpp display_pass.cpp "${EMBEDDED}")
 target_include_directories(tubecast_gl PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
-target_link_libraries(tubecast_gl PUBLIC tubecast_renderer PRIVATE ${OSMESA_LIBRARY} OpenGL::EGL tubecast_warnings)
+target_link_libraries(tubecast_gl PUBLIC tubecast_renderer PRIVATE OpenGL::EGL ${CMAKE_DL_LIBS} tubecast_warnings)
+
+# The rest of ui/ without GL: picking, view state, image files, background loading.
+add_library(tubecast_ui_core STATIC pick.cpp viewer_state.cpp image_output.cpp async_loader.cpp)
+target_link_libraries(tubecast_ui_core PUBLIC tubecast_renderer PkgConfig::OIIO Threads::Threads PRIVATE tubecast_warnings)
+
+if(TUBECAST_BUILD_UI)
+  # The window: GLFW, Dear ImGui (Debian's libimgui-dev; its GLFW and OpenGL 3 backends are
+  # compiled from the sources Debian ships as examples).
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
+  add_library(imgui_backends STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
+  target_include_directories(imgui_backends SYSTEM PUBLIC /usr/include/imgui/backends)
+  target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
+  add_library(tubecast_viewer STATIC viewer.cpp)
+  target_compile_definitions(tubecast_viewer PUBLIC TUBECAST_HAVE_VIEWER=1)
+  target_link_libraries(tubecast_viewer PUBLIC tubecast_ui_core tubecast_gl PRIVATE imgui_backends tubecast_warnings)
+endif()

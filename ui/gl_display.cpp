@@ -79,7 +79,9 @@ void GlDisplayPass::upload(const Frame& f) {
   texHeight_ = f.height;
 }
 
-void GlDisplayPass::draw(const Frame& f, const DisplayOptions& o, int viewportX, int viewportY) {
+void GlDisplayPass::draw(const Frame& f, const DisplayOptions& o, int viewportX, int viewportY, int viewportW, int viewportH) {
+  if (viewportW <= 0) viewportW = f.width;
+  if (viewportH <= 0) viewportH = f.height;
   upload(f);
   gl_.UseProgram(program_);
   const auto loc = [&](const char* n) { return gl_.GetUniformLocation(program_, n); };
@@ -88,6 +90,7 @@ void GlDisplayPass::draw(const Frame& f, const DisplayOptions& o, int viewportX,
   gl_.Uniform1i(loc("vesselTex"), 2);
   gl_.Uniform2i(loc("frameSize"), f.width, f.height);
   gl_.Uniform2i(loc("viewOrigin"), viewportX, viewportY);
+  gl_.Uniform2i(loc("viewSize"), viewportW, viewportH);
   gl_.Uniform1f(loc("windowWidth"), static_cast<float>(o.window));
   gl_.Uniform1f(loc("windowLevel"), static_cast<float>(o.level));
   gl_.Uniform1i(loc("depthCue"), o.depthCue ? 1 : 0);
@@ -95,7 +98,7 @@ void GlDisplayPass::draw(const Frame& f, const DisplayOptions& o, int viewportX,
   gl_.Uniform1f(loc("depthFar"), static_cast<float>(o.depthFarMm));
   gl_.Uniform1i(loc("highlightId"), o.highlightVesselId);
   gl_.Uniform3f(loc("background"), o.background[0], o.background[1], o.background[2]);
-  gl_.Viewport(viewportX, viewportY, f.width, f.height);
+  gl_.Viewport(viewportX, viewportY, viewportW, viewportH);
   gl_.BindVertexArray(vao_);
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);
   gl_.BindVertexArray(0);

@@ -19,8 +19,10 @@ class GlDisplayPass {
   GlDisplayPass(const GlDisplayPass&) = delete;
   GlDisplayPass& operator=(const GlDisplayPass&) = delete;
 
-  // Draws the frame into the current framebuffer's viewport at (x, y), frame-sized.
-  void draw(const Frame& frame, const DisplayOptions& options, int viewportX = 0, int viewportY = 0);
+  // Draws the frame into the current framebuffer's viewport at (x, y) of size w x h (0: the
+  // frame's size; a smaller frame is stretched, nearest pixel).
+  void draw(const Frame& frame, const DisplayOptions& options, int viewportX = 0, int viewportY = 0, int viewportW = 0,
+            int viewportH = 0);
 
   // Draws into an offscreen RGBA8 framebuffer and reads it back: RGB, row 0 at the top.
   std::vector<std::uint8_t> renderToMemory(const Frame& frame, const DisplayOptions& options);

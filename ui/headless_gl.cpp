@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <dlfcn.h>
+
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/osmesa.h>
@@ -11,22 +13,48 @@ namespace tc {
 
 namespace {
 
+// OSMesa is opened at run time, with its symbols kept local: it exports the whole GL API, which
+// must not shadow the libGL that the window's GLX context uses in the same process.
+struct OsMesaApi {
+  decltype(&OSMesaCreateContextAttribs) createContextAttribs = nullptr;
+  decltype(&OSMesaMakeCurrent) makeCurrent = nullptr;
+  decltype(&OSMesaDestroyContext) destroyContext = nullptr;
+  decltype(&OSMesaGetProcAddress) getProcAddress = nullptr;
+  static const OsMesaApi& get() {
+    static const OsMesaApi api = [] {
+      OsMesaApi a;
+      void* lib = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+      if (!lib) lib = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
+      if (!lib) return a;
+      a.createContextAttribs = reinterpret_cast<decltype(a.createContextAttribs)>(dlsym(lib, "OSMesaCreateContextAttribs"));
+      a.makeCurrent = reinterpret_cast<decltype(a.makeCurrent)>(dlsym(lib, "OSMesaMakeCurrent"));
+      a.destroyContext = reinterpret_cast<decltype(a.destroyContext)>(dlsym(lib, "OSMesaDestroyContext"));
+      a.getProcAddress = reinterpret_cast<decltype(a.getProcAddress)>(dlsym(lib, "OSMesaGetProcAddress"));
+      return a;
+    }();
+    return api;
+  }
+  bool ok() const { return createContextAttribs && makeCurrent && destroyContext && getProcAddress; }
+};
+
 class OsMesaContext final : public HeadlessGl {
  public:
   OsMesaContext() {
+    const OsMesaApi& api = OsMesaApi::get();
+    if (!api.ok()) throw std::runtime_error("OSMesa: libOSMesa.so.8 not found (Debian package libosmesa6)");
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-    context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    context_ = api.createContextAttribs(attribs, nullptr);
     if (!context_) throw std::runtime_error("OSMesa: cannot create an OpenGL 3.3 core context");
     // We draw into our own framebuffer object; OSMesa still wants a buffer to be current.
     buffer_.resize(16 * 16 * 4);
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 16, 16)) {
-      OSMesaDestroyContext(context_);
+    if (!api.makeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 16, 16)) {
+      api.destroyContext(context_);
       throw std::runtime_error("OSMesa: cannot make the context current");
     }
-    gl_.load([](const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); });
+    gl_.load([](const char* name) { return reinterpret_cast<void*>(OsMesaApi::get().getProcAddress(name)); });
   }
-  ~OsMesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsMesaContext() override { OsMesaApi::get().destroyContext(context_); }
 
  private:
   OSMesaContext context_ = nullptr;

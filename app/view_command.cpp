@@ -1,0 +1,99 @@
+// `tubecast [view] [VOLUME --tubes TREE]`: the interactive window. Without a display it renders
+// the scene headless to a PNG and says where.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "commands.h"
+#include "model/input_error.h"
+#include "renderer/frame_renderer.h"
+#include "renderer/view_defaults.h"
+#include "scene_setup.h"
+#include "ui/display_pass.h"
+#include "ui/image_output.h"
+#ifdef TUBECAST_HAVE_VIEWER
+#include "ui/viewer.h"
+#endif
+
+namespace tc {
+
+namespace {
+
+struct ViewArgs {
+  std::string volume, tubes, frame = "lps", size = "500x500", camera, screenshots = "out";
+  bool logEvents = false;
+  int threads = 0;
+};
+
+void addViewOptions(CLI::App& app, ViewArgs& a) {
+  app.add_option("volume", a.volume, "Volume file or DICOM folder (none: the built-in phantom)");
+  app.add_option("--tubes", a.tubes, "Vessel tree (.tre .vtp .swc .vtk)");
+  app.add_option("--tubes-frame", a.frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
+  app.add_option("--size", a.size, "Image area WxH in window pixels")->capture_default_str();
+  app.add_option("--camera", a.camera, "Start from this camera (JSON with VTK's fields)");
+  app.add_option("--screenshots", a.screenshots, "Folder for screenshots (S)")->capture_default_str();
+  app.add_flag("--log-events", a.logEvents, "Print one line per completed user action");
+  app.add_option("--threads", a.threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256));
+}
+
+// No display: the same scene, default view, rendered to a PNG.
+int renderHeadless(const ViewArgs& a, const std::string& why) {
+  const LoadedScene loaded = loadSceneForCommand(a.volume, a.tubes, a.frame);
+  const Scene& s = loaded.scene;
+  int w = 500, h = 500;
+  std::sscanf(a.size.c_str(), "%dx%d", &w, &h);
+  w = std::clamp(w, 1, 16384);
+  h = std::clamp(h, 1, 16384);
+  const Camera camera = Camera::fitted(fitBounds(s), 0, 0, 1.0, 20.0, w, h);
+  FrameRenderer renderer(sharedPool(a.threads));
+  ViewSettings view;
+  view.path = s.tree.empty() ? RenderPath::Block : RenderPath::Selective;
+  Frame frame;
+  renderer.render(s, {}, camera, view, frame);
+  const DisplayOptions d = displayForFrame(s, camera, frame, view.path == RenderPath::Selective, NAN, NAN);
+  const auto rgb = runDisplayPass(frame, d, DisplayBackend::OsMesa);
+  std::filesystem::create_directories(a.screenshots);
+  const std::string path = (std::filesystem::path(a.screenshots) / "tubecast-headless.png").string();
+  writeImage(path, w, h, 3, OIIO::TypeDesc::UINT8, rgb.data());
+  std::printf("%s; rendered %s headless to %s\n", why.c_str(), loaded.name.c_str(), std::filesystem::absolute(path).c_str());
+  return 0;
+}
+
+int runView(const ViewArgs& a) {
+#ifdef TUBECAST_HAVE_VIEWER
+  ViewerOptions o;
+  o.volume = a.volume;
+  o.tubes = a.tubes;
+  o.frame = a.frame;
+  o.camera = a.camera;
+  o.logEvents = a.logEvents;
+  o.screenshotDir = a.screenshots;
+  o.threads = a.threads;
+  if (std::sscanf(a.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
+    throw InputError("--size: '" + a.size + "', expected WxH with 16..8192 each");
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!display || !*display) && (!wayland || !*wayland)) return renderHeadless(a, "no display");
+  try {
+    return runViewer(o);
+  } catch (const NoDisplayError& e) {
+    return renderHeadless(a, e.what());
+  }
+#else
+  return renderHeadless(a, "built without the window (TUBECAST_BUILD_UI=OFF)");
+#endif
+}
+
+}  // namespace
+
+Command addViewCommand(CLI::App& app) {
+  auto top = std::make_shared<ViewArgs>();
+  auto sub = std::make_shared<ViewArgs>();
+  addViewOptions(app, *top);
+  auto* cmd = app.add_subcommand("view", "Open the interactive window (the default with no subcommand)");
+  addViewOptions(*cmd, *sub);
+  return [&app, cmd, top, sub] { return runView(cmd->parsed() ? *sub : *top); };
+}
+
+}  // namespace tc

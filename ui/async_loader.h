@@ -1,0 +1,38 @@
+#pragma once
+// Loads a scene on a worker thread so that the window stays responsive, with progress.
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "model/scene_loader.h"
+
+namespace tc {
+
+class AsyncSceneLoader {
+ public:
+  struct Result {
+    std::optional<LoadedScene> scene;  // empty on failure
+    std::string error;                 // one line naming the file and the field
+    std::string what;                  // the files asked for
+  };
+
+  ~AsyncSceneLoader();
+  // Starts loading; ignored while a load is running (returns false).
+  bool start(SceneRequest request, std::string what);
+  bool busy() const { return busy_; }
+  double progress() const { return progress_; }
+  // The finished result, once.
+  std::optional<Result> take();
+
+ private:
+  std::thread worker_;
+  std::atomic<bool> busy_{false};
+  std::atomic<double> progress_{0.0};
+  std::mutex mutex_;
+  std::optional<Result> result_;
+};
+
+}  // namespace tc

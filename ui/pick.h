@@ -1,0 +1,21 @@
+#pragma once
+// Answering a click from the Frame alone (no 3D search): the footprint already recorded which
+// vessel and point cover each pixel.
+#include <glm/glm.hpp>
+
+#include "model/phantom.h"
+#include "renderer/frame.h"
+
+namespace tc {
+
+struct PickInfo {
+  bool hit = false;
+  int vesselIndex = -1, vesselId = -1, parentId = -1, depthInTree = 0, pointCount = 0, pointIndex = -1;
+  glm::dvec3 positionMm{0.0};
+  double radiusMm = 0, value = 0, depthMm = 0;  // value in data units; NaN if none
+};
+
+// Pixel (x, y) of the frame (row 0 at the top); outside or background: hit = false.
+PickInfo pickAt(const Frame& frame, const Scene& scene, int x, int y);
+
+}  // namespace tc

@@ -1,0 +1,683 @@
+#include "viewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "arcball.h"
+#include "async_loader.h"
+#include "gl_display.h"
+#include "image_output.h"
+#include "model/io/file_access.h"
+#include "pick.h"
+#include "renderer/camera_json.h"
+#include "renderer/view_defaults.h"
+#include "viewer_state.h"
+
+namespace tc {
+
+namespace {
+
+constexpr float kPanelWidth = 360.0f;
+constexpr double kSmoothFrameMs = 33.0;  // slower than this while dragging: reduce resolution
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+bool isTreeFile(const std::string& path) {
+  const std::string ext = lowercaseExtension(path);
+  return ext == ".tre" || ext == ".vtp" || ext == ".swc";
+}
+
+class Viewer {
+ public:
+  explicit Viewer(const ViewerOptions& o) : options_(o), pool_(o.threads), renderer_(pool_), blockRenderer_(pool_) {
+    std::snprintf(volumeField_, sizeof volumeField_, "%s", o.volume.c_str());
+    std::snprintf(tubesField_, sizeof tubesField_, "%s", o.tubes.c_str());
+  }
+  ~Viewer() { shutdown(); }
+
+  int run();
+
+ private:
+  void openWindow();
+  void shutdown();
+  void log(const std::string& line) const {
+    if (!options_.logEvents || line.empty()) return;
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  }
+  void requestLoad(const std::string& volume, const std::string& tubes);
+  void pollLoad();
+  void handleInput();
+  void handleKeys();
+  void panel();
+  void renderFrames(bool interacting);
+  void drawImage();
+  void takeScreenshot();
+  void cameraChanged() {
+    st_.camera.clipTo(sceneBounds(scene_));
+    dirty_ = true;
+  }
+  void setView(double azimuth, double elevation) {
+    Camera c = Camera::fitted(fitBounds(scene_), azimuth, elevation, 1.0, st_.camera.viewAngleDeg, st_.camera.width,
+                              st_.camera.height, st_.camera.parallel);
+    st_.camera = c;
+    cameraChanged();
+  }
+  void select(int vesselIndex) {
+    st_.selected = vesselIndex;
+    dirty_ = true;
+  }
+  // The image area in window coordinates, and the frame pixel under a window point.
+  float areaWidth() const { return std::max(1.0f, static_cast<float>(winW_) - kPanelWidth); }
+  bool frameAt(double mx, double my, const Frame*& frame, int& x, int& y) const;
+  int renderWidth() const;
+  int renderHeight() const;
+
+  ViewerOptions options_;
+  GLFWwindow* window_ = nullptr;
+  bool imgui_ = false;
+  GlFunctions gl_;
+  std::unique_ptr<GlDisplayPass> pass_;
+  TilePool pool_;
+  FrameRenderer renderer_, blockRenderer_;
+
+  Scene scene_;
+  std::string sceneName_;
+  bool haveScene_ = false;
+  ViewerState st_;
+  Frame frame_, blockFrame_;  // blockFrame_: the right half when side by side
+  bool dirty_ = true, reduced_ = false;
+  double reduction_ = 1.0;
+  double lastFullMs_ = 0, lastProjectMs_ = 0, lastCastMs_ = 0, lastDisplayMs_ = 0, fps_ = 0;
+  std::uint64_t lastRays_ = 0;
+  Clock::time_point lastInput_ = Clock::now(), lastLoop_ = Clock::now();
+
+  PickInfo pick_;
+  AsyncSceneLoader loader_;
+  std::string error_;
+  bool initialLoad_ = true;
+  int exitStatus_ = 0;
+  char volumeField_[2048] = {}, tubesField_[2048] = {};
+  bool focusFileField_ = false;
+  bool screenshotPending_ = false, screenshotDepth_ = false, screenshotIds_ = false;
+  int screenshotCount_ = 0;
+  bool dragging_ = false, dragMoved_ = false;
+  double pressX_ = 0, pressY_ = 0;
+  int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;
+  std::vector<std::string> dropped_;
+};
+
+void Viewer::openWindow() {
+  glfwSetErrorCallback([](int, const char*) {});
+  if (!glfwInit()) throw NoDisplayError("cannot open a window (no display?)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+  window_ = glfwCreateWindow(options_.width + static_cast<int>(kPanelWidth), options_.height, "tubecast", nullptr, nullptr);
+  if (!window_) {
+    glfwTerminate();
+    throw NoDisplayError("cannot create an OpenGL 3.3 core window (no display?)");
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+  gl_.load([](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
+  pass_ = std::make_unique<GlDisplayPass>(gl_);
+  glfwSetWindowUserPointer(window_, this);
+  glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+    auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+    for (int i = 0; i < count; ++i) self->dropped_.emplace_back(paths[i]);
+  });
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's data
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  imgui_ = true;
+}
+
+void Viewer::shutdown() {
+  if (imgui_) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    imgui_ = false;
+  }
+  pass_.reset();
+  if (window_) {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    window_ = nullptr;
+  }
+}
+
+void Viewer::requestLoad(const std::string& volume, const std::string& tubes) {
+  SceneRequest r;
+  r.volumePath = volume;
+  r.treePath = tubes;
+  if (const auto f = parseTubesFrame(options_.frame)) r.frame = f;
+  const std::string what = volume.empty() ? std::string("built-in phantom") : volume + (tubes.empty() ? "" : " + " + tubes);
+  if (!loader_.start(std::move(r), what)) error_ = "still loading; try again when it is done";
+}
+
+void Viewer::pollLoad() {
+  auto result = loader_.take();
+  if (!result) return;
+  if (!result->scene) {
+    error_ = result->error;
+    log("load failed " + result->what + ": " + result->error);
+    if (initialLoad_) {
+      std::fprintf(stderr, "tubecast: %s\n", result->error.c_str());
+      exitStatus_ = 2;
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    }
+    return;
+  }
+  for (const std::string& w : result->scene->warnings) std::fprintf(stderr, "tubecast: warning: %s\n", w.c_str());
+  scene_ = std::move(result->scene->scene);
+  sceneName_ = result->scene->name;
+  haveScene_ = true;
+  renderer_.forgetVolume();
+  blockRenderer_.forgetVolume();
+  Camera given;
+  bool useGiven = false;
+  if (initialLoad_ && !options_.camera.empty()) {
+    try {
+      bool hasClip = false;
+      given = readCamera(options_.camera, Camera{}, &hasClip);
+      if (!hasClip) given.clipTo(sceneBounds(scene_));
+      useGiven = true;
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+  }
+  st_.reset(scene_, renderWidth(), renderHeight(), useGiven ? &given : nullptr);
+  pick_ = {};
+  error_.clear();
+  initialLoad_ = false;
+  dirty_ = true;
+  glfwSetWindowTitle(window_, ("tubecast: " + sceneName_).c_str());
+  log("loaded " + result->what);
+}
+
+int Viewer::renderWidth() const {
+  const int full = static_cast<int>(std::lround(areaWidth() * static_cast<float>(fbW_) / std::max(1, winW_)));
+  const int w = st_.mode == ViewMode::SideBySide ? full / 2 : full;
+  return std::max(1, static_cast<int>(std::lround(w * st_.resolutionScale * reduction_)));
+}
+
+int Viewer::renderHeight() const {
+  return std::max(1, static_cast<int>(std::lround(fbH_ * st_.resolutionScale * reduction_)));
+}
+
+bool Viewer::frameAt(double mx, double my, const Frame*& frame, int& x, int& y) const {
+  const double aw = areaWidth();
+  if (mx < 0 || my < 0 || mx >= aw || my >= winH_) return false;
+  double u = mx / aw;
+  frame = &frame_;
+  if (st_.mode == ViewMode::SideBySide) {
+    if (u >= 0.5) frame = &blockFrame_;
+    u = std::fmod(u * 2.0, 1.0);
+  }
+  if (frame->width == 0) return false;
+  x = std::clamp(static_cast<int>(u * frame->width), 0, frame->width - 1);
+  y = std::clamp(static_cast<int>(my / winH_ * frame->height), 0, frame->height - 1);
+  return true;
+}
+
+void Viewer::handleInput() {
+  ImGuiIO& io = ImGui::GetIO();
+  const double mx = io.MousePos.x, my = io.MousePos.y;
+  const bool overImage = mx >= 0 && my >= 0 && mx < areaWidth() && my < winH_;
+  const bool free = !io.WantCaptureMouse && overImage;
+  bool changed = false;
+  // Press, drag, release; a release without a drag is a click.
+  for (int b = 0; b < 3; ++b)
+    if (ImGui::IsMouseClicked(b) && free) {
+      dragging_ = true;
+      dragMoved_ = false;
+      pressX_ = mx;
+      pressY_ = my;
+    }
+  if (dragging_ && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+    if (std::hypot(mx - pressX_, my - pressY_) > 3.0) dragMoved_ = true;
+    if (dragMoved_) {
+      const double dx = io.MouseDelta.x, dy = io.MouseDelta.y;
+      const double scaleToRender = static_cast<double>(st_.camera.height) / std::max(1, winH_);
+      if (ImGui::IsMouseDown(0) && !io.KeyShift) {
+        const double w = st_.mode == ViewMode::SideBySide ? areaWidth() / 2 : areaWidth();
+        arcballDrag(st_.camera, std::fmod(mx - dx, w), my - dy, std::fmod(mx - dx, w) + dx, my, w, winH_);
+        changed = true;
+      } else if (ImGui::IsMouseDown(2) || (ImGui::IsMouseDown(0) && io.KeyShift)) {
+        st_.camera.pan(dx * scaleToRender, dy * scaleToRender);
+        changed = true;
+      } else if (ImGui::IsMouseDown(1) && io.KeyCtrl) {
+        // Radiology-style window/level: horizontal widens the window, vertical moves the level.
+        st_.display.window = std::max(1.0, st_.display.window * std::exp(dx * 0.005));
+        st_.display.level += dy * st_.display.window * 0.003;
+        st_.autoWindowPending = false;
+        dirty_ = true;
+      } else if (ImGui::IsMouseDown(1)) {
+        st_.camera.zoom(std::exp(-dy * 0.01));
+        changed = true;
+      }
+    }
+  }
+  if (dragging_ && (ImGui::IsMouseReleased(0) || ImGui::IsMouseReleased(1) || ImGui::IsMouseReleased(2))) {
+    if (!dragMoved_ && ImGui::IsMouseReleased(0)) {
+      const Frame* f;
+      int x, y;
+      if (frameAt(mx, my, f, x, y)) {
+        const auto t0 = Clock::now();
+        pick_ = pickAt(*f, scene_, x, y);
+        if (pick_.hit && io.KeyAlt) {
+          log(st_.hideSubtree(scene_, pick_.vesselIndex));
+          pick_ = {};
+          select(-1);
+        } else if (pick_.hit) {
+          select(pick_.vesselIndex);
+          log("picked vessel " + std::to_string(pick_.vesselId) + " point " + std::to_string(pick_.pointIndex) + " (" +
+              std::to_string(msSince(t0)).substr(0, 5) + " ms)");
+        } else {
+          if (st_.selected >= 0) log("cleared selection");
+          select(-1);
+        }
+      }
+    }
+    dragging_ = false;
+  }
+  if (free && io.MouseWheel != 0) {
+    st_.camera.zoom(std::pow(1.1, io.MouseWheel));
+    changed = true;
+  }
+  if (changed) {
+    cameraChanged();
+    lastInput_ = Clock::now();
+  }
+}
+
+void Viewer::handleKeys() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard) return;
+  const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  if (io.KeyCtrl && pressed(GLFW_KEY_Z)) {
+    const std::string s = st_.undoVisibility();
+    if (!s.empty()) {
+      log(s);
+      dirty_ = true;
+    }
+    return;
+  }
+  if (io.KeyCtrl && pressed(GLFW_KEY_O)) {
+    focusFileField_ = true;
+    return;
+  }
+  if (io.KeyCtrl) return;
+  if (pressed(GLFW_KEY_R)) {
+    st_.camera = st_.home;
+    cameraChanged();
+    log("reset view");
+  }
+  if (pressed(GLFW_KEY_H) && st_.selected >= 0) {
+    log(st_.hideSubtree(scene_, st_.selected));
+    dirty_ = true;
+  }
+  if (pressed(GLFW_KEY_I) && st_.selected >= 0) {
+    log(st_.isolateSubtree(scene_, st_.selected));
+    dirty_ = true;
+  }
+  if (pressed(GLFW_KEY_A)) {
+    log(st_.showAll());
+    dirty_ = true;
+  }
+  if (pressed(GLFW_KEY_S)) screenshotPending_ = true;
+  if (pressed(GLFW_KEY_D)) {
+    st_.display.depthCue = !st_.display.depthCue;
+    dirty_ = true;
+  }
+  if (pressed(GLFW_KEY_P)) {
+    st_.camera.parallel = !st_.camera.parallel;
+    st_.camera.parallelScale = st_.camera.distance() * std::tan(0.5 * st_.camera.viewAngleDeg * M_PI / 180.0);
+    cameraChanged();
+  }
+  if (pressed(GLFW_KEY_RIGHT_BRACKET) || pressed(GLFW_KEY_LEFT_BRACKET)) {
+    const double step = pressed(GLFW_KEY_RIGHT_BRACKET) ? 0.25 : -0.25;
+    st_.settings.margin = std::clamp(st_.settings.margin + step, 1.0, 3.0);
+    dirty_ = true;
+    char line[64];
+    std::snprintf(line, sizeof line, "margin %.2f", st_.settings.margin);
+    log(line);
+  }
+  if (pressed(GLFW_KEY_1)) st_.mode = ViewMode::Selective, dirty_ = true;
+  if (pressed(GLFW_KEY_2)) st_.mode = ViewMode::Block, dirty_ = true;
+  if (pressed(GLFW_KEY_3)) st_.mode = ViewMode::SideBySide, dirty_ = true;
+  if (pressed(GLFW_KEY_ESCAPE) && st_.selected >= 0) {
+    select(-1);
+    pick_ = {};
+  }
+}
+
+void Viewer::renderFrames(bool interacting) {
+  // While the user drags and a full frame is slower than smooth, render fewer pixels.
+  const double wanted = interacting && lastFullMs_ > kSmoothFrameMs ? std::clamp(std::sqrt(kSmoothFrameMs / lastFullMs_), 0.25, 1.0) : 1.0;
+  reduction_ = wanted;
+  const int w = renderWidth(), h = renderHeight();
+  // The image size follows the window; the view keeps its vertical field.
+  st_.camera.width = w;
+  st_.camera.height = h;
+  const Camera& c = st_.camera;
+  const auto t0 = Clock::now();
+  const std::span<const std::uint8_t> mask = st_.visibility.mask();
+  ViewSettings v = st_.settings;
+  RenderStats a{}, b{};
+  if (st_.mode == ViewMode::Block || scene_.tree.empty()) {
+    v.path = RenderPath::Block;
+    a = blockRenderer_.render(scene_, mask, c, v, frame_);
+  } else {
+    v.path = RenderPath::Selective;
+    a = renderer_.render(scene_, mask, c, v, frame_);
+    if (st_.mode == ViewMode::SideBySide) {
+      v.path = RenderPath::Block;
+      b = blockRenderer_.render(scene_, mask, c, v, blockFrame_);
+    }
+  }
+  const double ms = msSince(t0);
+  if (wanted == 1.0) lastFullMs_ = ms;
+  else lastFullMs_ = std::max(lastFullMs_ * 0.9, ms / (wanted * wanted));
+  lastProjectMs_ = a.project.projectMs + b.project.projectMs;
+  lastCastMs_ = a.cast.castMs + b.cast.castMs;
+  lastRays_ = a.cast.raysCast + b.cast.raysCast;
+  reduced_ = wanted < 1.0;
+  if (st_.autoWindowPending && !reduced_) {
+    const DisplayOptions d = displayForFrame(scene_, c, frame_, st_.mode != ViewMode::Block && !scene_.tree.empty(), NAN, NAN);
+    st_.display.window = d.window;
+    st_.display.level = d.level;
+    st_.autoWindowPending = false;
+  }
+  const DisplayOptions near = defaultDisplay(scene_, c, NAN, NAN);
+  st_.display.depthNearMm = near.depthNearMm;
+  st_.display.depthFarMm = near.depthFarMm;
+  st_.display.highlightVesselId = st_.selected >= 0 ? scene_.tree.vessels()[static_cast<std::size_t>(st_.selected)].id : -1;
+  dirty_ = false;
+}
+
+void Viewer::drawImage() {
+  const auto t0 = Clock::now();
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl_.Viewport(0, 0, fbW_, fbH_);
+  gl_.ClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+  gl_.Clear(GL_COLOR_BUFFER_BIT);
+  if (!haveScene_ || frame_.width == 0) return;
+  const int areaFb = static_cast<int>(std::lround(areaWidth() * static_cast<float>(fbW_) / std::max(1, winW_)));
+  if (st_.mode == ViewMode::SideBySide && blockFrame_.width > 0) {
+    pass_->draw(frame_, st_.display, 0, 0, areaFb / 2, fbH_);
+    pass_->draw(blockFrame_, st_.display, areaFb / 2, 0, areaFb - areaFb / 2, fbH_);
+  } else {
+    pass_->draw(frame_, st_.display, 0, 0, areaFb, fbH_);
+  }
+  lastDisplayMs_ = msSince(t0);
+  if (screenshotPending_ && !reduced_) takeScreenshot();
+}
+
+void Viewer::takeScreenshot() {
+  screenshotPending_ = false;
+  const int areaFb = static_cast<int>(std::lround(areaWidth() * static_cast<float>(fbW_) / std::max(1, winW_)));
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(areaFb) * fbH_ * 4), rgb(static_cast<std::size_t>(areaFb) * fbH_ * 3);
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_.ReadPixels(0, 0, areaFb, fbH_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  for (int y = 0; y < fbH_; ++y)
+    for (int x = 0; x < areaFb; ++x)
+      for (int c = 0; c < 3; ++c)
+        rgb[(static_cast<std::size_t>(y) * areaFb + x) * 3 + c] = rgba[(static_cast<std::size_t>(fbH_ - 1 - y) * areaFb + x) * 4 + c];
+  try {
+    std::filesystem::create_directories(options_.screenshotDir);
+    const std::string base = options_.screenshotDir + "/tubecast-" + std::to_string(++screenshotCount_);
+    writeImage(base + ".png", areaFb, fbH_, 3, OIIO::TypeDesc::UINT8, rgb.data());
+    if (screenshotDepth_) writeImage(base + "-depth.exr", frame_.width, frame_.height, 1, OIIO::TypeDesc::FLOAT, frame_.depthMm.data());
+    if (screenshotIds_) writeImage(base + "-ids.tif", frame_.width, frame_.height, 1, OIIO::TypeDesc::INT32, frame_.vesselId.data());
+    std::printf("screenshot %s\n", (base + ".png").c_str());
+    std::fflush(stdout);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+void Viewer::panel() {
+  ImGui::SetNextWindowPos(ImVec2(areaWidth(), 0));
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(winH_)));
+  ImGui::Begin("tubecast", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  if (!error_.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+    ImGui::TextWrapped("%s", error_.c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::SmallButton("dismiss")) error_.clear();
+    ImGui::Separator();
+  }
+  if (loader_.busy()) {
+    ImGui::Text("loading...");
+    ImGui::ProgressBar(static_cast<float>(loader_.progress()));
+  }
+  if (haveScene_) ImGui::TextWrapped("%s", sceneName_.c_str());
+  // Files.
+  if (ImGui::CollapsingHeader("Open", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (focusFileField_) {
+      ImGui::SetKeyboardFocusHere();
+      focusFileField_ = false;
+    }
+    bool go = ImGui::InputText("volume", volumeField_, sizeof volumeField_, ImGuiInputTextFlags_EnterReturnsTrue);
+    go |= ImGui::InputText("tubes", tubesField_, sizeof tubesField_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::Button("Open") || go) requestLoad(volumeField_, tubesField_);
+    ImGui::SameLine();
+    if (ImGui::Button("Phantom")) requestLoad("", "");
+    ImGui::TextDisabled("or drop files on the window");
+  }
+  if (!haveScene_) {
+    ImGui::End();
+    return;
+  }
+  if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int mode = static_cast<int>(st_.mode);
+    if (ImGui::Combo("mode", &mode, "selective\0block\0side by side\0")) {
+      st_.mode = static_cast<ViewMode>(mode);
+      dirty_ = true;
+    }
+    if (ImGui::Button("Anterior")) setView(0, 0);
+    ImGui::SameLine();
+    if (ImGui::Button("Lateral")) setView(90, 0);
+    ImGui::SameLine();
+    if (ImGui::Button("Superior")) setView(0, 90);
+    ImGui::SameLine();
+    if (ImGui::Button("Reset (R)")) {
+      st_.camera = st_.home;
+      cameraChanged();
+    }
+    if (ImGui::Checkbox("orthographic (P)", &st_.camera.parallel)) {
+      st_.camera.parallelScale = st_.camera.distance() * std::tan(0.5 * st_.camera.viewAngleDeg * M_PI / 180.0);
+      cameraChanged();
+    }
+    float fov = static_cast<float>(st_.camera.viewAngleDeg);
+    if (!st_.camera.parallel && ImGui::SliderFloat("field of view", &fov, 1.0f, 120.0f, "%.0f deg")) {
+      st_.camera.viewAngleDeg = fov;
+      cameraChanged();
+    }
+    float margin = static_cast<float>(st_.settings.margin);
+    if (ImGui::SliderFloat("fuzzy margin", &margin, 1.0f, 3.0f, "%.2f x r")) {
+      st_.settings.margin = margin;
+      dirty_ = true;
+      lastInput_ = Clock::now();
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit()) {
+      char line[64];
+      std::snprintf(line, sizeof line, "margin %.2f", st_.settings.margin);
+      log(line);
+    }
+    float extra = static_cast<float>(st_.settings.extraMarginMm);
+    if (ImGui::SliderFloat("extra margin", &extra, 0.0f, 5.0f, "%.1f mm")) {
+      st_.settings.extraMarginMm = extra;
+      dirty_ = true;
+    }
+    float step = static_cast<float>(st_.settings.stepVoxels);
+    if (ImGui::SliderFloat("step", &step, 0.125f, 2.0f, "%.3f voxel")) {
+      st_.settings.stepVoxels = step;
+      dirty_ = true;
+    }
+    bool vesselsBox = st_.settings.blockVesselBox;
+    if (ImGui::Checkbox("block: vessels' box only", &vesselsBox)) {
+      st_.settings.blockVesselBox = vesselsBox;
+      dirty_ = true;
+    }
+    float scale = static_cast<float>(st_.resolutionScale);
+    if (ImGui::SliderFloat("resolution", &scale, 0.25f, 1.0f, "%.2f")) {
+      st_.resolutionScale = scale;
+      dirty_ = true;
+    }
+    const double lo = scene_.volume.valueMin(), hi = scene_.volume.valueMax();
+    float window = static_cast<float>(st_.display.window * scene_.volume.valueScale);
+    float level = static_cast<float>(scene_.volume.toValue(st_.display.level));
+    bool wl = ImGui::SliderFloat("window", &window, static_cast<float>((hi - lo) * 0.001 + 1e-6), static_cast<float>(hi - lo), "%.1f");
+    wl |= ImGui::SliderFloat("level", &level, static_cast<float>(lo), static_cast<float>(hi), "%.1f");
+    if (wl) {
+      st_.display.window = window / scene_.volume.valueScale;
+      st_.display.level = scene_.volume.toStored(level);
+      st_.autoWindowPending = false;
+      dirty_ = true;
+    }
+    ImGui::TextDisabled("Ctrl + right drag: window / level");
+    if (ImGui::Button("Auto window")) {
+      st_.autoWindowPending = true;
+      dirty_ = true;
+    }
+    ImGui::SameLine();
+    if (ImGui::Checkbox("depth cue (D)", &st_.display.depthCue)) dirty_ = true;
+  }
+  if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (pick_.hit) {
+      ImGui::Text("vessel %d  (parent %d, depth %d)", pick_.vesselId, pick_.parentId, pick_.depthInTree);
+      ImGui::Text("points %d, point %d", pick_.pointCount, pick_.pointIndex);
+      ImGui::Text("at %.1f, %.1f, %.1f mm", pick_.positionMm.x, pick_.positionMm.y, pick_.positionMm.z);
+      ImGui::Text("radius %.2f mm", pick_.radiusMm);
+      if (std::isnan(pick_.value)) ImGui::Text("no image data here");
+      else ImGui::Text("MIP %.1f at depth %.1f mm", pick_.value, pick_.depthMm);
+      if (ImGui::Button("Hide subtree (H)")) log(st_.hideSubtree(scene_, pick_.vesselIndex)), dirty_ = true;
+      ImGui::SameLine();
+      if (ImGui::Button("Isolate (I)")) log(st_.isolateSubtree(scene_, pick_.vesselIndex)), dirty_ = true;
+    } else {
+      ImGui::TextDisabled("click a vessel; Alt+click hides its subtree");
+    }
+    if (ImGui::Button("Show all (A)")) log(st_.showAll()), dirty_ = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Undo (Ctrl+Z)")) {
+      const std::string s = st_.undoVisibility();
+      if (!s.empty()) log(s), dirty_ = true;
+    }
+  }
+  if (ImGui::CollapsingHeader("Vessels")) {
+    ImGui::BeginChild("vessels", ImVec2(0, 220), true);
+    ImGuiListClipper clipper;
+    clipper.Begin(static_cast<int>(scene_.tree.vesselCount()));
+    while (clipper.Step())
+      for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+        const Vessel& v = scene_.tree.vessels()[static_cast<std::size_t>(i)];
+        ImGui::PushID(i);
+        bool on = st_.visibility.visible(i);
+        if (ImGui::Checkbox("##visible", &on)) log(st_.setVisible(scene_, i, on)), dirty_ = true;
+        ImGui::SameLine();
+        char label[96];
+        std::snprintf(label, sizeof label, "%*svessel %d (%u points)", 2 * std::min(scene_.tree.depth(i), 8), "", v.id, v.pointCount);
+        if (ImGui::Selectable(label, st_.selected == i)) {
+          select(i);
+          pick_ = {};
+          pick_.hit = true;
+          pick_.vesselIndex = i;
+          pick_.vesselId = v.id;
+          pick_.parentId = v.parentId;
+          pick_.depthInTree = scene_.tree.depth(i);
+          pick_.pointCount = static_cast<int>(v.pointCount);
+          pick_.value = NAN;
+          log("selected vessel " + std::to_string(v.id));
+        }
+        ImGui::PopID();
+      }
+    ImGui::EndChild();
+  }
+  if (ImGui::CollapsingHeader("Screenshot")) {
+    ImGui::Checkbox("with depth (.exr)", &screenshotDepth_);
+    ImGui::SameLine();
+    ImGui::Checkbox("with ids (.tif)", &screenshotIds_);
+    if (ImGui::Button("Screenshot (S)")) screenshotPending_ = true;
+  }
+  ImGui::Separator();
+  ImGui::Text("%.1f fps, %.1f ms per frame%s", fps_, lastFullMs_, reduced_ ? " (reduced)" : "");
+  ImGui::Text("project %.1f ms, cast %.1f ms, display %.2f ms", lastProjectMs_, lastCastMs_, lastDisplayMs_);
+  ImGui::Text("%llu rays, %d x %d px, %d threads", static_cast<unsigned long long>(lastRays_), frame_.width, frame_.height, pool_.threads());
+  ImGui::End();
+}
+
+int Viewer::run() {
+  openWindow();
+  requestLoad(options_.volume, options_.tubes);
+  while (!glfwWindowShouldClose(window_)) {
+    // Sleep in the event wait when nothing is going on; never longer than one frame otherwise.
+    if (!dirty_ && !loader_.busy() && !screenshotPending_ && !reduced_) glfwWaitEventsTimeout(0.1);
+    else glfwPollEvents();
+    glfwGetWindowSize(window_, &winW_, &winH_);
+    glfwGetFramebufferSize(window_, &fbW_, &fbH_);
+    if (winW_ <= 0 || winH_ <= 0) continue;  // minimised
+    pollLoad();
+    if (!dropped_.empty()) {
+      std::string volume, tubes;
+      for (const std::string& p : dropped_) (isTreeFile(p) ? tubes : volume) = p;
+      dropped_.clear();
+      if (volume.empty() && haveScene_) volume = volumeField_;  // a tree alone: keep the volume
+      std::snprintf(volumeField_, sizeof volumeField_, "%s", volume.c_str());
+      std::snprintf(tubesField_, sizeof tubesField_, "%s", tubes.c_str());
+      requestLoad(volume, tubes);
+    }
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    if (haveScene_) {
+      handleInput();
+      handleKeys();
+    }
+    panel();
+    if (haveScene_) {
+      // The image size follows the window (resizing re-renders at the new size).
+      const bool interacting = dragging_ && dragMoved_;
+      if (renderWidth() != frame_.width || renderHeight() != frame_.height) dirty_ = true;
+      if (!interacting && reduced_) dirty_ = true;  // refine when the view is still
+      if (dirty_) renderFrames(interacting);
+    }
+    drawImage();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glfwSwapBuffers(window_);
+    const double loopMs = msSince(lastLoop_);
+    lastLoop_ = Clock::now();
+    fps_ = fps_ == 0 ? 1000.0 / std::max(loopMs, 1e-3) : 0.9 * fps_ + 0.1 * 1000.0 / std::max(loopMs, 1e-3);
+  }
+  return exitStatus_;
+}
+
+}  // namespace
+
+int runViewer(const ViewerOptions& options) {
+  Viewer viewer(options);
+  return viewer.run();
+}
+
+}  // namespace tc

@@ -1,0 +1,26 @@
+#pragma once
+// The interactive window: GLFW + OpenGL 3.3 core, the CPU renderer's Frame shown through the
+// display shaders, a Dear ImGui panel on the right.
+#include <stdexcept>
+#include <string>
+
+namespace tc {
+
+struct ViewerOptions {
+  std::string volume, tubes, frame = "lps";  // empty volume: the built-in phantom
+  int width = 500, height = 500;             // the image area, in window pixels
+  std::string camera;                        // camera JSON (VTK's fields), optional
+  bool logEvents = false;                    // one line per completed user action on stdout
+  std::string screenshotDir = "out";         // where S writes screenshots
+  int threads = 0;
+};
+
+// Thrown when no window can be opened (no display): the caller renders headless instead.
+struct NoDisplayError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Runs until the window is closed; returns the exit status.
+int runViewer(const ViewerOptions& options);
+
+}  // namespace tc
