@@ -151,6 +151,8 @@ Command addRenderCommand(CLI::App& app) {
     std::printf("wrote %s (%dx%d, %s %s of %s, display %s)\n", o->output.c_str(), w, h, o->path.c_str(), o->mode.c_str(),
                 loaded.name.c_str(), backend.c_str());
     if (o->stats)
+      std::printf("window %.9g level %.9g (data units)\n", d.window * s.volume.valueScale, s.volume.toValue(d.level));
+    if (o->stats)
       std::printf("primitives %llu, pixel tests %llu (%llu hits), pixels covered %llu, rays cast %llu, samples %llu; project %.2f ms, cast %.2f ms, display %.2f ms; threads %d\n",
                   static_cast<unsigned long long>(stats.project.primitives), static_cast<unsigned long long>(stats.project.pixelTests), static_cast<unsigned long long>(stats.project.pixelHits),
                   static_cast<unsigned long long>(stats.project.covered), static_cast<unsigned long long>(stats.cast.raysCast),

@@ -29,3 +29,17 @@ target_compile_definitions(tubecast_tests PRIVATE
   TUBECAST_BINARY="$<TARGET_FILE:tubecast>")
 add_dependencies(tubecast_tests tubecast)
 gtest_discover_tests(tubecast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The window under Xvfb, driven by xdotool (needs the window build).
+if(TARGET tubecast_viewer)
+  find_program(XVFB_RUN xvfb-run REQUIRED)
+  add_executable(tubecast_viewer_tests viewer_test.cpp)
+  target_link_libraries(tubecast_viewer_tests PRIVATE PkgConfig::OIIO GTest::gtest_main tubecast_warnings)
+  target_compile_definitions(tubecast_viewer_tests PRIVATE
+    TUBECAST_SHARED_DATA="${TUBECAST_SHARED_DATA}"
+    TUBECAST_BINARY="$<TARGET_FILE:tubecast>")
+  add_dependencies(tubecast_viewer_tests tubecast)
+  add_test(NAME Viewer.DrivenByXdotool
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tubecast_viewer_tests>)
+  set_tests_properties(Viewer.DrivenByXdotool PROPERTIES TIMEOUT 300)
+endif()

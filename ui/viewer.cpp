@@ -65,6 +65,7 @@ class Viewer {
   void renderFrames(bool interacting);
   void drawImage();
   void takeScreenshot();
+  void saveRegion(int width, int height, const std::string& path);
   void cameraChanged() {
     st_.camera.clipTo(sceneBounds(scene_));
     dirty_ = true;
@@ -111,12 +112,17 @@ class Viewer {
   int exitStatus_ = 0;
   char volumeField_[2048] = {}, tubesField_[2048] = {};
   bool focusFileField_ = false;
-  bool screenshotPending_ = false, screenshotDepth_ = false, screenshotIds_ = false;
+  bool screenshotPending_ = false, windowShotPending_ = false, screenshotDepth_ = false, screenshotIds_ = false;
   int screenshotCount_ = 0;
   bool dragging_ = false, dragMoved_ = false;
   double pressX_ = 0, pressY_ = 0;
   int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;
   std::vector<std::string> dropped_;
+  struct KeyPress {
+    int key, mods;
+  };
+  std::vector<KeyPress> keys_;
+  int releaseMods_ = 0;
 };
 
 void Viewer::openWindow() {
@@ -140,6 +146,16 @@ void Viewer::openWindow() {
   glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
     auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
     for (int i = 0; i < count; ++i) self->dropped_.emplace_back(paths[i]);
+  });
+  // Keys and the left button are also queued with the modifiers GLFW reports for each event:
+  // a fast Alt+click or Ctrl+Z can press and release everything within one frame, after which
+  // ImGui's own modifier state no longer shows it. ImGui chains to these callbacks.
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+    if (action == GLFW_PRESS) static_cast<Viewer*>(glfwGetWindowUserPointer(w))->keys_.push_back({key, mods});
+  });
+  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
+    auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+    if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_RELEASE) self->releaseMods_ = mods;
   });
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -284,7 +300,7 @@ void Viewer::handleInput() {
       if (frameAt(mx, my, f, x, y)) {
         const auto t0 = Clock::now();
         pick_ = pickAt(*f, scene_, x, y);
-        if (pick_.hit && io.KeyAlt) {
+        if (pick_.hit && (io.KeyAlt || (releaseMods_ & GLFW_MOD_ALT))) {
           log(st_.hideSubtree(scene_, pick_.vesselIndex));
           pick_ = {};
           select(-1);
@@ -312,62 +328,71 @@ void Viewer::handleInput() {
 
 void Viewer::handleKeys() {
   ImGuiIO& io = ImGui::GetIO();
-  if (io.WantCaptureKeyboard) return;
-  const auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
-  if (io.KeyCtrl && pressed(GLFW_KEY_Z)) {
-    const std::string s = st_.undoVisibility();
-    if (!s.empty()) {
-      log(s);
-      dirty_ = true;
+  std::vector<KeyPress> keys;
+  keys.swap(keys_);
+  if (io.WantCaptureKeyboard) return;  // typing into a field
+  for (const KeyPress& k : keys) {
+    const bool ctrl = k.mods & GLFW_MOD_CONTROL;
+    if (ctrl && k.key == GLFW_KEY_Z) {
+      const std::string s = st_.undoVisibility();
+      if (!s.empty()) {
+        log(s);
+        dirty_ = true;
+      }
+      continue;
     }
-    return;
-  }
-  if (io.KeyCtrl && pressed(GLFW_KEY_O)) {
-    focusFileField_ = true;
-    return;
-  }
-  if (io.KeyCtrl) return;
-  if (pressed(GLFW_KEY_R)) {
-    st_.camera = st_.home;
-    cameraChanged();
-    log("reset view");
-  }
-  if (pressed(GLFW_KEY_H) && st_.selected >= 0) {
-    log(st_.hideSubtree(scene_, st_.selected));
-    dirty_ = true;
-  }
-  if (pressed(GLFW_KEY_I) && st_.selected >= 0) {
-    log(st_.isolateSubtree(scene_, st_.selected));
-    dirty_ = true;
-  }
-  if (pressed(GLFW_KEY_A)) {
-    log(st_.showAll());
-    dirty_ = true;
-  }
-  if (pressed(GLFW_KEY_S)) screenshotPending_ = true;
-  if (pressed(GLFW_KEY_D)) {
-    st_.display.depthCue = !st_.display.depthCue;
-    dirty_ = true;
-  }
-  if (pressed(GLFW_KEY_P)) {
-    st_.camera.parallel = !st_.camera.parallel;
-    st_.camera.parallelScale = st_.camera.distance() * std::tan(0.5 * st_.camera.viewAngleDeg * M_PI / 180.0);
-    cameraChanged();
-  }
-  if (pressed(GLFW_KEY_RIGHT_BRACKET) || pressed(GLFW_KEY_LEFT_BRACKET)) {
-    const double step = pressed(GLFW_KEY_RIGHT_BRACKET) ? 0.25 : -0.25;
-    st_.settings.margin = std::clamp(st_.settings.margin + step, 1.0, 3.0);
-    dirty_ = true;
-    char line[64];
-    std::snprintf(line, sizeof line, "margin %.2f", st_.settings.margin);
-    log(line);
-  }
-  if (pressed(GLFW_KEY_1)) st_.mode = ViewMode::Selective, dirty_ = true;
-  if (pressed(GLFW_KEY_2)) st_.mode = ViewMode::Block, dirty_ = true;
-  if (pressed(GLFW_KEY_3)) st_.mode = ViewMode::SideBySide, dirty_ = true;
-  if (pressed(GLFW_KEY_ESCAPE) && st_.selected >= 0) {
-    select(-1);
-    pick_ = {};
+    if (ctrl && k.key == GLFW_KEY_O) {
+      focusFileField_ = true;
+      continue;
+    }
+    if (ctrl || (k.mods & GLFW_MOD_ALT)) continue;
+    switch (k.key) {
+      case GLFW_KEY_R:
+        st_.camera = st_.home;
+        cameraChanged();
+        log("reset view");
+        break;
+      case GLFW_KEY_H:
+        if (st_.selected >= 0) log(st_.hideSubtree(scene_, st_.selected)), dirty_ = true;
+        break;
+      case GLFW_KEY_I:
+        if (st_.selected >= 0) log(st_.isolateSubtree(scene_, st_.selected)), dirty_ = true;
+        break;
+      case GLFW_KEY_A:
+        log(st_.showAll());
+        dirty_ = true;
+        break;
+      case GLFW_KEY_S:
+        if (k.mods & GLFW_MOD_SHIFT) windowShotPending_ = true;  // the whole window, panel included
+        else screenshotPending_ = true;
+        break;
+      case GLFW_KEY_D:
+        st_.display.depthCue = !st_.display.depthCue;
+        dirty_ = true;
+        break;
+      case GLFW_KEY_P:
+        st_.camera.parallel = !st_.camera.parallel;
+        st_.camera.parallelScale = st_.camera.distance() * std::tan(0.5 * st_.camera.viewAngleDeg * M_PI / 180.0);
+        cameraChanged();
+        break;
+      case GLFW_KEY_RIGHT_BRACKET:
+      case GLFW_KEY_LEFT_BRACKET: {
+        st_.settings.margin = std::clamp(st_.settings.margin + (k.key == GLFW_KEY_RIGHT_BRACKET ? 0.25 : -0.25), 1.0, 3.0);
+        dirty_ = true;
+        char line[64];
+        std::snprintf(line, sizeof line, "margin %.2f", st_.settings.margin);
+        log(line);
+        break;
+      }
+      case GLFW_KEY_1: st_.mode = ViewMode::Selective, dirty_ = true; break;
+      case GLFW_KEY_2: st_.mode = ViewMode::Block, dirty_ = true; break;
+      case GLFW_KEY_3: st_.mode = ViewMode::SideBySide, dirty_ = true; break;
+      case GLFW_KEY_ESCAPE:
+        select(-1);
+        pick_ = {};
+        break;
+      default: break;
+    }
   }
 }
 
@@ -433,24 +458,28 @@ void Viewer::drawImage() {
   if (screenshotPending_ && !reduced_) takeScreenshot();
 }
 
+void Viewer::saveRegion(int width, int height, const std::string& path) {
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4), rgb(static_cast<std::size_t>(width) * height * 3);
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int c = 0; c < 3; ++c)
+        rgb[(static_cast<std::size_t>(y) * width + x) * 3 + c] = rgba[(static_cast<std::size_t>(height - 1 - y) * width + x) * 4 + c];
+  writeImage(path, width, height, 3, OIIO::TypeDesc::UINT8, rgb.data());
+  std::printf("screenshot %s\n", path.c_str());
+  std::fflush(stdout);
+}
+
 void Viewer::takeScreenshot() {
   screenshotPending_ = false;
   const int areaFb = static_cast<int>(std::lround(areaWidth() * static_cast<float>(fbW_) / std::max(1, winW_)));
-  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(areaFb) * fbH_ * 4), rgb(static_cast<std::size_t>(areaFb) * fbH_ * 3);
-  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl_.ReadPixels(0, 0, areaFb, fbH_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  for (int y = 0; y < fbH_; ++y)
-    for (int x = 0; x < areaFb; ++x)
-      for (int c = 0; c < 3; ++c)
-        rgb[(static_cast<std::size_t>(y) * areaFb + x) * 3 + c] = rgba[(static_cast<std::size_t>(fbH_ - 1 - y) * areaFb + x) * 4 + c];
   try {
     std::filesystem::create_directories(options_.screenshotDir);
     const std::string base = options_.screenshotDir + "/tubecast-" + std::to_string(++screenshotCount_);
-    writeImage(base + ".png", areaFb, fbH_, 3, OIIO::TypeDesc::UINT8, rgb.data());
     if (screenshotDepth_) writeImage(base + "-depth.exr", frame_.width, frame_.height, 1, OIIO::TypeDesc::FLOAT, frame_.depthMm.data());
     if (screenshotIds_) writeImage(base + "-ids.tif", frame_.width, frame_.height, 1, OIIO::TypeDesc::INT32, frame_.vesselId.data());
-    std::printf("screenshot %s\n", (base + ".png").c_str());
-    std::fflush(stdout);
+    saveRegion(areaFb, fbH_, base + ".png");
   } catch (const std::exception& e) {
     error_ = e.what();
   }
@@ -665,6 +694,15 @@ int Viewer::run() {
     drawImage();
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (windowShotPending_ && !reduced_) {
+      windowShotPending_ = false;
+      try {
+        std::filesystem::create_directories(options_.screenshotDir);
+        saveRegion(fbW_, fbH_, options_.screenshotDir + "/tubecast-window-" + std::to_string(++screenshotCount_) + ".png");
+      } catch (const std::exception& e) {
+        error_ = e.what();
+      }
+    }
     glfwSwapBuffers(window_);
     const double loopMs = msSince(lastLoop_);
     lastLoop_ = Clock::now();

@@ -1,0 +1,245 @@
+// The window, driven by xdotool under Xvfb (ctest runs this binary through xvfb-run): the
+// first frame equals `tubecast render` with the same camera; a click picks the vessel the
+// headless id buffer names; Alt+click hides its subtree exactly as `render --hide` does; a drag
+// turns the view; the margin key changes the image; a bad file shows an error and the scene
+// stays.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include "run_tubecast.h"
+#include "test_paths.h"
+
+namespace tc {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runTubecast;
+
+struct Image {
+  int w = 0, h = 0, channels = 0;
+  std::vector<std::uint8_t> rgb;
+  std::vector<std::int32_t> ids;
+};
+
+Image readPng(const fs::path& p) {
+  Image im;
+  auto in = OIIO::ImageInput::open(p.string());
+  if (!in) return im;
+  im.w = in->spec().width;
+  im.h = in->spec().height;
+  im.channels = 3;
+  im.rgb.resize(static_cast<std::size_t>(im.w) * im.h * 3);
+  in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, im.rgb.data());
+  return im;
+}
+
+Image readIds(const fs::path& p) {
+  Image im;
+  auto in = OIIO::ImageInput::open(p.string());
+  if (!in) return im;
+  im.w = in->spec().width;
+  im.h = in->spec().height;
+  im.ids.resize(static_cast<std::size_t>(im.w) * im.h);
+  in->read_image(0, 0, 0, 1, OIIO::TypeDesc::INT32, im.ids.data());
+  return im;
+}
+
+int maxDiff(const Image& a, const Image& b) {
+  if (a.rgb.size() != b.rgb.size() || a.rgb.empty()) return 999;
+  int worst = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) worst = std::max(worst, std::abs(int(a.rgb[i]) - int(b.rgb[i])));
+  return worst;
+}
+
+std::size_t pixelsDiffering(const Image& a, const Image& b, int tolerance) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 2 < a.rgb.size() && i + 2 < b.rgb.size(); i += 3)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])) > tolerance) {
+        ++n;
+        break;
+      }
+  return n;
+}
+
+std::string sh(const std::string& cmd) {
+  std::string out;
+  std::FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return out;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  pclose(p);
+  return out;
+}
+
+// The viewer as a child process, its stdout in a file we poll.
+class Window {
+ public:
+  Window(const std::string& args, const fs::path& dir) : log_(dir / "events.log") {
+    const std::string cmd = std::string("exec ") + TUBECAST_BINARY + " " + args + " > '" + log_.string() + "' 2>&1";
+    pid_ = fork();
+    if (pid_ == 0) {
+      execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  ~Window() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  std::string log() const {
+    std::ifstream in(log_);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+  // Waits until the log holds `text` (after `from` bytes); returns its line.
+  std::string waitFor(const std::string& text, std::size_t& from, double seconds = 20) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      const std::string s = log();
+      const auto at = s.find(text, from);
+      if (at != std::string::npos) {
+        const auto eol = s.find('\n', at);
+        const auto bol = s.rfind('\n', at);
+        from = eol == std::string::npos ? s.size() : eol + 1;
+        return s.substr(bol == std::string::npos ? 0 : bol + 1, (eol == std::string::npos ? s.size() : eol) - (bol == std::string::npos ? 0 : bol + 1));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return {};
+  }
+  std::string id() {
+    for (int i = 0; i < 100; ++i) {
+      const std::string out = sh("xdotool search --name '^tubecast' | head -1");
+      if (!out.empty() && std::isdigit(static_cast<unsigned char>(out[0]))) return out.substr(0, out.find('\n'));
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return {};
+  }
+
+ private:
+  fs::path log_;
+  pid_t pid_ = -1;
+};
+
+TEST(Viewer, DrivenByXdotool) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run through xvfb-run)";
+  const fs::path dir = test::scratchDir("viewer");
+  // Headless reference: the default phantom view, its ids and camera.
+  auto r = runTubecast("render --size 400x400 -o " + (dir / "ref.png").string() + " --ids-out " + (dir / "ids.tif").string() +
+                       " --camera-out " + (dir / "cam.json").string() + " --stats");
+  ASSERT_EQ(r.status, 0) << r.output;
+  // The window keeps the window/level it fitted to its first frame: the same as this render's.
+  const auto wl = r.output.find("window ");
+  ASSERT_NE(wl, std::string::npos) << r.output;
+  double window = 0, level = 0;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + wl, "window %lf level %lf", &window, &level), 2) << r.output;
+  const std::string windowLevel = " --window " + std::to_string(window) + " --level " + std::to_string(level);
+  const Image ids = readIds(dir / "ids.tif");
+  ASSERT_EQ(ids.w, 400);
+  // A pixel deep inside one vessel: its 7x7 neighbourhood has one id.
+  int px = -1, py = -1, vessel = -1, best = 0;
+  std::map<int, int> count;
+  for (int id : ids.ids) ++count[id];
+  for (int y = 3; y < 397; ++y)
+    for (int x = 3; x < 397; ++x) {
+      const int id = ids.ids[static_cast<std::size_t>(y) * 400 + x];
+      if (id < 0 || count[id] <= best) continue;
+      bool uniform = true;
+      for (int dy = -3; dy <= 3 && uniform; ++dy)
+        for (int dx = -3; dx <= 3 && uniform; ++dx) uniform = ids.ids[static_cast<std::size_t>(y + dy) * 400 + x + dx] == id;
+      if (uniform) {
+        px = x, py = y, vessel = id, best = count[id];
+      }
+    }
+  ASSERT_GE(vessel, 0) << "no vessel pixel found";
+
+  Window w("--size 400x400 --camera " + (dir / "cam.json").string() + " --log-events --screenshots " + (dir / "shots").string(), dir);
+  std::size_t at = 0;
+  ASSERT_FALSE(w.waitFor("loaded built-in phantom", at).empty()) << w.log();
+  const std::string win = w.id();
+  ASSERT_FALSE(win.empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto screenshot = [&]() {
+    sh("xdotool key --window " + win + " s");
+    const std::string line = w.waitFor("screenshot ", at);
+    return line.empty() ? Image{} : readPng(line.substr(line.find(' ') + 1));
+  };
+
+  // The first frame equals the headless render of the same camera within one grey level.
+  const Image first = screenshot();
+  ASSERT_EQ(first.w, 400) << w.log();
+  EXPECT_LE(maxDiff(first, readPng(dir / "ref.png")), 1);
+
+  // A click picks the vessel that the id buffer names.
+  sh("xdotool mousemove --window " + win + " " + std::to_string(px) + " " + std::to_string(py) + " click 1");
+  const std::string picked = w.waitFor("picked vessel", at);
+  EXPECT_EQ(picked.rfind("picked vessel " + std::to_string(vessel) + " point ", 0), 0u) << picked << "\n" << w.log();
+
+  // Alt+click hides the subtree: the window shows what `render --hide` shows.
+  sh("xdotool mousemove --window " + win + " " + std::to_string(px) + " " + std::to_string(py) +
+     " keydown alt sleep 0.1 click 1 sleep 0.1 keyup alt");
+  const std::string hid = w.waitFor("hid subtree", at);
+  EXPECT_EQ(hid.rfind("hid subtree " + std::to_string(vessel) + " (", 0), 0u) << hid << "\n" << w.log();
+  r = runTubecast("render --size 400x400 --camera " + (dir / "cam.json").string() + " --hide " + std::to_string(vessel) + windowLevel + " -o " +
+                  (dir / "hidden.png").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Image hidden = screenshot();
+  EXPECT_LE(maxDiff(hidden, readPng(dir / "hidden.png")), 1);
+  EXPECT_GT(pixelsDiffering(hidden, first, 2), 20u);
+
+  // Undo brings it back.
+  // (xdotool --window sends synthetic events: press the modifier as its own key.)
+  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " z keyup --window " + win + " ctrl");
+  EXPECT_FALSE(w.waitFor("undo", at).empty());
+  EXPECT_LE(maxDiff(screenshot(), first), 1);
+
+  // A drag turns the view.
+  // (a real drag spans frames: pause between its steps)
+  sh("xdotool mousemove --window " + win + " 200 200 mousedown 1 sleep 0.1 mousemove --window " + win + " 215 205 sleep 0.1 mousemove --window " +
+     win + " 230 210 sleep 0.1 mousemove --window " + win + " 260 220 sleep 0.1 mouseup 1");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Image turned = screenshot();
+  EXPECT_GT(pixelsDiffering(turned, first, 2), 500u);
+
+  // The margin key widens the tubes.
+  sh("xdotool key --window " + win + " bracketright");
+  EXPECT_FALSE(w.waitFor("margin 1.25", at).empty()) << w.log();
+  const Image wider = screenshot();
+  EXPECT_GT(pixelsDiffering(wider, turned, 2), 100u);
+
+  // A bad file: the error is logged and shown, and the scene stays.
+  {
+    std::ofstream(dir / "bad.mha") << "ObjectType = Image\nNDims = 3\nDimSize = 10 10\n";
+  }
+  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " o keyup --window " + win + " ctrl");
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  sh("xdotool type --window " + win + " '" + (dir / "bad.mha").string() + "'");
+  sh("xdotool key --window " + win + " Return");
+  const std::string failed = w.waitFor("load failed", at);
+  EXPECT_NE(failed.find("bad.mha"), std::string::npos) << w.log();
+  sh("xdotool mousemove --window " + win + " 3 3 click 1");  // clicking the background gives the keyboard back
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Image after = screenshot();
+  EXPECT_LE(maxDiff(after, wider), 1) << "the scene stays";
+  if (!HasFailure()) fs::remove_all(dir);
+  else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
+}
+
+}  // namespace
+}  // namespace tc
