@@ -123,6 +123,7 @@ class Viewer {
   };
   std::vector<KeyPress> keys_;
   int releaseMods_ = 0;
+  std::vector<double> fullFrameMs_;  // render time of every full-resolution frame, for the exit summary
 };
 
 void Viewer::openWindow() {
@@ -341,6 +342,10 @@ void Viewer::handleKeys() {
       }
       continue;
     }
+    if (ctrl && k.key == GLFW_KEY_Q) {
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      continue;
+    }
     if (ctrl && k.key == GLFW_KEY_O) {
       focusFileField_ = true;
       continue;
@@ -421,6 +426,7 @@ void Viewer::renderFrames(bool interacting) {
     }
   }
   const double ms = msSince(t0);
+  if (wanted == 1.0) fullFrameMs_.push_back(ms);
   if (wanted == 1.0) lastFullMs_ = ms;
   else lastFullMs_ = std::max(lastFullMs_ * 0.9, ms / (wanted * wanted));
   lastProjectMs_ = a.project.projectMs + b.project.projectMs;
@@ -707,6 +713,14 @@ int Viewer::run() {
     const double loopMs = msSince(lastLoop_);
     lastLoop_ = Clock::now();
     fps_ = fps_ == 0 ? 1000.0 / std::max(loopMs, 1e-3) : 0.9 * fps_ + 0.1 * 1000.0 / std::max(loopMs, 1e-3);
+  }
+  if (!fullFrameMs_.empty()) {
+    std::vector<double> v = fullFrameMs_;
+    std::sort(v.begin(), v.end());
+    char line[160];
+    std::snprintf(line, sizeof line, "rendered %zu full frames of %dx%d: median %.2f ms, p90 %.2f ms", v.size(), frame_.width, frame_.height,
+                  v[v.size() / 2], v[v.size() * 9 / 10]);
+    log(line);
   }
   return exitStatus_;
 }
