@@ -42,7 +42,8 @@ std::vector<std::uint8_t> displayFrame(const Frame& f, const DisplayOptions& o) 
   for (std::size_t i = 0; i < f.value.size(); ++i) {
     float c[3] = {0.0f, 0.0f, 0.0f};
     displayPixel(f.value[i], f.depthMm[i], f.vesselId[i], o, c);
-    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(c[k], 0.0f, 1.0f)));
+    // Round half up by hand (the same as std::lround on [0, 255], without a libm call per channel).
+    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = static_cast<std::uint8_t>(255.0f * std::clamp(c[k], 0.0f, 1.0f) + 0.5f);
   }
   return rgb;
 }

@@ -76,7 +76,8 @@ bool segmentMeetsSquare(double au, double av, double bu, double bv, int x, int y
 
 // The centreline point nearest axial fraction f of the cone (a simplified cone spans several).
 inline std::int32_t pointAt(const ScreenPrimitive& p, double f) {
-  return p.point0 + static_cast<std::int32_t>(std::lround(std::clamp(f, 0.0, 1.0) * (p.point1 - p.point0)));
+  // (round half up by hand: std::lround is a libm call in the hottest loop)
+  return p.point0 + static_cast<std::int32_t>(std::clamp(f, 0.0, 1.0) * (p.point1 - p.point0) + 0.5);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ bool VolumeSampler::clipToBox(const IndexRay& r, const glm::dvec3& lo, const glm
       if (r.origin[a] < lo[a] || r.origin[a] > hi[a]) return false;
       continue;
     }
-    const double inv = 1.0 / r.direction[a];
+    const double inv = 1.0 / r.direction[a];  // one division per axis
     double ta = (lo[a] - r.origin[a]) * inv, tb = (hi[a] - r.origin[a]) * inv;
     if (ta > tb) std::swap(ta, tb);
     t0 = std::max(t0, ta);

@@ -43,3 +43,8 @@ if(TARGET tubecast_viewer)
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tubecast_viewer_tests>)
   set_tests_properties(Viewer.DrivenByXdotool PROPERTIES TIMEOUT 300)
 endif()
+
+# Kernel microbenchmarks (built with the tests so they keep compiling; not run by ctest).
+find_package(benchmark REQUIRED)
+add_executable(tubecast_kernels benchmarks/kernels_benchmark.cpp)
+target_link_libraries(tubecast_kernels PRIVATE tubecast_renderer tubecast_model benchmark::benchmark tubecast_warnings)

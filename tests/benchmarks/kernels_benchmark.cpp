@@ -1,0 +1,111 @@
+// Kernel microbenchmarks (Google Benchmark) to guide optimisation: one trilinear sample, one
+// ray's MIP, the exact ray / round-cone test, one pixel test of a projected primitive, one
+// projection tile, one whole selective frame. Run: build/tests/tubecast_kernels
+#include <random>
+
+#include <benchmark/benchmark.h>
+
+#include "../render_fixtures.h"
+#include "renderer/footprint.h"
+#include "renderer/frame_renderer.h"
+#include "renderer/selective_mip.h"
+#include "renderer/volume_sampler.h"
+
+namespace tc {
+namespace {
+
+const Scene& phantom() { return test::smallPhantom(); }
+
+void BM_TrilinearSample(benchmark::State& state) {
+  const VolumeSampler s(phantom().volume);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 60.0);
+  std::vector<glm::dvec3> points(4096);
+  for (auto& p : points) p = {u(rng), u(rng), u(rng) * 0.5};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(s.sample(points[i++ & 4095]));
+  }
+}
+BENCHMARK(BM_TrilinearSample);
+
+void BM_RayMip100Samples(benchmark::State& state) {
+  const VolumeSampler s(phantom().volume);
+  const IndexRay r{{2.0, 3.0, 4.0}, glm::normalize(glm::dvec3(1.0, 0.7, 0.3)) / 0.8};
+  for (auto _ : state) {
+    MipSample m;
+    mipAlong(s, r, 0.0, 100 * 0.4 * 0.5 + 0.1, 0.4 * 0.5, -1e9, 1e9, true, m);
+    benchmark::DoNotOptimize(m.value);
+  }
+  state.SetItemsProcessed(state.iterations() * 100);
+}
+BENCHMARK(BM_RayMip100Samples);
+
+void BM_RoundConeHit(benchmark::State& state) {
+  const RoundCone c = RoundCone::make({0, 0, 0}, 2.0, {0.5, 0.1, 0}, 2.1);
+  const glm::dvec3 eye(3, -300, 1);
+  const auto prepared = c.prepare(eye);
+  std::vector<glm::dvec3> dirs(256);
+  for (int i = 0; i < 256; ++i) dirs[i] = glm::normalize(glm::dvec3(0.25 + 0.01 * (i % 16), 1, 0.01 * (i / 16)) - glm::dvec3(0.0)) ;
+  for (auto& d : dirs) d = glm::normalize(glm::dvec3(-eye.x, -eye.y, -eye.z) + glm::dvec3(d.x - 0.3, 0, d.z - 0.05) * 30.0);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    double t0, t1;
+    benchmark::DoNotOptimize(c.intersect(prepared, dirs[i++ & 255], t0, t1));
+  }
+}
+BENCHMARK(BM_RoundConeHit);
+
+void BM_SelectiveFramePhantom(benchmark::State& state) {
+  const Scene& s = phantom();
+  TilePool pool(static_cast<int>(state.range(0)));
+  FrameRenderer r(pool);
+  Frame f;
+  const Camera c = Camera::fitted(s.tree.bounds(true), 30, 20, 1.0, 20, 500, 500);
+  ViewSettings v;
+  RenderStats st{};
+  for (auto _ : state) {
+    st = r.render(s, {}, c, v, f);
+    benchmark::DoNotOptimize(f.value.data());
+  }
+  state.counters["project_ms"] = st.project.projectMs;
+  state.counters["cast_ms"] = st.cast.castMs;
+  state.counters["tests"] = static_cast<double>(st.project.pixelTests);
+  state.counters["hits"] = static_cast<double>(st.project.pixelHits);
+  state.counters["samples"] = static_cast<double>(st.cast.samples);
+}
+BENCHMARK(BM_SelectiveFramePhantom)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_ProjectionOnly(benchmark::State& state) {
+  const Scene& s = phantom();
+  TilePool pool(1);
+  TubeProjector p;
+  Footprint fp;
+  const Camera c = Camera::fitted(s.tree.bounds(true), 30, 20, 1.0, 20, 500, 500);
+  FootprintOptions o;
+  o.simplifyTolerance = static_cast<double>(state.range(0)) / 1000.0;
+  ProjectStats st{};
+  for (auto _ : state) st = p.project(s.tree, {}, c, o, pool, fp);
+  state.counters["tests"] = static_cast<double>(st.pixelTests);
+  state.counters["ns_per_test"] = benchmark::Counter(static_cast<double>(st.pixelTests), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_ProjectionOnly)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_CastOnly(benchmark::State& state) {
+  const Scene& s = phantom();
+  TilePool pool(1);
+  TubeProjector p;
+  Footprint fp;
+  const Camera c = Camera::fitted(s.tree.bounds(true), 30, 20, 1.0, 20, 500, 500);
+  p.project(s.tree, {}, c, {}, pool, fp);
+  Frame f;
+  CastStats st{};
+  for (auto _ : state) st = castSelectiveMip(s.volume, s.tree, fp, c, {}, pool, f);
+  state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(st.samples), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CastOnly)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace tc
+
+BENCHMARK_MAIN();
