@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_plots.h"
+#include "bench_scaling.h"
 #include "bench_scenes.h"
 #include "commands.h"
 #include "model/input_error.h"
@@ -214,7 +216,7 @@ Command addBenchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Speed against error: full turns of each scene, against the brute-force reference");
   struct Options {
     std::string scenes = "aorta,brava,brain", sizes = "250,500,1000,2000", steps = "0.25,0.5,1,2", margins = "1,2,2.5",
-                threads = "1,2", json, csv, volume, tubes, frame = "lps", data = TUBECAST_SHARED_DATA;
+                threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame = "lps", data = TUBECAST_SHARED_DATA;
     int frames = 36;
     bool quick = false;
   };
@@ -231,6 +233,8 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--frames", o->frames, "Frames per full turn")->check(CLI::Range(1, 3600))->capture_default_str();
   cmd->add_option("--json", o->json, "Write results as JSON");
   cmd->add_option("--csv", o->csv, "Write results as CSV");
+  cmd->add_option("--plot", o->plot, "Write PNG plots (gnuplot) into this folder");
+  cmd->add_option("--scaling", o->scaling, "Scene for the point and voxel scaling runs (none: skip)")->capture_default_str();
   cmd->add_option("--data", o->data, "Folder of the shared data (for the aorta and BraVa scenes)")->capture_default_str();
   cmd->add_flag("--quick", o->quick, "A small subset in under a minute: phantom and aorta, 250 px, 6 frames");
   return [o] {
@@ -241,6 +245,7 @@ Command addBenchCommand(CLI::App& app) {
       o->margins = "1,2";
       o->threads = std::to_string(defaultThreadCount());
       o->frames = 6;
+      o->scaling = "none";
     }
     const auto sizes = parseList(o->sizes, "--sizes"), steps = parseList(o->steps, "--steps"), margins = parseList(o->margins, "--margins"),
                threads = parseList(o->threads, "--threads");
@@ -283,8 +288,22 @@ Command addBenchCommand(CLI::App& app) {
     };
     for (const std::string& name : names) runScene(makeBenchScene(name, o->data));
     if (!o->volume.empty()) runScene(loadBenchScene(o->volume, o->tubes, o->frame));
+    nlohmann::ordered_json scaling = nlohmann::ordered_json::array();
+    if (o->scaling != "none") {
+      const auto rows = runScaling(makeBenchScene(o->scaling, o->data), std::max(1, o->frames / 3), defaultSize, defaultThreads);
+      std::printf("\nscaling (%s, %d px, step 0.5, margin 1): kind, factor, mode, points, voxels, median_ms, project_ms, cast_ms, covered_px, samples\n",
+                  o->scaling.c_str(), defaultSize);
+      for (const ScalingRow& r : rows)
+        std::printf("%-6s x%-5g %-13s %8llu %11llu %9.2f %9.2f %9.2f %9.0f %11.0f\n", r.kind.c_str(), r.factor, r.mode.c_str(),
+                    static_cast<unsigned long long>(r.points), static_cast<unsigned long long>(r.voxels), r.medianMs, r.projectMs,
+                    r.castMs, r.coveredPx, r.samples);
+      scaling = scalingJson(rows);
+    }
 
-    const nlohmann::ordered_json top = {{"machine", machineDescription()}, {"commit", sourceCommit()}, {"results", results}};
+    const nlohmann::ordered_json top = {
+        {"machine", machineDescription()}, {"commit", sourceCommit()}, {"results", results}, {"scaling", scaling}};
+    if (!o->plot.empty())
+      for (const std::string& f : writePlots(results, scaling, o->plot)) std::printf("wrote %s\n", f.c_str());
     if (!o->json.empty()) {
       std::ofstream out(o->json);
       if (!out) throw InputError(o->json + ": cannot write");
