@@ -150,6 +150,7 @@ Result runConfig(const BenchScene& scene, const Config& c, int frames, const Ref
   std::vector<double> total, project, cast, display;
   double covered = 0, rays = 0, samples = 0;
   DisplayOptions d;
+  renderer.render(scene.scene, {}, turnCamera(scene.scene, 0, frames, c.size), view, frame);  // warm-up: buffers, caches
   for (int k = 0; k < frames; ++k) {
     const Camera camera = turnCamera(scene.scene, k, frames, c.size);
     const auto t0 = std::chrono::steady_clock::now();
@@ -290,7 +291,7 @@ Command addBenchCommand(CLI::App& app) {
     if (!o->volume.empty()) runScene(loadBenchScene(o->volume, o->tubes, o->frame));
     nlohmann::ordered_json scaling = nlohmann::ordered_json::array();
     if (o->scaling != "none") {
-      const auto rows = runScaling(makeBenchScene(o->scaling, o->data), std::max(1, o->frames / 3), defaultSize, defaultThreads);
+      const auto rows = runScaling(makeBenchScene(o->scaling, o->data), std::max(6, o->frames / 2), defaultSize, defaultThreads);
       std::printf("\nscaling (%s, %d px, step 0.5, margin 1): kind, factor, mode, points, voxels, median_ms, project_ms, cast_ms, covered_px, samples\n",
                   o->scaling.c_str(), defaultSize);
       for (const ScalingRow& r : rows)
