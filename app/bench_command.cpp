@@ -93,7 +93,7 @@ std::vector<Config> configurations(const std::vector<double>& sizes, const std::
 }
 
 Camera turnCamera(const Scene& s, int frame, int frames, int size) {
-  return Camera::fitted(fitBounds(s), 360.0 * frame / frames, 20.0, 1.0, 20.0, size, size);
+  return defaultCamera(s, 360.0 * frame / frames, 20.0, 1.0, 20.0, size, size);
 }
 
 ViewSettings viewFor(const Config& c) {

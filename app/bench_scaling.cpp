@@ -49,9 +49,9 @@ ScalingRow measure(const Scene& s, const std::string& mode, int frames, int size
   Frame f;
   std::vector<double> total, project, cast;
   double covered = 0, samples = 0;
-  r.render(s, {}, Camera::fitted(fitBounds(s), 0, 20.0, 1.0, 20.0, size, size), v, f);  // warm-up: buffers, caches
+  r.render(s, {}, defaultCamera(s, 0, 20.0, 1.0, 20.0, size, size), v, f);  // warm-up: buffers, caches
   for (int k = 0; k < frames; ++k) {
-    const Camera c = Camera::fitted(fitBounds(s), 360.0 * k / frames, 20.0, 1.0, 20.0, size, size);
+    const Camera c = defaultCamera(s, 360.0 * k / frames, 20.0, 1.0, 20.0, size, size);
     const auto t0 = std::chrono::steady_clock::now();
     const RenderStats st = r.render(s, {}, c, v, f);
     total.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

@@ -81,7 +81,7 @@ Command addRenderCommand(CLI::App& app) {
       throw InputError("--path selective needs a vessel tree (--tubes TREE); use --path block for the volume alone");
 
     // Camera: fitted to the tree's bounding sphere (or the volume's), or read from JSON.
-    Camera camera = Camera::fitted(fitBounds(s), o->azimuth, o->elevation, o->zoom, o->fov, w, h, o->parallel);
+    Camera camera = defaultCamera(s, o->azimuth, o->elevation, o->zoom, o->fov, w, h, o->parallel);
     if (!o->cameraIn.empty()) {
       bool hasClip = false;
       camera = readCamera(o->cameraIn, camera, &hasClip);

@@ -45,7 +45,7 @@ int renderHeadless(const ViewArgs& a, const std::string& why) {
   std::sscanf(a.size.c_str(), "%dx%d", &w, &h);
   w = std::clamp(w, 1, 16384);
   h = std::clamp(h, 1, 16384);
-  const Camera camera = Camera::fitted(fitBounds(s), 0, 0, 1.0, 20.0, w, h);
+  const Camera camera = defaultCamera(s, 0, 0, 1.0, 20.0, w, h);
   FrameRenderer renderer(sharedPool(a.threads));
   ViewSettings view;
   view.path = s.tree.empty() ? RenderPath::Block : RenderPath::Selective;

@@ -33,6 +33,13 @@ Bounds sceneBounds(const Scene& s) {
   return b;
 }
 
+Camera defaultCamera(const Scene& s, double azimuthDeg, double elevationDeg, double zoom, double viewAngleDeg, int width, int height,
+                     bool parallel) {
+  Camera c = Camera::fitted(fitBounds(s), azimuthDeg, elevationDeg, zoom, viewAngleDeg, width, height, parallel);
+  c.clipTo(sceneBounds(s));
+  return c;
+}
+
 DisplayOptions defaultDisplay(const Scene& s, const Camera& camera, double windowValue, double levelValue) {
   DisplayOptions d;
   const double p50 = s.volume.toStored(volumePercentile(s.volume, 0.5)), p999 = s.volume.toStored(volumePercentile(s.volume, 0.999));

@@ -13,6 +13,11 @@ Bounds volumeBounds(const Volume& v);       // the volume's box in world mm
 Bounds fitBounds(const Scene& s);           // the tree (with radii), else the volume
 Bounds sceneBounds(const Scene& s);         // both
 
+// The default camera: fitted to fitBounds(s) from azimuth/elevation, with near/far enclosing
+// the whole scene (the volume too: a block MIP must not be clipped to the tree's sphere).
+Camera defaultCamera(const Scene& s, double azimuthDeg, double elevationDeg, double zoom, double viewAngleDeg, int width, int height,
+                     bool parallel = false);
+
 // window/level in value units (NaN: automatic), converted to stored units for display.
 DisplayOptions defaultDisplay(const Scene& s, const Camera& camera, double windowValue, double levelValue);
 

@@ -46,7 +46,7 @@ struct GoldenCase {
 
 std::vector<std::uint8_t> render(const GoldenCase& g) {
   const Scene& s = g.scene();
-  const Camera camera = Camera::fitted(fitBounds(s), 30, g.elevation, 1.0, 20, 160, 160);
+  const Camera camera = defaultCamera(s, 30, g.elevation, 1.0, 20, 160, 160);
   Visibility vis(s.tree);
   if (g.hideFirstSubtree)
     for (int r : s.tree.roots())

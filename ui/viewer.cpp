@@ -71,7 +71,7 @@ class Viewer {
     dirty_ = true;
   }
   void setView(double azimuth, double elevation) {
-    Camera c = Camera::fitted(fitBounds(scene_), azimuth, elevation, 1.0, st_.camera.viewAngleDeg, st_.camera.width,
+    Camera c = defaultCamera(scene_, azimuth, elevation, 1.0, st_.camera.viewAngleDeg, st_.camera.width,
                               st_.camera.height, st_.camera.parallel);
     st_.camera = c;
     cameraChanged();

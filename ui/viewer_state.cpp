@@ -5,7 +5,7 @@
 namespace tc {
 
 void ViewerState::reset(const Scene& scene, int width, int height, const Camera* given) {
-  home = given ? *given : Camera::fitted(fitBounds(scene), 0, 0, 1.0, 20.0, width, height);
+  home = given ? *given : defaultCamera(scene, 0, 0, 1.0, 20.0, width, height);
   home.width = width;
   home.height = height;
   if (!given) home.clipTo(sceneBounds(scene));
