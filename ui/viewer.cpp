@@ -20,6 +20,7 @@
 #include "image_output.h"
 #include "model/io/file_access.h"
 #include "pick.h"
+#include "render_worker.h"
 #include "renderer/camera_json.h"
 #include "renderer/view_defaults.h"
 #include "viewer_state.h"
@@ -41,7 +42,7 @@ bool isTreeFile(const std::string& path) {
 
 class Viewer {
  public:
-  explicit Viewer(const ViewerOptions& o) : options_(o), pool_(o.threads), renderer_(pool_), blockRenderer_(pool_) {
+  explicit Viewer(const ViewerOptions& o) : options_(o) {
     std::snprintf(volumeField_, sizeof volumeField_, "%s", o.volume.c_str());
     std::snprintf(tubesField_, sizeof tubesField_, "%s", o.tubes.c_str());
   }
@@ -62,23 +63,25 @@ class Viewer {
   void handleInput();
   void handleKeys();
   void panel();
-  void renderFrames(bool interacting);
+  void submitFrame(bool interacting);
+  void receiveFrames();
   void drawImage();
   void takeScreenshot();
   void saveRegion(int width, int height, const std::string& path);
   void cameraChanged() {
-    st_.camera.clipTo(sceneBounds(scene_));
+    st_.camera.clipTo(sceneBounds(*scene_));
     dirty_ = true;
   }
   void setView(double azimuth, double elevation) {
-    Camera c = defaultCamera(scene_, azimuth, elevation, 1.0, st_.camera.viewAngleDeg, st_.camera.width,
+    Camera c = defaultCamera(*scene_, azimuth, elevation, 1.0, st_.camera.viewAngleDeg, st_.camera.width,
                               st_.camera.height, st_.camera.parallel);
     st_.camera = c;
     cameraChanged();
   }
+  // The highlight is part of the display pass: no new render.
   void select(int vesselIndex) {
     st_.selected = vesselIndex;
-    dirty_ = true;
+    st_.display.highlightVesselId = vesselIndex >= 0 ? scene_->tree.vessels()[static_cast<std::size_t>(vesselIndex)].id : -1;
   }
   // The image area in window coordinates, and the frame pixel under a window point.
   float areaWidth() const { return std::max(1.0f, static_cast<float>(winW_) - kPanelWidth); }
@@ -91,10 +94,11 @@ class Viewer {
   bool imgui_ = false;
   GlFunctions gl_;
   std::unique_ptr<GlDisplayPass> pass_;
-  TilePool pool_;
-  FrameRenderer renderer_, blockRenderer_;
+  std::unique_ptr<RenderWorker> worker_;
+  std::uint64_t submittedId_ = 0, displayedId_ = 0;
+  int fullWidth_ = 0, fullHeight_ = 0;  // the size of the last full-resolution job
 
-  Scene scene_;
+  std::shared_ptr<Scene> scene_ = std::make_shared<Scene>();
   std::string sceneName_;
   bool haveScene_ = false;
   ViewerState st_;
@@ -205,24 +209,22 @@ void Viewer::pollLoad() {
     return;
   }
   for (const std::string& w : result->scene->warnings) std::fprintf(stderr, "tubecast: warning: %s\n", w.c_str());
-  scene_ = std::move(result->scene->scene);
+  scene_ = std::make_shared<Scene>(std::move(result->scene->scene));
   sceneName_ = result->scene->name;
   haveScene_ = true;
-  renderer_.forgetVolume();
-  blockRenderer_.forgetVolume();
   Camera given;
   bool useGiven = false;
   if (initialLoad_ && !options_.camera.empty()) {
     try {
       bool hasClip = false;
       given = readCamera(options_.camera, Camera{}, &hasClip);
-      if (!hasClip) given.clipTo(sceneBounds(scene_));
+      if (!hasClip) given.clipTo(sceneBounds(*scene_));
       useGiven = true;
     } catch (const std::exception& e) {
       error_ = e.what();
     }
   }
-  st_.reset(scene_, renderWidth(), renderHeight(), useGiven ? &given : nullptr);
+  st_.reset(*scene_, renderWidth(), renderHeight(), useGiven ? &given : nullptr);
   pick_ = {};
   error_.clear();
   initialLoad_ = false;
@@ -287,7 +289,6 @@ void Viewer::handleInput() {
         st_.display.window = std::max(1.0, st_.display.window * std::exp(dx * 0.005));
         st_.display.level += dy * st_.display.window * 0.003;
         st_.autoWindowPending = false;
-        dirty_ = true;
       } else if (ImGui::IsMouseDown(1)) {
         st_.camera.zoom(std::exp(-dy * 0.01));
         changed = true;
@@ -300,11 +301,12 @@ void Viewer::handleInput() {
       int x, y;
       if (frameAt(mx, my, f, x, y)) {
         const auto t0 = Clock::now();
-        pick_ = pickAt(*f, scene_, x, y);
+        pick_ = pickAt(*f, *scene_, x, y);
         if (pick_.hit && (io.KeyAlt || (releaseMods_ & GLFW_MOD_ALT))) {
-          log(st_.hideSubtree(scene_, pick_.vesselIndex));
+          log(st_.hideSubtree(*scene_, pick_.vesselIndex));
           pick_ = {};
           select(-1);
+          dirty_ = true;
         } else if (pick_.hit) {
           select(pick_.vesselIndex);
           log("picked vessel " + std::to_string(pick_.vesselId) + " point " + std::to_string(pick_.pointIndex) + " (" +
@@ -358,10 +360,10 @@ void Viewer::handleKeys() {
         log("reset view");
         break;
       case GLFW_KEY_H:
-        if (st_.selected >= 0) log(st_.hideSubtree(scene_, st_.selected)), dirty_ = true;
+        if (st_.selected >= 0) log(st_.hideSubtree(*scene_, st_.selected)), dirty_ = true;
         break;
       case GLFW_KEY_I:
-        if (st_.selected >= 0) log(st_.isolateSubtree(scene_, st_.selected)), dirty_ = true;
+        if (st_.selected >= 0) log(st_.isolateSubtree(*scene_, st_.selected)), dirty_ = true;
         break;
       case GLFW_KEY_A:
         log(st_.showAll());
@@ -373,7 +375,6 @@ void Viewer::handleKeys() {
         break;
       case GLFW_KEY_D:
         st_.display.depthCue = !st_.display.depthCue;
-        dirty_ = true;
         break;
       case GLFW_KEY_P:
         st_.camera.parallel = !st_.camera.parallel;
@@ -401,49 +402,54 @@ void Viewer::handleKeys() {
   }
 }
 
-void Viewer::renderFrames(bool interacting) {
+void Viewer::submitFrame(bool interacting) {
   // While the user drags and a full frame is slower than smooth, render fewer pixels.
-  const double wanted = interacting && lastFullMs_ > kSmoothFrameMs ? std::clamp(std::sqrt(kSmoothFrameMs / lastFullMs_), 0.25, 1.0) : 1.0;
-  reduction_ = wanted;
-  const int w = renderWidth(), h = renderHeight();
+  reduction_ = interacting && lastFullMs_ > kSmoothFrameMs ? std::clamp(std::sqrt(kSmoothFrameMs / lastFullMs_), 0.25, 1.0) : 1.0;
+  RenderJob job;
+  job.scene = scene_;
   // The image size follows the window; the view keeps its vertical field.
-  st_.camera.width = w;
-  st_.camera.height = h;
-  const Camera& c = st_.camera;
-  const auto t0 = Clock::now();
-  const std::span<const std::uint8_t> mask = st_.visibility.mask();
-  ViewSettings v = st_.settings;
-  RenderStats a{}, b{};
-  if (st_.mode == ViewMode::Block || scene_.tree.empty()) {
-    v.path = RenderPath::Block;
-    a = blockRenderer_.render(scene_, mask, c, v, frame_);
-  } else {
-    v.path = RenderPath::Selective;
-    a = renderer_.render(scene_, mask, c, v, frame_);
-    if (st_.mode == ViewMode::SideBySide) {
-      v.path = RenderPath::Block;
-      b = blockRenderer_.render(scene_, mask, c, v, blockFrame_);
-    }
+  st_.camera.width = renderWidth();
+  st_.camera.height = renderHeight();
+  job.camera = st_.camera;
+  job.settings = st_.settings;
+  job.block = st_.mode == ViewMode::Block || scene_->tree.empty();
+  job.sideBySide = st_.mode == ViewMode::SideBySide && !job.block;
+  job.visibility.assign(st_.visibility.mask().begin(), st_.visibility.mask().end());
+  job.reduced = reduction_ < 1.0;
+  job.id = ++submittedId_;
+  if (!job.reduced) {
+    fullWidth_ = job.camera.width;
+    fullHeight_ = job.camera.height;
   }
-  const double ms = msSince(t0);
-  if (wanted == 1.0) fullFrameMs_.push_back(ms);
-  if (wanted == 1.0) lastFullMs_ = ms;
-  else lastFullMs_ = std::max(lastFullMs_ * 0.9, ms / (wanted * wanted));
-  lastProjectMs_ = a.project.projectMs + b.project.projectMs;
-  lastCastMs_ = a.cast.castMs + b.cast.castMs;
-  lastRays_ = a.cast.raysCast + b.cast.raysCast;
-  reduced_ = wanted < 1.0;
+  worker_->submit(std::move(job));
+  dirty_ = false;
+}
+
+void Viewer::receiveFrames() {
+  std::optional<RenderedFrames> r = worker_->take();
+  if (!r) return;
+  frame_ = std::move(r->frame);
+  blockFrame_ = std::move(r->blockFrame);
+  displayedId_ = r->id;
+  reduced_ = r->reduced;
+  if (!reduced_) {
+    lastFullMs_ = r->ms;
+    fullFrameMs_.push_back(r->ms);
+  } else {
+    lastFullMs_ = std::max(lastFullMs_ * 0.9, r->ms / (reduction_ * reduction_));
+  }
+  lastProjectMs_ = r->stats.project.projectMs + r->blockStats.project.projectMs;
+  lastCastMs_ = r->stats.cast.castMs + r->blockStats.cast.castMs;
+  lastRays_ = r->stats.cast.raysCast + r->blockStats.cast.raysCast;
   if (st_.autoWindowPending && !reduced_) {
-    const DisplayOptions d = displayForFrame(scene_, c, frame_, st_.mode != ViewMode::Block && !scene_.tree.empty(), NAN, NAN);
+    const DisplayOptions d = displayForFrame(*scene_, r->camera, frame_, st_.mode != ViewMode::Block && !scene_->tree.empty(), NAN, NAN);
     st_.display.window = d.window;
     st_.display.level = d.level;
     st_.autoWindowPending = false;
   }
-  const DisplayOptions near = defaultDisplay(scene_, c, NAN, NAN);
+  const DisplayOptions near = defaultDisplay(*scene_, r->camera, NAN, NAN);
   st_.display.depthNearMm = near.depthNearMm;
   st_.display.depthFarMm = near.depthFarMm;
-  st_.display.highlightVesselId = st_.selected >= 0 ? scene_.tree.vessels()[static_cast<std::size_t>(st_.selected)].id : -1;
-  dirty_ = false;
 }
 
 void Viewer::drawImage() {
@@ -461,7 +467,8 @@ void Viewer::drawImage() {
     pass_->draw(frame_, st_.display, 0, 0, areaFb, fbH_);
   }
   lastDisplayMs_ = msSince(t0);
-  if (screenshotPending_ && !reduced_) takeScreenshot();
+  // A screenshot shows the current state: the newest job's full-resolution frame.
+  if (screenshotPending_ && !reduced_ && !dirty_ && displayedId_ == submittedId_ && worker_->idle()) takeScreenshot();
 }
 
 void Viewer::saveRegion(int width, int height, const std::string& path) {
@@ -580,14 +587,14 @@ void Viewer::panel() {
       st_.resolutionScale = scale;
       dirty_ = true;
     }
-    const double lo = scene_.volume.valueMin(), hi = scene_.volume.valueMax();
-    float window = static_cast<float>(st_.display.window * scene_.volume.valueScale);
-    float level = static_cast<float>(scene_.volume.toValue(st_.display.level));
+    const double lo = scene_->volume.valueMin(), hi = scene_->volume.valueMax();
+    float window = static_cast<float>(st_.display.window * scene_->volume.valueScale);
+    float level = static_cast<float>(scene_->volume.toValue(st_.display.level));
     bool wl = ImGui::SliderFloat("window", &window, static_cast<float>((hi - lo) * 0.001 + 1e-6), static_cast<float>(hi - lo), "%.1f");
     wl |= ImGui::SliderFloat("level", &level, static_cast<float>(lo), static_cast<float>(hi), "%.1f");
     if (wl) {
-      st_.display.window = window / scene_.volume.valueScale;
-      st_.display.level = scene_.volume.toStored(level);
+      st_.display.window = window / scene_->volume.valueScale;
+      st_.display.level = scene_->volume.toStored(level);
       st_.autoWindowPending = false;
       dirty_ = true;
     }
@@ -597,7 +604,7 @@ void Viewer::panel() {
       dirty_ = true;
     }
     ImGui::SameLine();
-    if (ImGui::Checkbox("depth cue (D)", &st_.display.depthCue)) dirty_ = true;
+    ImGui::Checkbox("depth cue (D)", &st_.display.depthCue);
   }
   if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (pick_.hit) {
@@ -607,9 +614,9 @@ void Viewer::panel() {
       ImGui::Text("radius %.2f mm", pick_.radiusMm);
       if (std::isnan(pick_.value)) ImGui::Text("no image data here");
       else ImGui::Text("MIP %.1f at depth %.1f mm", pick_.value, pick_.depthMm);
-      if (ImGui::Button("Hide subtree (H)")) log(st_.hideSubtree(scene_, pick_.vesselIndex)), dirty_ = true;
+      if (ImGui::Button("Hide subtree (H)")) log(st_.hideSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
       ImGui::SameLine();
-      if (ImGui::Button("Isolate (I)")) log(st_.isolateSubtree(scene_, pick_.vesselIndex)), dirty_ = true;
+      if (ImGui::Button("Isolate (I)")) log(st_.isolateSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
     } else {
       ImGui::TextDisabled("click a vessel; Alt+click hides its subtree");
     }
@@ -623,16 +630,16 @@ void Viewer::panel() {
   if (ImGui::CollapsingHeader("Vessels")) {
     ImGui::BeginChild("vessels", ImVec2(0, 220), true);
     ImGuiListClipper clipper;
-    clipper.Begin(static_cast<int>(scene_.tree.vesselCount()));
+    clipper.Begin(static_cast<int>(scene_->tree.vesselCount()));
     while (clipper.Step())
       for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
-        const Vessel& v = scene_.tree.vessels()[static_cast<std::size_t>(i)];
+        const Vessel& v = scene_->tree.vessels()[static_cast<std::size_t>(i)];
         ImGui::PushID(i);
         bool on = st_.visibility.visible(i);
-        if (ImGui::Checkbox("##visible", &on)) log(st_.setVisible(scene_, i, on)), dirty_ = true;
+        if (ImGui::Checkbox("##visible", &on)) log(st_.setVisible(*scene_, i, on)), dirty_ = true;
         ImGui::SameLine();
         char label[96];
-        std::snprintf(label, sizeof label, "%*svessel %d (%u points)", 2 * std::min(scene_.tree.depth(i), 8), "", v.id, v.pointCount);
+        std::snprintf(label, sizeof label, "%*svessel %d (%u points)", 2 * std::min(scene_->tree.depth(i), 8), "", v.id, v.pointCount);
         if (ImGui::Selectable(label, st_.selected == i)) {
           select(i);
           pick_ = {};
@@ -640,7 +647,7 @@ void Viewer::panel() {
           pick_.vesselIndex = i;
           pick_.vesselId = v.id;
           pick_.parentId = v.parentId;
-          pick_.depthInTree = scene_.tree.depth(i);
+          pick_.depthInTree = scene_->tree.depth(i);
           pick_.pointCount = static_cast<int>(v.pointCount);
           pick_.value = NAN;
           log("selected vessel " + std::to_string(v.id));
@@ -658,17 +665,18 @@ void Viewer::panel() {
   ImGui::Separator();
   ImGui::Text("%.1f fps, %.1f ms per frame%s", fps_, lastFullMs_, reduced_ ? " (reduced)" : "");
   ImGui::Text("project %.1f ms, cast %.1f ms, display %.2f ms", lastProjectMs_, lastCastMs_, lastDisplayMs_);
-  ImGui::Text("%llu rays, %d x %d px, %d threads", static_cast<unsigned long long>(lastRays_), frame_.width, frame_.height, pool_.threads());
+  ImGui::Text("%llu rays, %d x %d px, %d threads", static_cast<unsigned long long>(lastRays_), frame_.width, frame_.height, worker_->threads());
   ImGui::End();
 }
 
 int Viewer::run() {
   openWindow();
+  worker_ = std::make_unique<RenderWorker>(options_.threads, [] { glfwPostEmptyEvent(); });
   requestLoad(options_.volume, options_.tubes);
   while (!glfwWindowShouldClose(window_)) {
-    // Sleep in the event wait when nothing is going on; never longer than one frame otherwise.
-    if (!dirty_ && !loader_.busy() && !screenshotPending_ && !reduced_) glfwWaitEventsTimeout(0.1);
-    else glfwPollEvents();
+    // Wait for input or for the worker's frame; the loop itself never waits for a render.
+    if (!dirty_ && !loader_.busy() && !screenshotPending_ && !windowShotPending_) glfwWaitEventsTimeout(loader_.busy() ? 0.05 : 0.1);
+    else glfwWaitEventsTimeout(0.01);
     glfwGetWindowSize(window_, &winW_, &winH_);
     glfwGetFramebufferSize(window_, &fbW_, &fbH_);
     if (winW_ <= 0 || winH_ <= 0) continue;  // minimised
@@ -691,16 +699,21 @@ int Viewer::run() {
     }
     panel();
     if (haveScene_) {
-      // The image size follows the window (resizing re-renders at the new size).
+      receiveFrames();
       const bool interacting = dragging_ && dragMoved_;
-      if (renderWidth() != frame_.width || renderHeight() != frame_.height) dirty_ = true;
-      if (!interacting && reduced_) dirty_ = true;  // refine when the view is still
-      if (dirty_) renderFrames(interacting);
+      // The image size follows the window (resizing re-renders at the new size).
+      const double keep = reduction_;
+      reduction_ = 1.0;
+      if (renderWidth() != fullWidth_ || renderHeight() != fullHeight_) dirty_ = true;
+      reduction_ = keep;
+      // Refine to full resolution when the view is still.
+      if (!interacting && reduced_ && displayedId_ == submittedId_ && worker_->idle()) dirty_ = true;
+      if (dirty_) submitFrame(interacting);
     }
     drawImage();
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (windowShotPending_ && !reduced_) {
+    if (windowShotPending_ && !reduced_ && !dirty_ && displayedId_ == submittedId_ && worker_->idle()) {
       windowShotPending_ = false;
       try {
         std::filesystem::create_directories(options_.screenshotDir);
@@ -714,6 +727,7 @@ int Viewer::run() {
     lastLoop_ = Clock::now();
     fps_ = fps_ == 0 ? 1000.0 / std::max(loopMs, 1e-3) : 0.9 * fps_ + 0.1 * 1000.0 / std::max(loopMs, 1e-3);
   }
+  worker_.reset();
   if (!fullFrameMs_.empty()) {
     std::vector<double> v = fullFrameMs_;
     std::sort(v.begin(), v.end());

@@ -1,0 +1,82 @@
+#include "render_worker.h"
+
+#include <chrono>
+
+namespace tc {
+
+RenderWorker::RenderWorker(int threads, std::function<void()> wake)
+    : pool_(threads), selective_(pool_), block_(pool_), wake_(std::move(wake)), thread_([this] { loop(); }) {}
+
+RenderWorker::~RenderWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  thread_.join();
+}
+
+void RenderWorker::submit(RenderJob job) {
+  {
+    std::lock_guard lock(mutex_);
+    pending_ = std::move(job);
+  }
+  cv_.notify_all();
+}
+
+std::optional<RenderedFrames> RenderWorker::take() {
+  std::lock_guard lock(mutex_);
+  std::optional<RenderedFrames> r = std::move(done_);
+  done_.reset();
+  return r;
+}
+
+bool RenderWorker::idle() const {
+  std::lock_guard lock(mutex_);
+  return !pending_ && !running_;
+}
+
+void RenderWorker::loop() {
+  for (;;) {
+    RenderJob job;
+    {
+      std::unique_lock lock(mutex_);
+      cv_.wait(lock, [&] { return stop_ || pending_.has_value(); });
+      if (stop_) return;
+      job = std::move(*pending_);
+      pending_.reset();
+      running_ = true;
+    }
+    if (job.scene != lastScene_) {
+      selective_.forgetVolume();
+      block_.forgetVolume();
+      lastScene_ = job.scene;
+    }
+    RenderedFrames out;
+    out.id = job.id;
+    out.reduced = job.reduced;
+    out.camera = job.camera;
+    const auto t0 = std::chrono::steady_clock::now();
+    ViewSettings v = job.settings;
+    if (job.block) {
+      v.path = RenderPath::Block;
+      out.stats = block_.render(*job.scene, job.visibility, job.camera, v, out.frame);
+    } else {
+      v.path = RenderPath::Selective;
+      out.stats = selective_.render(*job.scene, job.visibility, job.camera, v, out.frame);
+      if (job.sideBySide) {
+        v.path = RenderPath::Block;
+        out.blockStats = block_.render(*job.scene, job.visibility, job.camera, v, out.blockFrame);
+      }
+    }
+    out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    {
+      std::lock_guard lock(mutex_);
+      done_ = std::move(out);
+      running_ = false;
+    }
+    if (wake_) wake_();
+  }
+}
+
+}  // namespace tc

@@ -1,0 +1,67 @@
+#pragma once
+// Renders frames on a thread of its own so that the window's event loop never waits for one:
+// the loop submits the newest view (a job not yet started is replaced) and picks up finished
+// frames when they are ready; the worker wakes the loop with glfwPostEmptyEvent-like callback.
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "model/phantom.h"
+#include "renderer/frame_renderer.h"
+
+namespace tc {
+
+struct RenderJob {
+  std::shared_ptr<const Scene> scene;
+  Camera camera;
+  ViewSettings settings;
+  bool block = false;       // the block path only (no tree, or block mode)
+  bool sideBySide = false;  // selective in `frame`, block in `blockFrame`
+  std::vector<std::uint8_t> visibility;
+  bool reduced = false;
+  std::uint64_t id = 0;
+};
+
+struct RenderedFrames {
+  std::uint64_t id = 0;
+  bool reduced = false;
+  Camera camera;
+  Frame frame, blockFrame;
+  RenderStats stats, blockStats;
+  double ms = 0;
+};
+
+class RenderWorker {
+ public:
+  // `wake` is called (on the worker's thread) when a result is ready.
+  RenderWorker(int threads, std::function<void()> wake);
+  ~RenderWorker();
+  RenderWorker(const RenderWorker&) = delete;
+  RenderWorker& operator=(const RenderWorker&) = delete;
+
+  void submit(RenderJob job);
+  std::optional<RenderedFrames> take();
+  bool idle() const;  // nothing pending and nothing running
+  int threads() const { return pool_.threads(); }
+
+ private:
+  void loop();
+
+  TilePool pool_;
+  FrameRenderer selective_, block_;
+  std::shared_ptr<const Scene> lastScene_;  // kept alive so that its address is not reused
+  std::function<void()> wake_;
+  mutable std::mutex mutex_;
+  std::condition_variable cv_;
+  std::optional<RenderJob> pending_;
+  std::optional<RenderedFrames> done_;
+  bool running_ = false, stop_ = false;
+  std::thread thread_;
+};
+
+}  // namespace tc
