@@ -113,19 +113,10 @@ CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const V
         if (skip) mipWithBricks(sampler, *bricks, r, t0, t1, stepMm, m);
         else mipAlong(sampler, r, t0, t1, stepMm, t0, t1, false, m);
         st.samples += m.samples;
-        if (m.value >= 0.0f) {
-          frame.value[i] = m.value;
-          frame.depthMm[i] = static_cast<float>(m.t);
-        }
+        storeMip(frame.value, frame.depthMm, i, m);
       }
   });
-  CastStats total;
-  for (const CastStats& s : perThread) {
-    total.raysCast += s.raysCast;
-    total.samples += s.samples;
-  }
-  total.castMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return total;
+  return totalOf(perThread, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace tc

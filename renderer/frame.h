@@ -24,4 +24,15 @@ struct CastStats {
   double castMs = 0.0;
 };
 
+// The sum of per-thread counts, with the pass's wall time.
+inline CastStats totalOf(const std::vector<CastStats>& perThread, double castMs) {
+  CastStats total;
+  for (const CastStats& s : perThread) {
+    total.raysCast += s.raysCast;
+    total.samples += s.samples;
+  }
+  total.castMs = castMs;
+  return total;
+}
+
 }  // namespace tc

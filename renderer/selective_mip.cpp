@@ -34,19 +34,10 @@ CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const F
         MipSample m;
         mipAlong(sampler, r, fp.tIn[i], fp.tOut[i], stepMm, b0, b1, true, m);
         st.samples += m.samples;
-        if (m.value >= 0.0f) {
-          frame.value[i] = m.value;
-          frame.depthMm[i] = static_cast<float>(m.t);
-        }
+        storeMip(frame.value, frame.depthMm, i, m);
       }
   });
-  CastStats total;
-  for (const CastStats& s : perThread) {
-    total.raysCast += s.raysCast;
-    total.samples += s.samples;
-  }
-  total.castMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return total;
+  return totalOf(perThread, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace tc

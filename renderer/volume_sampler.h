@@ -65,6 +65,13 @@ struct MipSample {
   std::uint64_t samples = 0;
 };
 
+// Writes a ray's maximum and its depth into the frame (nothing if it took no sample).
+inline void storeMip(std::vector<float>& value, std::vector<float>& depthMm, std::size_t i, const MipSample& m) {
+  if (m.value < 0.0f) return;
+  value[i] = m.value;
+  depthMm[i] = static_cast<float>(m.t);
+}
+
 // The samples of one ray: s_k = t0 + k step for k in [0, count). When every sample lies within
 // the voxel centres (and the volume is at least 2 wide on each axis) they are taken in float
 // without clamping (`fast`); otherwise in double with clamping at the faces. Block casts with
