@@ -54,12 +54,13 @@ TEST(DisplayPass, OsMesaMatchesTheCpuWithinOneLevel) {
   expectWithinOneLevel(runDisplayPass(f, d, DisplayBackend::OsMesa), runDisplayPass(f, d, DisplayBackend::Cpu));
 }
 
-TEST(DisplayPass, EglMatchesTheCpuWhenAvailable) {
+TEST(DisplayPass, EglMatchesTheCpu) {
+  // Mesa's EGL runs surfaceless on llvmpipe without a GPU, so CI must have it.
   DisplayOptions d;
   const Frame f = testFrame(d);
   std::string used;
   const auto gl = runDisplayPass(f, d, DisplayBackend::Egl, &used);
-  if (used.rfind("egl", 0) != 0) GTEST_SKIP() << "EGL unavailable here: " << used;
+  ASSERT_EQ(used.rfind("egl", 0), 0u) << "EGL did not start: " << used;
   expectWithinOneLevel(gl, runDisplayPass(f, d, DisplayBackend::Cpu));
 }
 

@@ -138,7 +138,8 @@ class Window {
 };
 
 TEST(Viewer, DrivenByXdotool) {
-  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run through xvfb-run)";
+  // ctest runs this through xvfb-run; without a display the test fails rather than pass unseen.
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
   const fs::path dir = test::scratchDir("viewer");
   // Headless reference: the default phantom view, its ids and camera.
   auto r = runTubecast("render --size 400x400 -o " + (dir / "ref.png").string() + " --ids-out " + (dir / "ids.tif").string() +
