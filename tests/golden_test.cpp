@@ -76,7 +76,7 @@ TEST_P(Golden, MatchesWithinTolerance) {
     ASSERT_TRUE(out && out->open(path, OIIO::ImageSpec(160, 160, 3, OIIO::TypeDesc::UINT8)));
     ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, rgb.data()));
     out->close();
-    GTEST_SKIP() << "wrote " << path;
+    std::printf("wrote %s\n", path.c_str());  // and compare it below, as always
   }
   auto in = OIIO::ImageInput::open(path);
   ASSERT_TRUE(in) << "missing golden " << path << " (run with TUBECAST_UPDATE_GOLDEN=1)";
