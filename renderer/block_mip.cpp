@@ -75,11 +75,10 @@ void mipWithBricks(const VolumeSampler& s, const MinMaxBricks& bricks, const Ind
 
 CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const VesselTree* tree, const Camera& camera,
                        const BlockMipOptions& o, TilePool& pool, Frame& frame) {
-  const auto start = std::chrono::steady_clock::now();
-  if (frame.width != camera.width || frame.height != camera.height) frame.resize(camera.width, camera.height);
-  const RayGenerator rays(camera);
-  const VolumeSampler sampler(volume);
-  const double stepMm = std::max(1e-6, o.stepVoxels) * sampler.minSpacingMm();
+  CastPass pass(volume, camera, o.stepVoxels, pool, frame);
+  const RayGenerator& rays = pass.rays;
+  const VolumeSampler& sampler = pass.sampler;
+  const double stepMm = pass.stepMm;
   glm::dvec3 lo = sampler.boxLo(), hi = sampler.boxHi();
   if (o.vesselBox && tree && !tree->empty()) {
     // The tree's box, in index space (all eight corners, for oblique volumes), within the volume.
@@ -95,28 +94,21 @@ CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const V
     hi = glm::min(hi, ihi);
   }
   const bool skip = bricks && !bricks->empty();
-  std::vector<CastStats> perThread(static_cast<std::size_t>(pool.threads()));
-  pool.forEachTile(camera.width, camera.height, o.tileSize, [&](const Tile& tile, int thread) {
-    CastStats& st = perThread[static_cast<std::size_t>(thread)];
-    for (int y = tile.y0; y < tile.y1; ++y)
-      for (int x = tile.x0; x < tile.x1; ++x) {
-        const std::size_t i = frame.index(x, y);
-        frame.value[i] = frame.depthMm[i] = std::numeric_limits<float>::quiet_NaN();
-        frame.vesselId[i] = frame.pointId[i] = -1;
-        if (o.stride > 1 && (x % o.stride || y % o.stride)) continue;
-        const Ray world = rays.ray(x, y);
-        const IndexRay r = sampler.toIndex(world);
-        double t0 = rays.nearT(world), t1 = kInf;
-        if (!VolumeSampler::clipToBox(r, lo, hi, t0, t1)) continue;
-        ++st.raysCast;
-        MipSample m;
-        if (skip) mipWithBricks(sampler, *bricks, r, t0, t1, stepMm, m);
-        else mipAlong(sampler, r, t0, t1, stepMm, t0, t1, false, m);
-        st.samples += m.samples;
-        storeMip(frame.value, frame.depthMm, i, m);
-      }
+  pass.forEachPixel(pool, o.tileSize, frame, [&](int x, int y, std::size_t i, CastStats& st) {
+    frame.vesselId[i] = frame.pointId[i] = -1;
+    if (o.stride > 1 && (x % o.stride || y % o.stride)) return;
+    const Ray world = rays.ray(x, y);
+    const IndexRay r = sampler.toIndex(world);
+    double t0 = rays.nearT(world), t1 = kInf;
+    if (!VolumeSampler::clipToBox(r, lo, hi, t0, t1)) return;
+    ++st.raysCast;
+    MipSample m;
+    if (skip) mipWithBricks(sampler, *bricks, r, t0, t1, stepMm, m);
+    else mipAlong(sampler, r, t0, t1, stepMm, t0, t1, false, m);
+    st.samples += m.samples;
+    storeMip(frame.value, frame.depthMm, i, m);
   });
-  return totalOf(perThread, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  return pass.finish();
 }
 
 }  // namespace tc

@@ -46,6 +46,40 @@ std::uint64_t covered(const Frame& f) {
   return n;
 }
 
+// A camera at `eye` looking at `focal`, superior up, near/far fitted to `scene`.
+Camera lookAt(glm::dvec3 eye, glm::dvec3 focal, int w, int h, const Bounds& scene) {
+  Camera c;
+  c.position = eye;
+  c.focalPoint = focal;
+  c.viewUp = {0, 0, 1};
+  c.width = w;
+  c.height = h;
+  c.clipTo(scene);
+  return c;
+}
+
+Footprint projectOnce(const VesselTree& tree, const Camera& c) {
+  TilePool pool(2);
+  TubeProjector p;
+  Footprint fp;
+  p.project(tree, {}, c, {}, pool, fp);
+  return fp;
+}
+
+// Renders the scene on both paths with this camera and hands each frame to `check`.
+template <class Check>
+void forBothPaths(const Scene& s, const Camera& c, Check&& check) {
+  TilePool pool(2);
+  FrameRenderer r(pool);
+  for (RenderPath path : {RenderPath::Selective, RenderPath::Block}) {
+    ViewSettings v;
+    v.path = path;
+    Frame f;
+    r.render(s, {}, c, v, f);
+    check(path, f);
+  }
+}
+
 // The fast footprint equals the brute-force one for this camera.
 void expectFootprintMatchesReference(const VesselTree& tree, const Camera& camera, FootprintOptions o = {}) {
   TilePool pool(2);
@@ -175,16 +209,8 @@ TEST(HardCases, FieldOfViewFrom1To120DegreesAndOrthographic) {
 TEST(HardCases, RadiusBelowATenthOfAPixel) {
   // A 0.001 mm vessel seen from 100 mm with 20 degrees over 100 pixels: ~0.003 px radius.
   const VesselTree tree = treeOf({straight(3, {-10, 0, -10}, {10, 0, 10}, 3, 0.001)});
-  Camera c;
-  c.position = {0, -100, 0};
-  c.focalPoint = {0, 0, 0};
-  c.viewUp = {0, 0, 1};
-  c.width = c.height = 100;
-  c.clipTo(tree.bounds(true));
-  TilePool pool(1);
-  TubeProjector p;
-  Footprint fp;
-  p.project(tree, {}, c, {}, pool, fp);
+  const Camera c = lookAt({0, -100, 0}, {0, 0, 0}, 100, 100, tree.bounds(true));
+  const Footprint fp = projectOnce(tree, c);
   // At 100 mm a pixel is 2 * 100 tan(10 deg) / 100 = 0.35 mm: the 20 mm diagonal spans ~57
   // columns, and each must hold a covered pixel (no gaps).
   int x0 = 1000, x1 = -1;
@@ -206,17 +232,8 @@ TEST(HardCases, RadiusBelowATenthOfAPixel) {
 
 TEST(HardCases, RadiusLargerThanTheImage) {
   const VesselTree tree = treeOf({straight(1, {-50, 0, 0}, {50, 0, 0}, 5, 30.0)});
-  Camera c;
-  c.position = {0, -40, 0};
-  c.focalPoint = {0, 0, 0};
-  c.viewUp = {0, 0, 1};
-  c.width = c.height = 30;
-  c.clipTo(tree.bounds(true));
-  TilePool pool(2);
-  TubeProjector p;
-  Footprint fp;
-  p.project(tree, {}, c, {}, pool, fp);
-  EXPECT_EQ(fp.coveredCount(), 900u);
+  const Camera c = lookAt({0, -40, 0}, {0, 0, 0}, 30, 30, tree.bounds(true));
+  EXPECT_EQ(projectOnce(tree, c).coveredCount(), 900u);
   expectFootprintMatchesReference(tree, c);
 }
 
@@ -305,14 +322,8 @@ TEST(HardCases, OneVoxelVolume) {
   Scene s;
   s.volume = volumeOf({1, 1, 1}, glm::dvec3(2.0), glm::dvec3(0.0), glm::dmat3(1.0), [](glm::dvec3) { return 321.0; });
   s.tree = treeOf({straight(1, {-0.5, 0, 0}, {0.5, 0, 0}, 2, 0.5)});
-  TilePool pool(1);
-  FrameRenderer r(pool);
   const Camera c = Camera::fitted(s.tree.bounds(true), 0, 0, 1.0, 20, 16, 16);
-  for (RenderPath path : {RenderPath::Selective, RenderPath::Block}) {
-    ViewSettings v;
-    v.path = path;
-    Frame f;
-    r.render(s, {}, c, v, f);
+  forBothPaths(s, c, [&](RenderPath, const Frame& f) {
     int n = 0;
     for (float x : f.value)
       if (!std::isnan(x)) {
@@ -320,7 +331,7 @@ TEST(HardCases, OneVoxelVolume) {
         ++n;
       }
     EXPECT_GT(n, 0);
-  }
+  });
 }
 
 TEST(HardCases, Image1x1And4096x4096) {
@@ -358,21 +369,15 @@ TEST(HardCases, NaNAndInfVoxels) {
   adoptAndQuantize(v, buffer, ElementType::Float32, count);
   EXPECT_EQ(v.nonFiniteCount, 3u);
   s.volume = std::move(v);
-  TilePool pool(2);
-  FrameRenderer r(pool);
   const Camera c = Camera::fitted(s.tree.bounds(true), 0, 90, 1.0, 20, 40, 40);
-  for (RenderPath path : {RenderPath::Selective, RenderPath::Block}) {
-    ViewSettings vs;
-    vs.path = path;
-    Frame f;
-    r.render(s, {}, c, vs, f);
+  forBothPaths(s, c, [](RenderPath, const Frame& f) {
     for (std::size_t i = 0; i < f.value.size(); ++i) {
       EXPECT_FALSE(std::isinf(f.value[i]));
       if (f.vesselId[i] >= 0) {
         EXPECT_TRUE(std::isfinite(f.value[i])) << "pixel " << i;
       }
     }
-  }
+  });
 }
 
 TEST(HardCases, TreePartlyAndWhollyOutsideTheVolume) {

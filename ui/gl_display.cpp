@@ -9,17 +9,26 @@ namespace tc {
 
 namespace {
 
+// Throws with the info log of a shader or program whose compile or link status is false.
+template <typename GetIv, typename GetLog>
+void checkStatus(GLuint object, GLenum status, GetIv getIv, GetLog getLog, const std::string& what) {
+  GLint ok = 0;
+  getIv(object, status, &ok);
+  if (ok) return;
+  char log[2048] = {};
+  getLog(object, sizeof log, nullptr, log);
+  throw std::runtime_error(what + ": " + log);
+}
+
 GLuint compile(const GlFunctions& gl, GLenum kind, const char* source, const char* name) {
   const GLuint s = gl.CreateShader(kind);
   gl.ShaderSource(s, 1, &source, nullptr);
   gl.CompileShader(s);
-  GLint ok = 0;
-  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
+  try {
+    checkStatus(s, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog, std::string("shader ") + name);
+  } catch (...) {
     gl.DeleteShader(s);
-    throw std::runtime_error(std::string("shader ") + name + ": " + log);
+    throw;
   }
   return s;
 }
@@ -35,13 +44,7 @@ GlDisplayPass::GlDisplayPass(const GlFunctions& gl) : gl_(gl) {
   gl.LinkProgram(program_);
   gl.DeleteShader(vs);
   gl.DeleteShader(fs);
-  GLint ok = 0;
-  gl.GetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    gl.GetProgramInfoLog(program_, sizeof log, nullptr, log);
-    throw std::runtime_error(std::string("display shaders: ") + log);
-  }
+  checkStatus(program_, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog, "display shaders");
   gl.GenVertexArrays(1, &vao_);
   gl.GenTextures(3, textures_);
 }
