@@ -11,10 +11,16 @@
 
 #include "commands.h"
 #include "model/input_error.h"
+#include "model/load_limits.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"tubecast: volume rendering through segmented vessels"};
   app.require_subcommand(0, 1);
+  // Accepted before or after the subcommand's name.
+  app.fallthrough();
+  std::string memoryLimit;
+  app.add_option("--memory-limit", memoryLimit,
+                 "Largest allocation a file may ask for, e.g. 4G or 512M (default: physical memory, or $TUBECAST_MEMORY_LIMIT)");
   std::map<std::string, tc::Command> commands;
   tc::Command view;  // `view`, and what runs without a subcommand
   try {
@@ -33,6 +39,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
+    if (!memoryLimit.empty()) tc::LoadLimits::setDefaultMaxBytes(tc::parseByteSize(memoryLimit, "--memory-limit"));
     for (const auto& [name, run] : commands)
       if (app.got_subcommand(name)) return run();
     return view();

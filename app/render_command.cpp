@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "ui/image_output.h"
 #include "model/input_error.h"
+#include "model/load_limits.h"
 #include "model/io/tree_io.h"
 #include "model/scene_loader.h"
 #include "renderer/camera_json.h"
@@ -74,6 +75,8 @@ Command addRenderCommand(CLI::App& app) {
     int w = 0, h = 0;
     if (std::sscanf(o->size.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
       throw InputError("--size: '" + o->size + "', expected WxH with 1..16384 each");
+    // A frame and a footprint hold about 40 bytes per pixel.
+    checkAllocation(LoadLimits{}, std::uint64_t{40} * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), "--size " + o->size, "the image");
     const LoadedScene loaded = loadSceneForCommand(o->volume, o->tubes, o->frame);
     const Scene& s = loaded.scene;
     const RenderPath path = o->path == "block" ? RenderPath::Block : RenderPath::Selective;

@@ -1,10 +1,12 @@
 # The scene model: volumes, vessel trees, their readers and writers, the built-in phantom.
 # Depends on nothing of ours. ITK is confined to io/itk_volume_io.cpp (its own object library)
 # so that no other file sees ITK's headers.
+if(NOT TUBECAST_FUZZ)
 add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp)
 target_link_libraries(tubecast_model_itk PRIVATE ${ITK_LIBRARIES} glm::glm tubecast_warnings)
 target_include_directories(tubecast_model_itk SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 set_target_properties(tubecast_model_itk PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_library(tubecast_model STATIC
   load_limits.cpp
@@ -25,6 +27,11 @@ add_library(tubecast_model STATIC
   io/vtk_arrays.cpp
   io/vtk_legacy_io.cpp
   scene_loader.cpp
-  $<TARGET_OBJECTS:tubecast_model_itk>)
+  transfer_function.cpp)
+# Debian's ITK headers accept only g++; the clang fuzz build links just the parsers, which do not
+# use ITK, so it leaves the ITK objects out.
+if(NOT TUBECAST_FUZZ)
+  target_sources(tubecast_model PRIVATE $<TARGET_OBJECTS:tubecast_model_itk>)
+endif()
 target_include_directories(tubecast_model PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(tubecast_model PUBLIC glm::glm PRIVATE ${ITK_LIBRARIES} ZLIB::ZLIB EXPAT::EXPAT Threads::Threads tubecast_warnings)
+target_link_libraries(tubecast_model PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json ${ITK_LIBRARIES} ZLIB::ZLIB EXPAT::EXPAT Threads::Threads tubecast_warnings)

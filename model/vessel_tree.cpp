@@ -1,6 +1,7 @@
 #include "vessel_tree.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -97,6 +98,11 @@ std::vector<double> arcLengths(std::span<const TubePoint> pts) {
 }
 
 }  // namespace
+
+std::uint64_t VesselTree::nextRevision() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
 
 VesselTree VesselTree::resampled(double spacingMm) const {
   if (!(spacingMm > 0.0)) throw InputError("resample: spacing " + std::to_string(spacingMm) + " mm, expected > 0");
@@ -227,6 +233,7 @@ VesselTree VesselTreeBuilder::build() && {
     else
       t.childList_[static_cast<std::size_t>(fill[static_cast<std::size_t>(p)]++)] = static_cast<int>(i);
   }
+  t.revision_ = VesselTree::nextRevision();
   return std::move(tree_);
 }
 

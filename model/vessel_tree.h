@@ -78,12 +78,18 @@ class VesselTree {
       p.positionMm = worldFromPoint(p.positionMm);
       p.radiusMm *= radiusScale;
     }
+    out.revision_ = nextRevision();
     return out;
   }
 
   std::string describe() const;
 
+  // Changes whenever the content does (each build or transform gets a new one); copies share
+  // it. Caches key on it rather than on addresses, which a new tree may reuse.
+  std::uint64_t revision() const { return revision_; }
+
  private:
+  static std::uint64_t nextRevision();
   friend class VesselTreeBuilder;
   std::vector<Vessel> vessels_;
   std::vector<TubePoint> points_;
@@ -92,6 +98,7 @@ class VesselTree {
   std::vector<int> childList_;
   std::vector<int> roots_;
   std::vector<std::string> warnings_;
+  std::uint64_t revision_ = 0;  // 0: the empty tree
 };
 
 // Collects vessels, then validates and derives the topology in build().

@@ -7,6 +7,8 @@
 #include <new>
 #include <sstream>
 
+#include "input_error.h"
+
 namespace tc {
 
 const char* elementTypeName(ElementType type) {
@@ -113,12 +115,20 @@ void quantizeTyped(Volume& volume, unsigned char* bytes, std::uint64_t count) {
     if constexpr (!std::is_integral_v<T>) allIntegral = allIntegral && v == std::floor(v);
   }
   if (nonFinite == count) lo = hi = 0.0;  // all NaN/Inf: a blank volume, counted below
+  if (!std::isfinite(hi - lo)) {
+    std::ostringstream what;
+    what << "voxel values span " << lo << " to " << hi << ", a range wider than a double holds";
+    throw InputError(what.str());
+  }
 
   // Unsigned 16-bit-range integers are stored as they are; other integral data shift by their
   // minimum; anything else is mapped linearly onto 0..65535.
   double offset = allIntegral && lo >= 0.0 && hi <= 65535.0 ? 0.0 : lo;
   double scale = 1.0;
   if (!(allIntegral && hi - lo <= 65535.0) && hi > lo) scale = (hi - lo) / 65535.0;
+  // A range of a few denormals gives a scale that underflows (and 0 * inf = NaN below): such
+  // values are all the same to 1e-300, so store them as equal.
+  if (!std::isfinite(1.0 / scale)) scale = 1.0;
   const double invScale = 1.0 / scale;
   const double topStored = std::round((hi - offset) * invScale);
 
@@ -160,6 +170,7 @@ void* allocateConversionBuffer(ElementType type, std::uint64_t count) {
 
 void adoptAndQuantize(Volume& volume, void* buffer, ElementType type, std::uint64_t count) {
   auto* bytes = static_cast<unsigned char*>(buffer);
+  try {
   switch (type) {
     case ElementType::UInt8: quantizeTyped<std::uint8_t>(volume, bytes, count); break;
     case ElementType::Int8: quantizeTyped<std::int8_t>(volume, bytes, count); break;
@@ -171,6 +182,10 @@ void adoptAndQuantize(Volume& volume, void* buffer, ElementType type, std::uint6
     case ElementType::Int64: quantizeTyped<std::int64_t>(volume, bytes, count); break;
     case ElementType::Float32: quantizeTyped<float>(volume, bytes, count); break;
     case ElementType::Float64: quantizeTyped<double>(volume, bytes, count); break;
+  }
+  } catch (...) {
+    std::free(buffer);  // the buffer was handed over: do not leak it with the error
+    throw;
   }
   // Shrinking a large block is done in place by glibc (mremap), so no second copy is made.
   void* shrunk = std::realloc(buffer, std::max<std::uint64_t>(count * 2, 2));

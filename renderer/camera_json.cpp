@@ -16,14 +16,14 @@ namespace {
 using nlohmann::json;
 
 double finiteNumber(const json& j, const std::string& where) {
-  if (!j.is_number()) throw InputError(where + ": expected a number, got " + j.dump());
+  if (!j.is_number()) throw InputError(where + ": expected a number, got " + j.dump().substr(0, 40));
   const double v = j.get<double>();
   if (!std::isfinite(v)) throw InputError(where + ": not finite");
   return v;
 }
 
 glm::dvec3 vector3(const json& j, const std::string& where) {
-  if (!j.is_array() || j.size() != 3) throw InputError(where + ": expected [x, y, z], got " + j.dump());
+  if (!j.is_array() || j.size() != 3) throw InputError(where + ": expected [x, y, z], got " + j.dump().substr(0, 40));
   return {finiteNumber(j[0], where + "[0]"), finiteNumber(j[1], where + "[1]"), finiteNumber(j[2], where + "[2]")};
 }
 
@@ -45,7 +45,7 @@ Camera cameraFromJson(const std::string& text, const std::string& source, const 
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers too large for a double
     throw InputError(source + ": not JSON: " + e.what());
   }
   if (!j.is_object()) throw InputError(source + ": expected a JSON object with VTK camera fields");
@@ -58,7 +58,7 @@ Camera cameraFromJson(const std::string& text, const std::string& source, const 
   if (j.contains("parallel_projection")) {
     const json& p = j["parallel_projection"];
     if (p.is_boolean()) c.parallel = p.get<bool>();
-    else if (p.is_number_integer()) c.parallel = p.get<int>() != 0;  // VTK writes 0/1
+    else if (p.is_number_integer()) c.parallel = p.get<double>() != 0;  // VTK writes 0/1
     else throw InputError(field("parallel_projection") + ": expected true/false or 0/1");
   }
   if (j.contains("parallel_scale")) c.parallelScale = finiteNumber(j["parallel_scale"], field("parallel_scale"));

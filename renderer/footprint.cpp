@@ -90,12 +90,11 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
   if (out.width != W || out.height != H) out.resize(W, H);
   const RayGenerator rays(camera);
   // The solids change only with the tree, the visibility or the margins, not with the camera.
-  const bool sameSolids = solidsTree_ == &tree && solidsPoints_ == tree.points().data() && solidsMargin_ == o.margin &&
+  const bool sameSolids = solidsRevision_ == tree.revision() && solidsMargin_ == o.margin &&
                           solidsExtra_ == o.extraMm && solidsSimplify_ == o.simplifyTolerance && std::equal(visible.begin(), visible.end(), solidsVisible_.begin(), solidsVisible_.end());
   if (!sameSolids) {
     solids_ = buildTubeSolids(tree, visible, o);
-    solidsTree_ = &tree;
-    solidsPoints_ = tree.points().data();
+    solidsRevision_ = tree.revision();
     solidsMargin_ = o.margin;
     solidsExtra_ = o.extraMm;
     solidsSimplify_ = o.simplifyTolerance;

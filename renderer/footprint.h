@@ -75,8 +75,7 @@ class TubeProjector {
  private:
   TubeSolids solids_;
   // What solids_ was built from.
-  const VesselTree* solidsTree_ = nullptr;
-  const TubePoint* solidsPoints_ = nullptr;
+  std::uint64_t solidsRevision_ = ~std::uint64_t{0};
   double solidsMargin_ = -1, solidsExtra_ = -1, solidsSimplify_ = -1;
   std::vector<std::uint8_t> solidsVisible_;
   std::vector<ScreenPrimitive> prims_;

@@ -20,8 +20,12 @@ add_executable(tubecast_tests
   display_test.cpp
   camera_test.cpp
   golden_test.cpp
-  render_command_test.cpp)
-target_link_libraries(tubecast_tests PRIVATE tubecast_gl tubecast_renderer tubecast_model PkgConfig::OIIO GTest::gtest_main ${ITK_LIBRARIES} tubecast_warnings)
+  render_command_test.cpp
+  renderer_stress_test.cpp
+  render_worker_test.cpp
+  resource_limits_test.cpp
+  transfer_function_test.cpp)
+target_link_libraries(tubecast_tests PRIVATE tubecast_ui_core tubecast_gl tubecast_renderer tubecast_model PkgConfig::OIIO GTest::gtest_main ${ITK_LIBRARIES} tubecast_warnings)
 target_include_directories(tubecast_tests SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_compile_definitions(tubecast_tests PRIVATE
   TUBECAST_SHARED_DATA="${TUBECAST_SHARED_DATA}"
@@ -34,15 +38,20 @@ gtest_discover_tests(tubecast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 if(TARGET tubecast_viewer)
   find_program(XVFB_RUN xvfb-run REQUIRED)
   add_executable(tubecast_viewer_tests viewer_test.cpp)
-  target_link_libraries(tubecast_viewer_tests PRIVATE PkgConfig::OIIO GTest::gtest_main tubecast_warnings)
+  target_link_libraries(tubecast_viewer_tests PRIVATE PkgConfig::OIIO ZLIB::ZLIB GTest::gtest_main tubecast_warnings)
   target_compile_definitions(tubecast_viewer_tests PRIVATE
     TUBECAST_SHARED_DATA="${TUBECAST_SHARED_DATA}"
     TUBECAST_BINARY="$<TARGET_FILE:tubecast>")
   add_dependencies(tubecast_viewer_tests tubecast)
-  add_test(NAME Viewer.DrivenByXdotool
-    COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tubecast_viewer_tests>)
-  set_tests_properties(Viewer.DrivenByXdotool PROPERTIES TIMEOUT 300)
+  foreach(name DrivenByXdotool KeepsGoingThroughFaults)
+    add_test(NAME Viewer.${name}
+      COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tubecast_viewer_tests> --gtest_filter=Viewer.${name})
+    set_tests_properties(Viewer.${name} PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()
+
+# Every fuzz target replayed over its corpus.
+add_subdirectory(fuzz)
 
 # Kernel microbenchmarks (built with the tests so they keep compiling; not run by ctest).
 find_package(benchmark REQUIRED)

@@ -69,6 +69,26 @@ TEST(Footprint, MatchesBruteForceOn200RandomCameras) {
   EXPECT_EQ(unexplained, 0u);
 }
 
+// The projector caches its solids between frames; a new tree assigned into the same object (same
+// address, same point buffer) must not be drawn with the old tree's solids.
+TEST(Footprint, CacheFollowsTheTreeNotItsAddress) {
+  TilePool pool(1);
+  TubeProjector cached;
+  VesselTree tree = randomTree(7, 12);
+  const Camera camera = Camera::fitted(tree.bounds(true), 30, 20, 1.0, 30, 40, 40);
+  Footprint first, second, fresh;
+  cached.project(tree, {}, camera, {}, pool, first);
+  const TubePoint* before = tree.points().data();
+  const VesselTree other = randomTree(8, 6);
+  ASSERT_LE(other.pointCount(), tree.pointCount());
+  tree = other;  // a copy into fewer points: the vector keeps its buffer
+  ASSERT_EQ(tree.points().data(), before);
+  cached.project(tree, {}, camera, {}, pool, second);
+  TubeProjector().project(tree, {}, camera, {}, pool, fresh);
+  EXPECT_EQ(second.vessel, fresh.vessel);
+  EXPECT_EQ(second.point, fresh.point);
+}
+
 TEST(Footprint, SameForAnyThreadCountAndTileSize) {
   const Scene& s = test::smallPhantom();
   const Camera camera = Camera::fitted(s.tree.bounds(true), 30, 20, 1.3, 20, 97, 83);

@@ -14,9 +14,10 @@ struct RunResult {
   std::string output;
 };
 
-inline RunResult runTubecast(const std::string& args) {
+// `env`: assignments put before the command, e.g. "TUBECAST_MEMORY_LIMIT=1M".
+inline RunResult runTubecast(const std::string& args, const std::string& env = "") {
   RunResult r;
-  const std::string cmd = std::string("timeout 60 ") + TUBECAST_BINARY + " " + args + " 2>&1";
+  const std::string cmd = env + (env.empty() ? "" : " ") + "timeout 60 " + TUBECAST_BINARY + " " + args + " 2>&1";
   std::FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf{};

@@ -2,7 +2,9 @@
 // first frame equals `tubecast render` with the same camera; a click picks the vessel the
 // headless id buffer names; Alt+click hides its subtree exactly as `render --hide` does; a drag
 // turns the view; the margin key changes the image; a bad file shows an error and the scene
-// stays.
+// stays. A second session goes through faults: a tree that does not fit its volume, a file that
+// fails halfway through loading, a screenshot folder that cannot be written, a window shrunk to
+// 1x1 and minimised; each gets a message and the session goes on.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +20,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include "run_tubecast.h"
 #include "test_paths.h"
@@ -238,6 +241,76 @@ TEST(Viewer, DrivenByXdotool) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const Image after = screenshot();
   EXPECT_LE(maxDiff(after, wider), 1) << "the scene stays";
+  if (!HasFailure()) fs::remove_all(dir);
+  else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
+}
+
+// A MetaImage whose header is sound and whose zlib stream is corrupt from its middle on: the
+// load fails halfway through inflating.
+void writeHalfCorruptVolume(const fs::path& path) {
+  std::vector<std::uint8_t> voxels(64 * 64 * 64 * 2);
+  std::uint32_t x = 12345;
+  for (auto& v : voxels) v = static_cast<std::uint8_t>((x = x * 1103515245u + 12345u) >> 24);
+  uLongf size = compressBound(voxels.size());
+  std::vector<std::uint8_t> z(size);
+  compress2(z.data(), &size, voxels.data(), voxels.size(), 1);
+  z.resize(size);
+  for (std::size_t i = size / 2; i < size / 2 + 64; ++i) z[i] ^= 0x5A;
+  std::ofstream out(path, std::ios::binary);
+  out << "ObjectType = Image\nNDims = 3\nDimSize = 64 64 64\nElementType = MET_USHORT\nCompressedData = True\n"
+         "ElementDataFile = LOCAL\n";
+  out.write(reinterpret_cast<const char*>(z.data()), static_cast<std::streamsize>(z.size()));
+}
+
+TEST(Viewer, KeepsGoingThroughFaults) {
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
+  const fs::path dir = test::scratchDir("viewer-faults");
+  ASSERT_EQ(runTubecast("phantom --size 32 -o " + (dir / "ph").string()).status, 0);
+  // A tree far outside the volume, whose vessel names a parent id that does not exist.
+  {
+    std::ofstream(dir / "elsewhere.tre") << "ObjectType = Scene\nNDims = 3\nNObjects = 1\nObjectType = Tube\nNDims = 3\nID = 4\n"
+                                            "ParentID = 99\nPointDim = x y z r\nNPoints = 2\nPoints =\n900 900 900 2\n950 900 900 2\n";
+    std::ofstream(dir / "not-a-folder") << "a file where the screenshot folder should be\n";
+  }
+  writeHalfCorruptVolume(dir / "half.mha");
+  Window w((dir / "ph" / "phantom.mha").string() + " --tubes " + (dir / "elsewhere.tre").string() +
+               " --size 300x300 --log-events --screenshots " + (dir / "not-a-folder").string(),
+           dir);
+  std::size_t at = 0;
+  EXPECT_FALSE(w.waitFor("lie inside", at).empty()) << w.log();
+  ASSERT_FALSE(w.waitFor("loaded ", at).empty()) << w.log();
+  EXPECT_NE(w.log().find("parent 99 does not exist"), std::string::npos) << w.log();
+  const std::string win = w.id();
+  ASSERT_FALSE(win.empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+
+  // The screenshot folder is a file: a message, and the session goes on.
+  sh("xdotool key --window " + win + " s");
+  const std::string shot = w.waitFor("screenshot failed", at);
+  EXPECT_NE(shot.find("not-a-folder"), std::string::npos) << w.log();
+
+  // A file that fails halfway through loading: a message naming it; the scene stays.
+  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " o keyup --window " + win + " ctrl");
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  sh("xdotool type --window " + win + " '" + (dir / "half.mha").string() + "'");
+  sh("xdotool key --window " + win + " Return");
+  const std::string failed = w.waitFor("load failed", at);
+  EXPECT_NE(failed.find("half.mha"), std::string::npos) << w.log();
+  EXPECT_NE(failed.find("zlib"), std::string::npos) << failed;
+  sh("xdotool mousemove --window " + win + " 3 3 click 1");  // the keyboard back to the view
+
+  // Shrunk to 1x1, minimised, restored: still drawing and answering keys.
+  sh("xdotool windowsize " + win + " 1 1");
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  sh("xdotool windowminimize " + win);
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  sh("xdotool windowmap " + win + " windowsize " + win + " 560 300");
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  sh("xdotool key --window " + win + " bracketright");
+  EXPECT_FALSE(w.waitFor("margin 1.25", at).empty()) << w.log();
+  sh("xdotool key --window " + win + " s");
+  EXPECT_FALSE(w.waitFor("screenshot failed", at).empty()) << w.log();
+  EXPECT_EQ(w.log().find("internal error"), std::string::npos) << w.log();
   if (!HasFailure()) fs::remove_all(dir);
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }

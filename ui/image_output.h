@@ -1,6 +1,7 @@
 #pragma once
 // Writes an image through OpenImageIO; the format follows the file's extension. Throws
-// InputError naming the path if the format or the write fails.
+// InputError naming the path if the format or the write fails; an existing file is replaced only
+// once the new one is complete (never truncated by a failed write).
 #include <string>
 
 #include <OpenImageIO/typedesc.h>

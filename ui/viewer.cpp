@@ -121,6 +121,7 @@ class Viewer {
   bool dragging_ = false, dragMoved_ = false;
   double pressX_ = 0, pressY_ = 0;
   int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;
+  bool hidden_ = false;  // minimised or zero-sized
   std::vector<std::string> dropped_;
   struct KeyPress {
     int key, mods;
@@ -208,7 +209,12 @@ void Viewer::pollLoad() {
     }
     return;
   }
-  for (const std::string& w : result->scene->warnings) std::fprintf(stderr, "tubecast: warning: %s\n", w.c_str());
+  std::string warnings;
+  for (const std::string& w : result->scene->warnings) {
+    std::fprintf(stderr, "tubecast: warning: %s\n", w.c_str());
+    log("warning " + w);
+    warnings += (warnings.empty() ? "" : "\n") + w;
+  }
   scene_ = std::make_shared<Scene>(std::move(result->scene->scene));
   sceneName_ = result->scene->name;
   haveScene_ = true;
@@ -226,7 +232,7 @@ void Viewer::pollLoad() {
   }
   st_.reset(*scene_, renderWidth(), renderHeight(), useGiven ? &given : nullptr);
   pick_ = {};
-  error_.clear();
+  error_ = warnings;  // shown in the panel until dismissed; empty clears an old error
   initialLoad_ = false;
   dirty_ = true;
   glfwSetWindowTitle(window_, ("tubecast: " + sceneName_).c_str());
@@ -494,7 +500,8 @@ void Viewer::takeScreenshot() {
     if (screenshotIds_) writeImage(base + "-ids.tif", frame_.width, frame_.height, 1, OIIO::TypeDesc::INT32, frame_.vesselId.data());
     saveRegion(areaFb, fbH_, base + ".png");
   } catch (const std::exception& e) {
-    error_ = e.what();
+    error_ = std::string("screenshot failed: ") + e.what();
+    log(error_);
   }
 }
 
@@ -679,7 +686,11 @@ int Viewer::run() {
     else glfwWaitEventsTimeout(0.01);
     glfwGetWindowSize(window_, &winW_, &winH_);
     glfwGetFramebufferSize(window_, &fbW_, &fbH_);
-    if (winW_ <= 0 || winH_ <= 0) continue;  // minimised
+    // Minimised or shrunk to nothing: nothing to draw; the loop goes on until it is back.
+    const bool hidden = winW_ <= 0 || winH_ <= 0 || fbW_ <= 0 || fbH_ <= 0 || glfwGetWindowAttrib(window_, GLFW_ICONIFIED);
+    if (hidden != hidden_) log(hidden ? "window hidden" : "window shown");
+    hidden_ = hidden;
+    if (hidden) continue;
     pollLoad();
     if (!dropped_.empty()) {
       std::string volume, tubes;
@@ -719,7 +730,8 @@ int Viewer::run() {
         std::filesystem::create_directories(options_.screenshotDir);
         saveRegion(fbW_, fbH_, options_.screenshotDir + "/tubecast-window-" + std::to_string(++screenshotCount_) + ".png");
       } catch (const std::exception& e) {
-        error_ = e.what();
+        error_ = std::string("screenshot failed: ") + e.what();
+        log(error_);
       }
     }
     glfwSwapBuffers(window_);

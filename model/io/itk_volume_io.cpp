@@ -86,7 +86,11 @@ Volume readSingleFile(const std::string& path, itk::ImageIOBase* io, const LoadL
   io->SetIORegion(region);
   std::unique_ptr<void, FreeDeleter> buffer(allocateConversionBuffer(type, count));
   io->Read(buffer.get());
-  adoptAndQuantize(v, buffer.release(), type, count);
+  try {
+    adoptAndQuantize(v, buffer.release(), type, count);
+  } catch (const InputError& e) {
+    throw withContext(path, e);
+  }
   return v;
 }
 
@@ -112,7 +116,11 @@ Volume readSeriesAs(const std::vector<std::string>& files, const std::string& di
   }
   void* buffer = allocateConversionBuffer(type, count);
   std::memcpy(buffer, img->GetBufferPointer(), count * sizeof(T));
-  adoptAndQuantize(v, buffer, type, count);
+  try {
+    adoptAndQuantize(v, buffer, type, count);
+  } catch (const InputError& e) {
+    throw withContext(dir, e);
+  }
   return v;
 }
 

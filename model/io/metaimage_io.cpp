@@ -274,7 +274,11 @@ Volume readMetaImage(const std::string& path, const LoadLimits& limits, const Pr
     }
   }
   if (msb != (std::endian::native == std::endian::big)) byteSwapElements(out, count, elementTypeBytes(type));
-  adoptAndQuantize(volume, buffer.release(), type, count);
+  try {
+    adoptAndQuantize(volume, buffer.release(), type, count);
+  } catch (const InputError& e) {
+    throw withContext(path, e);
+  }
   return volume;
 }
 

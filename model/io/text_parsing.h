@@ -1,6 +1,7 @@
 #pragma once
 // Small, strict text-field helpers shared by the text readers (.tre, .swc, .mha header, .vtk).
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -52,7 +53,8 @@ inline std::int64_t parseInteger(std::string_view word, const std::string& conte
   if (ec != std::errc() || ptr != end || begin == end) {
     // Some writers print integer fields as "3.0".
     const double d = parseDouble(word, context);
-    if (d != static_cast<double>(static_cast<std::int64_t>(d)) || d > 9.2e18 || d < -9.2e18)
+    // Range first: converting a double outside int64 (or NaN) is undefined behaviour.
+    if (!(d >= -9.2e18 && d <= 9.2e18) || d != std::trunc(d))
       throw InputError(context + ": '" + std::string(word.substr(0, 40)) + "' is not an integer");
     return static_cast<std::int64_t>(d);
   }

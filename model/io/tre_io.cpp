@@ -35,7 +35,7 @@ class Cursor {
   std::string_view nextLine() {
     const std::size_t end = std::min(text_.find('\n', pos_), text_.size());
     const std::string_view l(text_.data() + pos_, end - pos_);
-    pos_ = end + 1;
+    pos_ = std::min(end + 1, text_.size());  // never past the end: nextWord() slices from pos_
     ++line_;
     return l;
   }

@@ -102,7 +102,7 @@ LegacyVtkContent parseLegacyVtk(const std::string& bytes, const std::string& nam
   LegacyVtkContent content;
   content.isVolume = dataset == "STRUCTURED_POINTS";
   std::vector<double> points, radius, scalars, vectors;
-  std::vector<std::vector<std::int64_t>> lines;
+  std::vector<std::vector<double>> lines;  // point ids as parsed; checked before any conversion
   std::array<std::int64_t, 3> dims{0, 0, 0};
   glm::dvec3 spacing(1.0), origin(0.0);
   std::uint64_t pointCount = 0;
@@ -134,8 +134,11 @@ LegacyVtkContent parseLegacyVtk(const std::string& bytes, const std::string& nam
     std::size_t at = 0;
     for (std::uint64_t c = 0; c < n; ++c) {
       if (at >= flat.size()) throw InputError(name + ": cell list: cell " + std::to_string(c) + " is missing");
-      const auto k = static_cast<std::size_t>(flat[at++]);
-      if (at + k > flat.size()) throw InputError(name + ": cell list: cell " + std::to_string(c) + " runs past the list size");
+      const double count = flat[at++];
+      if (!(count >= 0 && count <= static_cast<double>(flat.size() - at)) || count != std::trunc(count))
+        throw InputError(name + ": cell list: cell " + std::to_string(c) + " has " + std::to_string(count) +
+                         " points, expected a whole number that fits in the list");
+      const auto k = static_cast<std::size_t>(count);
       if (keep) lines.emplace_back(flat.begin() + static_cast<std::ptrdiff_t>(at), flat.begin() + static_cast<std::ptrdiff_t>(at + k));
       at += k;
     }
@@ -240,7 +243,11 @@ LegacyVtkContent parseLegacyVtk(const std::string& bytes, const std::string& nam
     void* buffer = allocateConversionBuffer(ElementType::Float64, count);
     std::memcpy(buffer, scalars.data(), count * sizeof(double));
     std::vector<double>().swap(scalars);
-    adoptAndQuantize(v, buffer, ElementType::Float64, count);
+    try {
+      adoptAndQuantize(v, buffer, ElementType::Float64, count);
+    } catch (const InputError& e) {
+      throw withContext(name, e);
+    }
     const VtkScalarType st = vtkScalarType(scalarType, name);
     v.sourceType = st.isFloat ? (st.bytes == 4 ? ElementType::Float32 : ElementType::Float64)
                               : (st.bytes == 1 ? (st.isSigned ? ElementType::Int8 : ElementType::UInt8)
@@ -260,11 +267,12 @@ LegacyVtkContent parseLegacyVtk(const std::string& bytes, const std::string& nam
   std::vector<Polyline> polylines;
   for (std::size_t c = 0; c < lines.size(); ++c) {
     Polyline pl;
-    for (std::int64_t id : lines[c]) {
-      if (id < 0 || static_cast<std::uint64_t>(id) >= points.size() / 3)
-        throw InputError(name + ": LINES: cell " + std::to_string(c) + " names point " + std::to_string(id) + ", expected 0.." +
+    for (const double value : lines[c]) {
+      if (!(value >= 0 && value < static_cast<double>(points.size() / 3)) || value != std::trunc(value))
+        throw InputError(name + ": LINES: cell " + std::to_string(c) + " names point " + std::to_string(value) + ", expected 0.." +
                          std::to_string(points.size() / 3 - 1));
-      const auto i = static_cast<std::size_t>(id);
+      const auto i = static_cast<std::size_t>(value);
+      const auto id = static_cast<std::int64_t>(i);
       TubePoint p{{points[3 * i], points[3 * i + 1], points[3 * i + 2]}, radius[i]};
       if (!std::isfinite(p.radiusMm) || p.radiusMm <= 0)
         throw InputError(name + ": point " + std::to_string(i) + ": radius " + std::to_string(p.radiusMm) + ", expected a finite number > 0");

@@ -83,10 +83,15 @@ struct Layout {
   bool bigEndian = false;
 };
 
+// An unsigned header word read as an integer (through a double, UInt64 values above 2^63 would
+// not convert).
 std::uint64_t headerWord(const std::uint8_t* p, const Layout& l) {
-  std::vector<double> v;
-  appendAsDoubles(p, 1, VtkScalarType{l.headerBytes, false, false}, l.bigEndian, v);
-  return static_cast<std::uint64_t>(v[0]);
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < l.headerBytes; ++i) {
+    const std::size_t byte = l.bigEndian ? i : l.headerBytes - 1 - i;
+    v = (v << 8) | p[byte];
+  }
+  return v;
 }
 
 // Decodes one binary block (header + data) starting at `p`, holding at most `avail` bytes.
@@ -258,8 +263,13 @@ VesselTree parseVtp(const std::string& bytes, const std::string& file, const Loa
   const XmlArray* pointsArray = findArray(doc, "Points", "");
   if (!pointsArray) throw InputError(file + ": no Points array");
   const Decoded pts = decodeArray(*pointsArray, layout, file, appended, appendedBase64, limits);
-  if (pts.components != 3 || pts.values.size() != static_cast<std::size_t>(nPoints) * 3)
-    throw InputError(file + ": Points: " + std::to_string(pts.values.size()) + " values, expected " + std::to_string(nPoints * 3));
+  // Compared by division: NumberOfPoints is a claim and may overflow when multiplied.
+  const auto holds = [&](const Decoded& d) {
+    return d.values.size() % d.components == 0 && d.values.size() / d.components == static_cast<std::uint64_t>(nPoints);
+  };
+  if (pts.components != 3 || !holds(pts))
+    throw InputError(file + ": Points: " + std::to_string(pts.values.size()) + " values, expected 3 x NumberOfPoints (" +
+                     std::to_string(nPoints) + ")");
 
   const XmlArray* radiusArray = findArray(doc, "PointData", "MaximumInscribedSphereRadius");
   for (const XmlArray& a : doc.arrays) {
@@ -269,7 +279,7 @@ VesselTree parseVtp(const std::string& bytes, const std::string& file, const Loa
   }
   if (!radiusArray) throw InputError(file + ": no radius point array (expected MaximumInscribedSphereRadius)");
   const Decoded radius = decodeArray(*radiusArray, layout, file, appended, appendedBase64, limits);
-  if (radius.values.size() != static_cast<std::size_t>(nPoints) * radius.components)
+  if (!holds(radius))
     throw InputError(file + ": PointData array " + attr(radiusArray->attrs, "Name") + ": " + std::to_string(radius.values.size()) +
                      " values, expected " + std::to_string(nPoints));
 
@@ -318,9 +328,16 @@ VesselTree parseVtp(const std::string& bytes, const std::string& file, const Loa
       const Decoded b = blankA ? decodeArray(*blankA, layout, file, appended, appendedBase64, limits) : Decoded{};
       if (g.values.size() != lines.size() || c.values.size() != lines.size() || t.values.size() != lines.size())
         throw InputError("CellData GroupIds/CenterlineIds/TractIds: expected one value per line (" + std::to_string(lines.size()) + ")");
+      // Ids are doubles once decoded; a value outside int (or NaN) must be refused, not cast.
+      const auto id = [](double v, const char* array, std::size_t line) {
+        if (!(v >= -2147483648.0 && v <= 2147483647.0) || v != std::trunc(v))
+          throw InputError(std::string("CellData ") + array + ": line " + std::to_string(line) + ": " + std::to_string(v) +
+                           " is not a whole number in int range");
+        return static_cast<int>(v);
+      };
       std::vector<CenterlineTract> tracts;
       for (std::size_t i = 0; i < lines.size(); ++i)
-        tracts.push_back({lines[i], static_cast<int>(c.values[i]), static_cast<int>(t.values[i]), static_cast<int>(g.values[i]),
+        tracts.push_back({lines[i], id(c.values[i], "CenterlineIds", i), id(t.values[i], "TractIds", i), id(g.values[i], "GroupIds", i),
                           i < b.values.size() && b.values[i] != 0});
       return buildTreeFromGroups(tracts);
     }

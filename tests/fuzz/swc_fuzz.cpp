@@ -1,0 +1,11 @@
+// Fuzz target: the .swc reader, from memory.
+#include "fuzz_checks.h"
+#include "model/io/tree_io.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    tc::fuzz::checkTree(tc::parseSwc(std::string(reinterpret_cast<const char*>(data), size), "fuzz.swc"));
+  } catch (const tc::InputError&) {
+  }
+  return 0;
+}
