@@ -115,8 +115,9 @@ VesselTree buildTreeFromPolylines(std::span<const Polyline> lines, double tol) {
 }
 
 VesselTree buildTreeFromGroups(std::span<const CenterlineTract> tracts, double tol) {
-  std::map<int, std::size_t> firstOfGroup;  // group -> index of its first tract
-  for (std::size_t i = 0; i < tracts.size(); ++i) firstOfGroup.emplace(tracts[i].groupId, i);
+  std::map<int, std::size_t> firstOfGroup;  // group -> index of its first tract with points
+  for (std::size_t i = 0; i < tracts.size(); ++i)
+    if (!tracts[i].line.points.empty()) firstOfGroup.emplace(tracts[i].groupId, i);
   std::map<int, int> parentGroup;
   for (const CenterlineTract& t : tracts) {
     int best = -1, bestTract = std::numeric_limits<int>::min();
@@ -132,12 +133,14 @@ VesselTree buildTreeFromGroups(std::span<const CenterlineTract> tracts, double t
   for (const auto& [g, _] : firstOfGroup) groups.push_back(g);
   VesselTreeBuilder builder;
   for (int g : groups) {
-    const Polyline& line = tracts[firstOfGroup[g]].line;
+    const Polyline& line = tracts[firstOfGroup.at(g)].line;
     std::vector<TubePoint> points = line.points;
     int parent = Vessel::kNoParent, parentPoint = -1;
-    if (const auto it = parentGroup.find(g); it != parentGroup.end()) {
+    const auto it = parentGroup.find(g);
+    const auto parentTract = it == parentGroup.end() ? firstOfGroup.end() : firstOfGroup.find(it->second);
+    if (parentTract != firstOfGroup.end()) {  // a parent group without points attaches nothing
       parent = it->second;
-      const auto& pp = tracts[firstOfGroup[parent]].line.points;
+      const auto& pp = tracts[parentTract->second].line.points;
       // Attach at the parent point nearest to this group's first point; where the two do not
       // coincide (the group's first tract belongs to another centerline than the parent's),
       // start the vessel with a copy of that parent point so that the tube stays closed.

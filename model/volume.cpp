@@ -171,18 +171,18 @@ void* allocateConversionBuffer(ElementType type, std::uint64_t count) {
 void adoptAndQuantize(Volume& volume, void* buffer, ElementType type, std::uint64_t count) {
   auto* bytes = static_cast<unsigned char*>(buffer);
   try {
-  switch (type) {
-    case ElementType::UInt8: quantizeTyped<std::uint8_t>(volume, bytes, count); break;
-    case ElementType::Int8: quantizeTyped<std::int8_t>(volume, bytes, count); break;
-    case ElementType::UInt16: quantizeTyped<std::uint16_t>(volume, bytes, count); break;
-    case ElementType::Int16: quantizeTyped<std::int16_t>(volume, bytes, count); break;
-    case ElementType::UInt32: quantizeTyped<std::uint32_t>(volume, bytes, count); break;
-    case ElementType::Int32: quantizeTyped<std::int32_t>(volume, bytes, count); break;
-    case ElementType::UInt64: quantizeTyped<std::uint64_t>(volume, bytes, count); break;
-    case ElementType::Int64: quantizeTyped<std::int64_t>(volume, bytes, count); break;
-    case ElementType::Float32: quantizeTyped<float>(volume, bytes, count); break;
-    case ElementType::Float64: quantizeTyped<double>(volume, bytes, count); break;
-  }
+    switch (type) {
+      case ElementType::UInt8: quantizeTyped<std::uint8_t>(volume, bytes, count); break;
+      case ElementType::Int8: quantizeTyped<std::int8_t>(volume, bytes, count); break;
+      case ElementType::UInt16: quantizeTyped<std::uint16_t>(volume, bytes, count); break;
+      case ElementType::Int16: quantizeTyped<std::int16_t>(volume, bytes, count); break;
+      case ElementType::UInt32: quantizeTyped<std::uint32_t>(volume, bytes, count); break;
+      case ElementType::Int32: quantizeTyped<std::int32_t>(volume, bytes, count); break;
+      case ElementType::UInt64: quantizeTyped<std::uint64_t>(volume, bytes, count); break;
+      case ElementType::Int64: quantizeTyped<std::int64_t>(volume, bytes, count); break;
+      case ElementType::Float32: quantizeTyped<float>(volume, bytes, count); break;
+      case ElementType::Float64: quantizeTyped<double>(volume, bytes, count); break;
+    }
   } catch (...) {
     std::free(buffer);  // the buffer was handed over: do not leak it with the error
     throw;

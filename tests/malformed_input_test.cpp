@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -126,6 +127,23 @@ std::vector<Case> corpus() {
                "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 2 float\n0 0 0 1 0 0\nLINES 1 3\n2 0 5\n"
                "POINT_DATA 2\nSCALARS radii double\nLOOKUP_TABLE default\n1 1\n",
                "names point 5"});
+  // Found by the fuzzers (tests/fuzz/corpus keeps their exact inputs).
+  c.push_back({"huge-cell-size.vtk",
+               "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 2 float\n0 0 0 1 0 0\nLINES 1 3\n3e28 0 1\n"
+               "POINT_DATA 2\nSCALARS radii double\nLOOKUP_TABLE default\n1 1\n",
+               "cell list: cell 0 has"});
+  c.push_back({"huge-points-claim.vtp",
+               "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
+               "<Piece NumberOfPoints=\"6148914691236517206\" NumberOfLines=\"1\">\n" + kVtpPoints + kVtpLines + vtpRadius("1 1") +
+                   "</Piece>\n</PolyData>\n</VTKFile>\n",
+               "expected 3 x NumberOfPoints (6148914691236517206)"});
+  c.push_back({"float-npoints.tre", treTube("ID = 1\nNPoints = 3e28\n", "Points =\n0 0 0 1\n"), "NPoints: '3e28' is not an integer"});
+  {
+    std::string doubles(16, '\0');
+    const double values[2] = {-1.5e308, 1.5e308};
+    std::memcpy(doubles.data(), values, 16);
+    c.push_back({"huge-range.mha", mhaHeader("2 1 1", "MET_DOUBLE") + doubles, "a range wider than a double holds"});
+  }
   return c;
 }
 

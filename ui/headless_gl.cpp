@@ -96,7 +96,9 @@ class EglContext final : public HeadlessGl {
     if (display_ == EGL_NO_DISPLAY) return;
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    // The display stays initialised (there is one per process, and initialising it again is a
+    // no-op): terminating it unloads Mesa's driver, whose per-process allocations then show up
+    // under LeakSanitizer as leaks from an unknown module that no suppression can name.
     display_ = EGL_NO_DISPLAY;
   }
   EGLDisplay display_ = EGL_NO_DISPLAY;
