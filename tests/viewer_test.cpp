@@ -245,6 +245,33 @@ TEST(Viewer, DrivenByXdotool) {
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }
 
+// A window manager (openbox) for the session, so that minimising a window means what it means
+// on a desktop (without one, Xvfb ignores the request).
+class WindowManager {
+ public:
+  WindowManager() {
+    pid_ = fork();
+    if (pid_ == 0) {
+      execlp("sh", "sh", "-c", "exec openbox >/dev/null 2>&1", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  }
+  ~WindowManager() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  bool running() const {
+    int status = 0;
+    return pid_ > 0 && waitpid(pid_, &status, WNOHANG) == 0;
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
 // A MetaImage whose header is sound and whose zlib stream is corrupt from its middle on: the
 // load fails halfway through inflating.
 void writeHalfCorruptVolume(const fs::path& path) {
@@ -273,6 +300,8 @@ TEST(Viewer, KeepsGoingThroughFaults) {
     std::ofstream(dir / "not-a-folder") << "a file where the screenshot folder should be\n";
   }
   writeHalfCorruptVolume(dir / "half.mha");
+  const WindowManager manager;
+  ASSERT_TRUE(manager.running()) << "openbox did not start (scripts/install-deps installs it)";
   Window w((dir / "ph" / "phantom.mha").string() + " --tubes " + (dir / "elsewhere.tre").string() +
                " --size 300x300 --log-events --screenshots " + (dir / "not-a-folder").string(),
            dir);
@@ -299,13 +328,15 @@ TEST(Viewer, KeepsGoingThroughFaults) {
   EXPECT_NE(failed.find("zlib"), std::string::npos) << failed;
   sh("xdotool mousemove --window " + win + " 3 3 click 1");  // the keyboard back to the view
 
-  // Shrunk to 1x1, minimised, restored: still drawing and answering keys.
+  // Shrunk to 1x1 (X has no 0x0 window), minimised, restored: still drawing and answering keys.
   sh("xdotool windowsize " + win + " 1 1");
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   sh("xdotool windowminimize " + win);
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  EXPECT_FALSE(w.waitFor("window hidden", at, 5).empty()) << w.log();
   sh("xdotool windowmap " + win + " windowsize " + win + " 560 300");
+  EXPECT_FALSE(w.waitFor("window shown", at, 5).empty()) << w.log();
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  sh("xdotool windowactivate " + win);
   sh("xdotool key --window " + win + " bracketright");
   EXPECT_FALSE(w.waitFor("margin 1.25", at).empty()) << w.log();
   sh("xdotool key --window " + win + " s");
