@@ -115,9 +115,11 @@ void quantizeTyped(Volume& volume, unsigned char* bytes, std::uint64_t count) {
     if constexpr (!std::is_integral_v<T>) allIntegral = allIntegral && v == std::floor(v);
   }
   if (nonFinite == count) lo = hi = 0.0;  // all NaN/Inf: a blank volume, counted below
-  if (!std::isfinite(hi - lo)) {
+  // Beyond a quarter of double's range, offset + scale * 65535 (or hi - lo) may overflow.
+  constexpr double kLargest = std::numeric_limits<double>::max() / 4;
+  if (!(std::abs(lo) <= kLargest && std::abs(hi) <= kLargest)) {
     std::ostringstream what;
-    what << "voxel values span " << lo << " to " << hi << ", a range wider than a double holds";
+    what << "voxel values span " << lo << " to " << hi << "; magnitudes above " << kLargest << " are not supported";
     throw InputError(what.str());
   }
 

@@ -96,8 +96,8 @@ struct Volume {
 // into 16-bit stored values in place and fills the value map of `volume`.
 // `buffer` must hold at least max(count * bytes(type), count * 2) bytes; on return it is shrunk
 // to count * 2 bytes and owned by the volume. This keeps the load peak at about
-// max(bytes(type), 2) bytes per voxel. Throws InputError (the buffer freed) when the finite
-// values span more than a double can hold (e.g. -1e308 and 1e308).
+// max(bytes(type), 2) bytes per voxel. Throws InputError (the buffer freed) when a finite value
+// exceeds a quarter of double's range (e.g. -1e308), where the value map would overflow.
 void adoptAndQuantize(Volume& volume, void* buffer, ElementType type, std::uint64_t count);
 
 // Allocates a conversion buffer for adoptAndQuantize (throws std::bad_alloc on failure).

@@ -142,7 +142,7 @@ std::vector<Case> corpus() {
     std::string doubles(16, '\0');
     const double values[2] = {-1.5e308, 1.5e308};
     std::memcpy(doubles.data(), values, 16);
-    c.push_back({"huge-range.mha", mhaHeader("2 1 1", "MET_DOUBLE") + doubles, "a range wider than a double holds"});
+    c.push_back({"huge-range.mha", mhaHeader("2 1 1", "MET_DOUBLE") + doubles, "magnitudes above 4.49423e+307 are not supported"});
   }
   return c;
 }
