@@ -127,6 +127,25 @@ std::vector<Case> corpus() {
                "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 2 float\n0 0 0 1 0 0\nLINES 1 3\n2 0 5\n"
                "POINT_DATA 2\nSCALARS radii double\nLOOKUP_TABLE default\n1 1\n",
                "names point 5"});
+  // ITK formats: header claims against the file's size.
+  c.push_back({"huge-claim.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 1000 1000 1000\nencoding: gzip\n\n" + zlibOf(std::string(64, 'a')),
+               "ReadImageInformation"});  // teem refuses it before any allocation
+  {
+    std::string nii(352, '\0');  // NIfTI-1 single file: 348-byte header, data at 352
+    const auto put32 = [&](std::size_t at, std::int32_t v) { std::memcpy(nii.data() + at, &v, 4); };
+    const auto put16 = [&](std::size_t at, std::int16_t v) { std::memcpy(nii.data() + at, &v, 2); };
+    const auto putF = [&](std::size_t at, float v) { std::memcpy(nii.data() + at, &v, 4); };
+    put32(0, 348);
+    put16(40, 3);
+    for (int a = 1; a <= 3; ++a) put16(40 + 2 * static_cast<std::size_t>(a), 1000);
+    for (int a = 4; a <= 7; ++a) put16(40 + 2 * static_cast<std::size_t>(a), 1);
+    put16(70, 16);  // float32
+    put16(72, 32);
+    for (int a = 0; a <= 3; ++a) putF(76 + 4 * static_cast<std::size_t>(a), 1.0f);
+    putF(108, 352.0f);
+    std::memcpy(nii.data() + 344, "n+1\0", 4);
+    c.push_back({"huge-claim.nii", nii + std::string(64, '\0'), "image size claims 4000000000 bytes of voxels, but the file holds 416 bytes"});
+  }
   // Found by the fuzzers (tests/fuzz/corpus keeps their exact inputs).
   c.push_back({"huge-cell-size.vtk",
                "# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\nPOINTS 2 float\n0 0 0 1 0 0\nLINES 1 3\n3e28 0 1\n"

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <string>
 
 #include <itkGDCMImageIO.h>
 #include <itkGDCMSeriesFileNames.h>
@@ -20,10 +21,16 @@ namespace tc {
 
 namespace {
 
+// ITK's description on one line (its reasons, e.g. teem's for NRRD, follow on further lines).
 std::string firstLine(const itk::ExceptionObject& e) {
-  std::string d = e.GetDescription();
-  const auto nl = d.find('\n');
-  if (nl != std::string::npos) d.resize(nl);
+  std::string d;
+  for (const char c : std::string(e.GetDescription())) {
+    const bool space = c == '\n' || c == '\r' || c == '\t' || c == ' ';
+    if (space && (d.empty() || d.back() == ' ')) continue;
+    d.push_back(space ? ' ' : c);
+  }
+  while (!d.empty() && d.back() == ' ') d.pop_back();
+  if (d.size() > 400) d = d.substr(0, 400) + "...";
   return d.empty() ? "ITK could not read it" : d;
 }
 
@@ -61,6 +68,24 @@ void setGeometry(Volume& v, const itk::ImageIOBase& io) {
   }
 }
 
+// The voxels a header claims must fit in what is on disk: raw NIfTI holds them as they are;
+// .nii.gz and NRRD (possibly gzip, possibly in a detached file beside an .nhdr) expand at most
+// zlib's ratio. Checked before anything is allocated.
+void checkAgainstDisk(const LoadLimits& limits, std::uint64_t bytes, const std::string& path) {
+  namespace fs = std::filesystem;
+  const std::string ext = lowercaseExtension(path);
+  std::uint64_t disk = regularFileSize(path);
+  if (ext == ".nhdr") {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path(), ec))
+      if (entry.is_regular_file(ec) && entry.path() != fs::path(path)) disk += entry.file_size(ec);
+  }
+  const bool raw = ext == ".nii";
+  if (raw ? bytes > disk : bytes / limits.maxInflateRatio > disk)
+    throw InputError(path + ": image size claims " + std::to_string(bytes) + " bytes of voxels, but the file holds " + std::to_string(disk) +
+                     (raw ? " bytes" : " bytes (compressed data expand at most ~1032x)"));
+}
+
 Volume readSingleFile(const std::string& path, itk::ImageIOBase* io, const LoadLimits& limits) {
   io->SetFileName(path);
   if (!io->CanReadFile(path.c_str())) throw InputError(path + ": not a readable " + io->GetNameOfClass() + " file");
@@ -78,6 +103,7 @@ Volume readSingleFile(const std::string& path, itk::ImageIOBase* io, const LoadL
                                          static_cast<std::uint64_t>(v.dims[2]), path, "image size");
   const std::uint64_t bytes = checkedMul(count, elementTypeBytes(type), path, "image size");
   checkAllocation(limits, std::max<std::uint64_t>(bytes, 2 * count), path, "image size");
+  checkAgainstDisk(limits, bytes, path);
   itk::ImageIORegion region(nd);
   for (unsigned a = 0; a < nd; ++a) {
     region.SetIndex(a, 0);
@@ -105,6 +131,11 @@ Volume readSeriesAs(const std::vector<std::string>& files, const std::string& di
   const auto size = reader->GetOutput()->GetLargestPossibleRegion().GetSize();
   const std::uint64_t count = checkedMul(checkedMul(size[0], size[1], dir, "series size"), size[2], dir, "series size");
   checkAllocation(limits, count * (sizeof(T) + 2), dir, "series size");
+  std::uint64_t disk = 0;
+  for (const std::string& f : files) disk += regularFileSize(f);
+  if (count * sizeof(T) / limits.maxInflateRatio > disk)
+    throw InputError(dir + ": series size claims " + std::to_string(count * sizeof(T)) + " bytes of voxels, but its files hold " +
+                     std::to_string(disk) + " bytes");
   reader->Update();
   const Image* img = reader->GetOutput();
   Volume v;
