@@ -89,6 +89,15 @@ std::string sh(const std::string& cmd) {
   return out;
 }
 
+// Ctrl+O, the path typed into the open dialog, Return. (xdotool --window sends synthetic
+// events: the modifier is pressed as its own key.)
+void openWithCtrlO(const std::string& win, const fs::path& file) {
+  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " o keyup --window " + win + " ctrl");
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  sh("xdotool type --window " + win + " '" + file.string() + "'");
+  sh("xdotool key --window " + win + " Return");
+}
+
 // The viewer as a child process, its stdout in a file we poll.
 class Window {
  public:
@@ -231,10 +240,7 @@ TEST(Viewer, DrivenByXdotool) {
   {
     std::ofstream(dir / "bad.mha") << "ObjectType = Image\nNDims = 3\nDimSize = 10 10\n";
   }
-  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " o keyup --window " + win + " ctrl");
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  sh("xdotool type --window " + win + " '" + (dir / "bad.mha").string() + "'");
-  sh("xdotool key --window " + win + " Return");
+  openWithCtrlO(win, dir / "bad.mha");
   const std::string failed = w.waitFor("load failed", at);
   EXPECT_NE(failed.find("bad.mha"), std::string::npos) << w.log();
   sh("xdotool mousemove --window " + win + " 3 3 click 1");  // clicking the background gives the keyboard back
@@ -319,10 +325,7 @@ TEST(Viewer, KeepsGoingThroughFaults) {
   EXPECT_NE(shot.find("not-a-folder"), std::string::npos) << w.log();
 
   // A file that fails halfway through loading: a message naming it; the scene stays.
-  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " o keyup --window " + win + " ctrl");
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  sh("xdotool type --window " + win + " '" + (dir / "half.mha").string() + "'");
-  sh("xdotool key --window " + win + " Return");
+  openWithCtrlO(win, dir / "half.mha");
   const std::string failed = w.waitFor("load failed", at);
   EXPECT_NE(failed.find("half.mha"), std::string::npos) << w.log();
   EXPECT_NE(failed.find("zlib"), std::string::npos) << failed;
