@@ -37,26 +37,27 @@ struct Image {
   std::vector<std::int32_t> ids;
 };
 
-Image readPng(const fs::path& p) {
-  Image im;
+// The image's first `channels` channels as `T` (RGB as UINT8, or the id buffer as INT32).
+template <typename T>
+bool readInto(const fs::path& p, int channels, OIIO::TypeDesc type, Image& im, std::vector<T>& pixels) {
   auto in = OIIO::ImageInput::open(p.string());
-  if (!in) return im;
+  if (!in) return false;
   im.w = in->spec().width;
   im.h = in->spec().height;
+  pixels.resize(static_cast<std::size_t>(im.w) * im.h * channels);
+  return in->read_image(0, 0, 0, channels, type, pixels.data());
+}
+
+Image readPng(const fs::path& p) {
+  Image im;
   im.channels = 3;
-  im.rgb.resize(static_cast<std::size_t>(im.w) * im.h * 3);
-  in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, im.rgb.data());
+  readInto(p, 3, OIIO::TypeDesc::UINT8, im, im.rgb);
   return im;
 }
 
 Image readIds(const fs::path& p) {
   Image im;
-  auto in = OIIO::ImageInput::open(p.string());
-  if (!in) return im;
-  im.w = in->spec().width;
-  im.h = in->spec().height;
-  im.ids.resize(static_cast<std::size_t>(im.w) * im.h);
-  in->read_image(0, 0, 0, 1, OIIO::TypeDesc::INT32, im.ids.data());
+  readInto(p, 1, OIIO::TypeDesc::INT32, im, im.ids);
   return im;
 }
 

@@ -76,31 +76,32 @@ void BM_SelectiveFramePhantom(benchmark::State& state) {
 }
 BENCHMARK(BM_SelectiveFramePhantom)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
-void BM_ProjectionOnly(benchmark::State& state) {
+// One thread, the phantom seen at 500x500: what the projection and cast benchmarks share.
+struct PhantomView {
   const Scene& s = phantom();
-  TilePool pool(1);
-  TubeProjector p;
+  TilePool pool{1};
+  TubeProjector projector;
   Footprint fp;
-  const Camera c = Camera::fitted(s.tree.bounds(true), 30, 20, 1.0, 20, 500, 500);
+  Camera c = Camera::fitted(s.tree.bounds(true), 30, 20, 1.0, 20, 500, 500);
+};
+
+void BM_ProjectionOnly(benchmark::State& state) {
+  PhantomView v;
   FootprintOptions o;
   o.simplifyTolerance = static_cast<double>(state.range(0)) / 1000.0;
   ProjectStats st{};
-  for (auto _ : state) st = p.project(s.tree, {}, c, o, pool, fp);
+  for (auto _ : state) st = v.projector.project(v.s.tree, {}, v.c, o, v.pool, v.fp);
   state.counters["tests"] = static_cast<double>(st.pixelTests);
   state.counters["ns_per_test"] = benchmark::Counter(static_cast<double>(st.pixelTests), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ProjectionOnly)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_CastOnly(benchmark::State& state) {
-  const Scene& s = phantom();
-  TilePool pool(1);
-  TubeProjector p;
-  Footprint fp;
-  const Camera c = Camera::fitted(s.tree.bounds(true), 30, 20, 1.0, 20, 500, 500);
-  p.project(s.tree, {}, c, {}, pool, fp);
+  PhantomView v;
+  v.projector.project(v.s.tree, {}, v.c, {}, v.pool, v.fp);
   Frame f;
   CastStats st{};
-  for (auto _ : state) st = castSelectiveMip(s.volume, s.tree, fp, c, {}, pool, f);
+  for (auto _ : state) st = castSelectiveMip(v.s.volume, v.s.tree, v.fp, v.c, {}, v.pool, f);
   state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(st.samples), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_CastOnly)->Unit(benchmark::kMillisecond);
