@@ -17,6 +17,7 @@
 #include "renderer/display.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/visibility.h"
+#include "mode_options.h"
 #include "scene_setup.h"
 #include "ui/display_pass.h"
 
@@ -25,7 +26,7 @@ namespace tc {
 Command addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render one frame headless to an image (no inputs: the built-in phantom)");
   struct Options {
-    std::string volume, tubes, output, frame = "lps", size = "500x500", path = "selective", mode = "mip", blockBox = "volume";
+    std::string volume, tubes, output, frame = "lps", size = "500x500", path = "selective", blockBox = "volume";
     std::string valueOut, depthOut, idsOut, cameraIn, cameraOut, gl = "osmesa";
     double fov = 20, azimuth = 0, elevation = 0, zoom = 1, step = 0.5, margin = 1.0, extraMargin = 0.0, simplify = ViewSettings{}.simplifyTolerance;
     double window = std::nan(""), level = std::nan("");
@@ -33,6 +34,7 @@ Command addRenderCommand(CLI::App& app) {
     int isolate = -1, highlight = -1;
     bool depthCue = false, stats = false, parallel = false;
     int threads = 0, rotation = 0;
+    ModeOptions mode;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("volume", o->volume, "Volume file or DICOM folder");
@@ -41,7 +43,7 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "Output image (.png, .tif, .exr, ...)")->required();
   cmd->add_option("--path", o->path, "selective (through the vessels' footprints) or block (the whole box)")
       ->check(CLI::IsMember({"selective", "block"}))->capture_default_str();
-  cmd->add_option("--mode", o->mode, "Compositing along the ray")->check(CLI::IsMember({"mip"}))->capture_default_str();
+  addModeOptions(*cmd, o->mode);
   cmd->add_option("--block-box", o->blockBox, "Box for block rendering: volume or vessels")->check(CLI::IsMember({"volume", "vessels"}))->capture_default_str();
   auto* sizeOpt = cmd->add_option("--size", o->size, "Image size WxH")->capture_default_str();
   cmd->add_option("--fov", o->fov, "Vertical field of view in degrees")->check(CLI::Range(0.1, 179.0))->capture_default_str();
@@ -62,7 +64,7 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--hide", o->hide, "Hide these vessels and their subtrees (ids, comma separated)")->delimiter(',');
   cmd->add_option("--isolate", o->isolate, "Show only this vessel's subtree");
   cmd->add_option("--highlight", o->highlight, "Highlight this vessel");
-  cmd->add_option("--value-out", o->valueOut, "Float image of MIP values in data units (NaN where no value), e.g. .tif or .exr");
+  cmd->add_option("--value-out", o->valueOut, "Float image of the chosen sample's value (MIP, CVP: the maximum; colour modes: the largest contribution) in data units (NaN where no value), e.g. .tif or .exr");
   cmd->add_option("--depth-out", o->depthOut, "Float image of the depth of the maximum in mm");
   cmd->add_option("--ids-out", o->idsOut, "32-bit image of the vessel id per pixel (-1 none), e.g. .tif");
   cmd->add_option("--gl", o->gl, "Display pass: osmesa, egl (headless GL) or none (CPU)")
@@ -107,6 +109,7 @@ Command addRenderCommand(CLI::App& app) {
     view.stepVoxels = o->step;
     view.simplifyTolerance = o->simplify;
     view.blockVesselBox = o->blockBox == "vessels";
+    view.mode = resolveModeOptions(o->mode, s);
     TilePool& pool = sharedPool(o->threads);
     FrameRenderer renderer(pool);
     Frame frame;
@@ -151,7 +154,7 @@ Command addRenderCommand(CLI::App& app) {
     if (!o->depthOut.empty()) writeImage(o->depthOut, w, h, 1, OIIO::TypeDesc::FLOAT, frame.depthMm.data());
     if (!o->idsOut.empty()) writeImage(o->idsOut, w, h, 1, OIIO::TypeDesc::INT32, frame.vesselId.data());
     if (!o->cameraOut.empty()) writeCamera(o->cameraOut, camera);
-    std::printf("wrote %s (%dx%d, %s %s of %s, display %s)\n", o->output.c_str(), w, h, o->path.c_str(), o->mode.c_str(),
+    std::printf("wrote %s (%dx%d, %s %s of %s, display %s)\n", o->output.c_str(), w, h, o->path.c_str(), o->mode.mode.c_str(),
                 loaded.name.c_str(), backend.c_str());
     if (o->stats)
       std::printf("window %.9g level %.9g (data units)\n", d.window * s.volume.valueScale, s.volume.toValue(d.level));

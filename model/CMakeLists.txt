@@ -27,7 +27,8 @@ add_library(tubecast_model STATIC
   io/vtk_arrays.cpp
   io/vtk_legacy_io.cpp
   scene_loader.cpp
-  transfer_function.cpp)
+  transfer_function.cpp
+  vessel_histogram.cpp)
 # Debian's ITK headers accept only g++; the clang fuzz build links just the parsers, which do not
 # use ITK, so it leaves the ITK objects out.
 if(NOT TUBECAST_FUZZ)

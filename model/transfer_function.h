@@ -22,6 +22,7 @@ struct ControlPoint {
   double value = 0;
   std::array<float, 3> color{1, 1, 1};
   float opacity = 0;
+  bool operator==(const ControlPoint&) const = default;
 };
 
 enum class WidgetShape { Rectangle, Trapezoid };
@@ -33,6 +34,7 @@ struct Widget2D {
   double gradientLo = 0, gradientHi = 1;
   std::array<float, 3> color{1, 1, 1};
   float opacity = 1;
+  bool operator==(const Widget2D&) const = default;
 };
 
 struct TransferFunction {
@@ -40,6 +42,7 @@ struct TransferFunction {
   std::vector<ControlPoint> points;   // 1D, sorted by value
   std::vector<Widget2D> widgets;      // 2D
 
+  bool operator==(const TransferFunction&) const = default;
   Rgba classify(double value) const;                           // 1D
   Rgba classify(double value, double gradientMagnitude) const;  // 2D (1D ignores the gradient)
 };

@@ -1,4 +1,17 @@
 # The CPU renderer: camera, tube projection, casters, display pass. No GL; depends on model/ only.
+# The transfer-function presets of assets/ are built in.
+set(TUBECAST_PRESETS
+  "kPresetCta=${PROJECT_SOURCE_DIR}/assets/transfer_functions/cta.json"
+  "kPresetTofMra=${PROJECT_SOURCE_DIR}/assets/transfer_functions/tof-mra.json"
+  "kPresetBone=${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json")
+string(REPLACE ";" "|" TUBECAST_PRESETS_ARG "${TUBECAST_PRESETS}")
+set(PRESETS_HEADER "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.h")
+add_custom_command(OUTPUT "${PRESETS_HEADER}"
+  COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${PRESETS_HEADER}" "-DSHADERS=${TUBECAST_PRESETS_ARG}" -P "${PROJECT_SOURCE_DIR}/scripts/embed_text.cmake"
+  DEPENDS "${PROJECT_SOURCE_DIR}/assets/transfer_functions/cta.json" "${PROJECT_SOURCE_DIR}/assets/transfer_functions/tof-mra.json"
+          "${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json" "${PROJECT_SOURCE_DIR}/scripts/embed_text.cmake"
+  COMMENT "Embedding transfer-function presets" VERBATIM)
+
 add_library(tubecast_renderer STATIC
   camera.cpp
   camera_json.cpp
@@ -17,5 +30,11 @@ add_library(tubecast_renderer STATIC
   frame_renderer.cpp
   view_defaults.cpp
   frame_compare.cpp
-  display.cpp)
+  display.cpp
+  classification.cpp
+  render_mode.cpp
+  composite_cast.cpp
+  transfer_presets.cpp
+  "${PRESETS_HEADER}")
+target_include_directories(tubecast_renderer PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(tubecast_renderer PUBLIC tubecast_model Threads::Threads PRIVATE nlohmann_json::nlohmann_json tubecast_warnings)

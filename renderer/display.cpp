@@ -6,12 +6,14 @@
 namespace tc {
 
 // Keep in step with shaders/display.frag.
-void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3]) {
-  if (vesselId < 0 && std::isnan(value)) {
+void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3], const float* rgba) {
+  if (vesselId < 0 && std::isnan(value) && !(rgba && rgba[3] > 0.0f)) {
     std::copy(o.background, o.background + 3, rgb);
     return;
   }
-  if (std::isnan(value)) {
+  if (rgba) {
+    for (int k = 0; k < 3; ++k) rgb[k] = rgba[k] + (1.0f - rgba[3]) * o.background[k];
+  } else if (std::isnan(value)) {
     // A vessel with no image data under it (outside the volume): a dim slate, so it can still
     // be seen and picked.
     rgb[0] = 0.16f;
@@ -41,7 +43,7 @@ std::vector<std::uint8_t> displayFrame(const Frame& f, const DisplayOptions& o) 
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height) * 3);
   for (std::size_t i = 0; i < f.value.size(); ++i) {
     float c[3] = {0.0f, 0.0f, 0.0f};
-    displayPixel(f.value[i], f.depthMm[i], f.vesselId[i], o, c);
+    displayPixel(f.value[i], f.depthMm[i], f.vesselId[i], o, c, f.hasColour() ? &f.rgba[4 * i] : nullptr);
     // Round half up by hand (the same as std::lround on [0, 255], without a libm call per channel).
     for (int k = 0; k < 3; ++k) rgb[3 * i + k] = static_cast<std::uint8_t>(255.0f * std::clamp(c[k], 0.0f, 1.0f) + 0.5f);
   }

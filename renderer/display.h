@@ -18,7 +18,9 @@ struct DisplayOptions {
 };
 
 // The colour of one pixel, 0..1 (shared by the CPU pass and documented for the shader).
-void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3]);
+// `rgba` (premultiplied) is the pixel's composited colour in a colour frame, null otherwise: it
+// is shown over the background instead of the window/level grey.
+void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3], const float* rgba = nullptr);
 
 // RGB, 3 bytes per pixel, row-major from the top.
 std::vector<std::uint8_t> displayFrame(const Frame& frame, const DisplayOptions& options);

@@ -17,6 +17,20 @@ void Footprint::resize(int w, int h) {
   tOut.assign(n, std::numeric_limits<float>::quiet_NaN());
   vessel.assign(n, -1);
   point.assign(n, -1);
+  if (hasLayers()) setLayers(true);
+}
+
+void Footprint::setLayers(bool on) {
+  const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  if (!on) {
+    std::vector<std::uint8_t>().swap(layerCount);
+    std::vector<float>().swap(layerIn);
+    std::vector<float>().swap(layerOut);
+    return;
+  }
+  layerCount.assign(n, 0);
+  layerIn.resize(n * kMaxLayers);
+  layerOut.resize(n * kMaxLayers);
 }
 
 std::uint64_t Footprint::coveredCount() const {
@@ -82,12 +96,41 @@ bool resolvePixel(std::span<VesselHit> hits, std::int32_t& vessel, PixelHit& res
   return found;
 }
 
+int resolveLayers(std::span<VesselHit> hits, float* in, float* out, std::uint64_t& dropped) {
+  std::sort(hits.begin(), hits.end(), [](const VesselHit& a, const VesselHit& b) { return a.hit.tIn < b.hit.tIn; });
+  int n = 0;
+  double a = 0, b = 0;
+  bool open = false;
+  const auto close = [&] {
+    if (n < Footprint::kMaxLayers) {
+      in[n] = static_cast<float>(a);
+      out[n] = static_cast<float>(b);
+      ++n;
+    } else {
+      ++dropped;
+    }
+  };
+  for (const VesselHit& h : hits) {
+    if (open && h.hit.tIn <= b) {
+      b = std::max(b, h.hit.tOut);
+      continue;
+    }
+    if (open) close();
+    a = h.hit.tIn;
+    b = h.hit.tOut;
+    open = true;
+  }
+  if (open) close();
+  return n;
+}
+
 ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
                                     const FootprintOptions& o, TilePool& pool, Footprint& out) {
   const auto start = std::chrono::steady_clock::now();
   ProjectStats stats;
   const int W = camera.width, H = camera.height;
   if (out.width != W || out.height != H) out.resize(W, H);
+  if (out.hasLayers() != o.layers) out.setLayers(o.layers);
   const RayGenerator rays(camera);
   // The solids change only with the tree, the visibility or the margins, not with the camera.
   const bool sameSolids = solidsRevision_ == tree.revision() && solidsMargin_ == o.margin &&
@@ -139,7 +182,7 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
   }
 
   scratch_.resize(static_cast<std::size_t>(pool.threads()));
-  for (Scratch& s : scratch_) s.tests = s.hitCount = 0;
+  for (Scratch& s : scratch_) s.tests = s.hitCount = s.dropped = 0;
   pool.forEachTile(W, H, ts, [&](const Tile& tile, int thread) {
     Scratch& s = scratch_[static_cast<std::size_t>(thread)];
     const int tw = tile.x1 - tile.x0, th = tile.y1 - tile.y0;
@@ -152,6 +195,7 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
         std::fill_n(out.point.begin() + static_cast<std::ptrdiff_t>(i), tw, -1);
         std::fill_n(out.tIn.begin() + static_cast<std::ptrdiff_t>(i), tw, std::numeric_limits<float>::quiet_NaN());
         std::fill_n(out.tOut.begin() + static_cast<std::ptrdiff_t>(i), tw, std::numeric_limits<float>::quiet_NaN());
+        if (o.layers) std::fill_n(out.layerCount.begin() + static_cast<std::ptrdiff_t>(i), tw, std::uint8_t{0});
       }
       return;
     }
@@ -215,12 +259,17 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
         const std::size_t i = out.index(x, y);
         std::int32_t v;
         PixelHit r;
-        if (resolvePixel(std::span<VesselHit>(sorted.data() + s.start[k], s.start[k + 1] - s.start[k]), v, r)) {
+        const std::span<VesselHit> pixelHits(sorted.data() + s.start[k], s.start[k + 1] - s.start[k]);
+        if (resolvePixel(pixelHits, v, r)) {
           out.vessel[i] = v;
           out.point[i] = r.point;
           out.tIn[i] = static_cast<float>(r.tIn);
           out.tOut[i] = static_cast<float>(r.tOut);
+          if (o.layers)
+            out.layerCount[i] = static_cast<std::uint8_t>(resolveLayers(pixelHits, &out.layerIn[i * Footprint::kMaxLayers],
+                                                                        &out.layerOut[i * Footprint::kMaxLayers], s.dropped));
         } else {
+          if (o.layers) out.layerCount[i] = 0;
           out.vessel[i] = -1;
           out.point[i] = -1;
           out.tIn[i] = out.tOut[i] = std::numeric_limits<float>::quiet_NaN();
@@ -230,6 +279,7 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
   for (const Scratch& s : scratch_) {
     stats.pixelTests += s.tests;
     stats.pixelHits += s.hitCount;
+    stats.layersDropped += s.dropped;
   }
   stats.covered = out.coveredCount();
   stats.projectMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -25,6 +25,14 @@ struct Footprint {
   std::vector<float> tIn, tOut;      // mm along the ray from the eye; NaN where not covered
   std::vector<std::int32_t> vessel;  // vessel index, -1 where not covered
   std::vector<std::int32_t> point;   // point index within that vessel, -1 where not covered
+  // With FootprintOptions::layers: every interval where the ray is inside any visible solid (all
+  // vessels' hits merged where they overlap), nearest first, at most kMaxLayers per pixel
+  // (further ones are dropped and counted). Compositing modes cast through all of them.
+  static constexpr int kMaxLayers = 8;
+  std::vector<std::uint8_t> layerCount;
+  std::vector<float> layerIn, layerOut;  // kMaxLayers per pixel
+  bool hasLayers() const { return !layerCount.empty(); }
+  void setLayers(bool on);
 
   void resize(int w, int h);
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
@@ -38,6 +46,7 @@ struct FootprintOptions {
   // radius of the simplified tube (tube_simplify.h); 0 projects the exact definition.
   double simplifyTolerance = 0.0;
   int tileSize = 32;
+  bool layers = false;  // also fill the footprint's layer lists
 };
 
 struct ProjectStats {
@@ -45,6 +54,7 @@ struct ProjectStats {
   std::uint64_t pixelTests = 0;    // pixel x primitive tests
   std::uint64_t pixelHits = 0;     // tests that met the primitive
   std::uint64_t covered = 0;       // pixels with a footprint
+  std::uint64_t layersDropped = 0; // intervals beyond Footprint::kMaxLayers (layers only)
   double projectMs = 0.0;
 };
 
@@ -64,6 +74,10 @@ struct VesselHit {
   PixelHit hit;
 };
 bool resolvePixel(std::span<VesselHit> hits, std::int32_t& vessel, PixelHit& result);
+// The union of a pixel's hits (any vessel) as disjoint intervals, nearest first, into
+// in/out[0, kMaxLayers); returns how many, and adds the ones that did not fit to `dropped`.
+// Reorders `hits`.
+int resolveLayers(std::span<VesselHit> hits, float* in, float* out, std::uint64_t& dropped);
 
 // Holds its buffers between frames, so that a frame allocates nothing once sizes settle.
 class TubeProjector {
@@ -87,7 +101,7 @@ class TubeProjector {
     std::vector<VesselHit> hits, grouped;
     std::vector<std::uint32_t> order, start;
     std::vector<std::int32_t> last;  // per tile pixel: its latest piece in hits, -1 none
-    std::uint64_t tests = 0, hitCount = 0;
+    std::uint64_t tests = 0, hitCount = 0, dropped = 0;
   };
   std::vector<Scratch> scratch_;
 };

@@ -1,7 +1,9 @@
 #pragma once
-// What a cast produces per pixel, row-major from the top-left: the MIP value (stored units of
-// the volume; NaN where no ray was cast), the depth of the chosen sample (mm from the eye along
-// the ray; NaN if none), and the vessel and point ids (-1 where none).
+// What a cast produces per pixel, row-major from the top-left: the chosen sample's value (stored
+// units of the volume; NaN where no ray was cast) and depth (mm from the eye along the ray; NaN
+// if none), and the vessel and point ids (-1 where none). MIP and CVP choose the maximum they
+// keep; compositing modes (DVR, MIDA, peeling) choose the sample that contributed most, and
+// also fill `rgba`: premultiplied colour and opacity, 4 floats per pixel (empty otherwise).
 #include <cstdint>
 #include <vector>
 
@@ -13,8 +15,11 @@ struct Frame {
   std::vector<float> depthMm;
   std::vector<std::int32_t> vesselId;
   std::vector<std::int32_t> pointId;
+  std::vector<float> rgba;
 
   void resize(int w, int h);
+  void setColour(bool on);  // allocates (zeroed) or frees rgba
+  bool hasColour() const { return !rgba.empty(); }
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
 };
 

@@ -6,6 +6,8 @@
 #include <span>
 
 #include "block_mip.h"
+#include "classification.h"
+#include "render_mode.h"
 #include "camera.h"
 #include "footprint.h"
 #include "frame.h"
@@ -25,6 +27,7 @@ struct ViewSettings {
   double simplifyTolerance = 0.001;  // projection: see FootprintOptions (0: exact)
   bool blockVesselBox = false; // block path: the vessels' box instead of the volume's
   int tileSize = 32;
+  ModeSettings mode;           // MIP unless set; colour modes need mode.transferFunction
 };
 
 struct RenderStats {
@@ -51,6 +54,13 @@ class FrameRenderer {
   Footprint footprint_;
   MinMaxBricks bricks_;
   const std::uint16_t* bricksFor_ = nullptr;
+  // The classifier of the last colour frame, and what it was built from.
+  Classifier classifier_;
+  TransferFunction classifierFunction_;
+  const std::uint16_t* classifierVolume_ = nullptr;
+  double classifierStep_ = -1;
+  bool classifierPre_ = false;
+  const Classifier* classifierFor(const Scene& scene, const ViewSettings& view);
 };
 
 }  // namespace tc

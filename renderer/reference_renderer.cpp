@@ -12,6 +12,7 @@ namespace tc {
 void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
                         const FootprintOptions& o, int stride, TilePool& pool, Footprint& fp) {
   fp.resize(camera.width, camera.height);
+  fp.setLayers(o.layers);
   const RayGenerator rays(camera);
   const TubeSolids solids = buildTubeSolids(tree, visible, o);
   std::vector<ScreenPrimitive> prims;
@@ -46,6 +47,9 @@ void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> vi
         fp.point[i] = res.point;
         fp.tIn[i] = static_cast<float>(res.tIn);
         fp.tOut[i] = static_cast<float>(res.tOut);
+        std::uint64_t dropped = 0;
+        if (o.layers)
+          fp.layerCount[i] = static_cast<std::uint8_t>(resolveLayers(hits, &fp.layerIn[i * Footprint::kMaxLayers], &fp.layerOut[i * Footprint::kMaxLayers], dropped));
       }
     }
   });

@@ -49,6 +49,15 @@ class VolumeSampler {
     return c0 + fz * (c1 - c0);
   }
 
+  // Gradient of the stored values in world space (stored units per mm): central differences one
+  // voxel apart in index space, taken to the world by the chain rule.
+  glm::dvec3 gradientWorld(const glm::dvec3& p) const {
+    const glm::dvec3 gi(sample(p + glm::dvec3(1, 0, 0)) - sample(p - glm::dvec3(1, 0, 0)),
+                        sample(p + glm::dvec3(0, 1, 0)) - sample(p - glm::dvec3(0, 1, 0)),
+                        sample(p + glm::dvec3(0, 0, 1)) - sample(p - glm::dvec3(0, 0, 1)));
+    return glm::transpose(indexFromWorld_) * (0.5 * gi);
+  }
+
   double minSpacingMm() const { return minSpacing_; }
   const std::int64_t* dims() const { return n_; }
   const std::uint16_t* voxels() const { return voxels_; }

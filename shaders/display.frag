@@ -1,10 +1,12 @@
 #version 330 core
 // The display pass of a Frame (keep in step with renderer/display.cpp, the CPU fallback):
-// window/level to grey, optional depth cue (near warm, far cool), a dim slate where a vessel
+// window/level to grey (or a compositing mode's colour over the background), optional depth cue (near warm, far cool), a dim slate where a vessel
 // has no image data, the highlight of the selected vessel, background where no ray was cast.
 uniform sampler2D valueTex;    // stored units; NaN where no value
 uniform sampler2D depthTex;    // mm from the eye; NaN where none
 uniform isampler2D vesselTex;  // vessel id; -1 where none
+uniform sampler2D colourTex;   // premultiplied RGBA of compositing modes (colourMode)
+uniform bool colourMode;
 uniform ivec2 frameSize;       // Frame pixels (row 0 at the top)
 uniform ivec2 viewOrigin;      // lower-left corner of the viewport in window pixels
 uniform ivec2 viewSize;        // the viewport's size (a reduced-resolution frame is stretched)
@@ -22,9 +24,12 @@ void main() {
   float value = texelFetch(valueTex, texel, 0).r;
   float depth = texelFetch(depthTex, texel, 0).r;
   int vessel = texelFetch(vesselTex, texel, 0).r;
+  vec4 rgba = colourMode ? texelFetch(colourTex, texel, 0) : vec4(0.0);
   vec3 c;
-  if (vessel < 0 && isnan(value)) {
+  if (vessel < 0 && isnan(value) && !(rgba.a > 0.0)) {
     c = background;
+  } else if (colourMode) {
+    c = rgba.rgb + (1.0 - rgba.a) * background;
   } else if (isnan(value)) {
     c = vec3(0.16, 0.18, 0.24);
   } else {

@@ -7,8 +7,8 @@ set(TUBECAST_SHADERS
 string(REPLACE ";" "|" TUBECAST_SHADERS_ARG "${TUBECAST_SHADERS}")
 set(EMBEDDED "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.h")
 add_custom_command(OUTPUT "${EMBEDDED}"
-  COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${EMBEDDED}" "-DSHADERS=${TUBECAST_SHADERS_ARG}" -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake"
-  DEPENDS "${PROJECT_SOURCE_DIR}/shaders/display.vert" "${PROJECT_SOURCE_DIR}/shaders/display.frag" embed_shaders.cmake
+  COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${EMBEDDED}" "-DSHADERS=${TUBECAST_SHADERS_ARG}" -P "${PROJECT_SOURCE_DIR}/scripts/embed_text.cmake"
+  DEPENDS "${PROJECT_SOURCE_DIR}/shaders/display.vert" "${PROJECT_SOURCE_DIR}/shaders/display.frag" "${PROJECT_SOURCE_DIR}/scripts/embed_text.cmake"
   COMMENT "Embedding shaders" VERBATIM)
 
 find_package(OpenGL REQUIRED COMPONENTS EGL)

@@ -46,11 +46,11 @@ GlDisplayPass::GlDisplayPass(const GlFunctions& gl) : gl_(gl) {
   gl.DeleteShader(fs);
   checkStatus(program_, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog, "display shaders");
   gl.GenVertexArrays(1, &vao_);
-  gl.GenTextures(3, textures_);
+  gl.GenTextures(4, textures_);
 }
 
 GlDisplayPass::~GlDisplayPass() {
-  gl_.DeleteTextures(3, textures_);
+  gl_.DeleteTextures(4, textures_);
   if (fbo_) gl_.DeleteFramebuffers(1, &fbo_);
   if (fboColour_) gl_.DeleteTextures(1, &fboColour_);
   gl_.DeleteVertexArrays(1, &vao_);
@@ -58,17 +58,19 @@ GlDisplayPass::~GlDisplayPass() {
 }
 
 void GlDisplayPass::upload(const Frame& f) {
-  const bool resize = f.width != texWidth_ || f.height != texHeight_;
+  const bool resize = f.width != texWidth_ || f.height != texHeight_ || f.hasColour() != texColour_;
   const struct {
     GLint internal;
     GLenum format, type;
     const void* data;
-  } planes[3] = {{GL_R32F, GL_RED, GL_FLOAT, f.value.data()},
+  } planes[4] = {{GL_R32F, GL_RED, GL_FLOAT, f.value.data()},
                  {GL_R32F, GL_RED, GL_FLOAT, f.depthMm.data()},
-                 {GL_R32I, GL_RED_INTEGER, GL_INT, f.vesselId.data()}};
+                 {GL_R32I, GL_RED_INTEGER, GL_INT, f.vesselId.data()},
+                 {GL_RGBA32F, GL_RGBA, GL_FLOAT, f.rgba.data()}};
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  for (int i = 0; i < 3; ++i) {
-    gl_.ActiveTexture(GL_TEXTURE0 + i);
+  // The colour plane is uploaded only for colour frames (units 0-2 and 4; 3 is the offscreen target's).
+  for (int i = 0; i < (f.hasColour() ? 4 : 3); ++i) {
+    gl_.ActiveTexture(GL_TEXTURE0 + (i == 3 ? 4 : i));
     gl_.BindTexture(GL_TEXTURE_2D, textures_[i]);
     if (resize) {
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -80,6 +82,7 @@ void GlDisplayPass::upload(const Frame& f) {
   }
   texWidth_ = f.width;
   texHeight_ = f.height;
+  texColour_ = f.hasColour();
 }
 
 void GlDisplayPass::draw(const Frame& f, const DisplayOptions& o, int viewportX, int viewportY, int viewportW, int viewportH) {
@@ -91,6 +94,8 @@ void GlDisplayPass::draw(const Frame& f, const DisplayOptions& o, int viewportX,
   gl_.Uniform1i(loc("valueTex"), 0);
   gl_.Uniform1i(loc("depthTex"), 1);
   gl_.Uniform1i(loc("vesselTex"), 2);
+  gl_.Uniform1i(loc("colourTex"), 4);
+  gl_.Uniform1i(loc("colourMode"), f.hasColour() ? 1 : 0);
   gl_.Uniform2i(loc("frameSize"), f.width, f.height);
   gl_.Uniform2i(loc("viewOrigin"), viewportX, viewportY);
   gl_.Uniform2i(loc("viewSize"), viewportW, viewportH);

@@ -32,8 +32,9 @@ class GlDisplayPass {
 
   const GlFunctions& gl_;
   GLuint program_ = 0, vao_ = 0;
-  GLuint textures_[3] = {0, 0, 0};  // value, depth, vessel id
+  GLuint textures_[4] = {0, 0, 0, 0};  // value, depth, vessel id, colour
   int texWidth_ = 0, texHeight_ = 0;
+  bool texColour_ = false;
   GLuint fbo_ = 0, fboColour_ = 0;
   int fboWidth_ = 0, fboHeight_ = 0;
 };

@@ -1,0 +1,249 @@
+#include "composite_cast.h"
+
+#include <cmath>
+#include <limits>
+
+#include "compositing.h"
+#include "model/tubes_frame.h"
+#include "volume_sampler.h"
+
+namespace tc {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Samples of [a, b) into `acc`; false once the accumulator is done.
+template <class Acc>
+bool walkInterval(const VolumeSampler& s, const IndexRay& r, double a, double b, double step, double boxT0, double boxT1,
+                  bool atLeastOne, Acc& acc, std::uint64_t& samples) {
+  if (atLeastOne && a + 0.5 * step >= b) {
+    const double t = 0.5 * (a + b);
+    if (!(t >= boxT0 && t <= boxT1)) return true;
+    const glm::dvec3 p = r.origin + t * r.direction;
+    ++samples;
+    return acc.add(s.sample(p), t, std::max(b - a, 0.0), SamplePoint{&s, p});
+  }
+  const SampleRun run = sampleRun(s, r, a, b, step, boxT0, boxT1);
+  for (int k = 0; k < run.count; ++k) {
+    const double t = run.t0 + k * step;
+    ++samples;
+    if (!acc.add(sampleOf(s, run, k), t, step, SamplePoint{&s, run.origin + t * run.direction})) return false;
+  }
+  return true;
+}
+
+// The block path's structure for loopback: a mask volume (nearest voxel, value >= 0.5) or
+// samples at or above a stored threshold.
+struct BlockMask {
+  const Volume* mask = nullptr;
+  glm::dmat3 linear{1.0};  // main volume index -> mask index
+  glm::dvec3 offset{0.0};
+  float thresholdStored = 0;
+  bool inside(float v, const glm::dvec3& p) const {
+    if (!mask) return v >= thresholdStored;
+    const glm::dvec3 q = linear * p + offset;
+    std::int64_t i[3];
+    for (int a = 0; a < 3; ++a) {
+      if (!(q[a] >= -0.5 && q[a] < static_cast<double>(mask->dims[static_cast<std::size_t>(a)]) - 0.5)) return false;
+      i[a] = std::min<std::int64_t>(static_cast<std::int64_t>(std::floor(q[a] + 0.5)), mask->dims[static_cast<std::size_t>(a)] - 1);
+    }
+    return mask->toValue(mask->at(i[0], i[1], i[2])) >= 0.5;
+  }
+};
+
+// Loopback along the block's run: find the structure (b1), on leaving it jump back by `back`
+// samples (not before its entry) and render everything from there (b2). A ray that ends inside
+// the structure treats its end as the exit.
+template <class Acc>
+void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, double t1, double step, const BlockMask& mask,
+                       int back, double minThicknessMm, Acc& acc, std::uint64_t& samples) {
+  const SampleRun run = sampleRun(s, r, t0, t1, step, t0, t1);
+  bool b1 = false;
+  int enter = 0, k = 0, from = -1;
+  for (; k < run.count; ++k) {
+    const double t = run.t0 + k * step;
+    const bool in = mask.inside(sampleOf(s, run, k), run.origin + t * run.direction);
+    ++samples;
+    if (!b1) {
+      if (in) b1 = true, enter = k;
+    } else if (!in) {
+      if ((k - enter) * step < minThicknessMm) {
+        b1 = false;  // too thin: culled
+      } else {
+        from = std::max(enter, k - back);
+        break;
+      }
+    }
+  }
+  if (from < 0 && b1 && (run.count - enter) * step >= minThicknessMm) from = std::max(enter, run.count - back);
+  if (from < 0) return;
+  for (k = from; k < run.count; ++k) {
+    const double t = run.t0 + k * step;
+    ++samples;
+    if (!acc.add(sampleOf(s, run, k), t, step, SamplePoint{&s, run.origin + t * run.direction})) return;
+  }
+}
+
+struct CastSetup {
+  const Volume& volume;
+  const CompositeCast& cast;
+  ColourContext colour;
+};
+
+// One accumulator per ray, made for the cast's mode.
+template <class Body>
+void withAccumulator(const CastSetup& setup, Body&& body) {
+  const ModeSettings& m = setup.cast.mode;
+  switch (m.compositing) {
+    case Compositing::Mip: body([] { return MipAccumulator{}; }); return;
+    case Compositing::Cvp: body([&] { return CvpAccumulator{setup.cast.cvpThresholdStored}; }); return;
+    case Compositing::Dvr: body([&] { DvrAccumulator a; a.c = &setup.colour; return a; }); return;
+    case Compositing::Mida:
+      body([&] {
+        MidaAccumulator a;
+        a.c = &setup.colour;
+        a.gamma = static_cast<float>(std::clamp(m.midaGamma, -1.0, 1.0));
+        return a;
+      });
+      return;
+    case Compositing::Peel:
+      body([&] {
+        PeelAccumulator a;
+        a.dvr.c = &setup.colour;
+        a.layers = std::max(0, m.peelLayers);
+        a.rise = static_cast<float>(m.peelRise);
+        a.fall = static_cast<float>(m.peelFall);
+        return a;
+      });
+      return;
+  }
+}
+
+ColourContext colourContext(const Volume& volume, const VolumeSampler& sampler, const CompositeCast& c, double stepMm) {
+  ColourContext cc;
+  cc.classifier = c.classifier;
+  cc.sampler = &sampler;
+  cc.valueScale = std::abs(volume.valueScale);
+  cc.stepMm = stepMm;
+  cc.shading = c.mode.shading;
+  cc.earlyTermination = c.mode.earlyTermination;
+  cc.storedLo = volume.storedMin;
+  cc.storedInvSpan = static_cast<float>(1.0 / std::max(1.0, static_cast<double>(volume.storedMax) - volume.storedMin));
+  return cc;
+}
+
+void checkClassifier(const CompositeCast& c) {
+  if (compositesColour(c.mode.compositing) && (!c.classifier || c.classifier->empty()))
+    throw std::invalid_argument(std::string(compositingName(c.mode.compositing)) + " needs a transfer function");
+}
+
+}  // namespace
+
+void resolveModeConstants(const Volume& volume, CompositeCast& c) {
+  const ModeSettings& m = c.mode;
+  const double cvp = std::isnan(m.cvpThreshold) ? volume.valueMin() + m.cvpFraction * (volume.valueMax() - volume.valueMin()) : m.cvpThreshold;
+  c.cvpThresholdStored = static_cast<float>(volume.toStored(cvp));
+  const double thr = std::isnan(m.loopback.thresholdValue) ? volumePercentile(volume, 0.5) : m.loopback.thresholdValue;
+  c.loopbackThresholdStored = static_cast<float>(volume.toStored(thr));
+  c.loopbackDistanceMm = std::isnan(m.loopback.distanceMm) ? glm::length(volume.spacingMm) : m.loopback.distanceMm;
+}
+
+CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, const Footprint& fp, const Camera& camera,
+                                 const CompositeCast& c, TilePool& pool, Frame& frame) {
+  checkClassifier(c);
+  if (!fp.hasLayers()) throw std::invalid_argument("castSelectiveComposite: the footprint has no layers");
+  CastPass pass(volume, camera, c.stepVoxels, pool, frame);
+  frame.setColour(compositesColour(c.mode.compositing));
+  CastSetup setup{volume, c, colourContext(volume, pass.sampler, c, pass.stepMm)};
+  const auto vessels = tree.vessels();
+  const bool loop = c.mode.loopback.enabled;
+  const double minThick = c.mode.loopback.minThicknessMm, back = c.loopbackDistanceMm;
+  withAccumulator(setup, [&](auto make) {
+    pass.forEachPixel(pool, c.tileSize, frame, [&](int x, int y, std::size_t i, CastStats& st) {
+      const std::int32_t v = fp.vessel[i];
+      frame.vesselId[i] = v >= 0 ? vessels[static_cast<std::size_t>(v)].id : -1;
+      frame.pointId[i] = fp.point[i];
+      if (frame.hasColour()) std::fill_n(&frame.rgba[4 * i], 4, 0.0f);
+      if (v < 0) return;
+      ++st.raysCast;
+      const Ray world = pass.rays.ray(x, y);
+      const IndexRay r = pass.sampler.toIndex(world);
+      double b0 = -kInf, b1 = kInf;
+      if (!VolumeSampler::clipToBox(r, pass.sampler.boxLo(), pass.sampler.boxHi(), b0, b1)) return;
+      auto acc = make();
+      ColourContext local = setup.colour;  // per ray: the headlight follows the ray
+      local.towardsEye = -world.direction;
+      if constexpr (requires { acc.c; }) acc.c = &local;
+      if constexpr (requires { acc.dvr; }) acc.dvr.c = &local;
+      bool started = !loop;
+      const std::size_t base = i * Footprint::kMaxLayers;
+      for (int l = 0; l < fp.layerCount[i]; ++l) {
+        double a = fp.layerIn[base + static_cast<std::size_t>(l)], b = fp.layerOut[base + static_cast<std::size_t>(l)];
+        if (!started) {
+          if (b - a < minThick) continue;  // thinner than the minimum structure: culled
+          a = std::max(a, b - back);
+          started = true;
+        }
+        if (!walkInterval(pass.sampler, r, a, b, pass.stepMm, b0, b1, true, acc, st.samples)) break;
+        acc.gap();
+      }
+      acc.store(frame, i);
+    });
+  });
+  return pass.finish();
+}
+
+CastStats castBlockComposite(const Volume& volume, const VesselTree* tree, const Camera& camera, const CompositeCast& c,
+                             TilePool& pool, Frame& frame) {
+  checkClassifier(c);
+  CastPass pass(volume, camera, c.stepVoxels, pool, frame);
+  frame.setColour(compositesColour(c.mode.compositing));
+  CastSetup setup{volume, c, colourContext(volume, pass.sampler, c, pass.stepMm)};
+  glm::dvec3 lo = pass.sampler.boxLo(), hi = pass.sampler.boxHi();
+  if (c.vesselBox && tree && !tree->empty()) {
+    const Bounds b = tree->bounds(true);
+    glm::dvec3 ilo(1e300), ihi(-1e300);
+    for (int k = 0; k < 8; ++k) {
+      const glm::dvec3 w(k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z);
+      const glm::dvec3 q = volume.indexFromWorld(w);
+      ilo = glm::min(ilo, q);
+      ihi = glm::max(ihi, q);
+    }
+    lo = glm::max(lo, ilo);
+    hi = glm::min(hi, ihi);
+  }
+  BlockMask mask;
+  mask.thresholdStored = c.loopbackThresholdStored;
+  if (const Volume* m = c.mode.loopback.mask.get()) {
+    mask.mask = m;
+    const glm::dmat3 toMask = glm::inverse(m->worldFromIndexLinear());
+    mask.linear = toMask * volume.worldFromIndexLinear();
+    mask.offset = toMask * (volume.originMm - m->originMm);
+  }
+  const bool loop = c.mode.loopback.enabled;
+  const int back = static_cast<int>(std::ceil(c.loopbackDistanceMm / pass.stepMm));
+  withAccumulator(setup, [&](auto make) {
+    pass.forEachPixel(pool, c.tileSize, frame, [&](int x, int y, std::size_t i, CastStats& st) {
+      frame.vesselId[i] = frame.pointId[i] = -1;
+      if (frame.hasColour()) std::fill_n(&frame.rgba[4 * i], 4, 0.0f);
+      if (c.stride > 1 && (x % c.stride || y % c.stride)) return;
+      const Ray world = pass.rays.ray(x, y);
+      const IndexRay r = pass.sampler.toIndex(world);
+      double t0 = pass.rays.nearT(world), t1 = kInf;
+      if (!VolumeSampler::clipToBox(r, lo, hi, t0, t1)) return;
+      ++st.raysCast;
+      auto acc = make();
+      ColourContext local = setup.colour;
+      local.towardsEye = -world.direction;
+      if constexpr (requires { acc.c; }) acc.c = &local;
+      if constexpr (requires { acc.dvr; }) acc.dvr.c = &local;
+      if (loop) walkLoopbackBlock(pass.sampler, r, t0, t1, pass.stepMm, mask, back, c.mode.loopback.minThicknessMm, acc, st.samples);
+      else walkInterval(pass.sampler, r, t0, t1, pass.stepMm, t0, t1, false, acc, st.samples);
+      acc.store(frame, i);
+    });
+  });
+  return pass.finish();
+}
+
+}  // namespace tc

@@ -1,0 +1,62 @@
+#include "transfer_presets.h"
+
+#include "embedded_presets.h"
+#include "model/input_error.h"
+#include "model/tubes_frame.h"
+
+namespace tc {
+
+namespace {
+struct Preset {
+  const char* name;
+  const char* json;
+};
+constexpr Preset kPresets[] = {{"cta", kPresetCta}, {"tof-mra", kPresetTofMra}, {"bone", kPresetBone}};
+}  // namespace
+
+std::vector<std::string> transferPresetNames() {
+  std::vector<std::string> names;
+  for (const Preset& p : kPresets) names.emplace_back(p.name);
+  return names;
+}
+
+TransferFunction transferPreset(const std::string& name) {
+  std::string known;
+  for (const Preset& p : kPresets) {
+    if (name == p.name) return parseTransferFunction(p.json, std::string("preset ") + p.name);
+    known += (known.empty() ? "" : ", ") + std::string(p.name);
+  }
+  throw InputError("transfer function '" + name + "': not a file or a preset (" + known + ", auto)");
+}
+
+TransferFunction automaticTransferFunction(const GaussianFit& blood) {
+  const double mu = blood.mu, s = std::max(blood.sigma, 1e-6), t = mu + 3 * s;
+  TransferFunction tf;
+  tf.kind = TransferFunction::Kind::OneD;
+  const auto point = [&](double value, float r, float g, float b, float a) { tf.points.push_back({value, {r, g, b}, a}); };
+  point(mu - 6 * s, 0.0f, 0.0f, 0.0f, 0.0f);     // surrounding tissue: transparent
+  point(mu - 4 * s, 0.85f, 0.55f, 0.45f, 0.35f);  // the wall's partial-volume rim: visible
+  point(mu - 2 * s, 0.8f, 0.2f, 0.15f, 0.03f);    // blood: faint
+  point(mu + 2 * s, 0.8f, 0.2f, 0.15f, 0.03f);
+  point(t, 1.0f, 0.95f, 0.85f, 0.9f);             // calcification threshold and above: opaque
+  point(t + 6 * s, 1.0f, 1.0f, 1.0f, 1.0f);
+  return tf;
+}
+
+TransferFunction defaultTransferFunction(const Volume& volume, const VesselTree& tree) {
+  if (!tree.empty()) {
+    const Histogram h = vesselHistogram(volume, tree, {}, 256);
+    if (h.total >= 50) {
+      const GaussianFit fit = fitGaussian(h);
+      if (fit.ok) return automaticTransferFunction(fit);
+    }
+  }
+  const double p50 = volumePercentile(volume, 0.5), p999 = std::max(volumePercentile(volume, 0.999), p50 + 1e-6);
+  TransferFunction tf;
+  tf.points.push_back({p50, {0.6f, 0.15f, 0.1f}, 0.0f});
+  tf.points.push_back({p50 + 0.5 * (p999 - p50), {0.95f, 0.6f, 0.45f}, 0.2f});
+  tf.points.push_back({p999, {1.0f, 1.0f, 1.0f}, 0.8f});
+  return tf;
+}
+
+}  // namespace tc

@@ -1,0 +1,25 @@
+#pragma once
+// Transfer functions a user can start from: the presets of assets/transfer_functions (built
+// in: cta, tof-mra, bone), and the automatic one fitted to the vessel voxels (section 6.2 of
+// the vessel-visualization paper): with the blood's Gaussian (mu, sigma) and the calcification
+// threshold t = mu + 3 sigma, blood is faint, the wall (the partial-volume rim below the blood)
+// is visible and plaque above t is opaque.
+#include <string>
+#include <vector>
+
+#include "model/transfer_function.h"
+#include "model/vessel_histogram.h"
+
+namespace tc {
+
+std::vector<std::string> transferPresetNames();
+// Throws InputError naming the presets when `name` is none of them.
+TransferFunction transferPreset(const std::string& name);
+
+TransferFunction automaticTransferFunction(const GaussianFit& blood);
+
+// The function a scene opens with: automatic from its vessels when it has any that cover
+// voxels, else a ramp from the volume's median to its 99.9th percentile.
+TransferFunction defaultTransferFunction(const Volume& volume, const VesselTree& tree);
+
+}  // namespace tc
