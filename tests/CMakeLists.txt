@@ -20,6 +20,7 @@ add_executable(tubecast_tests
   display_test.cpp
   camera_test.cpp
   golden_test.cpp
+  rendering_modes_test.cpp
   render_command_test.cpp
   renderer_stress_test.cpp
   render_worker_test.cpp
