@@ -1,5 +1,6 @@
 // Golden images: the built-in phantom and the real aorta pair, selective and block, with and
-// without depth cue, and with a hidden subtree. Per-pixel tolerance: 99.5% of channel values
+// without depth cue, with a hidden subtree, and in every rendering mode (the automatic
+// transfer function of each scene). Per-pixel tolerance: 99.5% of channel values
 // within 2 grey levels of the golden. Regenerate with TUBECAST_UPDATE_GOLDEN=1 (then look at
 // them before committing).
 #include <cstdlib>
@@ -10,6 +11,7 @@
 
 #include "model/scene_loader.h"
 #include "renderer/frame_renderer.h"
+#include "renderer/transfer_presets.h"
 #include "renderer/view_defaults.h"
 #include "renderer/visibility.h"
 #include "test_paths.h"
@@ -42,7 +44,13 @@ struct GoldenCase {
   bool depthCue;
   bool hideFirstSubtree;
   double elevation;
+  Compositing mode = Compositing::Mip;
+  bool loopback = false, shading = false, preIntegrated = false;
 };
+
+std::shared_ptr<const TransferFunction> functionFor(const Scene& s) {
+  return std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
+}
 
 std::vector<std::uint8_t> render(const GoldenCase& g) {
   const Scene& s = g.scene();
@@ -58,6 +66,11 @@ std::vector<std::uint8_t> render(const GoldenCase& g) {
   FrameRenderer renderer(pool);
   ViewSettings view;
   view.path = g.path;
+  view.mode.compositing = g.mode;
+  view.mode.loopback.enabled = g.loopback;
+  view.mode.shading = g.shading;
+  view.mode.preIntegrated = g.preIntegrated;
+  if (compositesColour(g.mode)) view.mode.transferFunction = functionFor(s);
   Frame f;
   renderer.render(s, vis.mask(), camera, view, f);
   DisplayOptions d = displayForFrame(s, camera, f, g.path == RenderPath::Selective, NAN, NAN);
@@ -103,7 +116,27 @@ INSTANTIATE_TEST_SUITE_P(Images, Golden,
                                            GoldenCase{"aorta_block", aorta, RenderPath::Block, false, false, 80},
                                            GoldenCase{"aorta_selective_depth", aorta, RenderPath::Selective, true, false, 80},
                                            GoldenCase{"aorta_block_depth", aorta, RenderPath::Block, true, false, 80},
-                                           GoldenCase{"aorta_hidden_subtree", aorta, RenderPath::Selective, false, true, 80}),
+                                           GoldenCase{"aorta_hidden_subtree", aorta, RenderPath::Selective, false, true, 80},
+                                           GoldenCase{"phantom_cvp", phantom, RenderPath::Selective, false, false, 20, Compositing::Cvp},
+                                           GoldenCase{"phantom_dvr", phantom, RenderPath::Selective, false, false, 20, Compositing::Dvr},
+                                           GoldenCase{"phantom_dvr_shaded", phantom, RenderPath::Selective, false, false, 20, Compositing::Dvr, false, true},
+                                           GoldenCase{"phantom_dvr_preintegrated", phantom, RenderPath::Selective, false, false, 20, Compositing::Dvr, false, false, true},
+                                           GoldenCase{"phantom_mida", phantom, RenderPath::Selective, false, false, 20, Compositing::Mida},
+                                           GoldenCase{"phantom_peel", phantom, RenderPath::Selective, false, false, 20, Compositing::Peel},
+                                           GoldenCase{"phantom_loopback_dvr", phantom, RenderPath::Selective, false, false, 20, Compositing::Dvr, true},
+                                           GoldenCase{"phantom_loopback_mip", phantom, RenderPath::Selective, false, false, 20, Compositing::Mip, true},
+                                           GoldenCase{"phantom_block_cvp", phantom, RenderPath::Block, false, false, 20, Compositing::Cvp},
+                                           GoldenCase{"phantom_block_dvr", phantom, RenderPath::Block, false, false, 20, Compositing::Dvr},
+                                           GoldenCase{"phantom_block_mida", phantom, RenderPath::Block, false, false, 20, Compositing::Mida},
+                                           GoldenCase{"phantom_block_peel", phantom, RenderPath::Block, false, false, 20, Compositing::Peel},
+                                           GoldenCase{"phantom_block_loopback_mip", phantom, RenderPath::Block, false, false, 20, Compositing::Mip, true},
+                                           GoldenCase{"aorta_cvp", aorta, RenderPath::Selective, false, false, 80, Compositing::Cvp},
+                                           GoldenCase{"aorta_dvr", aorta, RenderPath::Selective, false, false, 80, Compositing::Dvr},
+                                           GoldenCase{"aorta_dvr_shaded", aorta, RenderPath::Selective, false, false, 80, Compositing::Dvr, false, true},
+                                           GoldenCase{"aorta_mida", aorta, RenderPath::Selective, false, false, 80, Compositing::Mida},
+                                           GoldenCase{"aorta_peel", aorta, RenderPath::Selective, false, false, 80, Compositing::Peel},
+                                           GoldenCase{"aorta_loopback_dvr", aorta, RenderPath::Selective, false, false, 80, Compositing::Dvr, true},
+                                           GoldenCase{"aorta_block_dvr", aorta, RenderPath::Block, false, false, 80, Compositing::Dvr, false, true}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
