@@ -1,7 +1,5 @@
 #include "mode_options.h"
 
-#include <filesystem>
-
 #include "model/input_error.h"
 #include "model/io/volume_io.h"
 #include "renderer/transfer_presets.h"
@@ -30,7 +28,7 @@ void addModeOptions(CLI::App& cmd, ModeOptions& o) {
   cmd.add_option("--mask", o.mask, "Loopback, block path: a mask volume (>= 0.5 inside) instead of the threshold");
 }
 
-ModeSettings resolveModeOptions(const ModeOptions& o, const Scene& scene) {
+ModeSettings modeSettingsFrom(const ModeOptions& o) {
   ModeSettings m;
   if (!parseCompositing(o.mode, m.compositing)) throw InputError("--mode: '" + o.mode + "' is not a mode");
   m.cvpThreshold = o.cvpThreshold;
@@ -51,11 +49,13 @@ ModeSettings resolveModeOptions(const ModeOptions& o, const Scene& scene) {
     auto mask = std::make_shared<Volume>(readVolume(o.mask));
     m.loopback.mask = std::move(mask);
   }
+  return m;
+}
+
+ModeSettings resolveModeOptions(const ModeOptions& o, const Scene& scene) {
+  ModeSettings m = modeSettingsFrom(o);
   if (compositesColour(m.compositing) || !o.transferFunctionOut.empty()) {
-    TransferFunction tf;
-    if (o.transferFunction == "auto") tf = defaultTransferFunction(scene.volume, scene.tree);
-    else if (std::filesystem::exists(o.transferFunction)) tf = readTransferFunction(o.transferFunction);
-    else tf = transferPreset(o.transferFunction);
+    TransferFunction tf = resolveTransferFunction(o.transferFunction, scene.volume, scene.tree);
     if (m.preIntegrated && tf.kind == TransferFunction::Kind::TwoD)
       throw InputError("--pre-integrated: " + o.transferFunction + " is a 2D transfer function; pre-integration takes 1D ones");
     if (!o.transferFunctionOut.empty()) writeTransferFunction(o.transferFunctionOut, tf);

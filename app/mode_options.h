@@ -21,8 +21,12 @@ struct ModeOptions {
 
 void addModeOptions(CLI::App& cmd, ModeOptions& o);
 
-// Settings for `scene`: the transfer function is a file, a preset (cta, tof-mra, bone) or
-// "auto" (fitted to the vessel voxels); the mask volume is read here. Throws InputError.
+// Everything but the transfer function (which needs the scene); the mask volume is read here.
+// Throws InputError.
+ModeSettings modeSettingsFrom(const ModeOptions& o);
+
+// The same with the transfer function for `scene`: a file, a preset (cta, tof-mra, bone) or
+// "auto" (fitted to the vessel voxels), loaded when a colour mode needs it or --tf-out asks.
 ModeSettings resolveModeOptions(const ModeOptions& o, const Scene& scene);
 
 }  // namespace tc

@@ -9,6 +9,7 @@
 #include "model/input_error.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/view_defaults.h"
+#include "mode_options.h"
 #include "scene_setup.h"
 #include "ui/display_pass.h"
 #include "ui/image_output.h"
@@ -24,6 +25,7 @@ struct ViewArgs {
   std::string volume, tubes, frame = "lps", size = "500x500", camera, screenshots = "out";
   bool logEvents = false;
   int threads = 0;
+  ModeOptions mode;
 };
 
 void addViewOptions(CLI::App& app, ViewArgs& a) {
@@ -35,6 +37,7 @@ void addViewOptions(CLI::App& app, ViewArgs& a) {
   app.add_option("--screenshots", a.screenshots, "Folder for screenshots (S)")->capture_default_str();
   app.add_flag("--log-events", a.logEvents, "Print one line per completed user action");
   app.add_option("--threads", a.threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256));
+  addModeOptions(app, a.mode);
 }
 
 // No display: the same scene, default view, rendered to a PNG.
@@ -49,6 +52,7 @@ int renderHeadless(const ViewArgs& a, const std::string& why) {
   FrameRenderer renderer(sharedPool(a.threads));
   ViewSettings view;
   view.path = s.tree.empty() ? RenderPath::Block : RenderPath::Selective;
+  view.mode = resolveModeOptions(a.mode, s);
   Frame frame;
   renderer.render(s, {}, camera, view, frame);
   const DisplayOptions d = displayForFrame(s, camera, frame, view.path == RenderPath::Selective, NAN, NAN);
@@ -70,6 +74,8 @@ int runView(const ViewArgs& a) {
   o.logEvents = a.logEvents;
   o.screenshotDir = a.screenshots;
   o.threads = a.threads;
+  o.mode = modeSettingsFrom(a.mode);
+  o.transferFunction = a.mode.transferFunction;
   if (std::sscanf(a.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
     throw InputError("--size: '" + a.size + "', expected WxH with 16..8192 each");
   const char* display = std::getenv("DISPLAY");

@@ -1,5 +1,7 @@
 #include "transfer_presets.h"
 
+#include <filesystem>
+
 #include "embedded_presets.h"
 #include "model/input_error.h"
 #include "model/tubes_frame.h"
@@ -57,6 +59,16 @@ TransferFunction defaultTransferFunction(const Volume& volume, const VesselTree&
   tf.points.push_back({p50 + 0.5 * (p999 - p50), {0.95f, 0.6f, 0.45f}, 0.2f});
   tf.points.push_back({p999, {1.0f, 1.0f, 1.0f}, 0.8f});
   return tf;
+}
+
+}  // namespace tc
+
+namespace tc {
+
+TransferFunction resolveTransferFunction(const std::string& spec, const Volume& volume, const VesselTree& tree) {
+  if (spec == "auto") return defaultTransferFunction(volume, tree);
+  if (std::filesystem::exists(spec)) return readTransferFunction(spec);
+  return transferPreset(spec);
 }
 
 }  // namespace tc

@@ -22,4 +22,7 @@ TransferFunction automaticTransferFunction(const GaussianFit& blood);
 // voxels, else a ramp from the volume's median to its 99.9th percentile.
 TransferFunction defaultTransferFunction(const Volume& volume, const VesselTree& tree);
 
+// "auto" (defaultTransferFunction), a JSON file, or a preset name. Throws InputError.
+TransferFunction resolveTransferFunction(const std::string& spec, const Volume& volume, const VesselTree& tree);
+
 }  // namespace tc

@@ -120,5 +120,49 @@ TEST(RenderCommand, BadRequestsGetOneClearLineAndStatus2) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(RenderCommand, ModesWriteColourAndTheirTransferFunction) {
+  const auto dir = test::scratchDir("render-modes");
+  const std::string tf = (dir / "tf.json").string();
+  auto r = runTubecast("render --size 64x64 --mode dvr --shading --tf-out " + tf + " -o " + (dir / "dvr.png").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("selective dvr"), std::string::npos) << r.output;
+  // The written function reads back, and renders the same picture when given as a file.
+  r = runTubecast("render --size 64x64 --mode dvr --shading --tf " + tf + " -o " + (dir / "dvr2.png").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(readBytes(dir / "dvr.png"), readBytes(dir / "dvr2.png"));
+  for (const std::string args : {"--mode cvp --cvp-fraction 0.5", "--mode mida --gamma 0.5 --tf cta", "--mode peel --peel-layers 2",
+                                 "--mode dvr --pre-integrated --step 2", "--mode mip --loopback --min-thickness 0.5",
+                                 "--mode dvr --path block --loopback --mask-threshold 800", "--mode cvp --path block"}) {
+    r = runTubecast("render --size 48x48 " + args + " -o " + (dir / "m.png").string());
+    EXPECT_EQ(r.status, 0) << args << "\n" << r.output;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RenderCommand, BadModeSettingsGetOneClearLine) {
+  const auto dir = test::scratchDir("render-modes-bad");
+  const std::string out = " -o " + (dir / "x.png").string();
+  {
+    std::ofstream(dir / "two.json") << R"({"kind": "2d", "widgets": [{"shape": "rectangle", "value": [1, 2], "gradient": [0, 1], "color": [1, 1, 1], "opacity": 0.5}]})";
+    std::ofstream(dir / "bad.json") << R"({"kind": "1d", "points": [{"value": 1, "color": [1, 1, 1], "opacity": 1.5}]})";
+  }
+  struct Case {
+    std::string args, message;
+  } cases[] = {
+      {"render --mode dvr --tf nosuch" + out, "transfer function 'nosuch': not a file or a preset (cta, tof-mra, bone, auto)"},
+      {"render --mode dvr --tf " + (dir / "bad.json").string() + out, "bad.json: points[0].opacity: 1.5, expected 0..1"},
+      {"render --mode dvr --pre-integrated --tf " + (dir / "two.json").string() + out, "pre-integration takes 1D ones"},
+      {"render --mode dvr --path block --loopback --mask " + (dir / "missing.mha").string() + out, "missing.mha"},
+      {"render --mode peel --peel-rise 0.1 --peel-fall 0.3" + out, "--peel-fall"},
+  };
+  for (const Case& c : cases) {
+    const auto r = runTubecast(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace tc

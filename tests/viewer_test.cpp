@@ -252,6 +252,50 @@ TEST(Viewer, DrivenByXdotool) {
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }
 
+TEST(Viewer, RenderingModes) {
+  // The window in DVR, then MIDA with loopback culling (keys M and L), each against the
+  // headless render of the same camera and settings; then back to MIP.
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
+  const fs::path dir = test::scratchDir("viewer-modes");
+  const std::string cam = (dir / "cam.json").string();
+  auto r = runTubecast("render --size 400x400 --mode dvr -o " + (dir / "dvr.png").string() + " --camera-out " + cam);
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = runTubecast("render --size 400x400 --mode mida --loopback --camera " + cam + " -o " + (dir / "mida-loopback.png").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+
+  Window w("--size 400x400 --mode dvr --camera " + cam + " --log-events --screenshots " + (dir / "shots").string(), dir);
+  std::size_t at = 0;
+  ASSERT_FALSE(w.waitFor("loaded built-in phantom", at).empty()) << w.log();
+  const std::string win = w.id();
+  ASSERT_FALSE(win.empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto screenshot = [&]() {
+    sh("xdotool key --window " + win + " s");
+    const std::string line = w.waitFor("screenshot ", at);
+    return line.empty() ? Image{} : readPng(line.substr(line.find(' ') + 1));
+  };
+  const Image dvr = screenshot();
+  ASSERT_EQ(dvr.w, 400) << w.log();
+  EXPECT_LE(maxDiff(dvr, readPng(dir / "dvr.png")), 1);
+
+  sh("xdotool key --window " + win + " m");
+  EXPECT_FALSE(w.waitFor("mode mida", at).empty()) << w.log();
+  sh("xdotool key --window " + win + " l");
+  EXPECT_FALSE(w.waitFor("loopback on", at).empty()) << w.log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Image mida = screenshot();
+  EXPECT_LE(maxDiff(mida, readPng(dir / "mida-loopback.png")), 1);
+  EXPECT_GT(pixelsDiffering(mida, dvr, 2), 500u);
+
+  sh("xdotool key --window " + win + " l key --window " + win + " m key --window " + win + " m");
+  EXPECT_FALSE(w.waitFor("mode mip", at).empty()) << w.log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Image mip = screenshot();
+  EXPECT_GT(pixelsDiffering(mip, dvr, 2), 500u);
+  if (!HasFailure()) fs::remove_all(dir);
+  else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
+}
+
 // A window manager (openbox) for the session, so that minimising a window means what it means
 // on a desktop (without one, Xvfb ignores the request).
 class WindowManager {

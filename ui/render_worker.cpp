@@ -58,16 +58,20 @@ void RenderWorker::loop() {
     out.camera = job.camera;
     const auto t0 = std::chrono::steady_clock::now();
     ViewSettings v = job.settings;
-    if (job.block) {
-      v.path = RenderPath::Block;
-      out.stats = block_.render(*job.scene, job.visibility, job.camera, v, out.frame);
-    } else {
-      v.path = RenderPath::Selective;
-      out.stats = selective_.render(*job.scene, job.visibility, job.camera, v, out.frame);
-      if (job.sideBySide) {
+    try {
+      if (job.block) {
         v.path = RenderPath::Block;
-        out.blockStats = block_.render(*job.scene, job.visibility, job.camera, v, out.blockFrame);
+        out.stats = block_.render(*job.scene, job.visibility, job.camera, v, out.frame);
+      } else {
+        v.path = RenderPath::Selective;
+        out.stats = selective_.render(*job.scene, job.visibility, job.camera, v, out.frame);
+        if (job.sideBySide) {
+          v.path = RenderPath::Block;
+          out.blockStats = block_.render(*job.scene, job.visibility, job.camera, v, out.blockFrame);
+        }
       }
+    } catch (const std::exception& e) {  // a setting the renderer refuses: reported, the window goes on
+      out.error = e.what();
     }
     out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     {

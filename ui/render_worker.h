@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -34,6 +35,7 @@ struct RenderedFrames {
   Frame frame, blockFrame;
   RenderStats stats, blockStats;
   double ms = 0;
+  std::string error;  // non-empty: the frame failed (the frames are not valid)
 };
 
 class RenderWorker {

@@ -18,10 +18,12 @@
 #include "async_loader.h"
 #include "gl_display.h"
 #include "image_output.h"
+#include "mode_panel.h"
 #include "model/io/file_access.h"
 #include "pick.h"
 #include "render_worker.h"
 #include "renderer/camera_json.h"
+#include "renderer/transfer_presets.h"
 #include "renderer/view_defaults.h"
 #include "viewer_state.h"
 
@@ -42,9 +44,11 @@ bool isTreeFile(const std::string& path) {
 
 class Viewer {
  public:
-  explicit Viewer(const ViewerOptions& o) : options_(o) {
+  explicit Viewer(const ViewerOptions& o) : options_(o), tfSpec_(o.transferFunction) {
     std::snprintf(volumeField_, sizeof volumeField_, "%s", o.volume.c_str());
     std::snprintf(tubesField_, sizeof tubesField_, "%s", o.tubes.c_str());
+    st_.settings.mode = o.mode;
+    if (tfSpec_ != "auto") std::snprintf(tfPathField_, sizeof tfPathField_, "%s", tfSpec_.c_str());
   }
   ~Viewer() { shutdown(); }
 
@@ -63,6 +67,14 @@ class Viewer {
   void handleInput();
   void handleKeys();
   void panel();
+  void renderingPanel();
+  // The scene's transfer function from tfSpec_ ("auto", a preset or a file); on failure the
+  // automatic one, with the error shown.
+  void loadTransferFunction();
+  void transferFunctionChanged() {
+    st_.settings.mode.transferFunction = std::make_shared<const TransferFunction>(tf_);
+    dirty_ = true;
+  }
   void submitFrame(bool interacting);
   void receiveFrames();
   void drawImage();
@@ -118,6 +130,13 @@ class Viewer {
   bool focusFileField_ = false;
   bool screenshotPending_ = false, windowShotPending_ = false, screenshotDepth_ = false, screenshotIds_ = false;
   int screenshotCount_ = 0;
+  std::string tfSpec_;
+  TransferFunction tf_;
+  Histogram globalHistogram_, localHistogram_;
+  std::vector<std::uint8_t> localHistogramMask_;  // the visibility the local histogram was made for
+  bool localHistogramValid_ = false;
+  TransferEditorState tfEditor_;
+  char tfPathField_[2048] = {};
   bool dragging_ = false, dragMoved_ = false;
   double pressX_ = 0, pressY_ = 0;
   int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;
@@ -233,10 +252,79 @@ void Viewer::pollLoad() {
   st_.reset(*scene_, renderWidth(), renderHeight(), useGiven ? &given : nullptr);
   pick_ = {};
   error_ = warnings;  // shown in the panel until dismissed; empty clears an old error
+  globalHistogram_ = globalHistogram(scene_->volume, 256);
+  localHistogramValid_ = false;
+  loadTransferFunction();
   initialLoad_ = false;
   dirty_ = true;
   glfwSetWindowTitle(window_, ("tubecast: " + sceneName_).c_str());
   log("loaded " + result->what);
+}
+
+void Viewer::loadTransferFunction() {
+  try {
+    tf_ = resolveTransferFunction(tfSpec_, scene_->volume, scene_->tree);
+  } catch (const std::exception& e) {
+    error_ += (error_.empty() ? "" : "\n") + std::string(e.what());
+    log(std::string("transfer function failed: ") + e.what());
+    tfSpec_ = "auto";
+    tf_ = defaultTransferFunction(scene_->volume, scene_->tree);
+  }
+  if (tf_.kind == TransferFunction::Kind::TwoD) st_.settings.mode.preIntegrated = false;
+  tfEditor_ = {};
+  transferFunctionChanged();
+}
+
+void Viewer::renderingPanel() {
+  std::string event;
+  const bool blockPath = st_.mode == ViewMode::Block || scene_->tree.empty();
+  if (modeControls(st_.settings.mode, scene_->volume, blockPath, event)) dirty_ = true;
+  log(event);
+  if (!ImGui::CollapsingHeader("Transfer function", compositesColour(st_.settings.mode.compositing) ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
+  ImGui::TextDisabled("DVR, MIDA and peeling; now: %s", tfSpec_.c_str());
+  const auto usePreset = [&](const std::string& spec) {
+    tfSpec_ = spec;
+    loadTransferFunction();
+    log("transfer function " + spec);
+  };
+  if (ImGui::Button("auto")) usePreset("auto");
+  for (const std::string& name : transferPresetNames()) {
+    ImGui::SameLine();
+    if (ImGui::Button(name.c_str())) usePreset(name);
+  }
+  ImGui::InputText("file", tfPathField_, sizeof tfPathField_);
+  if (ImGui::Button("Load")) usePreset(tfPathField_);
+  ImGui::SameLine();
+  if (ImGui::Button("Save")) {
+    try {
+      writeTransferFunction(tfPathField_, tf_);
+      log(std::string("saved transfer function ") + tfPathField_);
+    } catch (const std::exception& e) {
+      error_ = std::string("save failed: ") + e.what();
+      log(error_);
+    }
+  }
+  // The local histogram follows the visible vessels.
+  const auto mask = st_.visibility.mask();
+  if (!localHistogramValid_ || !std::equal(mask.begin(), mask.end(), localHistogramMask_.begin(), localHistogramMask_.end())) {
+    localHistogram_ = vesselHistogram(scene_->volume, scene_->tree, mask, 256);
+    localHistogramMask_.assign(mask.begin(), mask.end());
+    localHistogramValid_ = true;
+  }
+  if (ImGui::Button("fit to the visible vessels")) {
+    const GaussianFit fit = fitGaussian(localHistogram_);
+    if (fit.ok) {
+      tf_ = automaticTransferFunction(fit);
+      tfEditor_ = {};
+      transferFunctionChanged();
+      char line[128];
+      std::snprintf(line, sizeof line, "transfer function fitted: mu %.1f sigma %.1f", fit.mu, fit.sigma);
+      log(line);
+    }
+  }
+  event.clear();
+  if (transferFunctionEditor(tf_, globalHistogram_, localHistogram_, tfEditor_, event)) transferFunctionChanged();
+  log(event);
 }
 
 int Viewer::renderWidth() const {
@@ -396,6 +484,18 @@ void Viewer::handleKeys() {
         log(line);
         break;
       }
+      case GLFW_KEY_M: {
+        ModeSettings& m = st_.settings.mode;
+        m.compositing = static_cast<Compositing>((static_cast<int>(m.compositing) + 1) % 5);
+        dirty_ = true;
+        log(std::string("mode ") + compositingName(m.compositing));
+        break;
+      }
+      case GLFW_KEY_L:
+        st_.settings.mode.loopback.enabled = !st_.settings.mode.loopback.enabled;
+        dirty_ = true;
+        log(st_.settings.mode.loopback.enabled ? "loopback on" : "loopback off");
+        break;
       case GLFW_KEY_1: st_.mode = ViewMode::Selective, dirty_ = true; break;
       case GLFW_KEY_2: st_.mode = ViewMode::Block, dirty_ = true; break;
       case GLFW_KEY_3: st_.mode = ViewMode::SideBySide, dirty_ = true; break;
@@ -434,6 +534,11 @@ void Viewer::submitFrame(bool interacting) {
 void Viewer::receiveFrames() {
   std::optional<RenderedFrames> r = worker_->take();
   if (!r) return;
+  if (!r->error.empty()) {  // the settings were refused: say so, keep the last picture
+    if (error_ != r->error) log("render failed: " + r->error);
+    error_ = r->error;
+    return;
+  }
   frame_ = std::move(r->frame);
   blockFrame_ = std::move(r->blockFrame);
   displayedId_ = r->id;
@@ -613,6 +718,7 @@ void Viewer::panel() {
     ImGui::SameLine();
     ImGui::Checkbox("depth cue (D)", &st_.display.depthCue);
   }
+  if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) renderingPanel();
   if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (pick_.hit) {
       ImGui::Text("vessel %d  (parent %d, depth %d)", pick_.vesselId, pick_.parentId, pick_.depthInTree);
@@ -620,7 +726,7 @@ void Viewer::panel() {
       ImGui::Text("at %.1f, %.1f, %.1f mm", pick_.positionMm.x, pick_.positionMm.y, pick_.positionMm.z);
       ImGui::Text("radius %.2f mm", pick_.radiusMm);
       if (std::isnan(pick_.value)) ImGui::Text("no image data here");
-      else ImGui::Text("MIP %.1f at depth %.1f mm", pick_.value, pick_.depthMm);
+      else ImGui::Text("%s %.1f at depth %.1f mm", st_.settings.mode.compositing == Compositing::Mip ? "MIP" : "value", pick_.value, pick_.depthMm);
       if (ImGui::Button("Hide subtree (H)")) log(st_.hideSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
       ImGui::SameLine();
       if (ImGui::Button("Isolate (I)")) log(st_.isolateSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "renderer/render_mode.h"
+
 namespace tc {
 
 struct ViewerOptions {
@@ -13,6 +15,8 @@ struct ViewerOptions {
   bool logEvents = false;                    // one line per completed user action on stdout
   std::string screenshotDir = "out";         // where S writes screenshots
   int threads = 0;
+  ModeSettings mode;                         // the rendering mode to start in (its transfer function: below)
+  std::string transferFunction = "auto";     // "auto", a preset name or a JSON file, resolved per scene
 };
 
 // Thrown when no window can be opened (no display): the caller renders headless instead.

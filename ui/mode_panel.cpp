@@ -1,0 +1,208 @@
+#include "mode_panel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <imgui.h>
+
+namespace tc {
+
+namespace {
+std::string formatted(const char* fmt, double v) {
+  char line[96];
+  std::snprintf(line, sizeof line, fmt, v);
+  return line;
+}
+}  // namespace
+
+bool modeControls(ModeSettings& m, const Volume& volume, bool blockPath, std::string& event) {
+  bool changed = false;
+  int mode = static_cast<int>(m.compositing);
+  if (ImGui::Combo("rendering (M)", &mode, "MIP\0closest vessel (CVP)\0DVR\0MIDA\0opacity peeling\0")) {
+    m.compositing = static_cast<Compositing>(mode);
+    event = std::string("mode ") + compositingName(m.compositing);
+    changed = true;
+  }
+  const auto slider = [&](const char* label, double& value, float lo, float hi, const char* fmt, const char* logFmt) {
+    float f = static_cast<float>(value);
+    if (ImGui::SliderFloat(label, &f, lo, hi, fmt)) {
+      value = f;
+      changed = true;
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit()) event = formatted(logFmt, value);
+  };
+  switch (m.compositing) {
+    case Compositing::Cvp: {
+      slider("threshold", m.cvpFraction, 0.0f, 1.0f, "%.2f of range", "cvp threshold %.2f");
+      m.cvpThreshold = std::nan("");
+      ImGui::TextDisabled("= %.1f (data units)", volume.valueMin() + m.cvpFraction * (volume.valueMax() - volume.valueMin()));
+      break;
+    }
+    case Compositing::Mida: slider("gamma", m.midaGamma, -1.0f, 1.0f, "%.2f (-1 DVR, 0 MIDA, 1 MIP)", "mida gamma %.2f"); break;
+    case Compositing::Peel: {
+      if (ImGui::SliderInt("layers peeled", &m.peelLayers, 0, 8)) changed = true;
+      if (ImGui::IsItemDeactivatedAfterEdit()) event = "peel layers " + std::to_string(m.peelLayers);
+      slider("layer rise", m.peelRise, 0.0f, 1.0f, "%.2f opacity", "peel rise %.2f");
+      slider("layer fall", m.peelFall, 0.0f, 1.0f, "%.2f opacity", "peel fall %.2f");
+      m.peelFall = std::min(m.peelFall, m.peelRise);
+      break;
+    }
+    default: break;
+  }
+  if (compositesColour(m.compositing)) {
+    if (ImGui::Checkbox("shading", &m.shading)) changed = true, event = m.shading ? "shading on" : "shading off";
+    ImGui::SameLine();
+    const bool twoD = m.transferFunction && m.transferFunction->kind == TransferFunction::Kind::TwoD;
+    ImGui::BeginDisabled(twoD);
+    if (ImGui::Checkbox("pre-integrated", &m.preIntegrated)) changed = true, event = m.preIntegrated ? "pre-integration on" : "pre-integration off";
+    ImGui::EndDisabled();
+    if (twoD) m.preIntegrated = false;
+    slider("early termination", m.earlyTermination, 0.5f, 1.0f, "%.3f", "early termination %.3f");
+  }
+  if (ImGui::Checkbox("loopback front-face culling (L)", &m.loopback.enabled)) {
+    changed = true;
+    event = m.loopback.enabled ? "loopback on" : "loopback off";
+  }
+  if (m.loopback.enabled) {
+    const double diagonal = glm::length(volume.spacingMm);
+    if (std::isnan(m.loopback.distanceMm)) m.loopback.distanceMm = diagonal;
+    slider("loopback distance", m.loopback.distanceMm, 0.0f, static_cast<float>(10 * diagonal), "%.2f mm", "loopback distance %.2f");
+    slider("min thickness", m.loopback.minThicknessMm, 0.0f, static_cast<float>(4 * diagonal), "%.2f mm", "loopback min thickness %.2f");
+    if (blockPath && !m.loopback.mask) {
+      if (std::isnan(m.loopback.thresholdValue)) {
+        ImGui::TextDisabled("mask: the volume's median");
+        ImGui::SameLine();
+        if (ImGui::SmallButton("set")) m.loopback.thresholdValue = 0.5 * (volume.valueMin() + volume.valueMax()), changed = true;
+      } else {
+        slider("mask threshold", m.loopback.thresholdValue, static_cast<float>(volume.valueMin()), static_cast<float>(volume.valueMax()), "%.1f",
+               "loopback threshold %.1f");
+        ImGui::SameLine();
+        if (ImGui::SmallButton("median")) m.loopback.thresholdValue = std::nan(""), changed = true;
+      }
+    } else {
+      ImGui::TextDisabled(blockPath ? "mask: the given mask volume" : "structure: the vessels' solids");
+    }
+  }
+  return changed;
+}
+
+bool transferFunctionEditor(TransferFunction& tf, const Histogram& global, const Histogram& local, TransferEditorState& st,
+                            std::string& event) {
+  bool changed = false;
+  if (tf.kind == TransferFunction::Kind::TwoD) {
+    // 2D widgets: their boxes as sliders.
+    for (std::size_t i = 0; i < tf.widgets.size(); ++i) {
+      Widget2D& w = tf.widgets[i];
+      ImGui::PushID(static_cast<int>(i));
+      ImGui::Text("widget %zu (%s)", i, w.shape == WidgetShape::Rectangle ? "rectangle" : "trapezoid");
+      float v[2] = {static_cast<float>(w.valueLo), static_cast<float>(w.valueHi)};
+      float g[2] = {static_cast<float>(w.gradientLo), static_cast<float>(w.gradientHi)};
+      if (ImGui::DragFloat2("value", v, 1.0f)) w.valueLo = v[0], w.valueHi = std::max(v[1], v[0] + 1e-3f), changed = true;
+      if (ImGui::DragFloat2("gradient", g, 1.0f)) w.gradientLo = g[0], w.gradientHi = std::max(g[1], g[0] + 1e-3f), changed = true;
+      if (w.shape == WidgetShape::Trapezoid) {
+        float t[2] = {static_cast<float>(w.topLo), static_cast<float>(w.topHi)};
+        if (ImGui::DragFloat2("top", t, 1.0f)) w.topLo = std::clamp<double>(t[0], w.valueLo, w.valueHi), w.topHi = std::clamp<double>(t[1], w.topLo, w.valueHi), changed = true;
+      }
+      changed |= ImGui::ColorEdit3("colour", w.color.data());
+      changed |= ImGui::SliderFloat("opacity", &w.opacity, 0.0f, 1.0f);
+      ImGui::PopID();
+    }
+    if (changed) event = "transfer function edited";
+    return changed;
+  }
+  // 1D: a canvas with both histograms behind the opacity curve; drag points, double-click adds.
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, 140.0f);
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  ImGui::InvisibleButton("tf canvas", size);
+  const bool hovered = ImGui::IsItemHovered();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 25, 30, 255));
+  const double lo = global.lo, hi = std::max(global.hi, global.lo + 1e-9);
+  const auto xOf = [&](double value) { return p0.x + static_cast<float>((value - lo) / (hi - lo)) * size.x; };
+  const auto yOf = [&](double opacity) { return p0.y + size.y - static_cast<float>(opacity) * size.y; };
+  const auto drawHistogram = [&](const Histogram& h, ImU32 colour) {
+    if (h.counts.empty()) return;
+    double peak = 0;
+    for (double c : h.counts) peak = std::max(peak, st.logScale ? std::log1p(c) : c);
+    if (peak <= 0) return;
+    const float bw = size.x / static_cast<float>(h.counts.size());
+    for (std::size_t k = 0; k < h.counts.size(); ++k) {
+      const double c = st.logScale ? std::log1p(h.counts[k]) : h.counts[k];
+      if (c <= 0) continue;
+      const float x = p0.x + bw * static_cast<float>(k);
+      dl->AddRectFilled(ImVec2(x, yOf(c / peak)), ImVec2(x + std::max(1.0f, bw), p0.y + size.y), colour);
+    }
+  };
+  drawHistogram(global, IM_COL32(110, 110, 120, 150));
+  drawHistogram(local, IM_COL32(230, 140, 60, 150));
+  for (std::size_t i = 0; i + 1 < tf.points.size(); ++i)
+    dl->AddLine(ImVec2(xOf(tf.points[i].value), yOf(tf.points[i].opacity)), ImVec2(xOf(tf.points[i + 1].value), yOf(tf.points[i + 1].opacity)),
+                IM_COL32(255, 255, 255, 230), 1.5f);
+  for (std::size_t i = 0; i < tf.points.size(); ++i) {
+    const ControlPoint& p = tf.points[i];
+    const ImU32 fill = IM_COL32(static_cast<int>(255 * p.color[0]), static_cast<int>(255 * p.color[1]), static_cast<int>(255 * p.color[2]), 255);
+    dl->AddCircleFilled(ImVec2(xOf(p.value), yOf(p.opacity)), 5.0f, fill);
+    dl->AddCircle(ImVec2(xOf(p.value), yOf(p.opacity)), 5.0f, static_cast<int>(i) == st.selected ? IM_COL32(255, 255, 0, 255) : IM_COL32(0, 0, 0, 255));
+  }
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  const double mouseValue = lo + (mouse.x - p0.x) / size.x * (hi - lo);
+  const double mouseOpacity = std::clamp(1.0 - (mouse.y - p0.y) / size.y, 0.0, 1.0);
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    st.dragging = -1;
+    for (std::size_t i = 0; i < tf.points.size(); ++i)
+      if (std::abs(xOf(tf.points[i].value) - mouse.x) < 7 && std::abs(yOf(tf.points[i].opacity) - mouse.y) < 7) st.dragging = st.selected = static_cast<int>(i);
+  }
+  if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && st.dragging < 0) {
+    ControlPoint p;
+    p.value = mouseValue;
+    const Rgba c = tf.classify(mouseValue);
+    p.color = {c.r, c.g, c.b};
+    p.opacity = static_cast<float>(mouseOpacity);
+    auto at = std::upper_bound(tf.points.begin(), tf.points.end(), p.value, [](double v, const ControlPoint& q) { return v < q.value; });
+    if ((at == tf.points.end() || at->value != p.value) && (at == tf.points.begin() || (at - 1)->value != p.value)) {
+      st.selected = static_cast<int>(tf.points.insert(at, p) - tf.points.begin());
+      changed = true;
+      event = "transfer function point added";
+    }
+  }
+  if (st.dragging >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && static_cast<std::size_t>(st.dragging) < tf.points.size()) {
+    const std::size_t i = static_cast<std::size_t>(st.dragging);
+    const double span = hi - lo;
+    const double left = i > 0 ? tf.points[i - 1].value + 1e-6 * span : lo - span;
+    const double right = i + 1 < tf.points.size() ? tf.points[i + 1].value - 1e-6 * span : hi + span;
+    const double v = std::clamp(mouseValue, left, right);
+    const auto a = static_cast<float>(mouseOpacity);
+    if (v != tf.points[i].value || a != tf.points[i].opacity) tf.points[i].value = v, tf.points[i].opacity = a, changed = true;
+  }
+  if (st.dragging >= 0 && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+    st.dragging = -1;
+    event = "transfer function edited";
+  }
+  ImGui::TextDisabled("grey: all voxels; orange: inside the visible vessels");
+  ImGui::Checkbox("log scale", &st.logScale);
+  if (st.selected >= 0 && static_cast<std::size_t>(st.selected) < tf.points.size()) {
+    ControlPoint& p = tf.points[static_cast<std::size_t>(st.selected)];
+    ImGui::Text("point %d", st.selected);
+    float value = static_cast<float>(p.value);
+    if (ImGui::DragFloat("value", &value, static_cast<float>((hi - lo) / 500))) {
+      const std::size_t i = static_cast<std::size_t>(st.selected);
+      const double left = i > 0 ? tf.points[i - 1].value : -1e300, right = i + 1 < tf.points.size() ? tf.points[i + 1].value : 1e300;
+      if (value > left && value < right) p.value = value, changed = true;
+    }
+    changed |= ImGui::SliderFloat("opacity", &p.opacity, 0.0f, 1.0f);
+    changed |= ImGui::ColorEdit3("colour", p.color.data());
+    if (ImGui::IsItemDeactivatedAfterEdit()) event = "transfer function edited";
+    if (tf.points.size() > 1 && ImGui::Button("delete point")) {
+      tf.points.erase(tf.points.begin() + st.selected);
+      st.selected = -1;
+      changed = true;
+      event = "transfer function point deleted";
+    }
+  } else {
+    ImGui::TextDisabled("click a point to edit it; double-click to add one");
+  }
+  return changed;
+}
+
+}  // namespace tc
