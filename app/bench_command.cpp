@@ -22,6 +22,7 @@
 #include "renderer/frame_compare.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/reference_renderer.h"
+#include "renderer/transfer_presets.h"
 #include "renderer/view_defaults.h"
 #include "system_info.h"
 
@@ -34,12 +35,32 @@ struct Config {
   int size = 500;
   double step = 0.5, margin = 1.0;
   int threads = 2;
+  // The rendering mode: mip, or one of kRenderModes (reported as "<mode>-<rendering>").
+  std::string rendering = "mip";
   std::string key() const {
     std::ostringstream o;
-    o << mode << "/" << size << "/" << step << "/" << margin << "/" << threads;
+    o << mode << "/" << rendering << "/" << size << "/" << step << "/" << margin << "/" << threads;
     return o.str();
   }
+  std::string label() const { return rendering == "mip" ? mode : mode + "-" + rendering; }
 };
+
+// The rendering modes of issue 6 as the benchmark names them.
+const char* const kRenderModes[] = {"cvp", "dvr", "dvr-pre", "dvr-shaded", "mida", "peel", "loopback-mip", "loopback-dvr"};
+
+ModeSettings modeFor(const std::string& name, std::shared_ptr<const TransferFunction> tf) {
+  ModeSettings m;
+  m.transferFunction = std::move(tf);
+  if (name == "cvp") m.compositing = Compositing::Cvp;
+  else if (name == "dvr" || name == "dvr-pre" || name == "dvr-shaded" || name == "loopback-dvr") m.compositing = Compositing::Dvr;
+  else if (name == "mida") m.compositing = Compositing::Mida;
+  else if (name == "peel") m.compositing = Compositing::Peel;
+  else if (name != "mip" && name != "loopback-mip") throw InputError("--render-modes: '" + name + "' is not one of cvp, dvr, dvr-pre, dvr-shaded, mida, peel, loopback-mip, loopback-dvr");
+  m.preIntegrated = name == "dvr-pre";
+  m.shading = name == "dvr-shaded";
+  m.loopback.enabled = name.rfind("loopback", 0) == 0;
+  return m;
+}
 
 struct Result {
   Config config;
@@ -96,12 +117,13 @@ Camera turnCamera(const Scene& s, int frame, int frames, int size) {
   return defaultCamera(s, 360.0 * frame / frames, 20.0, 1.0, 20.0, size, size);
 }
 
-ViewSettings viewFor(const Config& c) {
+ViewSettings viewFor(const Config& c, const std::shared_ptr<const TransferFunction>& tf) {
   ViewSettings v;
   v.path = c.mode == "selective" ? RenderPath::Selective : RenderPath::Block;
   v.blockVesselBox = c.mode == "block-vessels";
   v.stepVoxels = c.step;
   v.margin = c.margin;
+  v.mode = modeFor(c.rendering, tf);
   return v;
 }
 
@@ -113,12 +135,20 @@ struct Reference {
   double seconds = 0;
 };
 
-Reference makeReference(const BenchScene& scene, const Config& c, TilePool& pool) {
+Reference makeReference(const BenchScene& scene, const Config& c, const std::shared_ptr<const TransferFunction>& tf, TilePool& pool) {
   const auto t0 = std::chrono::steady_clock::now();
   Reference ref;
   const Camera camera = turnCamera(scene.scene, 0, 1, c.size);
   const double pixels = static_cast<double>(c.size) * c.size;
-  if (c.mode == "selective") {
+  if (c.rendering != "mip") {
+    // The rendering modes: the same definition with exact solids (no simplification) at step
+    // 1/16, every pixel (the projector's exact footprint equals the brute-force one, tested).
+    ViewSettings v = viewFor(c, tf);
+    v.stepVoxels = 1.0 / 16.0;
+    v.simplifyTolerance = 0;
+    FrameRenderer renderer(pool);
+    renderer.render(scene.scene, {}, camera, v, ref.frame);
+  } else if (c.mode == "selective") {
     std::size_t prims = 0;
     for (const Vessel& v : scene.scene.tree.vessels()) prims += std::max<std::size_t>(1, v.pointCount - 1);
     ref.stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(prims) * pixels / 2e9))));
@@ -140,12 +170,13 @@ Reference makeReference(const BenchScene& scene, const Config& c, TilePool& pool
   return ref;
 }
 
-Result runConfig(const BenchScene& scene, const Config& c, int frames, const Reference& ref, TilePool& pool) {
+Result runConfig(const BenchScene& scene, const Config& c, int frames, const Reference& ref, const std::shared_ptr<const TransferFunction>& tf,
+                 TilePool& pool) {
   Result r;
   r.config = c;
   r.frames = frames;
   FrameRenderer renderer(pool);
-  const ViewSettings view = viewFor(c);
+  const ViewSettings view = viewFor(c, tf);
   Frame frame;
   std::vector<double> total, project, cast, display;
   double covered = 0, rays = 0, samples = 0;
@@ -186,7 +217,7 @@ Result runConfig(const BenchScene& scene, const Config& c, int frames, const Ref
 
 nlohmann::ordered_json toJson(const std::string& scene, const Result& r) {
   return {{"scene", scene},
-          {"mode", r.config.mode},
+          {"mode", r.config.label()},
           {"width", r.config.size},
           {"height", r.config.size},
           {"step_vox", r.config.step},
@@ -217,8 +248,9 @@ Command addBenchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Speed against error: full turns of each scene, against the brute-force reference");
   struct Options {
     std::string scenes = "aorta,brava,brain", sizes = "250,500,1000,2000", steps = "0.25,0.5,1,2", margins = "1,2,2.5",
-                threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame = "lps", data = TUBECAST_SHARED_DATA;
-    int frames = 36;
+                threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame = "lps", data = TUBECAST_SHARED_DATA,
+                renderModes = "cvp,dvr,dvr-pre,dvr-shaded,mida,peel,loopback-mip,loopback-dvr", modeSteps = "0.5,1,2";
+    int frames = 36, modeFrames = 12;
     bool quick = false;
   };
   auto o = std::make_shared<Options>();
@@ -237,6 +269,9 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--plot", o->plot, "Write PNG plots (gnuplot) into this folder");
   cmd->add_option("--scaling", o->scaling, "Scene for the point and voxel scaling runs (none: skip)")->capture_default_str();
   cmd->add_option("--data", o->data, "Folder of the shared data (for the aorta and BraVa scenes)")->capture_default_str();
+  cmd->add_option("--render-modes", o->renderModes, "Rendering modes to time against their step-1/16 reference (none: skip)")->capture_default_str();
+  cmd->add_option("--mode-steps", o->modeSteps, "Steps for the rendering modes")->capture_default_str();
+  cmd->add_option("--mode-frames", o->modeFrames, "Frames per turn for the rendering modes")->check(CLI::Range(1, 3600))->capture_default_str();
   cmd->add_flag("--quick", o->quick, "A small subset in under a minute: phantom and aorta, 250 px, 6 frames");
   return [o] {
     if (o->quick) {
@@ -247,6 +282,9 @@ Command addBenchCommand(CLI::App& app) {
       o->threads = std::to_string(defaultThreadCount());
       o->frames = 6;
       o->scaling = "none";
+      o->renderModes = "cvp,dvr,mida";
+      o->modeSteps = "0.5";
+      o->modeFrames = 4;
     }
     const auto sizes = parseList(o->sizes, "--sizes"), steps = parseList(o->steps, "--steps"), margins = parseList(o->margins, "--margins"),
                threads = parseList(o->threads, "--threads");
@@ -256,7 +294,22 @@ Command addBenchCommand(CLI::App& app) {
       if (t < 1 || t > 256) throw InputError("--threads: " + std::to_string(t) + " is outside 1..256");
     const int defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));
     const int defaultSize = o->quick ? 250 : 500;
-    const std::vector<Config> configs = configurations(sizes, steps, margins, threads, defaultThreads, defaultSize);
+    std::vector<Config> configs = configurations(sizes, steps, margins, threads, defaultThreads, defaultSize);
+    if (o->renderModes != "none") {
+      const auto modeSteps = parseList(o->modeSteps, "--mode-steps");
+      std::stringstream in(o->renderModes);
+      std::string m;
+      while (std::getline(in, m, ',')) {
+        if (m.empty()) continue;
+        modeFor(m, nullptr);  // checks the name
+        for (const char* path : {"selective", "block-vessels"})
+          for (double st : modeSteps) {
+            Config c{path, defaultSize, st, 1.0, defaultThreads};
+            c.rendering = m;
+            configs.push_back(c);
+          }
+      }
+    }
 
     std::vector<std::string> names;
     {
@@ -266,21 +319,26 @@ Command addBenchCommand(CLI::App& app) {
         if (!item.empty()) names.push_back(item);
     }
     nlohmann::ordered_json results = nlohmann::ordered_json::array();
-    std::printf("%-8s %-13s %5s %5s %6s %3s %9s %9s %9s %8s %9s %9s %9s %9s %8s\n", "scene", "mode", "size", "step", "margin", "thr",
+    std::printf("%-8s %-26s %5s %5s %6s %3s %9s %9s %9s %8s %9s %9s %9s %9s %8s\n", "scene", "mode", "size", "step", "margin", "thr",
                 "median_ms", "project", "cast", "rays_k", "err_mean%", "err_p99%", "err_max%", "cover_mm%", "depth_mm");
     const auto runScene = [&](const BenchScene& scene) {
       std::map<std::string, Reference> references;
+      // The scene's automatic transfer function (fitted to its vessel voxels), for the colour modes.
+      const auto tf = std::make_shared<const TransferFunction>(defaultTransferFunction(scene.scene.volume, scene.scene.tree));
       for (const Config& c : configs) {
         TilePool& pool = sharedPool(c.threads);
         std::ostringstream refKey;
-        refKey << c.mode << "/" << c.size << "/" << c.margin;
+        // Pre-integration is judged against the definition it approximates: post-classified DVR at the fine step.
+        Config refConfig = c;
+        if (refConfig.rendering == "dvr-pre") refConfig.rendering = "dvr";
+        refKey << c.mode << "/" << refConfig.rendering << "/" << c.size << "/" << c.margin;
         auto it = references.find(refKey.str());
         if (it == references.end()) {
           std::fprintf(stderr, "bench: %s: reference for %s...\n", scene.name.c_str(), refKey.str().c_str());
-          it = references.emplace(refKey.str(), makeReference(scene, c, sharedPool(defaultThreadCount()))).first;
+          it = references.emplace(refKey.str(), makeReference(scene, refConfig, tf, sharedPool(defaultThreadCount()))).first;
         }
-        const Result r = runConfig(scene, c, o->frames, it->second, pool);
-        std::printf("%-8s %-13s %5d %5.2f %6.2f %3d %9.2f %9.2f %9.2f %8.1f %9.3f %9.3f %9.3f %9.3f %8.3f\n", scene.name.c_str(), c.mode.c_str(),
+        const Result r = runConfig(scene, c, c.rendering == "mip" ? o->frames : o->modeFrames, it->second, tf, pool);
+        std::printf("%-8s %-26s %5d %5.2f %6.2f %3d %9.2f %9.2f %9.2f %8.1f %9.3f %9.3f %9.3f %9.3f %8.3f\n", scene.name.c_str(), c.label().c_str(),
                     c.size, c.step, c.margin, c.threads, r.medianMs, r.projectMs, r.castMs, r.rays / 1000, r.error.meanPct, r.error.p99Pct,
                     r.error.maxPct, r.error.coverageMismatchPct(), r.error.depthMeanMm);
         std::fflush(stdout);

@@ -13,7 +13,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Samples of [a, b) into `acc`; false once the accumulator is done.
+// Samples of [a, b) into `acc`, each standing for one step of the ray; false once the
+// accumulator is done.
 template <class Acc>
 bool walkInterval(const VolumeSampler& s, const IndexRay& r, double a, double b, double step, double boxT0, double boxT1,
                   bool atLeastOne, Acc& acc, std::uint64_t& samples) {
@@ -25,10 +26,14 @@ bool walkInterval(const VolumeSampler& s, const IndexRay& r, double a, double b,
     return acc.add(s.sample(p), t, std::max(b - a, 0.0), SamplePoint{&s, p});
   }
   const SampleRun run = sampleRun(s, r, a, b, step, boxT0, boxT1);
+  // The last sample stands for the rest of the interval (between half a step and one and a half),
+  // so that compositing sees the interval's true length, not a whole number of steps.
+  const double end = std::min(b, boxT1);
   for (int k = 0; k < run.count; ++k) {
     const double t = run.t0 + k * step;
+    const double length = k + 1 < run.count ? step : std::clamp(end - t + 0.5 * step, 0.0, 1.5 * step);
     ++samples;
-    if (!acc.add(sampleOf(s, run, k), t, step, SamplePoint{&s, run.origin + t * run.direction})) return false;
+    if (!acc.add(sampleOf(s, run, k), t, length, SamplePoint{&s, run.origin + t * run.direction})) return false;
   }
   return true;
 }
@@ -83,6 +88,7 @@ void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, dou
     ++samples;
     if (!acc.add(sampleOf(s, run, k), t, step, SamplePoint{&s, run.origin + t * run.direction})) return;
   }
+  acc.gap();
 }
 
 struct CastSetup {
@@ -239,7 +245,7 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* tree, const
       if constexpr (requires { acc.c; }) acc.c = &local;
       if constexpr (requires { acc.dvr; }) acc.dvr.c = &local;
       if (loop) walkLoopbackBlock(pass.sampler, r, t0, t1, pass.stepMm, mask, back, c.mode.loopback.minThicknessMm, acc, st.samples);
-      else walkInterval(pass.sampler, r, t0, t1, pass.stepMm, t0, t1, false, acc, st.samples);
+      else if (walkInterval(pass.sampler, r, t0, t1, pass.stepMm, t0, t1, false, acc, st.samples)) acc.gap();
       acc.store(frame, i);
     });
   });

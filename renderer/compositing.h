@@ -2,7 +2,7 @@
 // What each mode does with the samples of one ray, front to back. Accumulators are plain
 // structs chosen once per frame (templates, no virtual call per sample):
 //   bool add(float stored, double t, double lengthMm, const SamplePoint&)  false: ray done
-//   void gap()      the ray left a solid (pre-integration does not bridge it)
+//   void gap()      the ray left a solid, or ended (pre-integration closes its segment)
 //   void store(Frame&, i)
 // `lengthMm` is the step, or the length of an interval too short for a regular sample.
 #include <algorithm>
@@ -105,44 +105,60 @@ inline SampleColour classifySample(const ColourContext& c, float v, double lengt
 }
 
 // Emission-absorption, front to back, with early ray termination. Post-classified, or
-// pre-integrated over the segment from the previous sample (a first sample after a gap is a
-// constant segment). Chooses the sample with the largest contribution for value and depth.
+// pre-integrated: sample k closes the segment from sample k-1; the first sample of an
+// interval opens it with a constant half step, and gap() closes it with another (so each
+// sample stands for one step, as in post-classification). Chooses the sample with the
+// largest contribution for value and depth.
 struct DvrAccumulator {
   const ColourContext* c = nullptr;
   float r = 0, g = 0, b = 0, a = 0;
   float bestWeight = 0, chosen = -1;
   double t = std::numeric_limits<double>::quiet_NaN();
-  float previous = -1;  // pre-integration: the segment's front value; < 0 after a gap
+  float previous = -1;  // pre-integration: the open segment's front value; < 0 after a gap
+  double previousLength = 0, previousT = 0;
 
-  bool add(float v, double s, double lengthMm, const SamplePoint& p) {
-    float w;
-    if (c->classifier->preIntegrated()) {
-      SampleColour seg = c->classifier->segment(previous >= 0 ? previous : v, v);
-      previous = v;
-      if (lengthMm != c->stepMm && seg.a > 0) {
-        const float full = c->classifier->correctFor(seg.a, lengthMm);
-        const float k = full / seg.a;
-        seg.r *= k, seg.g *= k, seg.b *= k, seg.a = full;
-      }
-      const float rest = 1.0f - a;
-      w = rest * seg.a;
-      r += rest * seg.r, g += rest * seg.g, b += rest * seg.b;
-      a += w;
-    } else {
-      const SampleColour col = classifySample(*c, v, lengthMm, p, nullptr);
-      if (col.a <= 0.0f) return true;
-      w = (1.0f - a) * col.a;
-      r += w * col.r, g += w * col.g, b += w * col.b;
-      a += w;
+  // Composites a pre-integrated segment (premultiplied, for one step) over `lengthMm`.
+  float addSegment(SampleColour seg, double lengthMm) {
+    if (lengthMm != c->stepMm && seg.a > 0) {
+      const float full = c->classifier->correctFor(seg.a, lengthMm);
+      const float k = full / seg.a;
+      seg.r *= k, seg.g *= k, seg.b *= k, seg.a = full;
     }
+    const float rest = 1.0f - a;
+    r += rest * seg.r, g += rest * seg.g, b += rest * seg.b;
+    a += rest * seg.a;
+    return rest * seg.a;
+  }
+  void choose(float w, float v, double s) {
     if (w > bestWeight) {
       bestWeight = w;
       chosen = v;
       t = s;
     }
+  }
+
+  bool add(float v, double s, double lengthMm, const SamplePoint& p) {
+    if (c->classifier->preIntegrated()) {
+      const float w = previous < 0 ? addSegment(c->classifier->segment(v, v), 0.5 * lengthMm)
+                                   : addSegment(c->classifier->segment(previous, v), 0.5 * (previousLength + lengthMm));
+      choose(w, v, s);
+      previous = v;
+      previousLength = lengthMm;
+      previousT = s;
+      return a < c->earlyTermination;
+    }
+    const SampleColour col = classifySample(*c, v, lengthMm, p, nullptr);
+    if (col.a <= 0.0f) return true;
+    const float w = (1.0f - a) * col.a;
+    r += w * col.r, g += w * col.g, b += w * col.b;
+    a += w;
+    choose(w, v, s);
     return a < c->earlyTermination;
   }
-  void gap() { previous = -1; }
+  void gap() {
+    if (previous >= 0 && a < c->earlyTermination) choose(addSegment(c->classifier->segment(previous, previous), 0.5 * previousLength), previous, previousT);
+    previous = -1;
+  }
   void store(Frame& f, std::size_t i) const {
     storeChosen(f, i, chosen, t);
     float* o = &f.rgba[4 * i];

@@ -1,7 +1,9 @@
 #pragma once
 // Error of a frame against a reference frame of the same camera (the brute-force definition at
 // a fine step): value error in % of the volume's stored range over pixels where both have a
-// value, pixels whose coverage or vessel id differs, and the depth of the maximum.
+// value, pixels whose coverage or vessel id differs, and the depth of the maximum. Colour
+// frames (both with rgba) are compared by colour instead: the largest channel difference of
+// premultiplied RGBA in % of full scale, over pixels where either has colour or a ray.
 #include <cstdint>
 
 #include "frame.h"
