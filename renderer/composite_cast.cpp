@@ -146,12 +146,15 @@ void checkClassifier(const CompositeCast& c) {
 
 }  // namespace
 
-void resolveModeConstants(const Volume& volume, CompositeCast& c) {
+void resolveModeConstants(const Volume& volume, CompositeCast& c, double volumeMedian) {
   const ModeSettings& m = c.mode;
   const double cvp = std::isnan(m.cvpThreshold) ? volume.valueMin() + m.cvpFraction * (volume.valueMax() - volume.valueMin()) : m.cvpThreshold;
   c.cvpThresholdStored = static_cast<float>(volume.toStored(cvp));
-  const double thr = std::isnan(m.loopback.thresholdValue) ? volumePercentile(volume, 0.5) : m.loopback.thresholdValue;
-  c.loopbackThresholdStored = static_cast<float>(volume.toStored(thr));
+  if (m.loopback.enabled && !m.loopback.mask) {
+    double thr = m.loopback.thresholdValue;
+    if (std::isnan(thr)) thr = std::isnan(volumeMedian) ? volumePercentile(volume, 0.5) : volumeMedian;
+    c.loopbackThresholdStored = static_cast<float>(volume.toStored(thr));
+  }
   c.loopbackDistanceMm = std::isnan(m.loopback.distanceMm) ? glm::length(volume.spacingMm) : m.loopback.distanceMm;
 }
 

@@ -8,6 +8,8 @@
 //  - Block path: one interval, the box (the volume or the vessels') from the near plane.
 //    Loopback: per sample, the mask (a mask volume or the intensity threshold) is the structure.
 // Samples are those of the MIP kernels: s_k = start + (k + 1/2) step, trilinear.
+#include <cmath>
+
 #include "camera.h"
 #include "classification.h"
 #include "footprint.h"
@@ -35,7 +37,9 @@ struct CompositeCast {
 
 // Fills the derived constants of `cast` from its mode and the volume (the CVP threshold, the
 // loopback threshold (the volume's median unless given) and distance (a voxel diagonal)).
-void resolveModeConstants(const Volume& volume, CompositeCast& cast);
+// `volumeMedian` (value units) saves a pass over the voxels when the caller has it; NaN: computed
+// here when loopback needs it.
+void resolveModeConstants(const Volume& volume, CompositeCast& cast, double volumeMedian = std::nan(""));
 
 CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, const Footprint& footprint, const Camera& camera,
                                  const CompositeCast& cast, TilePool& pool, Frame& frame);

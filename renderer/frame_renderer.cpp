@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "composite_cast.h"
+#include "model/tubes_frame.h"
 #include "selective_mip.h"
 #include "volume_sampler.h"
 
@@ -38,7 +39,15 @@ RenderStats FrameRenderer::render(const Scene& scene, std::span<const std::uint8
     cc.stepVoxels = view.stepVoxels;
     cc.tileSize = view.tileSize;
     cc.vesselBox = view.blockVesselBox;
-    resolveModeConstants(scene.volume, cc);
+    double median = std::nan("");
+    if (view.mode.loopback.enabled && view.path == RenderPath::Block && !view.mode.loopback.mask && std::isnan(view.mode.loopback.thresholdValue)) {
+      if (medianFor_ != scene.volume.voxels.get()) {
+        median_ = volumePercentile(scene.volume, 0.5);
+        medianFor_ = scene.volume.voxels.get();
+      }
+      median = median_;
+    }
+    resolveModeConstants(scene.volume, cc, median);
   }
   if (view.path == RenderPath::Selective) {
     FootprintOptions fo;

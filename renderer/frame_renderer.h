@@ -61,6 +61,9 @@ class FrameRenderer {
   double classifierStep_ = -1;
   bool classifierPre_ = false;
   const Classifier* classifierFor(const Scene& scene, const ViewSettings& view);
+  // The volume's median (value units), for the block path's loopback mask; computed once per volume.
+  double median_ = 0;
+  const std::uint16_t* medianFor_ = nullptr;
 };
 
 }  // namespace tc
