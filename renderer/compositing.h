@@ -176,20 +176,23 @@ struct MidaAccumulator {
   float gamma = 0;
   float r = 0, g = 0, b = 0, a = 0;
   float fMax = 0;
-  float best = -1;  // the MIP
+  float best = -1;  // the MIP, and its classification (opacity uncorrected)
   double tBest = std::numeric_limits<double>::quiet_NaN();
+  SampleColour bestColour;
   float bestWeight = 0, chosen = -1;
   double t = std::numeric_limits<double>::quiet_NaN();
 
   bool add(float v, double s, double lengthMm, const SamplePoint& p) {
+    float raw = 0;
+    const SampleColour col = classifySample(*c, v, lengthMm, p, &raw);
     if (v > best) {
       best = v;
       tBest = s;
+      bestColour = {col.r, col.g, col.b, raw};
     }
     const float f = (v - c->storedLo) * c->storedInvSpan;
     const float delta = f > fMax ? f - fMax : 0.0f;
     fMax = std::max(fMax, f);
-    const SampleColour col = classifySample(*c, v, lengthMm, p, nullptr);
     const float beta = 1.0f - delta * (1.0f + std::min(gamma, 0.0f));
     const float w = (1.0f - beta * a) * col.a;
     r = beta * r + w * col.r, g = beta * g + w * col.g, b = beta * b + w * col.b;
@@ -208,9 +211,8 @@ struct MidaAccumulator {
     if (gamma > 0.0f) {
       storeChosen(f, i, best, tBest);
       if (best < 0.0f) return;
-      const SampleColour m = c->classifier->at(best);
-      const float am = c->classifier->rawOpacity(best);
-      const float mip[4] = {m.r * am, m.g * am, m.b * am, am};
+      const SampleColour& m = bestColour;
+      const float mip[4] = {m.r * m.a, m.g * m.a, m.b * m.a, m.a};
       for (int k = 0; k < 4; ++k) o[k] = (1.0f - gamma) * o[k] + gamma * mip[k];
     } else {
       storeChosen(f, i, chosen, t);

@@ -40,7 +40,7 @@ RenderStats FrameRenderer::render(const Scene& scene, std::span<const std::uint8
     cc.tileSize = view.tileSize;
     cc.vesselBox = view.blockVesselBox;
     double median = std::nan("");
-    if (view.mode.loopback.enabled && view.path == RenderPath::Block && !view.mode.loopback.mask && std::isnan(view.mode.loopback.thresholdValue)) {
+    if (view.mode.loopback.enabled && !view.mode.loopback.mask && std::isnan(view.mode.loopback.thresholdValue)) {
       if (medianFor_ != scene.volume.voxels.get()) {
         median_ = volumePercentile(scene.volume, 0.5);
         medianFor_ = scene.volume.voxels.get();

@@ -15,6 +15,7 @@
 #include "renderer/footprint.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/reference_renderer.h"
+#include "renderer/transfer_presets.h"
 
 namespace tc {
 namespace {
@@ -205,6 +206,89 @@ TEST(RendererStress, RandomScenesAndCamerasAgreeWithBruteForce) {
   RecordProperty("ties", std::to_string(ties));
   EXPECT_GT(covered, pixels / 50) << "the cameras should see the trees";
   EXPECT_LE(ties * 1000, covered + 1000);
+}
+
+// Every rendering mode on a fortieth as many random scenes, random paths and parameters: colour
+// finite, premultiplied (0 <= c <= a <= 1), values in the stored range, depths finite where a
+// value is; the footprint's layers sorted, disjoint, starting at the nearest entry.
+TEST(RendererStress, EveryModeStaysSane) {
+  TilePool pool(2);
+  FrameRenderer renderer(pool);
+  std::mt19937_64 rng(777);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int scenes = std::max(1, sceneCount() / 40);
+  std::uint64_t lit = 0;
+  for (int k = 0; k < scenes; ++k) {
+    const StressCase c = makeCase(rng, k);
+    if (static_cast<std::int64_t>(c.camera.width) * c.camera.height > 300000) continue;  // the brute-force test covers big images
+    ViewSettings view;
+    view.margin = c.footprint.margin;
+    view.path = u(rng) < 0.5 ? RenderPath::Selective : RenderPath::Block;
+    view.stepVoxels = logUniform(rng, 0.1, 3.0);
+    ModeSettings& m = view.mode;
+    m.compositing = static_cast<Compositing>(1 + rng() % 4);
+    const double lo = c.scene.volume.valueMin(), hi = c.scene.volume.valueMax();
+    TransferFunction tf;
+    if (u(rng) < 0.2) {
+      tf.kind = TransferFunction::Kind::TwoD;
+      Widget2D w;
+      w.shape = u(rng) < 0.5 ? WidgetShape::Rectangle : WidgetShape::Trapezoid;
+      w.valueLo = lo, w.valueHi = hi + 1, w.topLo = lo + 0.3 * (hi - lo), w.topHi = lo + 0.6 * (hi - lo) + 0.5;
+      w.gradientLo = 0, w.gradientHi = 1e12;
+      w.opacity = static_cast<float>(u(rng));
+      tf.widgets = {w};
+    } else {
+      tf = defaultTransferFunction(c.scene.volume, c.scene.tree);
+      m.preIntegrated = u(rng) < 0.3;
+    }
+    m.transferFunction = std::make_shared<const TransferFunction>(tf);
+    m.shading = u(rng) < 0.3;
+    m.midaGamma = 2 * u(rng) - 1;
+    m.peelLayers = static_cast<int>(rng() % 4);
+    m.loopback.enabled = u(rng) < 0.3;
+    m.loopback.distanceMm = u(rng) < 0.5 ? std::nan("") : logUniform(rng, 1e-3, 1e3);
+    m.loopback.minThicknessMm = u(rng) < 0.5 ? 0.0 : logUniform(rng, 1e-3, 10);
+    if (u(rng) < 0.2) m.compositing = Compositing::Mip, m.loopback.enabled = true;
+    Frame f;
+    renderer.forgetVolume();
+    ASSERT_NO_THROW(renderer.render(c.scene, {}, c.camera, view, f)) << c.what;
+    const std::string what = c.what + " mode " + compositingName(m.compositing) + (m.loopback.enabled ? " loopback" : "") +
+                             (view.path == RenderPath::Block ? " block" : " selective");
+    for (std::size_t i = 0; i < f.value.size(); ++i) {
+      if (!std::isnan(f.value[i])) {
+        ASSERT_GE(f.value[i], c.scene.volume.storedMin - 0.5f) << what;
+        ASSERT_LE(f.value[i], c.scene.volume.storedMax + 0.5f) << what;
+        ASSERT_TRUE(std::isfinite(f.depthMm[i])) << what;
+      }
+      if (!f.hasColour()) continue;
+      const float* px = &f.rgba[4 * i];
+      ASSERT_TRUE(std::isfinite(px[0]) && std::isfinite(px[1]) && std::isfinite(px[2]) && std::isfinite(px[3])) << what << " pixel " << i;
+      ASSERT_GE(px[3], 0.0f) << what;
+      ASSERT_LE(px[3], 1.0f + 1e-5f) << what;
+      for (int ch = 0; ch < 3; ++ch) {
+        ASSERT_GE(px[ch], -1e-6f) << what;
+        ASSERT_LE(px[ch], px[3] + 1e-4f) << what << " channel " << ch;
+      }
+      lit += px[3] > 0;
+    }
+    if (view.path != RenderPath::Selective) continue;
+    const Footprint& fp = renderer.footprint();
+    ASSERT_TRUE(fp.hasLayers());
+    for (std::size_t i = 0; i < fp.vessel.size(); ++i) {
+      ASSERT_EQ(fp.layerCount[i] > 0, fp.vessel[i] >= 0) << what;
+      if (fp.vessel[i] < 0) continue;
+      const float* in = &fp.layerIn[i * Footprint::kMaxLayers];
+      const float* out = &fp.layerOut[i * Footprint::kMaxLayers];
+      ASSERT_EQ(in[0], fp.tIn[i]) << what << ": the first layer starts at the nearest entry";
+      for (int l = 0; l < fp.layerCount[i]; ++l) {
+        ASSERT_LE(in[l], out[l]) << what;
+        if (l > 0) {
+          ASSERT_GE(in[l], out[l - 1]) << what << ": layers disjoint and sorted (equal only by float rounding)";
+        }
+      }
+    }
+  }
+  EXPECT_GT(lit, 0u);
 }
 
 }  // namespace

@@ -115,9 +115,12 @@ void expectSameFrames(const Frame& a, const Frame& b, float tol, const char* wha
   ASSERT_EQ(a.value.size(), b.value.size());
   for (std::size_t i = 0; i < a.value.size(); ++i) {
     ASSERT_EQ(std::isnan(a.value[i]), std::isnan(b.value[i])) << what << " pixel " << i;
-    if (!std::isnan(a.value[i])) ASSERT_NEAR(a.value[i], b.value[i], tol) << what << " pixel " << i;
-    if (a.hasColour() && b.hasColour())
+    if (!std::isnan(a.value[i])) {
+      ASSERT_NEAR(a.value[i], b.value[i], tol) << what << " pixel " << i;
+    }
+    if (a.hasColour() && b.hasColour()) {
       for (int k = 0; k < 4; ++k) ASSERT_NEAR(a.rgba[4 * i + k], b.rgba[4 * i + k], tol * 1e-3f) << what << " pixel " << i << " channel " << k;
+    }
   }
 }
 
