@@ -514,6 +514,33 @@ TEST(PreIntegration, ConstantSegmentsMatchPostClassification) {
   }
 }
 
+// --- determinism ------------------------------------------------------------------------------
+
+TEST(Modes, SameImageForAnyThreadCountAndTile) {
+  const Scene& s = smallPhantom();
+  const Camera cam = phantomCamera(80);
+  for (Compositing c : {Compositing::Cvp, Compositing::Dvr, Compositing::Mida, Compositing::Peel})
+    for (RenderPath path : {RenderPath::Selective, RenderPath::Block}) {
+      ViewSettings v;
+      v.path = path;
+      v.mode = modeOf(c);
+      v.mode.loopback.enabled = c == Compositing::Dvr;
+      Frame a, b;
+      TilePool one(1), three(3);
+      FrameRenderer ra(one), rb(three);
+      ra.render(s, {}, cam, v, a);
+      v.tileSize = 7;
+      rb.render(s, {}, cam, v, b);
+      ASSERT_EQ(a.rgba, b.rgba) << compositingName(c);
+      for (std::size_t i = 0; i < a.value.size(); ++i) {
+        ASSERT_EQ(std::isnan(a.value[i]), std::isnan(b.value[i]));
+        if (!std::isnan(a.value[i])) {
+          ASSERT_EQ(a.value[i], b.value[i]) << compositingName(c) << " pixel " << i;
+        }
+      }
+    }
+}
+
 // --- automatic transfer function -------------------------------------------------------------
 
 TEST(AutoTransferFunction, FitsTheBloodOfThePhantom) {
