@@ -26,6 +26,22 @@ if(TUBECAST_IPO AND NOT TUBECAST_SANITIZE AND NOT TUBECAST_TSAN AND NOT TUBECAST
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
 endif()
 
+# tubecast_embed_text(HEADER NAME=FILE ...): HEADER holds each FILE as a raw string literal NAME
+# (shaders, preset JSON), regenerated when a file changes.
+function(tubecast_embed_text header)
+  set(deps "")
+  foreach(pair IN LISTS ARGN)
+    string(REPLACE "=" ";" parts "${pair}")
+    list(GET parts 1 path)
+    list(APPEND deps "${path}")
+  endforeach()
+  string(REPLACE ";" "|" files "${ARGN}")
+  add_custom_command(OUTPUT "${header}"
+    COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${header}" "-DFILES=${files}" -P "${PROJECT_SOURCE_DIR}/scripts/embed_text.cmake"
+    DEPENDS ${deps} "${PROJECT_SOURCE_DIR}/scripts/embed_text.cmake"
+    COMMENT "Embedding ${header}" VERBATIM)
+endfunction()
+
 # Warnings apply to our targets only (third-party headers are included as SYSTEM).
 add_library(tubecast_warnings INTERFACE)
 target_compile_options(tubecast_warnings INTERFACE -Wall -Wextra -Wpedantic

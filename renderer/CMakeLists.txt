@@ -1,16 +1,10 @@
 # The CPU renderer: camera, tube projection, casters, display pass. No GL; depends on model/ only.
 # The transfer-function presets of assets/ are built in.
-set(TUBECAST_PRESETS
+set(PRESETS_HEADER "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.h")
+tubecast_embed_text("${PRESETS_HEADER}"
   "kPresetCta=${PROJECT_SOURCE_DIR}/assets/transfer_functions/cta.json"
   "kPresetTofMra=${PROJECT_SOURCE_DIR}/assets/transfer_functions/tof-mra.json"
   "kPresetBone=${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json")
-string(REPLACE ";" "|" TUBECAST_PRESETS_ARG "${TUBECAST_PRESETS}")
-set(PRESETS_HEADER "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.h")
-add_custom_command(OUTPUT "${PRESETS_HEADER}"
-  COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${PRESETS_HEADER}" "-DSHADERS=${TUBECAST_PRESETS_ARG}" -P "${PROJECT_SOURCE_DIR}/scripts/embed_text.cmake"
-  DEPENDS "${PROJECT_SOURCE_DIR}/assets/transfer_functions/cta.json" "${PROJECT_SOURCE_DIR}/assets/transfer_functions/tof-mra.json"
-          "${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json" "${PROJECT_SOURCE_DIR}/scripts/embed_text.cmake"
-  COMMENT "Embedding transfer-function presets" VERBATIM)
 
 add_library(tubecast_renderer STATIC
   camera.cpp

@@ -80,19 +80,7 @@ CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const V
   const VolumeSampler& sampler = pass.sampler;
   const double stepMm = pass.stepMm;
   glm::dvec3 lo = sampler.boxLo(), hi = sampler.boxHi();
-  if (o.vesselBox && tree && !tree->empty()) {
-    // The tree's box, in index space (all eight corners, for oblique volumes), within the volume.
-    const Bounds b = tree->bounds(true);
-    glm::dvec3 ilo(1e300), ihi(-1e300);
-    for (int c = 0; c < 8; ++c) {
-      const glm::dvec3 w(c & 1 ? b.hi.x : b.lo.x, c & 2 ? b.hi.y : b.lo.y, c & 4 ? b.hi.z : b.lo.z);
-      const glm::dvec3 i = volume.indexFromWorld(w);
-      ilo = glm::min(ilo, i);
-      ihi = glm::max(ihi, i);
-    }
-    lo = glm::max(lo, ilo);
-    hi = glm::min(hi, ihi);
-  }
+  if (o.vesselBox && tree && !tree->empty()) clipToTreeBox(volume, *tree, lo, hi);
   const bool skip = bricks && !bricks->empty();
   pass.forEachPixel(pool, o.tileSize, frame, [&](int x, int y, std::size_t i, CastStats& st) {
     frame.vesselId[i] = frame.pointId[i] = -1;

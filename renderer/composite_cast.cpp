@@ -210,18 +210,7 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* tree, const
   frame.setColour(compositesColour(c.mode.compositing));
   CastSetup setup{volume, c, colourContext(volume, pass.sampler, c, pass.stepMm)};
   glm::dvec3 lo = pass.sampler.boxLo(), hi = pass.sampler.boxHi();
-  if (c.vesselBox && tree && !tree->empty()) {
-    const Bounds b = tree->bounds(true);
-    glm::dvec3 ilo(1e300), ihi(-1e300);
-    for (int k = 0; k < 8; ++k) {
-      const glm::dvec3 w(k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y, k & 4 ? b.hi.z : b.lo.z);
-      const glm::dvec3 q = volume.indexFromWorld(w);
-      ilo = glm::min(ilo, q);
-      ihi = glm::max(ihi, q);
-    }
-    lo = glm::max(lo, ilo);
-    hi = glm::min(hi, ihi);
-  }
+  if (c.vesselBox && tree && !tree->empty()) clipToTreeBox(volume, *tree, lo, hi);
   BlockMask mask;
   mask.thresholdStored = c.loopbackThresholdStored;
   if (const Volume* m = c.mode.loopback.mask.get()) {

@@ -27,4 +27,17 @@ bool VolumeSampler::clipToBox(const IndexRay& r, const glm::dvec3& lo, const glm
   return t0 < t1;
 }
 
+void clipToTreeBox(const Volume& volume, const VesselTree& tree, glm::dvec3& lo, glm::dvec3& hi) {
+  const Bounds b = tree.bounds(true);
+  glm::dvec3 ilo(1e300), ihi(-1e300);
+  for (int c = 0; c < 8; ++c) {
+    const glm::dvec3 w(c & 1 ? b.hi.x : b.lo.x, c & 2 ? b.hi.y : b.lo.y, c & 4 ? b.hi.z : b.lo.z);
+    const glm::dvec3 i = volume.indexFromWorld(w);
+    ilo = glm::min(ilo, i);
+    ihi = glm::max(ihi, i);
+  }
+  lo = glm::max(lo, ilo);
+  hi = glm::min(hi, ihi);
+}
+
 }  // namespace tc

@@ -13,6 +13,7 @@
 #include "camera.h"
 #include "frame.h"
 #include "tile_pool.h"
+#include "model/vessel_tree.h"
 #include "model/volume.h"
 
 namespace tc {
@@ -71,6 +72,10 @@ class VolumeSampler {
   const std::uint16_t* voxels_;
   double minSpacing_;
 };
+
+// The box of the tree's bounds (with radii) in index space (all eight corners, for oblique
+// or flipped axes), within [lo, hi]: the block casts' "vessels' box".
+void clipToTreeBox(const Volume& volume, const VesselTree& tree, glm::dvec3& lo, glm::dvec3& hi);
 
 // What every cast pass sets up: the frame at the camera's size, the rays, the sampler, the step
 // in mm, per-thread counters and the start time.

@@ -136,6 +136,19 @@ class Window {
     }
     return {};
   }
+  // Waits for the built-in phantom to load and the window to appear; its X id, or empty.
+  std::string ready(std::size_t& at) {
+    if (waitFor("loaded built-in phantom", at).empty()) return {};
+    const std::string win = id();
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    return win;
+  }
+  // Presses S and reads the screenshot the log names (empty if none came).
+  Image screenshot(const std::string& win, std::size_t& at) {
+    sh("xdotool key --window " + win + " s");
+    const std::string line = waitFor("screenshot ", at);
+    return line.empty() ? Image{} : readPng(line.substr(line.find(' ') + 1));
+  }
   std::string id() {
     for (int i = 0; i < 100; ++i) {
       const std::string out = sh("xdotool search --name '^tubecast' | head -1");
@@ -185,15 +198,9 @@ TEST(Viewer, DrivenByXdotool) {
 
   Window w("--size 400x400 --camera " + (dir / "cam.json").string() + " --log-events --screenshots " + (dir / "shots").string(), dir);
   std::size_t at = 0;
-  ASSERT_FALSE(w.waitFor("loaded built-in phantom", at).empty()) << w.log();
-  const std::string win = w.id();
-  ASSERT_FALSE(win.empty());
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  const auto screenshot = [&]() {
-    sh("xdotool key --window " + win + " s");
-    const std::string line = w.waitFor("screenshot ", at);
-    return line.empty() ? Image{} : readPng(line.substr(line.find(' ') + 1));
-  };
+  const std::string win = w.ready(at);
+  ASSERT_FALSE(win.empty()) << w.log();
+  const auto screenshot = [&]() { return w.screenshot(win, at); };
 
   // The first frame equals the headless render of the same camera within one grey level.
   const Image first = screenshot();
@@ -265,15 +272,9 @@ TEST(Viewer, RenderingModes) {
 
   Window w("--size 400x400 --mode dvr --camera " + cam + " --log-events --screenshots " + (dir / "shots").string(), dir);
   std::size_t at = 0;
-  ASSERT_FALSE(w.waitFor("loaded built-in phantom", at).empty()) << w.log();
-  const std::string win = w.id();
-  ASSERT_FALSE(win.empty());
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  const auto screenshot = [&]() {
-    sh("xdotool key --window " + win + " s");
-    const std::string line = w.waitFor("screenshot ", at);
-    return line.empty() ? Image{} : readPng(line.substr(line.find(' ') + 1));
-  };
+  const std::string win = w.ready(at);
+  ASSERT_FALSE(win.empty()) << w.log();
+  const auto screenshot = [&]() { return w.screenshot(win, at); };
   const Image dvr = screenshot();
   ASSERT_EQ(dvr.w, 400) << w.log();
   EXPECT_LE(maxDiff(dvr, readPng(dir / "dvr.png")), 1);

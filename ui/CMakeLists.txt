@@ -1,15 +1,10 @@
 # GL side of the display: the shaders of shaders/ embedded at build time, a GL function loader,
 # the GLSL display pass, and headless contexts (OSMesa, EGL). The window (GLFW + ImGui) joins
 # it with TUBECAST_BUILD_UI.
-set(TUBECAST_SHADERS
+set(EMBEDDED "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.h")
+tubecast_embed_text("${EMBEDDED}"
   "kDisplayVertexShader=${PROJECT_SOURCE_DIR}/shaders/display.vert"
   "kDisplayFragmentShader=${PROJECT_SOURCE_DIR}/shaders/display.frag")
-string(REPLACE ";" "|" TUBECAST_SHADERS_ARG "${TUBECAST_SHADERS}")
-set(EMBEDDED "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.h")
-add_custom_command(OUTPUT "${EMBEDDED}"
-  COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${EMBEDDED}" "-DSHADERS=${TUBECAST_SHADERS_ARG}" -P "${PROJECT_SOURCE_DIR}/scripts/embed_text.cmake"
-  DEPENDS "${PROJECT_SOURCE_DIR}/shaders/display.vert" "${PROJECT_SOURCE_DIR}/shaders/display.frag" "${PROJECT_SOURCE_DIR}/scripts/embed_text.cmake"
-  COMMENT "Embedding shaders" VERBATIM)
 
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 
