@@ -37,6 +37,7 @@ struct Config {
   int threads = 2;
   // The rendering mode: mip, or one of kRenderModes (reported as "<mode>-<rendering>").
   std::string rendering = "mip";
+  double simplify = ViewSettings{}.simplifyTolerance;  // the projection's (selective path)
   std::string key() const {
     std::ostringstream o;
     o << mode << "/" << rendering << "/" << size << "/" << step << "/" << margin << "/" << threads;
@@ -123,6 +124,7 @@ ViewSettings viewFor(const Config& c, const std::shared_ptr<const TransferFuncti
   v.blockVesselBox = c.mode == "block-vessels";
   v.stepVoxels = c.step;
   v.margin = c.margin;
+  v.simplifyTolerance = c.simplify;
   v.mode = modeFor(c.rendering, tf);
   return v;
 }
@@ -251,6 +253,7 @@ Command addBenchCommand(CLI::App& app) {
                 threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame = "lps", data = TUBECAST_SHARED_DATA,
                 renderModes = "cvp,dvr,dvr-pre,dvr-shaded,mida,peel,loopback-mip,loopback-dvr", modeSteps = "0.5,1,2";
     int frames = 36, modeFrames = 12;
+    double simplify = ViewSettings{}.simplifyTolerance;
     bool quick = false;
   };
   auto o = std::make_shared<Options>();
@@ -269,6 +272,8 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--plot", o->plot, "Write PNG plots (gnuplot) into this folder");
   cmd->add_option("--scaling", o->scaling, "Scene for the point and voxel scaling runs (none: skip)")->capture_default_str();
   cmd->add_option("--data", o->data, "Folder of the shared data (for the aorta and BraVa scenes)")->capture_default_str();
+  cmd->add_option("--simplify", o->simplify, "The selective projection's simplification tolerance (fraction of the radius; 0 exact)")
+      ->check(CLI::Range(0.0, 0.5))->capture_default_str();
   cmd->add_option("--render-modes", o->renderModes, "Rendering modes to time against their step-1/16 reference (none: skip)")->capture_default_str();
   cmd->add_option("--mode-steps", o->modeSteps, "Steps for the rendering modes")->capture_default_str();
   cmd->add_option("--mode-frames", o->modeFrames, "Frames per turn for the rendering modes")->check(CLI::Range(1, 3600))->capture_default_str();
@@ -295,6 +300,7 @@ Command addBenchCommand(CLI::App& app) {
     const int defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));
     const int defaultSize = o->quick ? 250 : 500;
     std::vector<Config> configs = configurations(sizes, steps, margins, threads, defaultThreads, defaultSize);
+    for (Config& c : configs) c.simplify = o->simplify;
     if (o->renderModes != "none") {
       const auto modeSteps = parseList(o->modeSteps, "--mode-steps");
       std::stringstream in(o->renderModes);
@@ -306,6 +312,7 @@ Command addBenchCommand(CLI::App& app) {
           for (double st : modeSteps) {
             Config c{path, defaultSize, st, 1.0, defaultThreads};
             c.rendering = m;
+            c.simplify = o->simplify;
             configs.push_back(c);
           }
       }
