@@ -282,9 +282,19 @@ void Viewer::renderingPanel() {
   log(event);
   if (!ImGui::CollapsingHeader("Transfer function", compositesColour(st_.settings.mode.compositing) ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
   ImGui::TextDisabled("DVR, MIDA and peeling; now: %s", tfSpec_.c_str());
+  // A preset, "auto" or a file; one that fails to load leaves the current function as it is.
   const auto usePreset = [&](const std::string& spec) {
+    try {
+      tf_ = resolveTransferFunction(spec, scene_->volume, scene_->tree);
+    } catch (const std::exception& e) {
+      error_ = e.what();
+      log(std::string("transfer function failed: ") + e.what());
+      return;
+    }
     tfSpec_ = spec;
-    loadTransferFunction();
+    if (tf_.kind == TransferFunction::Kind::TwoD) st_.settings.mode.preIntegrated = false;
+    tfEditor_ = {};
+    transferFunctionChanged();
     log("transfer function " + spec);
   };
   if (ImGui::Button("auto")) usePreset("auto");
