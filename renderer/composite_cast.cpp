@@ -92,7 +92,6 @@ void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, dou
 }
 
 struct CastSetup {
-  const Volume& volume;
   const CompositeCast& cast;
   ColourContext colour;
 };
@@ -126,10 +125,9 @@ void withAccumulator(const CastSetup& setup, Body&& body) {
   }
 }
 
-ColourContext colourContext(const Volume& volume, const VolumeSampler& sampler, const CompositeCast& c, double stepMm) {
+ColourContext colourContext(const Volume& volume, const CompositeCast& c, double stepMm) {
   ColourContext cc;
   cc.classifier = c.classifier;
-  cc.sampler = &sampler;
   cc.valueScale = std::abs(volume.valueScale);
   cc.stepMm = stepMm;
   cc.shading = c.mode.shading;
@@ -164,7 +162,7 @@ CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, c
   if (!fp.hasLayers()) throw std::invalid_argument("castSelectiveComposite: the footprint has no layers");
   CastPass pass(volume, camera, c.stepVoxels, pool, frame);
   frame.setColour(compositesColour(c.mode.compositing));
-  CastSetup setup{volume, c, colourContext(volume, pass.sampler, c, pass.stepMm)};
+  CastSetup setup{c, colourContext(volume, c, pass.stepMm)};
   const auto vessels = tree.vessels();
   const bool loop = c.mode.loopback.enabled;
   const double minThick = c.mode.loopback.minThicknessMm, back = c.loopbackDistanceMm;
@@ -208,7 +206,7 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* tree, const
   checkClassifier(c);
   CastPass pass(volume, camera, c.stepVoxels, pool, frame);
   frame.setColour(compositesColour(c.mode.compositing));
-  CastSetup setup{volume, c, colourContext(volume, pass.sampler, c, pass.stepMm)};
+  CastSetup setup{c, colourContext(volume, c, pass.stepMm)};
   glm::dvec3 lo = pass.sampler.boxLo(), hi = pass.sampler.boxHi();
   if (c.vesselBox && tree && !tree->empty()) clipToTreeBox(volume, *tree, lo, hi);
   BlockMask mask;

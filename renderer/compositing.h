@@ -25,7 +25,6 @@ struct SamplePoint {
 // The per-frame constants of the colour modes.
 struct ColourContext {
   const Classifier* classifier = nullptr;
-  const VolumeSampler* sampler = nullptr;
   double valueScale = 1;     // |value units per stored unit|, for gradient magnitudes
   double stepMm = 1;
   bool shading = false;
