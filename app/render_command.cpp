@@ -159,11 +159,15 @@ Command addRenderCommand(CLI::App& app) {
     if (o->stats)
       std::printf("window %.9g level %.9g (data units)\n", d.window * s.volume.valueScale, s.volume.toValue(d.level));
     if (o->stats)
-      std::printf("primitives %llu, pixel tests %llu (%llu hits), pixels covered %llu, rays cast %llu, samples %llu; project %.2f ms, cast %.2f ms, display %.2f ms; threads %d\n",
+      std::printf("primitives %llu, pixel tests %llu (%llu hits), pixels covered %llu, rays cast %llu, samples %llu; project %.2f ms, cast %.2f ms, display %.2f ms; threads %d%s\n",
                   static_cast<unsigned long long>(stats.project.primitives), static_cast<unsigned long long>(stats.project.pixelTests), static_cast<unsigned long long>(stats.project.pixelHits),
                   static_cast<unsigned long long>(stats.project.covered), static_cast<unsigned long long>(stats.cast.raysCast),
                   static_cast<unsigned long long>(stats.cast.samples), stats.project.projectMs, stats.cast.castMs, displayMs,
-                  pool.threads());
+                  pool.threads(),
+                  // Compositing modes cast through at most Footprint::kMaxLayers intervals per pixel.
+                  stats.project.layersDropped ? (", intervals beyond " + std::to_string(Footprint::kMaxLayers) + " per pixel dropped: " +
+                                                 std::to_string(stats.project.layersDropped)).c_str()
+                                              : "");
     return 0;
   };
 }

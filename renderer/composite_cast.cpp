@@ -102,7 +102,13 @@ void withAccumulator(const CastSetup& setup, Body&& body) {
   const ModeSettings& m = setup.cast.mode;
   switch (m.compositing) {
     case Compositing::Mip: body([] { return MipAccumulator{}; }); return;
-    case Compositing::Cvp: body([&] { return CvpAccumulator{setup.cast.cvpThresholdStored}; }); return;
+    case Compositing::Cvp:
+      body([&] {
+        CvpAccumulator a;
+        a.threshold = setup.cast.cvpThresholdStored;
+        return a;
+      });
+      return;
     case Compositing::Dvr: body([&] { DvrAccumulator a; a.c = &setup.colour; return a; }); return;
     case Compositing::Mida:
       body([&] {

@@ -56,20 +56,12 @@ struct MipAccumulator {
 
 // Closest vessel projection: the first local maximum at or above `threshold` (stored units).
 // A ray that never reaches it keeps its maximum, so CVP <= MIP everywhere.
-struct CvpAccumulator {
+struct CvpAccumulator : MipAccumulator {
   float threshold = 0;
-  float best = -1;
-  double t = std::numeric_limits<double>::quiet_NaN();
-  bool add(float v, double s, double, const SamplePoint&) {
-    if (v > best) {
-      best = v;
-      t = s;
-      return true;
-    }
+  bool add(float v, double s, double lengthMm, const SamplePoint& p) {
+    if (v > best) return MipAccumulator::add(v, s, lengthMm, p);
     return !(best >= threshold && v < best);  // falling after a peak above the threshold
   }
-  void gap() {}
-  void store(Frame& f, std::size_t i) const { storeChosen(f, i, best, t); }
 };
 
 // Classification of one sample: colour (shaded if asked) and the opacity of `lengthMm`.

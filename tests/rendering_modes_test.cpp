@@ -69,7 +69,8 @@ Camera phantomCamera(int size = 96) { return defaultCamera(smallPhantom(), 30, 2
 // --- CVP ---------------------------------------------------------------------------------
 
 float cvpOf(const std::vector<float>& ray, float threshold) {
-  CvpAccumulator a{threshold};
+  CvpAccumulator a;
+  a.threshold = threshold;
   for (std::size_t k = 0; k < ray.size(); ++k)
     if (!a.add(ray[k], static_cast<double>(k), 1.0, SamplePoint{})) break;
   return a.best;
