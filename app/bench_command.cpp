@@ -38,6 +38,7 @@ struct Config {
   // The rendering mode: mip, or one of kRenderModes (reported as "<mode>-<rendering>").
   std::string rendering = "mip";
   double simplify = ViewSettings{}.simplifyTolerance;  // the projection's (selective path)
+  bool refinePeak = true;                               // MIP: bisection between samples
   std::string key() const {
     std::ostringstream o;
     o << mode << "/" << rendering << "/" << size << "/" << step << "/" << margin << "/" << threads;
@@ -125,6 +126,7 @@ ViewSettings viewFor(const Config& c, const std::shared_ptr<const TransferFuncti
   v.stepVoxels = c.step;
   v.margin = c.margin;
   v.simplifyTolerance = c.simplify;
+  v.refinePeak = c.refinePeak;
   v.mode = modeFor(c.rendering, tf);
   return v;
 }
@@ -166,6 +168,7 @@ Reference makeReference(const BenchScene& scene, const Config& c, const std::sha
     o.stepVoxels = 1.0 / 16.0;
     o.vesselBox = c.mode == "block-vessels";
     o.stride = ref.stride;
+    o.refinePeak = false;  // the definition: the maximum of the samples at the fine step
     castBlockMip(scene.scene.volume, nullptr, &scene.scene.tree, camera, o, pool, ref.frame);
   }
   ref.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -254,7 +257,7 @@ Command addBenchCommand(CLI::App& app) {
                 renderModes = "cvp,dvr,dvr-pre,dvr-shaded,mida,peel,loopback-mip,loopback-dvr", modeSteps = "0.5,1,2";
     int frames = 36, modeFrames = 12;
     double simplify = ViewSettings{}.simplifyTolerance;
-    bool quick = false;
+    bool quick = false, noRefine = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("volume", o->volume, "Also bench this volume (with --tubes)");
@@ -274,6 +277,7 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--data", o->data, "Folder of the shared data (for the aorta and BraVa scenes)")->capture_default_str();
   cmd->add_option("--simplify", o->simplify, "The selective projection's simplification tolerance (fraction of the radius; 0 exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
+  cmd->add_flag("--no-refine-peak", o->noRefine, "MIP: keep the maximum of the samples at the step (no bisection between them)");
   cmd->add_option("--render-modes", o->renderModes, "Rendering modes to time against their step-1/16 reference (none: skip)")->capture_default_str();
   cmd->add_option("--mode-steps", o->modeSteps, "Steps for the rendering modes")->capture_default_str();
   cmd->add_option("--mode-frames", o->modeFrames, "Frames per turn for the rendering modes")->check(CLI::Range(1, 3600))->capture_default_str();
@@ -300,7 +304,10 @@ Command addBenchCommand(CLI::App& app) {
     const int defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));
     const int defaultSize = o->quick ? 250 : 500;
     std::vector<Config> configs = configurations(sizes, steps, margins, threads, defaultThreads, defaultSize);
-    for (Config& c : configs) c.simplify = o->simplify;
+    for (Config& c : configs) {
+      c.simplify = o->simplify;
+      c.refinePeak = !o->noRefine;
+    }
     if (o->renderModes != "none") {
       const auto modeSteps = parseList(o->modeSteps, "--mode-steps");
       std::stringstream in(o->renderModes);

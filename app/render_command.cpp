@@ -32,7 +32,7 @@ Command addRenderCommand(CLI::App& app) {
     double window = std::nan(""), level = std::nan("");
     std::vector<int> hide;
     int isolate = -1, highlight = -1;
-    bool depthCue = false, stats = false, parallel = false;
+    bool depthCue = false, stats = false, parallel = false, noRefine = false;
     int threads = 0, rotation = 0;
     ModeOptions mode;
   };
@@ -57,6 +57,7 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--extra-margin", o->extraMargin, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
   cmd->add_option("--simplify", o->simplify, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
+  cmd->add_flag("--no-refine-peak", o->noRefine, "MIP: keep the maximum of the samples at the step (no bisection between them)");
   cmd->add_option("--step", o->step, "Sample step in units of the smallest voxel spacing")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
   cmd->add_option("--window", o->window, "Display window (value units; default: the frame's 1st (selective) or 50th (block) to 99.8th percentile)");
   cmd->add_option("--level", o->level, "Display level (value units)");
@@ -108,6 +109,7 @@ Command addRenderCommand(CLI::App& app) {
     view.extraMarginMm = o->extraMargin;
     view.stepVoxels = o->step;
     view.simplifyTolerance = o->simplify;
+    view.refinePeak = !o->noRefine;
     view.blockVesselBox = o->blockBox == "vessels";
     view.mode = resolveModeOptions(o->mode, s);
     TilePool& pool = sharedPool(o->threads);

@@ -93,6 +93,7 @@ CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const V
     MipSample m;
     if (skip) mipWithBricks(sampler, *bricks, r, t0, t1, stepMm, m);
     else mipAlong(sampler, r, t0, t1, stepMm, t0, t1, false, m);
+    if (o.refinePeak) refinePeak(sampler, r, t0, t1, stepMm, m);
     st.samples += m.samples;
     storeMip(frame.value, frame.depthMm, i, m);
   });

@@ -20,6 +20,7 @@ struct BlockMipOptions {
   bool vesselBox = false;    // clip to the tree's bounding box (with radii) instead of the volume
   int tileSize = 32;
   int stride = 1;            // cast only pixels whose x and y are multiples of this (references)
+  bool refinePeak = true;    // sharpen each ray's maximum between samples (refinePeak)
 };
 
 // `bricks` may be null or empty (no skipping).

@@ -64,6 +64,7 @@ RenderStats FrameRenderer::render(const Scene& scene, std::span<const std::uint8
     CastOptions co;
     co.stepVoxels = view.stepVoxels;
     co.tileSize = view.tileSize;
+    co.refinePeak = view.refinePeak;
     frame.setColour(false);
     stats.cast = castSelectiveMip(scene.volume, scene.tree, footprint_, camera, co, *pool_, frame);
     return stats;
@@ -80,6 +81,7 @@ RenderStats FrameRenderer::render(const Scene& scene, std::span<const std::uint8
   bo.stepVoxels = view.stepVoxels;
   bo.vesselBox = view.blockVesselBox;
   bo.tileSize = view.tileSize;
+  bo.refinePeak = view.refinePeak;
   frame.setColour(false);
   stats.cast = castBlockMip(scene.volume, &bricks_, &scene.tree, camera, bo, *pool_, frame);
   return stats;

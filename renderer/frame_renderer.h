@@ -26,6 +26,7 @@ struct ViewSettings {
   double stepVoxels = 0.5;     // sample step, units of the smallest voxel spacing
   double simplifyTolerance = 0.001;  // projection: see FootprintOptions (0: exact)
   bool blockVesselBox = false; // block path: the vessels' box instead of the volume's
+  bool refinePeak = true;      // MIP: sharpen each ray's maximum between samples (refinePeak)
   int tileSize = 32;
   ModeSettings mode;           // MIP unless set; colour modes need mode.transferFunction
 };

@@ -60,6 +60,7 @@ void renderReferenceSelective(const Volume& volume, const VesselTree& tree, std:
   referenceFootprint(tree, visible, camera, o.footprint, o.stride, pool, fp);
   CastOptions co;
   co.stepVoxels = o.stepVoxels;
+  co.refinePeak = false;  // the definition: the maximum of the samples at the fine step
   castSelectiveMip(volume, tree, fp, camera, co, pool, frame);
 }
 

@@ -26,6 +26,7 @@ CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const F
     if (!VolumeSampler::clipToBox(r, sampler.boxLo(), sampler.boxHi(), b0, b1)) return;
     MipSample m;
     mipAlong(sampler, r, fp.tIn[i], fp.tOut[i], stepMm, b0, b1, true, m);
+    if (o.refinePeak) refinePeak(sampler, r, std::max<double>(fp.tIn[i], b0), std::min<double>(fp.tOut[i], b1), stepMm, m);
     st.samples += m.samples;
     storeMip(frame.value, frame.depthMm, i, m);
   });

@@ -15,6 +15,7 @@ namespace tc {
 struct CastOptions {
   double stepVoxels = 0.5;  // in units of the smallest voxel spacing
   int tileSize = 32;
+  bool refinePeak = true;   // sharpen each ray's maximum between samples (refinePeak); the reference does not
 };
 
 CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const Footprint& footprint, const Camera& camera,

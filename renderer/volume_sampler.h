@@ -196,6 +196,28 @@ inline void mipOfRun(const VolumeSampler& s, const SampleRun& run, MipSample& m)
   }
 }
 
+// Refines a ray's maximum between the samples: the trilinear profile near a peak is smooth, so
+// three bisections (t* +- step/4, then +- step/8, then +- step/16 about the best so far) place
+// the maximum to a sixteenth of the step for six more samples, next to the best one (in cache).
+// The sampling at the step still finds which peak; this only sharpens its height and depth.
+// Candidates stay within [lo, hi) (the interval and the volume box along the ray).
+inline void refinePeak(const VolumeSampler& s, const IndexRay& r, double lo, double hi, double step, MipSample& m) {
+  if (m.value < 0.0f) return;
+  double h = 0.25 * step;
+  for (int level = 0; level < 3; ++level, h *= 0.5) {
+    const double centre = m.t;
+    for (const double t : {centre - h, centre + h}) {
+      if (!(t >= lo && t < hi)) continue;
+      const float v = s.sample(r.origin + t * r.direction);
+      ++m.samples;
+      if (v > m.value) {
+        m.value = v;
+        m.t = t;
+      }
+    }
+  }
+}
+
 // Samples s_k = tStart + (k + 1/2) step for s_k < tEnd, keeping those in [boxT0, boxT1] (the
 // volume box along the ray); the first strict maximum wins. With `atLeastOne`, an interval too
 // short for any sample gets one at its middle (thin vessels keep a value).

@@ -34,6 +34,7 @@ Frame renderWith(const Scene& s, const Camera& cam, RenderPath path, ModeSetting
   v.path = path;
   v.stepVoxels = step;
   v.mode = std::move(mode);
+  v.refinePeak = false;  // the plain MIP's samples alone: what the compositing accumulators see
   Frame f;
   r.render(s, {}, cam, v, f);
   return f;

@@ -103,6 +103,41 @@ TEST(SelectiveMip, SameForAnyThreadCountAndTileSize) {
     }
 }
 
+// Bisection between samples only ever raises a ray's maximum, keeps every pixel's ids and
+// coverage, and brings the step-0.5 MIP much closer to the step-1/16 definition (selective
+// and block alike).
+TEST(PeakRefinement, RaisesTheMaximumTowardsTheFineStep) {
+  const Scene& s = test::smallPhantom();
+  const Camera camera = Camera::fitted(s.tree.bounds(true), 40, 15, 1.2, 20, 96, 96);
+  TilePool pool(2);
+  const double range = s.volume.storedMax - s.volume.storedMin;
+  for (RenderPath path : {RenderPath::Selective, RenderPath::Block}) {
+    FrameRenderer renderer(pool);
+    ViewSettings view;
+    view.path = path;
+    view.simplifyTolerance = 0;
+    Frame refined, plain, fine;
+    renderer.render(s, {}, camera, view, refined);
+    view.refinePeak = false;
+    renderer.render(s, {}, camera, view, plain);
+    view.stepVoxels = 1.0 / 16.0;
+    renderer.render(s, {}, camera, view, fine);
+    double errRefined = 0, errPlain = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < plain.value.size(); ++i) {
+      ASSERT_EQ(refined.vesselId[i], plain.vesselId[i]);
+      ASSERT_EQ(std::isnan(refined.value[i]), std::isnan(plain.value[i])) << i;
+      if (std::isnan(plain.value[i])) continue;
+      ASSERT_GE(refined.value[i], plain.value[i]) << i;
+      errRefined += std::abs(refined.value[i] - fine.value[i]) / range;
+      errPlain += std::abs(plain.value[i] - fine.value[i]) / range;
+      ++n;
+    }
+    ASSERT_GT(n, 500);
+    EXPECT_LT(errRefined, 0.5 * errPlain) << "mean error " << 100 * errRefined / n << "% refined, " << 100 * errPlain / n << "% plain";
+  }
+}
+
 TEST(BlockMip, BricksNeverChangeTheAnswer) {
   const Scene& s = test::smallPhantom();
   TilePool pool(2);
