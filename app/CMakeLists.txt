@@ -6,4 +6,4 @@ target_compile_definitions(tubecast PRIVATE
   TUBECAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TUBECAST_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 target_link_libraries(tubecast PRIVATE $<$<TARGET_EXISTS:tubecast_viewer>:tubecast_viewer> tubecast_ui_core tubecast_gl tubecast_renderer tubecast_model CLI11::CLI11 nlohmann_json::nlohmann_json
-  PkgConfig::OIIO tubecast_warnings)
+  tubecast_warnings)

@@ -177,6 +177,9 @@ Reference makeReference(const BenchScene& scene, const Config& c, const std::sha
 
 Result runConfig(const BenchScene& scene, const Config& c, int frames, const Reference& ref, const std::shared_ptr<const TransferFunction>& tf,
                  TilePool& pool) {
+  // The peak resident memory of this configuration alone: what is resident when it starts (the
+  // scene, the references kept for later configurations) and what its frames add.
+  resetPeakResident();
   Result r;
   r.config = c;
   r.frames = frames;

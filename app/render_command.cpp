@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
 
 #include "commands.h"
 #include "ui/image_output.h"
@@ -146,15 +145,15 @@ Command addRenderCommand(CLI::App& app) {
                   o->rotation, median(total), median(project), median(cast), *std::min_element(total.begin(), total.end()),
                   *std::max_element(total.begin(), total.end()));
     }
-    writeImage(o->output, w, h, 3, OIIO::TypeDesc::UINT8, rgb.data());
+    writeImage(o->output, w, h, 3, PixelType::UInt8, rgb.data());
     if (!o->valueOut.empty()) {
       std::vector<float> values(frame.value.size());
       for (std::size_t i = 0; i < values.size(); ++i)
         values[i] = std::isnan(frame.value[i]) ? frame.value[i] : static_cast<float>(s.volume.toValue(frame.value[i]));
-      writeImage(o->valueOut, w, h, 1, OIIO::TypeDesc::FLOAT, values.data());
+      writeImage(o->valueOut, w, h, 1, PixelType::Float, values.data());
     }
-    if (!o->depthOut.empty()) writeImage(o->depthOut, w, h, 1, OIIO::TypeDesc::FLOAT, frame.depthMm.data());
-    if (!o->idsOut.empty()) writeImage(o->idsOut, w, h, 1, OIIO::TypeDesc::INT32, frame.vesselId.data());
+    if (!o->depthOut.empty()) writeImage(o->depthOut, w, h, 1, PixelType::Float, frame.depthMm.data());
+    if (!o->idsOut.empty()) writeImage(o->idsOut, w, h, 1, PixelType::Int32, frame.vesselId.data());
     if (!o->cameraOut.empty()) writeCamera(o->cameraOut, camera);
     std::printf("wrote %s (%dx%d, %s %s of %s, display %s)\n", o->output.c_str(), w, h, o->path.c_str(), o->mode.mode.c_str(),
                 loaded.name.c_str(), backend.c_str());

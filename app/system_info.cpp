@@ -14,6 +14,13 @@ double peakResidentMb() {
   return 0.0;
 }
 
+void resetPeakResident() {
+  // "5" resets the peak resident set size to the current one (proc(5), clear_refs); ignored
+  // where the kernel does not offer it, and the peak is then the process's.
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+}
+
 nlohmann::ordered_json machineDescription() {
   std::string cpu = "unknown";
   std::ifstream in("/proc/cpuinfo");

@@ -6,7 +6,8 @@
 
 namespace tc {
 
-double peakResidentMb();                   // VmHWM of this process so far
+double peakResidentMb();                   // VmHWM of this process since the last reset
+void resetPeakResident();                  // VmHWM := current resident size (Linux >= 4.0)
 nlohmann::ordered_json machineDescription();  // cpu model, cores, compiler, build type
 std::string sourceCommit();                // git HEAD of the source tree, or "unknown"
 

@@ -59,7 +59,7 @@ int renderHeadless(const ViewArgs& a, const std::string& why) {
   const auto rgb = runDisplayPass(frame, d, DisplayBackend::OsMesa);
   std::filesystem::create_directories(a.screenshots);
   const std::string path = (std::filesystem::path(a.screenshots) / "tubecast-headless.png").string();
-  writeImage(path, w, h, 3, OIIO::TypeDesc::UINT8, rgb.data());
+  writeImage(path, w, h, 3, PixelType::UInt8, rgb.data());
   std::printf("%s; rendered %s headless to %s\n", why.c_str(), loaded.name.c_str(), std::filesystem::absolute(path).c_str());
   return 0;
 }

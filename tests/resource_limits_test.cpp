@@ -77,12 +77,12 @@ TEST(DataSafety, AFailedWriteKeepsTheOldFile) {
 
   const fs::path png = dir / "shot.png";
   const std::uint8_t pixels[12] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 9, 9, 9};
-  writeImage(png.string(), 2, 2, 3, OIIO::TypeDesc::UINT8, pixels);
+  writeImage(png.string(), 2, 2, 3, PixelType::UInt8, pixels);
   const std::string before = contents(png);
   ASSERT_FALSE(before.empty());
-  EXPECT_THROW(writeImage(png.string(), 0, 0, 3, OIIO::TypeDesc::UINT8, pixels), InputError);  // OIIO refuses 0x0
+  EXPECT_THROW(writeImage(png.string(), 0, 0, 3, PixelType::UInt8, pixels), InputError);  // OIIO refuses 0x0
   EXPECT_EQ(contents(png), before);
-  EXPECT_THROW(writeImage((dir / "no-such-folder" / "shot.png").string(), 2, 2, 3, OIIO::TypeDesc::UINT8, pixels), InputError);
+  EXPECT_THROW(writeImage((dir / "no-such-folder" / "shot.png").string(), 2, 2, 3, PixelType::UInt8, pixels), InputError);
   EXPECT_EQ(filesIn(dir), 2u);
   fs::remove_all(dir);
 }

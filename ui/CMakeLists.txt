@@ -15,7 +15,17 @@ target_link_libraries(tubecast_gl PUBLIC tubecast_renderer PRIVATE OpenGL::EGL $
 # The rest of ui/ without GL: picking, view state, image files, background loading, the render
 # worker thread (testable, and run under ThreadSanitizer, without a window).
 add_library(tubecast_ui_core STATIC pick.cpp viewer_state.cpp image_output.cpp async_loader.cpp render_worker.cpp)
-target_link_libraries(tubecast_ui_core PUBLIC tubecast_renderer PkgConfig::OIIO Threads::Threads PRIVATE tubecast_warnings)
+target_link_libraries(tubecast_ui_core PUBLIC tubecast_renderer Threads::Threads PRIVATE ${CMAKE_DL_LIBS} tubecast_warnings)
+
+# OpenImageIO behind a module loaded on the first image write (image_output.h says why). It is
+# built beside the executable, where writeImage looks first.
+add_library(tubecast_image_io MODULE image_io_module.cpp)
+target_link_libraries(tubecast_image_io PRIVATE PkgConfig::OIIO tubecast_warnings)
+set_target_properties(tubecast_image_io PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/app")
+target_compile_definitions(tubecast_ui_core PRIVATE TUBECAST_IMAGE_IO_NAME="libtubecast_image_io.so"
+  TUBECAST_IMAGE_IO_PATH="${PROJECT_BINARY_DIR}/app/libtubecast_image_io.so")
+add_dependencies(tubecast_ui_core tubecast_image_io)
 
 if(TUBECAST_BUILD_UI)
   # The window: GLFW, Dear ImGui (Debian's libimgui-dev; its GLFW and OpenGL 3 backends are

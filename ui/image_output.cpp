@@ -1,37 +1,48 @@
 #include "image_output.h"
 
-#include <unistd.h>
+#include <dlfcn.h>
 
 #include <filesystem>
-
-#include <OpenImageIO/imageio.h>
+#include <mutex>
 
 #include "model/input_error.h"
 
 namespace tc {
 
-void writeImage(const std::string& path, int w, int h, int channels, OIIO::TypeDesc type, const void* pixels) {
+namespace {
+
+using WriteFn = int (*)(const char*, int, int, int, int, const void*, char*, std::size_t);
+
+// The module sits beside the executable; a test binary elsewhere in the build tree finds it by
+// the path CMake gave at build time.
+WriteFn loadWriter(std::string& why) {
   namespace fs = std::filesystem;
-  // Written beside the target under a temporary name with the same extension (OIIO picks the
-  // format by it), then renamed over it: a failed write never truncates an existing image.
-  const fs::path target(path);
-  const fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".tmp-" + std::to_string(::getpid()) +
-                                               target.extension().string());
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw InputError(path + ": cannot write this image format: " + OIIO::geterror());
-  const OIIO::ImageSpec spec(w, h, channels, type);
   std::error_code ec;
-  if (!out->open(tmp.string(), spec) || !out->write_image(type, pixels) || !out->close()) {
-    std::string why = out->geterror();
-    fs::remove(tmp, ec);
-    if (why.empty()) why = "write failed";
-    throw InputError(path + ": " + why);
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  std::string tried;
+  for (const fs::path& candidate : {ec ? fs::path() : exe.parent_path() / TUBECAST_IMAGE_IO_NAME, fs::path(TUBECAST_IMAGE_IO_PATH)}) {
+    if (candidate.empty()) continue;
+    if (void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+      if (auto fn = reinterpret_cast<WriteFn>(::dlsym(handle, "tubecast_write_image"))) return fn;
+    }
+    const char* e = ::dlerror();
+    tried += std::string(tried.empty() ? "" : "; ") + (e ? e : candidate.string() + ": no tubecast_write_image");
   }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw InputError(path + ": cannot replace: " + ec.message());
-  }
+  why = "cannot load the image writer (" + tried + ")";
+  return nullptr;
+}
+
+}  // namespace
+
+void writeImage(const std::string& path, int w, int h, int channels, PixelType type, const void* pixels) {
+  static std::once_flag once;
+  static WriteFn write = nullptr;
+  static std::string loadError;
+  std::call_once(once, [] { write = loadWriter(loadError); });
+  if (!write) throw InputError(path + ": " + loadError);
+  char error[1024] = "";
+  const int code = type == PixelType::UInt8 ? 0 : type == PixelType::Float ? 1 : 2;
+  if (write(path.c_str(), w, h, channels, code, pixels, error, sizeof error) != 0) throw InputError(path + ": " + error);
 }
 
 }  // namespace tc

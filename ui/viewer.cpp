@@ -600,7 +600,7 @@ void Viewer::saveRegion(int width, int height, const std::string& path) {
     for (int x = 0; x < width; ++x)
       for (int c = 0; c < 3; ++c)
         rgb[(static_cast<std::size_t>(y) * width + x) * 3 + c] = rgba[(static_cast<std::size_t>(height - 1 - y) * width + x) * 4 + c];
-  writeImage(path, width, height, 3, OIIO::TypeDesc::UINT8, rgb.data());
+  writeImage(path, width, height, 3, PixelType::UInt8, rgb.data());
   std::printf("screenshot %s\n", path.c_str());
   std::fflush(stdout);
 }
@@ -611,8 +611,8 @@ void Viewer::takeScreenshot() {
   try {
     std::filesystem::create_directories(options_.screenshotDir);
     const std::string base = options_.screenshotDir + "/tubecast-" + std::to_string(++screenshotCount_);
-    if (screenshotDepth_) writeImage(base + "-depth.exr", frame_.width, frame_.height, 1, OIIO::TypeDesc::FLOAT, frame_.depthMm.data());
-    if (screenshotIds_) writeImage(base + "-ids.tif", frame_.width, frame_.height, 1, OIIO::TypeDesc::INT32, frame_.vesselId.data());
+    if (screenshotDepth_) writeImage(base + "-depth.exr", frame_.width, frame_.height, 1, PixelType::Float, frame_.depthMm.data());
+    if (screenshotIds_) writeImage(base + "-ids.tif", frame_.width, frame_.height, 1, PixelType::Int32, frame_.vesselId.data());
     saveRegion(areaFb, fbH_, base + ".png");
   } catch (const std::exception& e) {
     error_ = std::string("screenshot failed: ") + e.what();
