@@ -60,6 +60,8 @@ TubeSolids buildTubeSolids(const VesselTree& tree, std::span<const std::uint8_t>
 }
 
 namespace {
+constexpr std::uint32_t kNoPrimitive = ~std::uint32_t{0};
+
 // Lexicographic (tIn, point): the hit that starts a vessel's interval (and names its point).
 bool startsBefore(const PixelHit& a, const PixelHit& b) {
   if (a.tIn != b.tIn) return a.tIn < b.tIn;
@@ -181,6 +183,14 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
     }
   }
 
+  // Names a piece's point from the primitive whose entry starts it (once).
+  const auto nameEntryPoint = [this](Scratch& s, std::size_t piece, std::size_t pixel) {
+    std::uint32_t& prim = s.entryPrim[piece];
+    if (prim == kNoPrimitive) return;
+    PixelHit& m = s.hits[piece].hit;
+    m.point = entryPoint(prims_[prim], s.rays[pixel], m.tIn);
+    prim = kNoPrimitive;
+  };
   scratch_.resize(static_cast<std::size_t>(pool.threads()));
   for (Scratch& s : scratch_) s.tests = s.hitCount = s.dropped = 0;
   pool.forEachTile(W, H, ts, [&](const Tile& tile, int thread) {
@@ -210,29 +220,41 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
       }
     s.hits.clear();
     s.pixelOf.clear();
+    s.entryPrim.clear();
     s.last.assign(tilePixels, -1);
     std::uint64_t tests = 0, met = 0;  // counted locally: the scratch of another thread may share a cache line
     for (std::uint32_t b = binStart_[bin]; b < binStart_[bin + 1]; ++b) {
-      const ScreenPrimitive& p = prims_[binItems_[b]];
+      const std::uint32_t primIndex = binItems_[b];
+      const ScreenPrimitive& p = prims_[primIndex];
       const int x0 = std::max(p.x0, tile.x0), x1 = std::min(p.x1, tile.x1 - 1);
       const int y0 = std::max(p.y0, tile.y0), y1 = std::min(p.y1, tile.y1 - 1);
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
           const std::size_t k = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
           PixelHit h;
+          bool solid;
           ++tests;
-          if (!testPixel(p, s.rays[k], s.tNear[k], x, y, p.mayBeThin, h)) continue;
+          if (!testPixelInterval(p, s.rays[k], s.tNear[k], x, y, p.mayBeThin, h, solid)) continue;
           ++met;
+          const std::uint32_t entry = solid ? primIndex : kNoPrimitive;  // whose entry names the point, if still unnamed
           // Consecutive cones of a vessel overlap along most rays: merge a hit into the pixel's
           // last piece when it is the same vessel and overlaps (the union, and so the resolved
-          // interval, is unchanged), which keeps about one piece per vessel and pixel.
+          // interval, is unchanged), which keeps about one piece per vessel and pixel. A piece
+          // names its point only at the end (one division per piece, not per hit), except on a
+          // tie of entries, where the smaller point wins.
           const std::int32_t last = s.last[k];
           if (last >= 0) {
-            PixelHit& m = s.hits[static_cast<std::size_t>(last)].hit;
-            if (s.hits[static_cast<std::size_t>(last)].vessel == p.vessel && h.tIn <= m.tOut && h.tOut >= m.tIn) {
-              if (startsBefore(h, m)) {
+            const auto li = static_cast<std::size_t>(last);
+            PixelHit& m = s.hits[li].hit;
+            if (s.hits[li].vessel == p.vessel && h.tIn <= m.tOut && h.tOut >= m.tIn) {
+              if (h.tIn < m.tIn) {
                 m.tIn = h.tIn;
                 m.point = h.point;
+                s.entryPrim[li] = entry;
+              } else if (h.tIn == m.tIn) {
+                nameEntryPoint(s, li, k);
+                if (solid) h.point = entryPoint(p, s.rays[k], h.tIn);
+                if (h.point < m.point) m.point = h.point;
               }
               m.tOut = std::max(m.tOut, h.tOut);
               continue;
@@ -241,8 +263,10 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
           s.last[k] = static_cast<std::int32_t>(s.hits.size());
           s.hits.push_back({p.vessel, h});
           s.pixelOf.push_back(static_cast<std::uint32_t>(k));
+          s.entryPrim.push_back(entry);
         }
     }
+    for (std::size_t li = 0; li < s.hits.size(); ++li) nameEntryPoint(s, li, s.pixelOf[li]);
     s.tests += tests;
     s.hitCount += met;
     // Group the hits by pixel (counting sort), then resolve each pixel.

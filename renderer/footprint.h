@@ -97,7 +97,8 @@ class TubeProjector {
   struct alignas(64) Scratch {
     std::vector<Ray> rays;
     std::vector<double> tNear;
-    std::vector<std::uint32_t> pixelOf;  // per hit, its pixel within the tile
+    std::vector<std::uint32_t> pixelOf;  // per piece, its pixel within the tile
+    std::vector<std::uint32_t> entryPrim;  // per piece, the primitive that names its point (none: named)
     std::vector<VesselHit> hits, grouped;
     std::vector<std::uint32_t> order, start;
     std::vector<std::int32_t> last;  // per tile pixel: its latest piece in hits, -1 none

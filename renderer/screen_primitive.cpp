@@ -146,19 +146,29 @@ ScreenPrimitive projectPrimitive(const RoundCone& cone, const RayGenerator& rays
   return p;
 }
 
+std::int32_t entryPoint(const ScreenPrimitive& p, const Ray& ray, double tIn) {
+  const RoundCone& c = *p.cone;
+  if (c.sphereOnly) return c.sphereIsB ? p.point1 : p.point0;
+  const glm::dvec3 entry = ray.origin + tIn * ray.direction;
+  return pointAt(p, glm::dot(entry - c.a, c.u) / c.length);
+}
+
 bool testPixel(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, int y, bool thinRule, PixelHit& hit) {
+  bool solid;
+  if (!testPixelInterval(p, ray, tNear, x, y, thinRule, hit, solid)) return false;
+  if (solid) hit.point = entryPoint(p, ray, hit.tIn);
+  return true;
+}
+
+bool testPixelInterval(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, int y, bool thinRule, PixelHit& hit, bool& solid) {
   const RoundCone& c = *p.cone;
   double t0, t1;
   const bool met = p.perspective ? c.intersect(p.fromEye, ray.direction, t0, t1) : c.intersect(ray.origin, ray.direction, t0, t1);
-  if (met && t1 > tNear) {
+  solid = met && t1 > tNear;
+  if (solid) {
     hit.tIn = std::max(t0, tNear);
     hit.tOut = t1;
-    if (c.sphereOnly) {
-      hit.point = c.sphereIsB ? p.point1 : p.point0;
-    } else {
-      const glm::dvec3 entry = ray.origin + hit.tIn * ray.direction;
-      hit.point = pointAt(p, glm::dot(entry - c.a, c.u) / c.length);
-    }
+    hit.point = -1;
     return true;
   }
   if (!thinRule || !p.hasAxis || !segmentMeetsSquare(p.au, p.av, p.bu, p.bv, x, y)) return false;

@@ -44,5 +44,10 @@ ScreenPrimitive projectPrimitive(const RoundCone& cone, const RayGenerator& rays
 // The coverage test of one pixel (definition above). `thinRule` false skips the second part
 // (the fast path does so when mayBeThin is false, where it cannot add a pixel).
 bool testPixel(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, int y, bool thinRule, PixelHit& hit);
+// The same test in two parts, for the projection's inner loop, which names a point only for the
+// hits that start a pixel's interval: testPixelInterval fills tIn/tOut, and the point too when
+// the thin rule made the hit (`solid` false); otherwise entryPoint(p, ray, tIn) gives it.
+bool testPixelInterval(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, int y, bool thinRule, PixelHit& hit, bool& solid);
+std::int32_t entryPoint(const ScreenPrimitive& p, const Ray& ray, double tIn);
 
 }  // namespace tc
