@@ -38,7 +38,7 @@ struct Config {
   // The rendering mode: mip, or one of kRenderModes (reported as "<mode>-<rendering>").
   std::string rendering = "mip";
   double simplify = ViewSettings{}.simplifyTolerance;  // the projection's (selective path)
-  bool refinePeak = true;                               // MIP: bisection between samples
+  bool refinePeak = true;                               // MIP: refine the maximum between samples
   std::string key() const {
     std::ostringstream o;
     o << mode << "/" << rendering << "/" << size << "/" << step << "/" << margin << "/" << threads;
@@ -280,7 +280,7 @@ Command addBenchCommand(CLI::App& app) {
   cmd->add_option("--data", o->data, "Folder of the shared data (for the aorta and BraVa scenes)")->capture_default_str();
   cmd->add_option("--simplify", o->simplify, "The selective projection's simplification tolerance (fraction of the radius; 0 exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
-  cmd->add_flag("--no-refine-peak", o->noRefine, "MIP: keep the maximum of the samples at the step (no bisection between them)");
+  cmd->add_flag("--no-refine-peak", o->noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");
   cmd->add_option("--render-modes", o->renderModes, "Rendering modes to time against their step-1/16 reference (none: skip)")->capture_default_str();
   cmd->add_option("--mode-steps", o->modeSteps, "Steps for the rendering modes")->capture_default_str();
   cmd->add_option("--mode-frames", o->modeFrames, "Frames per turn for the rendering modes")->check(CLI::Range(1, 3600))->capture_default_str();

@@ -56,7 +56,7 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--extra-margin", o->extraMargin, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
   cmd->add_option("--simplify", o->simplify, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
-  cmd->add_flag("--no-refine-peak", o->noRefine, "MIP: keep the maximum of the samples at the step (no bisection between them)");
+  cmd->add_flag("--no-refine-peak", o->noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");
   cmd->add_option("--step", o->step, "Sample step in units of the smallest voxel spacing")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
   cmd->add_option("--window", o->window, "Display window (value units; default: the frame's 1st (selective) or 50th (block) to 99.8th percentile)");
   cmd->add_option("--level", o->level, "Display level (value units)");

@@ -12,6 +12,8 @@ add_library(tubecast_renderer STATIC
   tile_pool.cpp
   frame.cpp
   round_cone.cpp
+  round_cone_x4.cpp
+  mip_run_x8.cpp
   screen_primitive.cpp
   footprint.cpp
   tube_simplify.cpp

@@ -1,5 +1,6 @@
 #include "footprint.h"
 
+#include "round_cone_x4.h"
 #include "tube_simplify.h"
 
 #include <algorithm>
@@ -212,58 +213,95 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
     // Rays of the tile, once.
     s.rays.resize(tilePixels);
     s.tNear.resize(tilePixels);
+    // Their directions also as three arrays, padded by three lanes, for the four-ray test.
+    for (std::vector<double>* d : {&s.dx, &s.dy, &s.dz}) d->assign(tilePixels + 3, 0.0);
+    for (std::size_t k = tilePixels; k < tilePixels + 3; ++k) s.dz[k] = 1.0;
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x) {
         const std::size_t k = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
         s.rays[k] = rays.ray(x, y);
         s.tNear[k] = rays.nearT(s.rays[k]);
+        s.dx[k] = s.rays[k].direction.x;
+        s.dy[k] = s.rays[k].direction.y;
+        s.dz[k] = s.rays[k].direction.z;
       }
     s.hits.clear();
     s.pixelOf.clear();
     s.entryPrim.clear();
     s.last.assign(tilePixels, -1);
     std::uint64_t tests = 0, met = 0;  // counted locally: the scratch of another thread may share a cache line
+    // Consecutive cones of a vessel overlap along most rays: a hit merges into the pixel's last
+    // piece when it is the same vessel and overlaps (the union, and so the resolved interval, is
+    // unchanged), which keeps about one piece per vessel and pixel. A piece names its point only
+    // at the end (one division per piece, not per hit), except on a tie of entries, where the
+    // smaller point wins.
+    const auto addHit = [&](const ScreenPrimitive& p, std::uint32_t primIndex, std::size_t k, PixelHit h, bool solid) {
+      const std::uint32_t entry = solid ? primIndex : kNoPrimitive;  // whose entry names the point, if still unnamed
+      const std::int32_t last = s.last[k];
+      if (last >= 0) {
+        const auto li = static_cast<std::size_t>(last);
+        PixelHit& m = s.hits[li].hit;
+        if (s.hits[li].vessel == p.vessel && h.tIn <= m.tOut && h.tOut >= m.tIn) {
+          if (h.tIn == m.tIn) [[unlikely]] {
+            nameEntryPoint(s, li, k);
+            if (solid) h.point = entryPoint(p, s.rays[k], h.tIn);
+            if (h.point < m.point) m.point = h.point;
+          }
+          // Which of the two entries is nearer is a coin toss along a tube: selects, not a
+          // branch the CPU would mispredict half the time.
+          const bool earlier = h.tIn < m.tIn;
+          m.tIn = earlier ? h.tIn : m.tIn;
+          m.point = earlier ? h.point : m.point;
+          s.entryPrim[li] = earlier ? entry : s.entryPrim[li];
+          m.tOut = std::max(m.tOut, h.tOut);
+          return;
+        }
+      }
+      s.last[k] = static_cast<std::int32_t>(s.hits.size());
+      s.hits.push_back({p.vessel, h});
+      s.pixelOf.push_back(static_cast<std::uint32_t>(k));
+      s.entryPrim.push_back(entry);
+    };
+    const bool wide = haveWideConeTest();
     for (std::uint32_t b = binStart_[bin]; b < binStart_[bin + 1]; ++b) {
       const std::uint32_t primIndex = binItems_[b];
       const ScreenPrimitive& p = prims_[primIndex];
       const int x0 = std::max(p.x0, tile.x0), x1 = std::min(p.x1, tile.x1 - 1);
       const int y0 = std::max(p.y0, tile.y0), y1 = std::min(p.y1, tile.y1 - 1);
+      tests += static_cast<std::uint64_t>(x1 - x0 + 1) * static_cast<std::uint64_t>(y1 - y0 + 1);
+      if (wide && p.perspective && !p.cone->sphereOnly) {
+        // Four pixels of a row at a time; the same answers as testPixelInterval, lane by lane.
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; x += 4) {
+            const std::size_t k0 = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
+            double t0[4], t1[4];
+            const unsigned metMask = intersect4(*p.cone, p.fromEye, &s.dx[k0], &s.dy[k0], &s.dz[k0], t0, t1);
+            const int lanes = std::min(4, x1 - x + 1);
+            for (int j = 0; j < lanes; ++j) {
+              const std::size_t k = k0 + static_cast<std::size_t>(j);
+              PixelHit h;
+              if ((metMask >> j & 1u) && t1[j] > s.tNear[k]) {
+                h.tIn = std::max(t0[j], s.tNear[k]);
+                h.tOut = t1[j];
+                h.point = -1;
+                ++met;
+                addHit(p, primIndex, k, h, true);
+              } else if (p.mayBeThin && thinRuleHit(p, s.rays[k], s.tNear[k], x + j, y, h)) {
+                ++met;
+                addHit(p, primIndex, k, h, false);
+              }
+            }
+          }
+        continue;
+      }
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
           const std::size_t k = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
           PixelHit h;
           bool solid;
-          ++tests;
           if (!testPixelInterval(p, s.rays[k], s.tNear[k], x, y, p.mayBeThin, h, solid)) continue;
           ++met;
-          const std::uint32_t entry = solid ? primIndex : kNoPrimitive;  // whose entry names the point, if still unnamed
-          // Consecutive cones of a vessel overlap along most rays: merge a hit into the pixel's
-          // last piece when it is the same vessel and overlaps (the union, and so the resolved
-          // interval, is unchanged), which keeps about one piece per vessel and pixel. A piece
-          // names its point only at the end (one division per piece, not per hit), except on a
-          // tie of entries, where the smaller point wins.
-          const std::int32_t last = s.last[k];
-          if (last >= 0) {
-            const auto li = static_cast<std::size_t>(last);
-            PixelHit& m = s.hits[li].hit;
-            if (s.hits[li].vessel == p.vessel && h.tIn <= m.tOut && h.tOut >= m.tIn) {
-              if (h.tIn < m.tIn) {
-                m.tIn = h.tIn;
-                m.point = h.point;
-                s.entryPrim[li] = entry;
-              } else if (h.tIn == m.tIn) {
-                nameEntryPoint(s, li, k);
-                if (solid) h.point = entryPoint(p, s.rays[k], h.tIn);
-                if (h.point < m.point) m.point = h.point;
-              }
-              m.tOut = std::max(m.tOut, h.tOut);
-              continue;
-            }
-          }
-          s.last[k] = static_cast<std::int32_t>(s.hits.size());
-          s.hits.push_back({p.vessel, h});
-          s.pixelOf.push_back(static_cast<std::uint32_t>(k));
-          s.entryPrim.push_back(entry);
+          addHit(p, primIndex, k, h, solid);
         }
     }
     for (std::size_t li = 0; li < s.hits.size(); ++li) nameEntryPoint(s, li, s.pixelOf[li]);

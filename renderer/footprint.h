@@ -97,6 +97,9 @@ class TubeProjector {
   struct alignas(64) Scratch {
     std::vector<Ray> rays;
     std::vector<double> tNear;
+    std::vector<double> dx, dy, dz;  // the rays' directions by component, padded (round_cone_x4.h)
+    std::vector<double> rowIn, rowOut;  // one primitive's intervals along a row of the tile
+    std::vector<unsigned> rowMet;       // and which of them met it, four pixels a word
     std::vector<std::uint32_t> pixelOf;  // per piece, its pixel within the tile
     std::vector<std::uint32_t> entryPrim;  // per piece, the primitive that names its point (none: named)
     std::vector<VesselHit> hits, grouped;

@@ -171,7 +171,12 @@ bool testPixelInterval(const ScreenPrimitive& p, const Ray& ray, double tNear, i
     hit.point = -1;
     return true;
   }
-  if (!thinRule || !p.hasAxis || !segmentMeetsSquare(p.au, p.av, p.bu, p.bv, x, y)) return false;
+  return thinRule && thinRuleHit(p, ray, tNear, x, y, hit);
+}
+
+bool thinRuleHit(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, int y, PixelHit& hit) {
+  const RoundCone& c = *p.cone;
+  if (!p.hasAxis || !segmentMeetsSquare(p.au, p.av, p.bu, p.bv, x, y)) return false;
   // The centreline point nearest the ray (segment parameter within [s0, s1]).
   const glm::dvec3 a = c.sphereOnly ? (c.sphereIsB ? c.b : c.a) : c.a;
   const glm::dvec3 ab = c.sphereOnly ? glm::dvec3(0.0) : c.b - c.a;

@@ -49,5 +49,8 @@ bool testPixel(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, in
 // the thin rule made the hit (`solid` false); otherwise entryPoint(p, ray, tIn) gives it.
 bool testPixelInterval(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, int y, bool thinRule, PixelHit& hit, bool& solid);
 std::int32_t entryPoint(const ScreenPrimitive& p, const Ray& ray, double tIn);
+// The second part of the definition alone (the ray missed the solid, or met it behind the near
+// plane): the hit the thin-vessel rule gives, with its point.
+bool thinRuleHit(const ScreenPrimitive& p, const Ray& ray, double tNear, int x, int y, PixelHit& hit);
 
 }  // namespace tc

@@ -10,7 +10,8 @@ VolumeSampler::VolumeSampler(const Volume& v)
       sy_(v.dims[0]),
       sz_(v.dims[0] * v.dims[1]),
       voxels_(v.voxels.get()),
-      minSpacing_(std::min({v.spacingMm.x, v.spacingMm.y, v.spacingMm.z})) {}
+      minSpacing_(std::min({v.spacingMm.x, v.spacingMm.y, v.spacingMm.z})),
+      wideMip_(haveWideMip() && v.dims[0] * v.dims[1] * v.dims[2] < (std::int64_t{1} << 31) - 1) {}
 
 bool VolumeSampler::clipToBox(const IndexRay& r, const glm::dvec3& lo, const glm::dvec3& hi, double& t0, double& t1) {
   for (int a = 0; a < 3; ++a) {

@@ -60,6 +60,9 @@ class VolumeSampler {
   }
 
   double minSpacingMm() const { return minSpacing_; }
+  // Whether fast runs may take the eight-wide MIP (mip_run_x8.cpp): the CPU has AVX2 and voxel
+  // offsets fit its 32-bit gathers.
+  bool wideMip() const { return wideMip_; }
   const std::int64_t* dims() const { return n_; }
   const std::uint16_t* voxels() const { return voxels_; }
 
@@ -71,6 +74,7 @@ class VolumeSampler {
   std::int64_t sy_, sz_;
   const std::uint16_t* voxels_;
   double minSpacing_;
+  bool wideMip_;
 };
 
 // The box of the tree's bounds (with radii) in index space (all eight corners, for oblique
@@ -158,11 +162,10 @@ inline SampleRun sampleRun(const VolumeSampler& s, const IndexRay& r, double tSt
   return run;
 }
 
-// Sample k of a run. The fast form clamps only the cell index (rounding can put a sample a
-// float ulp past the last voxel centre; its fraction then stays within [0, 1]).
-inline float sampleOf(const VolumeSampler& s, const SampleRun& run, int k) {
-  if (!run.fast) return s.sample(run.origin + (run.t0 + k * run.step) * run.direction);
-  const glm::vec3 p = run.p0f + static_cast<float>(k) * run.dpf;
+// The trilinear sample at float index position p within the voxel centres (a volume at least 2
+// wide on each axis). It clamps only the cell index: rounding can put p a float ulp past the last
+// voxel centre, and its fraction then stays within [0, 1].
+inline float trilinearFast(const VolumeSampler& s, const glm::vec3& p) {
   const std::int64_t* n = s.dims();
   const std::int64_t sy = n[0], sz = n[0] * n[1];
   const int x0 = std::clamp(static_cast<int>(p.x), 0, static_cast<int>(n[0] - 2));
@@ -178,8 +181,26 @@ inline float sampleOf(const VolumeSampler& s, const SampleRun& run, int k) {
   return c0 + fz * (c1 - c0);
 }
 
+// Sample k of a run.
+inline float sampleOf(const VolumeSampler& s, const SampleRun& run, int k) {
+  if (!run.fast) return s.sample(run.origin + (run.t0 + k * run.step) * run.direction);
+  return trilinearFast(s, run.p0f + static_cast<float>(k) * run.dpf);
+}
+
+// mip_run_x8.cpp: the MIP of a fast run eight samples at a time (AVX2). Each sample is the
+// scalar fast path's float arithmetic in the same order and the first strict maximum is kept, so
+// the answer is mipOfRun's to the bit.
+bool haveWideMip();
+void mipOfFastRunWide(const VolumeSampler& s, const SampleRun& run, MipSample& m);
+// trilinearFast at eight positions (AVX2), the same bits.
+void trilinearFast8(const VolumeSampler& s, const float* px, const float* py, const float* pz, float* out);
+
 // The MIP of a run: the first strict maximum.
 inline void mipOfRun(const VolumeSampler& s, const SampleRun& run, MipSample& m) {
+  if (run.fast && s.wideMip()) {
+    mipOfFastRunWide(s, run, m);
+    return;
+  }
   int bestK = -1;
   float best = m.value;
   for (int k = 0; k < run.count; ++k) {
@@ -197,23 +218,44 @@ inline void mipOfRun(const VolumeSampler& s, const SampleRun& run, MipSample& m)
 }
 
 // Refines a ray's maximum between the samples: the trilinear profile near a peak is smooth, so
-// three bisections (t* +- step/4, then +- step/8, then +- step/16 about the best so far) place
-// the maximum to a sixteenth of the step for six more samples, next to the best one (in cache).
-// The sampling at the step still finds which peak; this only sharpens its height and depth.
-// Candidates stay within [lo, hi) (the interval and the volume box along the ray).
+// eight more samples about the best one, at t* + {-3/8, -1/4, -1/8, -1/16, 1/16, 1/8, 1/4, 3/8}
+// of the step, place the maximum to about a sixteenth of the step; they lie next to the best
+// sample (in cache) and are taken eight at a time where the CPU allows. The sampling at the step
+// still finds which peak; this only sharpens its height and depth. Candidates stay within
+// [lo, hi) (the interval and the volume box along the ray); the first strict maximum wins.
 inline void refinePeak(const VolumeSampler& s, const IndexRay& r, double lo, double hi, double step, MipSample& m) {
   if (m.value < 0.0f) return;
-  double h = 0.25 * step;
-  for (int level = 0; level < 3; ++level, h *= 0.5) {
-    const double centre = m.t;
-    for (const double t : {centre - h, centre + h}) {
-      if (!(t >= lo && t < hi)) continue;
-      const float v = s.sample(r.origin + t * r.direction);
-      ++m.samples;
-      if (v > m.value) {
-        m.value = v;
-        m.t = t;
-      }
+  static constexpr double kOffsets[8] = {-0.375, -0.25, -0.125, -0.0625, 0.0625, 0.125, 0.25, 0.375};
+  const std::int64_t* n = s.dims();
+  const bool wideVolume = n[0] >= 2 && n[1] >= 2 && n[2] >= 2;
+  double t[8];
+  bool valid[8], inside[8];
+  alignas(32) float px[8], py[8], pz[8], v[8];
+  bool allInside = wideVolume;
+  for (int j = 0; j < 8; ++j) {
+    t[j] = m.t + kOffsets[j] * step;
+    valid[j] = t[j] >= lo && t[j] < hi;
+    const glm::dvec3 p = r.origin + t[j] * r.direction;
+    inside[j] = wideVolume && p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x <= static_cast<double>(n[0] - 1) &&
+                p.y <= static_cast<double>(n[1] - 1) && p.z <= static_cast<double>(n[2] - 1);
+    allInside = allInside && (inside[j] || !valid[j]);
+    px[j] = static_cast<float>(inside[j] ? p.x : 0.0);
+    py[j] = static_cast<float>(inside[j] ? p.y : 0.0);
+    pz[j] = static_cast<float>(inside[j] ? p.z : 0.0);
+  }
+  if (allInside && s.wideMip()) {
+    trilinearFast8(s, px, py, pz, v);
+  } else {
+    for (int j = 0; j < 8; ++j)
+      if (valid[j]) v[j] = inside[j] ? trilinearFast(s, glm::vec3(px[j], py[j], pz[j])) : s.sample(r.origin + t[j] * r.direction);
+  }
+  const double centre = m.t;
+  for (int j = 0; j < 8; ++j) {
+    if (!valid[j]) continue;
+    ++m.samples;
+    if (v[j] > m.value) {
+      m.value = v[j];
+      m.t = centre + kOffsets[j] * step;
     }
   }
 }

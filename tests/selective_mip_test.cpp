@@ -2,6 +2,7 @@
 // bricks, a margin covering everything against the block, determinism and NaN-freedom.
 #include <cmath>
 #include <cstring>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include "renderer/frame_renderer.h"
 #include "renderer/reference_renderer.h"
 #include "renderer/selective_mip.h"
+#include "renderer/volume_sampler.h"
 #include "test_paths.h"
 
 namespace tc {
@@ -103,7 +105,57 @@ TEST(SelectiveMip, SameForAnyThreadCountAndTileSize) {
     }
 }
 
-// Bisection between samples only ever raises a ray's maximum, keeps every pixel's ids and
+// The eight-wide kernels give the scalar fast path's bits: random runs through the real aorta
+// (anisotropic voxels), each sample and each run's maximum and its position.
+TEST(WideMip, SameBitsAsTheScalarFastPath) {
+  if (!haveWideMip()) GTEST_SKIP() << "no AVX2 here";
+  SceneRequest req;
+  req.volumePath = test::dataPath("vmtk-aorta-cta/aorta.mha");
+  const Volume v = loadScene(req).scene.volume;
+  const VolumeSampler s(v);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::int64_t* n = s.dims();
+  int runs = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const glm::dvec3 a(u(rng) * (n[0] - 1), u(rng) * (n[1] - 1), u(rng) * (n[2] - 1));
+    const glm::dvec3 b(u(rng) * (n[0] - 1), u(rng) * (n[1] - 1), u(rng) * (n[2] - 1));
+    const double len = glm::length(b - a);
+    if (len < 1e-3) continue;
+    const IndexRay r{a, (b - a) / len};
+    const double step = 0.05 + u(rng);
+    const SampleRun run = sampleRun(s, r, 0.0, len, step, -1e9, 1e9);
+    if (!run.fast || run.count <= 0) continue;
+    ++runs;
+    MipSample wide, scalar;
+    mipOfFastRunWide(s, run, wide);
+    int bestK = -1;
+    for (int k = 0; k < run.count; ++k) {
+      const float x = trilinearFast(s, run.p0f + static_cast<float>(k) * run.dpf);
+      if (x > scalar.value) {
+        scalar.value = x;
+        bestK = k;
+      }
+    }
+    ASSERT_EQ(std::memcmp(&wide.value, &scalar.value, sizeof(float)), 0) << "run " << i;
+    ASSERT_EQ(wide.t, run.t0 + bestK * run.step) << "run " << i;
+    float px[8], py[8], pz[8], out[8];
+    for (int j = 0; j < 8; ++j) {
+      const glm::vec3 p = run.p0f + static_cast<float>(j % run.count) * run.dpf;
+      px[j] = p.x;
+      py[j] = p.y;
+      pz[j] = p.z;
+    }
+    trilinearFast8(s, px, py, pz, out);
+    for (int j = 0; j < 8; ++j) {
+      const float x = trilinearFast(s, glm::vec3(px[j], py[j], pz[j]));
+      ASSERT_EQ(std::memcmp(&x, &out[j], sizeof x), 0) << "run " << i << " lane " << j;
+    }
+  }
+  EXPECT_GT(runs, 1000);
+}
+
+// Refining the peak between samples only ever raises a ray's maximum, keeps every pixel's ids and
 // coverage, and brings the step-0.5 MIP much closer to the step-1/16 definition (selective
 // and block alike).
 TEST(PeakRefinement, RaisesTheMaximumTowardsTheFineStep) {

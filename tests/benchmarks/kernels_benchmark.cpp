@@ -7,6 +7,7 @@
 
 #include "../render_fixtures.h"
 #include "renderer/footprint.h"
+#include "renderer/round_cone_x4.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/selective_mip.h"
 #include "renderer/volume_sampler.h"
@@ -55,6 +56,30 @@ void BM_RoundConeHit(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RoundConeHit);
+
+// The same rays four at a time (round_cone_x4.h); items are rays.
+void BM_RoundConeHit4(benchmark::State& state) {
+  const RoundCone c = RoundCone::make({0, 0, 0}, 2.0, {0.5, 0.1, 0}, 2.1);
+  const glm::dvec3 eye(3, -300, 1);
+  const auto prepared = c.prepare(eye);
+  std::vector<double> dx(256 + 3), dy(256 + 3), dz(256 + 3, 1.0);
+  for (int i = 0; i < 256; ++i) {
+    glm::dvec3 d = glm::normalize(glm::dvec3(0.25 + 0.01 * (i % 16), 1, 0.01 * (i / 16)));
+    d = glm::normalize(-eye + glm::dvec3(d.x - 0.3, 0, d.z - 0.05) * 30.0);
+    dx[i] = d.x;
+    dy[i] = d.y;
+    dz[i] = d.z;
+  }
+  std::size_t i = 0;
+  double t0[4], t1[4];
+  for (auto _ : state) {
+    const std::size_t k = (i += 4) & 255;
+    benchmark::DoNotOptimize(intersect4(c, prepared, &dx[k], &dy[k], &dz[k], t0, t1));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * 4);
+}
+BENCHMARK(BM_RoundConeHit4);
 
 void BM_SelectiveFramePhantom(benchmark::State& state) {
   const Scene& s = phantom();

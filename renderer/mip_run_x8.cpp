@@ -1,0 +1,83 @@
+#include "volume_sampler.h"
+
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace tc {
+
+#define TC_AVX2 __attribute__((target("avx2")))
+
+namespace {
+// The two voxels of a 32-bit load as floats.
+TC_AVX2 inline __m256 low(__m256i g, __m256i low16) { return _mm256_cvtepi32_ps(_mm256_and_si256(g, low16)); }
+TC_AVX2 inline __m256 high(__m256i g) { return _mm256_cvtepi32_ps(_mm256_srli_epi32(g, 16)); }
+// a + f (b - a), the scalar path's form.
+TC_AVX2 inline __m256 lerp(__m256 a, __m256 b, __m256 f) { return _mm256_add_ps(a, _mm256_mul_ps(f, _mm256_sub_ps(b, a))); }
+
+// Trilinear samples at eight index positions within the voxel centres (the fast path's float
+// arithmetic; cells clamped, so that positions a rounding past the last centre stay in bounds).
+TC_AVX2 inline __m256 trilinear8(const VolumeSampler& s, __m256 px, __m256 py, __m256 pz) {
+  const std::int64_t* n = s.dims();
+  const int sy = static_cast<int>(n[0]), sz = static_cast<int>(n[0] * n[1]);
+  const int* base = reinterpret_cast<const int*>(s.voxels());
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256i x0 = _mm256_min_epi32(_mm256_max_epi32(_mm256_cvttps_epi32(px), zero), _mm256_set1_epi32(static_cast<int>(n[0] - 2)));
+  const __m256i y0 = _mm256_min_epi32(_mm256_max_epi32(_mm256_cvttps_epi32(py), zero), _mm256_set1_epi32(static_cast<int>(n[1] - 2)));
+  const __m256i z0 = _mm256_min_epi32(_mm256_max_epi32(_mm256_cvttps_epi32(pz), zero), _mm256_set1_epi32(static_cast<int>(n[2] - 2)));
+  const __m256 fx = _mm256_sub_ps(px, _mm256_cvtepi32_ps(x0)), fy = _mm256_sub_ps(py, _mm256_cvtepi32_ps(y0)),
+               fz = _mm256_sub_ps(pz, _mm256_cvtepi32_ps(z0));
+  const __m256i offY = _mm256_set1_epi32(sy), offZ = _mm256_set1_epi32(sz);
+  const __m256i idx = _mm256_add_epi32(_mm256_add_epi32(x0, _mm256_mullo_epi32(y0, offY)), _mm256_mullo_epi32(z0, offZ));
+  // Each 32-bit load holds a voxel and its +x neighbour (scale 2: uint16 addressing).
+  const __m256i g00 = _mm256_i32gather_epi32(base, idx, 2), g10 = _mm256_i32gather_epi32(base, _mm256_add_epi32(idx, offY), 2),
+                g01 = _mm256_i32gather_epi32(base, _mm256_add_epi32(idx, offZ), 2),
+                g11 = _mm256_i32gather_epi32(base, _mm256_add_epi32(idx, _mm256_set1_epi32(sy + sz)), 2);
+  const __m256i low16 = _mm256_set1_epi32(0xFFFF);
+  const __m256 c000 = low(g00, low16), c100 = high(g00), c010 = low(g10, low16), c110 = high(g10);
+  const __m256 c001 = low(g01, low16), c101 = high(g01), c011 = low(g11, low16), c111 = high(g11);
+  const __m256 c00 = lerp(c000, c100, fx), c10 = lerp(c010, c110, fx), c01 = lerp(c001, c101, fx), c11 = lerp(c011, c111, fx);
+  const __m256 c0 = lerp(c00, c10, fy), c1 = lerp(c01, c11, fy);
+  return lerp(c0, c1, fz);
+}
+
+}  // namespace
+
+TC_AVX2 void mipOfFastRunWide(const VolumeSampler& s, const SampleRun& run, MipSample& m) {
+  const __m256 p0x = _mm256_set1_ps(run.p0f.x), p0y = _mm256_set1_ps(run.p0f.y), p0z = _mm256_set1_ps(run.p0f.z);
+  const __m256 dpx = _mm256_set1_ps(run.dpf.x), dpy = _mm256_set1_ps(run.dpf.y), dpz = _mm256_set1_ps(run.dpf.z);
+  const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
+  int bestK = -1;
+  float best = m.value;
+  for (int k = 0; k < run.count; k += 8) {
+    // p = p0 + k dp, as the scalar path forms it (float(k) * dp, then the add). Lanes past the
+    // run's end are computed on clamped cells and ignored.
+    const __m256 kf = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(k)), lane);
+    alignas(32) float v[8];
+    _mm256_store_ps(v, trilinear8(s, _mm256_add_ps(p0x, _mm256_mul_ps(kf, dpx)), _mm256_add_ps(p0y, _mm256_mul_ps(kf, dpy)),
+                                  _mm256_add_ps(p0z, _mm256_mul_ps(kf, dpz))));
+    const int lanes = std::min(8, run.count - k);
+    for (int j = 0; j < lanes; ++j)
+      if (v[j] > best) {
+        best = v[j];
+        bestK = k + j;
+      }
+  }
+  m.samples += static_cast<std::uint64_t>(std::max(0, run.count));
+  if (bestK >= 0) {
+    m.value = best;
+    m.t = run.t0 + bestK * run.step;
+  }
+}
+
+TC_AVX2 void trilinearFast8(const VolumeSampler& s, const float* px, const float* py, const float* pz, float* out) {
+  _mm256_storeu_ps(out, trilinear8(s, _mm256_loadu_ps(px), _mm256_loadu_ps(py), _mm256_loadu_ps(pz)));
+}
+
+bool haveWideMip() {
+  static const bool have = __builtin_cpu_supports("avx2") && !std::getenv("TC_SCALAR");  // TC_SCALAR: the scalar kernels, for comparisons
+  return have;
+}
+
+}  // namespace tc
