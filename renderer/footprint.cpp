@@ -269,7 +269,8 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
       const int x0 = std::max(p.x0, tile.x0), x1 = std::min(p.x1, tile.x1 - 1);
       const int y0 = std::max(p.y0, tile.y0), y1 = std::min(p.y1, tile.y1 - 1);
       tests += static_cast<std::uint64_t>(x1 - x0 + 1) * static_cast<std::uint64_t>(y1 - y0 + 1);
-      if (wide && p.perspective && !p.cone->sphereOnly) {
+      // The four-ray test costs about three scalar ones: worth it from three pixels a row.
+      if (wide && p.perspective && !p.cone->sphereOnly && x1 - x0 >= 2) {
         // Four pixels of a row at a time; the same answers as testPixelInterval, lane by lane.
         for (int y = y0; y <= y1; ++y)
           for (int x = x0; x <= x1; x += 4) {

@@ -23,7 +23,11 @@ CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const F
     ++st.raysCast;
     const IndexRay r = sampler.toIndex(rays.ray(x, y));
     double b0 = -std::numeric_limits<double>::infinity(), b1 = std::numeric_limits<double>::infinity();
-    if (!VolumeSampler::clipToBox(r, sampler.boxLo(), sampler.boxHi(), b0, b1)) return;
+    // Most intervals lie inside the volume: then the box cannot cut them and its three divisions
+    // are skipped (the samples are the same either way).
+    if (!sampler.holds(r.origin + static_cast<double>(fp.tIn[i]) * r.direction) ||
+        !sampler.holds(r.origin + static_cast<double>(fp.tOut[i]) * r.direction))
+      if (!VolumeSampler::clipToBox(r, sampler.boxLo(), sampler.boxHi(), b0, b1)) return;
     MipSample m;
     mipAlong(sampler, r, fp.tIn[i], fp.tOut[i], stepMm, b0, b1, true, m);
     if (o.refinePeak) refinePeak(sampler, r, std::max<double>(fp.tIn[i], b0), std::min<double>(fp.tOut[i], b1), stepMm, m);

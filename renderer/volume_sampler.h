@@ -33,6 +33,10 @@ class VolumeSampler {
   // The volume's own box: voxel centres 0..n-1 plus half a voxel on each side.
   glm::dvec3 boxLo() const { return glm::dvec3(-0.5); }
   glm::dvec3 boxHi() const { return glm::dvec3(n_[0], n_[1], n_[2]) - 0.5; }
+  // Whether index position p lies inside that box.
+  bool holds(const glm::dvec3& p) const {
+    return p.x >= -0.5 && p.y >= -0.5 && p.z >= -0.5 && p.x <= n_[0] - 0.5 && p.y <= n_[1] - 0.5 && p.z <= n_[2] - 0.5;
+  }
 
   // Trilinear sample of stored values at index position p (clamped to the voxel centres).
   float sample(const glm::dvec3& p) const {
