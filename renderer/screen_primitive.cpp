@@ -57,6 +57,8 @@ void sphereBox(const RayGenerator& r, const glm::dvec3& c, double radius, Screen
 
 // Whether the segment (au, av)-(bu, bv) meets the square [x, x+1] x [y, y+1] (Liang-Barsky).
 bool segmentMeetsSquare(double au, double av, double bu, double bv, int x, int y) {
+  // Boxes apart: no meeting, and no division (most pixels a thin primitive's ray misses).
+  if (std::max(au, bu) < x || std::min(au, bu) > x + 1.0 || std::max(av, bv) < y || std::min(av, bv) > y + 1.0) return false;
   double t0 = 0, t1 = 1;
   const double du = bu - au, dv = bv - av;
   const double p[4] = {-du, du, -dv, dv};
