@@ -1,5 +1,7 @@
 #include "system_info.h"
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -15,8 +17,11 @@ double peakResidentMb() {
 }
 
 void resetPeakResident() {
-  // "5" resets the peak resident set size to the current one (proc(5), clear_refs); ignored
-  // where the kernel does not offer it, and the peak is then the process's.
+  // Freed heap memory goes back to the system first (glibc keeps it mapped otherwise, so an
+  // earlier, bigger configuration would count against this one); then "5" resets the peak
+  // resident set size to the current one (proc(5), clear_refs). Ignored where the kernel does
+  // not offer it, and the peak is then the process's.
+  ::malloc_trim(0);
   std::ofstream out("/proc/self/clear_refs");
   out << "5";
 }
