@@ -23,7 +23,9 @@ struct Frame {
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
 };
 
-struct CastStats {
+// A cache line each: the cast passes keep one per thread and count every ray, and two threads'
+// counters on one line made every count a cache-line transfer between cores.
+struct alignas(64) CastStats {
   std::uint64_t raysCast = 0;
   std::uint64_t samples = 0;
   double castMs = 0.0;
