@@ -29,8 +29,12 @@ class TilePool {
   void forEachTile(int width, int height, int tileSize, Work&& work) {
     tileSize = tileSize < 1 ? 1 : tileSize;
     const int tilesX = (width + tileSize - 1) / tileSize, tilesY = (height + tileSize - 1) / tileSize;
+    // Column by column: tiles handed out one after the other, which two threads work on at
+    // once, are then vertical neighbours and share no cache line of the image's row-major
+    // buffers (horizontal neighbours share one per row and buffer where a tile's row ends
+    // mid-line, and writing it from two cores made the frame's buffers bounce between them).
     run(tilesX * tilesY, [&](int t, int thread) {
-      const int tx = t % tilesX, ty = t / tilesX;
+      const int tx = t / tilesY, ty = t % tilesY;
       const Tile tile{tx * tileSize, ty * tileSize, std::min(width, (tx + 1) * tileSize), std::min(height, (ty + 1) * tileSize)};
       work(tile, thread);
     });

@@ -1,6 +1,7 @@
 // Kernel microbenchmarks (Google Benchmark) to guide optimisation: one trilinear sample, one
 // ray's MIP, the exact ray / round-cone test, one pixel test of a projected primitive, one
 // projection tile, one whole selective frame. Run: build/tests/tubecast_kernels
+#include <chrono>
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -80,6 +81,19 @@ void BM_RoundConeHit4(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 4);
 }
 BENCHMARK(BM_RoundConeHit4);
+
+// What a dispatch to the tile pool costs: two tasks of 200 us each on two threads take 200 us
+// plus the wake-up of the sleeping worker (400 us if it never wakes in time).
+void BM_PoolDispatch(benchmark::State& state) {
+  TilePool pool(2);
+  const auto spin = [](int, int) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+    while (std::chrono::steady_clock::now() < until) {
+    }
+  };
+  for (auto _ : state) pool.run(2, [&](int i, int t) { spin(i, t); });
+}
+BENCHMARK(BM_PoolDispatch)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_SelectiveFramePhantom(benchmark::State& state) {
   const Scene& s = phantom();
