@@ -108,11 +108,14 @@ TEST(SelectiveMip, SameForAnyThreadCountAndTileSize) {
 // The eight-wide kernels give the scalar fast path's bits: random runs through the real aorta
 // (anisotropic voxels), each sample and each run's maximum and its position.
 TEST(WideMip, SameBitsAsTheScalarFastPath) {
-  if (!haveWideMip()) GTEST_SKIP() << "no AVX2 here";
   SceneRequest req;
   req.volumePath = test::dataPath("vmtk-aorta-cta/aorta.mha");
   const Volume v = loadScene(req).scene.volume;
   const VolumeSampler s(v);
+  if (!haveWideMip()) {  // no AVX2 here (or TC_SCALAR): the sampler must then keep to the scalar kernels
+    EXPECT_FALSE(s.wideMip());
+    return;
+  }
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const std::int64_t* n = s.dims();
