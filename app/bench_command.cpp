@@ -22,7 +22,7 @@
 #include "renderer/frame_compare.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/reference_renderer.h"
-#include "renderer/transfer_presets.h"
+#include "model/transfer_presets.h"
 #include "renderer/view_defaults.h"
 #include "system_info.h"
 

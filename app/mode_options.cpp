@@ -2,7 +2,7 @@
 
 #include "model/input_error.h"
 #include "model/io/volume_io.h"
-#include "renderer/transfer_presets.h"
+#include "model/transfer_presets.h"
 
 namespace tc {
 

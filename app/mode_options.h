@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "model/phantom.h"
-#include "renderer/render_mode.h"
+#include "renderer/modes/render_mode.h"
 
 namespace tc {
 

@@ -15,7 +15,7 @@
 #include "renderer/camera_json.h"
 #include "renderer/display.h"
 #include "renderer/frame_renderer.h"
-#include "renderer/visibility.h"
+#include "model/visibility.h"
 #include "mode_options.h"
 #include "scene_setup.h"
 #include "ui/display_pass.h"

@@ -1,6 +1,13 @@
 # The scene model: volumes, vessel trees, their readers and writers, the built-in phantom.
 # Depends on nothing of ours. ITK is confined to io/itk_volume_io.cpp (its own object library)
 # so that no other file sees ITK's headers.
+# The transfer-function presets of assets/ are built in.
+set(PRESETS_HEADER "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.h")
+tubecast_embed_text("${PRESETS_HEADER}"
+  "kPresetCta=${PROJECT_SOURCE_DIR}/assets/transfer_functions/cta.json"
+  "kPresetTofMra=${PROJECT_SOURCE_DIR}/assets/transfer_functions/tof-mra.json"
+  "kPresetBone=${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json")
+
 if(NOT TUBECAST_FUZZ)
 add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp)
 target_link_libraries(tubecast_model_itk PRIVATE ${ITK_LIBRARIES} glm::glm tubecast_warnings)
@@ -28,7 +35,11 @@ add_library(tubecast_model STATIC
   io/vtk_legacy_io.cpp
   scene_loader.cpp
   transfer_function.cpp
-  vessel_histogram.cpp)
+  vessel_histogram.cpp
+  visibility.cpp
+  transfer_presets.cpp
+  "${PRESETS_HEADER}")
+target_include_directories(tubecast_model PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 # Debian's ITK headers accept only g++; the clang fuzz build links just the parsers, which do not
 # use ITK, so it leaves the ITK objects out.
 if(NOT TUBECAST_FUZZ)

@@ -6,6 +6,7 @@
 // fuzzy margins, as in the paper's figure 4).
 #include <cstdint>
 
+#include "scene.h"
 #include "tree_rasterizer.h"
 #include "vessel_tree.h"
 #include "volume.h"
@@ -16,11 +17,6 @@ struct PhantomOptions {
   int size = 128;            // voxels along x; the volume is size x size x size/2
   double spacingMm = 0.4;    // isotropic
   std::uint64_t seed = 20011;
-};
-
-struct Scene {
-  Volume volume;
-  VesselTree tree;
 };
 
 // Number of roots and generations grow with the size: 128 gives 62 vessels, 512 (brain

@@ -37,18 +37,6 @@ VesselTree placeTree(const VesselTree& tree, TubesFrame frame, const Volume& v) 
   return tree;
 }
 
-double volumePercentile(const Volume& v, double fraction) {
-  std::vector<std::uint64_t> histogram(65536, 0);
-  for (std::uint16_t s : v.stored()) ++histogram[s];
-  const auto target = static_cast<std::uint64_t>(fraction * static_cast<double>(v.voxelCount()));
-  std::uint64_t seen = 0;
-  for (std::size_t s = 0; s < histogram.size(); ++s) {
-    seen += histogram[s];
-    if (seen > target) return v.toValue(static_cast<double>(s));
-  }
-  return v.valueMax();
-}
-
 Alignment checkAlignment(const VesselTree& tree, const Volume& v) {
   Alignment a;
   std::vector<double> samples;

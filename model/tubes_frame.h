@@ -30,7 +30,4 @@ struct Alignment {
 };
 Alignment checkAlignment(const VesselTree& worldTree, const Volume& volume);
 
-// Value percentile (0..1) of the whole volume, from a histogram of the stored values.
-double volumePercentile(const Volume& volume, double fraction);
-
 }  // namespace tc

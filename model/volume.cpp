@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "input_error.h"
+#include "trilinear.h"
 
 namespace tc {
 
@@ -44,26 +45,17 @@ std::size_t elementTypeBytes(ElementType type) {
 }
 
 float Volume::sampleStored(const glm::dvec3& index) const {
-  std::int64_t i0[3], i1[3];
-  double f[3];
+  std::int64_t i0[3], step[3];
+  float f[3];
+  const std::int64_t stride[3] = {1, dims[0], dims[0] * dims[1]};
   for (int a = 0; a < 3; ++a) {
-    const double hi = static_cast<double>(dims[a] - 1);
-    const double c = std::clamp(index[a], 0.0, hi);
-    const double fl = std::floor(c);
-    i0[a] = static_cast<std::int64_t>(fl);
-    i1[a] = std::min<std::int64_t>(i0[a] + 1, dims[a] - 1);
-    f[a] = c - fl;
+    const double c = std::clamp(index[a], 0.0, static_cast<double>(dims[a] - 1));
+    i0[a] = static_cast<std::int64_t>(c);  // c >= 0: truncation is the floor
+    step[a] = i0[a] + 1 < dims[a] ? stride[a] : 0;
+    f[a] = static_cast<float>(c - static_cast<double>(i0[a]));
   }
-  const auto v = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
-    return static_cast<double>(at(x, y, z));
-  };
-  const double c00 = v(i0[0], i0[1], i0[2]) * (1 - f[0]) + v(i1[0], i0[1], i0[2]) * f[0];
-  const double c10 = v(i0[0], i1[1], i0[2]) * (1 - f[0]) + v(i1[0], i1[1], i0[2]) * f[0];
-  const double c01 = v(i0[0], i0[1], i1[2]) * (1 - f[0]) + v(i1[0], i0[1], i1[2]) * f[0];
-  const double c11 = v(i0[0], i1[1], i1[2]) * (1 - f[0]) + v(i1[0], i1[1], i1[2]) * f[0];
-  const double c0 = c00 * (1 - f[1]) + c10 * f[1];
-  const double c1 = c01 * (1 - f[1]) + c11 * f[1];
-  return static_cast<float>(c0 * (1 - f[2]) + c1 * f[2]);
+  const std::uint16_t* c = voxels.get() + i0[0] + stride[1] * i0[1] + stride[2] * i0[2];
+  return trilinearCell(c, step[0], step[1], step[2], f[0], f[1], f[2]);
 }
 
 void Volume::updateStoredRange() {
@@ -194,6 +186,18 @@ void adoptAndQuantize(Volume& volume, void* buffer, ElementType type, std::uint6
   volume.voxels.reset(static_cast<std::uint16_t*>(shrunk ? shrunk : buffer));
   volume.sourceType = type;
   volume.updateStoredRange();
+}
+
+double volumePercentile(const Volume& v, double fraction) {
+  std::vector<std::uint64_t> histogram(65536, 0);
+  for (std::uint16_t s : v.stored()) ++histogram[s];
+  const auto target = static_cast<std::uint64_t>(fraction * static_cast<double>(v.voxelCount()));
+  std::uint64_t seen = 0;
+  for (std::size_t s = 0; s < histogram.size(); ++s) {
+    seen += histogram[s];
+    if (seen > target) return v.toValue(static_cast<double>(s));
+  }
+  return v.valueMax();
 }
 
 }  // namespace tc

@@ -103,4 +103,7 @@ void adoptAndQuantize(Volume& volume, void* buffer, ElementType type, std::uint6
 // Allocates a conversion buffer for adoptAndQuantize (throws std::bad_alloc on failure).
 void* allocateConversionBuffer(ElementType type, std::uint64_t count);
 
+// Value percentile (0..1) of the whole volume, from a histogram of the stored values.
+double volumePercentile(const Volume& volume, double fraction);
+
 }  // namespace tc

@@ -1,36 +1,26 @@
-# The CPU renderer: camera, tube projection, casters, display pass. No GL; depends on model/ only.
-# The transfer-function presets of assets/ are built in.
-set(PRESETS_HEADER "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_presets.h")
-tubecast_embed_text("${PRESETS_HEADER}"
-  "kPresetCta=${PROJECT_SOURCE_DIR}/assets/transfer_functions/cta.json"
-  "kPresetTofMra=${PROJECT_SOURCE_DIR}/assets/transfer_functions/tof-mra.json"
-  "kPresetBone=${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json")
-
+# The CPU renderer: camera, tube projection, sampling, casts, rendering modes, display pass.
+# No GL; depends on model/ only. The sub-folders follow a frame (docs/architecture.md).
 add_library(tubecast_renderer STATIC
   camera.cpp
   camera_json.cpp
   tile_pool.cpp
   frame.cpp
-  round_cone.cpp
-  round_cone_x4.cpp
-  mip_run_x8.cpp
-  screen_primitive.cpp
-  footprint.cpp
-  tube_simplify.cpp
-  visibility.cpp
-  volume_sampler.cpp
-  selective_mip.cpp
-  min_max_bricks.cpp
-  block_mip.cpp
+  projection/round_cone.cpp
+  projection/round_cone_x4.cpp
+  projection/screen_primitive.cpp
+  projection/tube_simplify.cpp
+  projection/footprint.cpp
+  sampling/volume_sampler.cpp
+  cast/mip_run_x8.cpp
+  cast/selective_mip.cpp
+  cast/min_max_bricks.cpp
+  cast/block_mip.cpp
+  cast/composite_cast.cpp
+  modes/classification.cpp
+  modes/render_mode.cpp
   reference_renderer.cpp
   frame_renderer.cpp
   view_defaults.cpp
   frame_compare.cpp
-  display.cpp
-  classification.cpp
-  render_mode.cpp
-  composite_cast.cpp
-  transfer_presets.cpp
-  "${PRESETS_HEADER}")
-target_include_directories(tubecast_renderer PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+  display.cpp)
 target_link_libraries(tubecast_renderer PUBLIC tubecast_model Threads::Threads PRIVATE nlohmann_json::nlohmann_json tubecast_warnings)

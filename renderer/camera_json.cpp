@@ -1,4 +1,4 @@
-#include "camera_json.h"
+#include "renderer/camera_json.h"
 
 #include <cmath>
 #include <ostream>

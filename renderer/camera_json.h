@@ -5,7 +5,7 @@
 //  "image_size": [w, h]}. World millimetres in the volume's frame.
 #include <string>
 
-#include "camera.h"
+#include "renderer/camera.h"
 
 namespace tc {
 

@@ -1,4 +1,4 @@
-#include "display.h"
+#include "renderer/display.h"
 
 #include <algorithm>
 #include <cmath>

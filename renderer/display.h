@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "frame.h"
+#include "renderer/frame.h"
 
 namespace tc {
 

@@ -1,4 +1,4 @@
-#include "frame.h"
+#include "renderer/frame.h"
 
 #include <limits>
 

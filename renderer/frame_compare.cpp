@@ -1,4 +1,4 @@
-#include "frame_compare.h"
+#include "renderer/frame_compare.h"
 
 #include <algorithm>
 #include <cmath>

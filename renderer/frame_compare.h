@@ -6,7 +6,7 @@
 // premultiplied RGBA in % of full scale, over pixels where either has colour or a ray.
 #include <cstdint>
 
-#include "frame.h"
+#include "renderer/frame.h"
 
 namespace tc {
 

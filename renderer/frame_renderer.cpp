@@ -1,11 +1,11 @@
-#include "frame_renderer.h"
+#include "renderer/frame_renderer.h"
 
 #include <stdexcept>
 
-#include "composite_cast.h"
-#include "model/tubes_frame.h"
-#include "selective_mip.h"
-#include "volume_sampler.h"
+#include "renderer/cast/composite_cast.h"
+#include "model/volume.h"
+#include "renderer/cast/selective_mip.h"
+#include "renderer/sampling/volume_sampler.h"
 
 namespace tc {
 

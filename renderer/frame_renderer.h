@@ -5,15 +5,15 @@
 #include <cstdint>
 #include <span>
 
-#include "block_mip.h"
-#include "classification.h"
-#include "render_mode.h"
-#include "camera.h"
-#include "footprint.h"
-#include "frame.h"
-#include "min_max_bricks.h"
-#include "model/phantom.h"
-#include "tile_pool.h"
+#include "renderer/cast/block_mip.h"
+#include "renderer/modes/classification.h"
+#include "renderer/modes/render_mode.h"
+#include "renderer/camera.h"
+#include "renderer/projection/footprint.h"
+#include "renderer/frame.h"
+#include "renderer/cast/min_max_bricks.h"
+#include "model/scene.h"
+#include "renderer/tile_pool.h"
 
 namespace tc {
 

@@ -1,11 +1,12 @@
-#include "reference_renderer.h"
+#include "renderer/reference_renderer.h"
 
 #include <cmath>
 #include <limits>
 #include <vector>
 
-#include "selective_mip.h"
-#include "volume_sampler.h"
+#include "renderer/cast/selective_mip.h"
+#include "renderer/cast/cast_pass.h"
+#include "renderer/cast/mip_kernels.h"
 
 namespace tc {
 

@@ -4,12 +4,12 @@
 // evaluated), and the MIP is sampled at a fine step (1/16 of the smallest voxel spacing by
 // default). Tests and the benchmark compare the fast passes against it. `stride` > 1 renders
 // every stride-th pixel in x and y only (the rest stay empty), for scenes too large to do all.
-#include "camera.h"
-#include "footprint.h"
-#include "frame.h"
+#include "renderer/camera.h"
+#include "renderer/projection/footprint.h"
+#include "renderer/frame.h"
 #include "model/vessel_tree.h"
 #include "model/volume.h"
-#include "tile_pool.h"
+#include "renderer/tile_pool.h"
 
 namespace tc {
 

@@ -1,4 +1,4 @@
-#include "tile_pool.h"
+#include "renderer/tile_pool.h"
 
 #include <algorithm>
 #include <map>

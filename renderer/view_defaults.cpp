@@ -1,11 +1,11 @@
-#include "view_defaults.h"
+#include "renderer/view_defaults.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "model/input_error.h"
-#include "model/tubes_frame.h"
+#include "model/volume.h"
 
 namespace tc {
 

@@ -2,10 +2,10 @@
 // Defaults a clinician expects on opening a scene: the camera fits the vessel tree (or the
 // volume when there is none), near/far enclose the whole scene, the window/level spans the
 // volume's median to its 99.9th percentile, and the depth cue spans the fitted sphere.
-#include "camera.h"
-#include "display.h"
-#include "frame.h"
-#include "model/phantom.h"
+#include "renderer/camera.h"
+#include "renderer/display.h"
+#include "renderer/frame.h"
+#include "model/scene.h"
 
 namespace tc {
 

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "render_fixtures.h"
-#include "renderer/footprint.h"
+#include "renderer/projection/footprint.h"
 #include "renderer/reference_renderer.h"
-#include "renderer/visibility.h"
+#include "model/visibility.h"
 
 namespace tc {
 namespace {

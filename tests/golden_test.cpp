@@ -11,9 +11,9 @@
 
 #include "model/scene_loader.h"
 #include "renderer/frame_renderer.h"
-#include "renderer/transfer_presets.h"
+#include "model/transfer_presets.h"
 #include "renderer/view_defaults.h"
-#include "renderer/visibility.h"
+#include "model/visibility.h"
 #include "test_paths.h"
 
 namespace tc {

@@ -12,10 +12,10 @@
 #include <gtest/gtest.h>
 
 #include "render_fixtures.h"
-#include "renderer/footprint.h"
+#include "renderer/projection/footprint.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/reference_renderer.h"
-#include "renderer/transfer_presets.h"
+#include "model/transfer_presets.h"
 
 namespace tc {
 namespace {

@@ -9,11 +9,11 @@
 #include <gtest/gtest.h>
 
 #include "model/vessel_histogram.h"
-#include "renderer/compositing.h"
-#include "renderer/composite_cast.h"
+#include "renderer/modes/compositing.h"
+#include "renderer/cast/composite_cast.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/reference_renderer.h"
-#include "renderer/transfer_presets.h"
+#include "model/transfer_presets.h"
 #include "renderer/view_defaults.h"
 #include "render_fixtures.h"
 

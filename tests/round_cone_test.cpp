@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "renderer/round_cone.h"
-#include "renderer/round_cone_x4.h"
+#include "renderer/projection/round_cone.h"
+#include "renderer/projection/round_cone_x4.h"
 
 namespace tc {
 namespace {

@@ -9,11 +9,12 @@
 #include "model/io/volume_io.h"
 #include "model/scene_loader.h"
 #include "render_fixtures.h"
-#include "renderer/block_mip.h"
+#include "renderer/cast/block_mip.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/reference_renderer.h"
-#include "renderer/selective_mip.h"
-#include "renderer/volume_sampler.h"
+#include "renderer/cast/selective_mip.h"
+#include "renderer/cast/mip_kernels.h"
+#include "renderer/sampling/volume_sampler.h"
 #include "test_paths.h"
 
 namespace tc {

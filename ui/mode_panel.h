@@ -8,7 +8,7 @@
 #include "model/transfer_function.h"
 #include "model/vessel_histogram.h"
 #include "model/volume.h"
-#include "renderer/render_mode.h"
+#include "renderer/modes/render_mode.h"
 
 namespace tc {
 

@@ -3,7 +3,7 @@
 // vessel and point cover each pixel.
 #include <glm/glm.hpp>
 
-#include "model/phantom.h"
+#include "model/scene.h"
 #include "renderer/frame.h"
 
 namespace tc {

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "model/phantom.h"
+#include "model/scene.h"
 #include "renderer/frame_renderer.h"
 
 namespace tc {

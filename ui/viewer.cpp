@@ -23,7 +23,7 @@
 #include "pick.h"
 #include "render_worker.h"
 #include "renderer/camera_json.h"
-#include "renderer/transfer_presets.h"
+#include "model/transfer_presets.h"
 #include "renderer/view_defaults.h"
 #include "viewer_state.h"
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "renderer/render_mode.h"
+#include "renderer/modes/render_mode.h"
 
 namespace tc {
 

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "model/phantom.h"
+#include "model/scene.h"
 #include "renderer/camera.h"
 #include "renderer/display.h"
 #include "renderer/frame_renderer.h"
-#include "renderer/visibility.h"
+#include "model/visibility.h"
 
 namespace tc {
 

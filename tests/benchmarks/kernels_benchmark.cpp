@@ -7,11 +7,12 @@
 #include <benchmark/benchmark.h>
 
 #include "../render_fixtures.h"
-#include "renderer/footprint.h"
-#include "renderer/round_cone_x4.h"
+#include "renderer/projection/footprint.h"
+#include "renderer/projection/round_cone_x4.h"
 #include "renderer/frame_renderer.h"
-#include "renderer/selective_mip.h"
-#include "renderer/volume_sampler.h"
+#include "renderer/cast/selective_mip.h"
+#include "renderer/cast/mip_kernels.h"
+#include "renderer/sampling/volume_sampler.h"
 
 namespace tc {
 namespace {

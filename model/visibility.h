@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-#include "model/vessel_tree.h"
+#include "vessel_tree.h"
 
 namespace tc {
 

@@ -3,12 +3,12 @@
 // through their vessel's interval [tIn, tOut]; MIP value and the depth of the maximum, plus
 // the footprint's vessel id and point id. Samples outside the volume are skipped: a vessel
 // outside the image keeps its ids (it can be picked) but has no value (NaN).
-#include "camera.h"
-#include "footprint.h"
-#include "frame.h"
+#include "renderer/camera.h"
+#include "renderer/projection/footprint.h"
+#include "renderer/frame.h"
 #include "model/vessel_tree.h"
 #include "model/volume.h"
-#include "tile_pool.h"
+#include "renderer/tile_pool.h"
 
 namespace tc {
 

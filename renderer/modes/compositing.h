@@ -9,10 +9,10 @@
 #include <cmath>
 #include <limits>
 
-#include "classification.h"
-#include "frame.h"
-#include "render_mode.h"
-#include "volume_sampler.h"
+#include "renderer/modes/classification.h"
+#include "renderer/frame.h"
+#include "renderer/modes/render_mode.h"
+#include "renderer/sampling/volume_sampler.h"
 
 namespace tc {
 

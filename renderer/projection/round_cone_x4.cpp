@@ -1,4 +1,4 @@
-#include "round_cone_x4.h"
+#include "renderer/projection/round_cone_x4.h"
 
 #include <immintrin.h>
 

@@ -1,4 +1,4 @@
-#include "classification.h"
+#include "renderer/modes/classification.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,13 @@
-#include "volume_sampler.h"
+#include "renderer/sampling/volume_sampler.h"
+
+#include <cstdlib>
 
 namespace tc {
+
+bool haveWideMip() {
+  static const bool have = __builtin_cpu_supports("avx2") && !std::getenv("TC_SCALAR");  // TC_SCALAR: the scalar kernels, for comparisons
+  return have;
+}
 
 VolumeSampler::VolumeSampler(const Volume& v)
     : indexFromWorld_(glm::inverse(v.worldFromIndexLinear())),

@@ -10,14 +10,14 @@
 // Samples are those of the MIP kernels: s_k = start + (k + 1/2) step, trilinear.
 #include <cmath>
 
-#include "camera.h"
-#include "classification.h"
-#include "footprint.h"
-#include "frame.h"
+#include "renderer/camera.h"
+#include "renderer/modes/classification.h"
+#include "renderer/projection/footprint.h"
+#include "renderer/frame.h"
 #include "model/vessel_tree.h"
 #include "model/volume.h"
-#include "render_mode.h"
-#include "tile_pool.h"
+#include "renderer/modes/render_mode.h"
+#include "renderer/tile_pool.h"
 
 namespace tc {
 

@@ -1,10 +1,11 @@
-#include "selective_mip.h"
+#include "renderer/cast/selective_mip.h"
 
 #include <chrono>
 #include <cmath>
 #include <vector>
 
-#include "volume_sampler.h"
+#include "renderer/cast/cast_pass.h"
+#include "renderer/cast/mip_kernels.h"
 
 namespace tc {
 

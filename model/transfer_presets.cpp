@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "embedded_presets.h"
-#include "model/input_error.h"
-#include "model/tubes_frame.h"
+#include "input_error.h"
+#include "volume.h"
 
 namespace tc {
 

@@ -4,7 +4,7 @@
 // so every lane's answer is the scalar answer to the bit; the lanes the vector form leaves out
 // (a ray nearly parallel to the cone's axis or to its generators) take the scalar test. The
 // projection's inner loop runs it where the CPU has AVX (checked once at run time).
-#include "round_cone.h"
+#include "renderer/projection/round_cone.h"
 
 namespace tc {
 

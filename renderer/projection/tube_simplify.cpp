@@ -1,4 +1,4 @@
-#include "tube_simplify.h"
+#include "renderer/projection/tube_simplify.h"
 
 #include <algorithm>
 #include <utility>

@@ -13,10 +13,10 @@
 #include <span>
 #include <vector>
 
-#include "camera.h"
+#include "renderer/camera.h"
 #include "model/vessel_tree.h"
-#include "screen_primitive.h"
-#include "tile_pool.h"
+#include "renderer/projection/screen_primitive.h"
+#include "renderer/tile_pool.h"
 
 namespace tc {
 

@@ -1,7 +1,7 @@
-#include "footprint.h"
+#include "renderer/projection/footprint.h"
 
-#include "round_cone_x4.h"
-#include "tube_simplify.h"
+#include "renderer/projection/round_cone_x4.h"
+#include "renderer/projection/tube_simplify.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "render_mode.h"
+#include "renderer/modes/render_mode.h"
 
 namespace tc {
 

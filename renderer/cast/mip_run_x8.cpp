@@ -1,9 +1,8 @@
-#include "volume_sampler.h"
+#include "renderer/cast/mip_kernels.h"
 
 #include <immintrin.h>
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace tc {
 
@@ -73,11 +72,6 @@ TC_AVX2 void mipOfFastRunWide(const VolumeSampler& s, const SampleRun& run, MipS
 
 TC_AVX2 void trilinearFast8(const VolumeSampler& s, const float* px, const float* py, const float* pz, float* out) {
   _mm256_storeu_ps(out, trilinear8(s, _mm256_loadu_ps(px), _mm256_loadu_ps(py), _mm256_loadu_ps(pz)));
-}
-
-bool haveWideMip() {
-  static const bool have = __builtin_cpu_supports("avx2") && !std::getenv("TC_SCALAR");  // TC_SCALAR: the scalar kernels, for comparisons
-  return have;
 }
 
 }  // namespace tc

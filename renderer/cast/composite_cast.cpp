@@ -1,11 +1,12 @@
-#include "composite_cast.h"
+#include "renderer/cast/composite_cast.h"
 
 #include <cmath>
 #include <limits>
 
-#include "compositing.h"
-#include "model/tubes_frame.h"
-#include "volume_sampler.h"
+#include "renderer/modes/compositing.h"
+#include "model/volume.h"
+#include "renderer/cast/cast_pass.h"
+#include "renderer/sampling/volume_sampler.h"
 
 namespace tc {
 

@@ -1,4 +1,4 @@
-#include "screen_primitive.h"
+#include "renderer/projection/screen_primitive.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,8 +11,8 @@
 //    Vessels thinner than a pixel so never vanish.
 #include <cstdint>
 
-#include "camera.h"
-#include "round_cone.h"
+#include "renderer/camera.h"
+#include "renderer/projection/round_cone.h"
 
 namespace tc {
 

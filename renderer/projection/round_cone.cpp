@@ -1,4 +1,4 @@
-#include "round_cone.h"
+#include "renderer/projection/round_cone.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "min_max_bricks.h"
+#include "renderer/cast/min_max_bricks.h"
 
 #include <algorithm>
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "model/transfer_function.h"
-#include "model/vessel_histogram.h"
+#include "transfer_function.h"
+#include "vessel_histogram.h"
 
 namespace tc {
 

@@ -6,12 +6,12 @@
 //
 // With min-max bricks, the samples of a brick whose largest value cannot beat the running
 // maximum are skipped; the image is the same, bit for bit, as without them.
-#include "camera.h"
-#include "frame.h"
-#include "min_max_bricks.h"
+#include "renderer/camera.h"
+#include "renderer/frame.h"
+#include "renderer/cast/min_max_bricks.h"
 #include "model/vessel_tree.h"
 #include "model/volume.h"
-#include "tile_pool.h"
+#include "renderer/tile_pool.h"
 
 namespace tc {
 

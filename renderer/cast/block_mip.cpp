@@ -1,4 +1,4 @@
-#include "block_mip.h"
+#include "renderer/cast/block_mip.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,7 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "volume_sampler.h"
+#include "renderer/cast/cast_pass.h"
+#include "renderer/cast/mip_kernels.h"
 
 namespace tc {
 

@@ -1,0 +1,47 @@
+#pragma once
+// What every cast pass sets up: the frame at the camera's size, the rays, the sampler, the step
+// in mm, per-thread counters and the start time; and the walk over the frame's pixels by tiles.
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <vector>
+
+#include "model/volume.h"
+#include "renderer/camera.h"
+#include "renderer/frame.h"
+#include "renderer/sampling/volume_sampler.h"
+#include "renderer/tile_pool.h"
+
+namespace tc {
+
+struct CastPass {
+  CastPass(const Volume& volume, const Camera& camera, double stepVoxels, const TilePool& pool, Frame& frame)
+      : start(std::chrono::steady_clock::now()), rays(camera), sampler(volume), perThread(static_cast<std::size_t>(pool.threads())) {
+    if (frame.width != camera.width || frame.height != camera.height) frame.resize(camera.width, camera.height);
+    stepMm = std::max(1e-6, stepVoxels) * sampler.minSpacingMm();
+  }
+  // Runs body(x, y, i, stats) for every pixel over the tiles of `pool`, after clearing the
+  // pixel's value and depth to NaN; `stats` is the running thread's counters.
+  template <class Body>
+  void forEachPixel(TilePool& pool, int tileSize, Frame& frame, Body&& body) {
+    pool.forEachTile(frame.width, frame.height, tileSize, [&](const Tile& tile, int thread) {
+      CastStats& st = perThread[static_cast<std::size_t>(thread)];
+      for (int y = tile.y0; y < tile.y1; ++y)
+        for (int x = tile.x0; x < tile.x1; ++x) {
+          const std::size_t i = frame.index(x, y);
+          frame.value[i] = frame.depthMm[i] = std::numeric_limits<float>::quiet_NaN();
+          body(x, y, i, st);
+        }
+    });
+  }
+  CastStats finish() const {
+    return totalOf(perThread, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::chrono::steady_clock::time_point start;
+  RayGenerator rays;
+  VolumeSampler sampler;
+  double stepMm = 0;
+  std::vector<CastStats> perThread;
+};
+
+}  // namespace tc

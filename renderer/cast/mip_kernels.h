@@ -1,0 +1,120 @@
+#pragma once
+// The MIP of a ray's samples, shared by the selective and the block casts: the first strict
+// maximum of a run (scalar, or eight samples at a time with AVX2 in mip_run_x8.cpp, the same
+// bits), and the refinement of that maximum between samples.
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "renderer/sampling/volume_sampler.h"
+
+namespace tc {
+
+// The running maximum along one ray.
+struct MipSample {
+  float value = -1.0f;  // stored units; < 0 while no sample was taken
+  double t = std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t samples = 0;
+};
+
+// Writes a ray's maximum and its depth into the frame (nothing if it took no sample).
+inline void storeMip(std::vector<float>& value, std::vector<float>& depthMm, std::size_t i, const MipSample& m) {
+  if (m.value < 0.0f) return;
+  value[i] = m.value;
+  depthMm[i] = static_cast<float>(m.t);
+}
+
+// mip_run_x8.cpp: the MIP of a fast run eight samples at a time (AVX2). Each sample is the
+// scalar fast path's float arithmetic in the same order and the first strict maximum is kept, so
+// the answer is mipOfRun's to the bit.
+void mipOfFastRunWide(const VolumeSampler& s, const SampleRun& run, MipSample& m);
+// trilinearFast at eight positions (AVX2), the same bits.
+void trilinearFast8(const VolumeSampler& s, const float* px, const float* py, const float* pz, float* out);
+
+// The MIP of a run: the first strict maximum.
+inline void mipOfRun(const VolumeSampler& s, const SampleRun& run, MipSample& m) {
+  if (run.fast && s.wideMip()) {
+    mipOfFastRunWide(s, run, m);
+    return;
+  }
+  int bestK = -1;
+  float best = m.value;
+  for (int k = 0; k < run.count; ++k) {
+    const float v = sampleOf(s, run, k);
+    if (v > best) {
+      best = v;
+      bestK = k;
+    }
+  }
+  m.samples += static_cast<std::uint64_t>(std::max(0, run.count));
+  if (bestK >= 0) {
+    m.value = best;
+    m.t = run.t0 + bestK * run.step;
+  }
+}
+
+// Refines a ray's maximum between the samples: the trilinear profile near a peak is smooth, so
+// eight more samples about the best one, at t* + {-3/8, -1/4, -1/8, -1/16, 1/16, 1/8, 1/4, 3/8}
+// of the step, place the maximum to about a sixteenth of the step; they lie next to the best
+// sample (in cache) and are taken eight at a time where the CPU allows. The sampling at the step
+// still finds which peak; this only sharpens its height and depth. Candidates stay within
+// [lo, hi) (the interval and the volume box along the ray); the first strict maximum wins.
+inline void refinePeak(const VolumeSampler& s, const IndexRay& r, double lo, double hi, double step, MipSample& m) {
+  if (m.value < 0.0f) return;
+  static constexpr double kOffsets[8] = {-0.375, -0.25, -0.125, -0.0625, 0.0625, 0.125, 0.25, 0.375};
+  const std::int64_t* n = s.dims();
+  const bool wideVolume = n[0] >= 2 && n[1] >= 2 && n[2] >= 2;
+  double t[8];
+  bool valid[8], inside[8];
+  alignas(32) float px[8], py[8], pz[8], v[8];
+  bool allInside = wideVolume;
+  for (int j = 0; j < 8; ++j) {
+    t[j] = m.t + kOffsets[j] * step;
+    valid[j] = t[j] >= lo && t[j] < hi;
+    const glm::dvec3 p = r.origin + t[j] * r.direction;
+    inside[j] = wideVolume && p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x <= static_cast<double>(n[0] - 1) &&
+                p.y <= static_cast<double>(n[1] - 1) && p.z <= static_cast<double>(n[2] - 1);
+    allInside = allInside && (inside[j] || !valid[j]);
+    px[j] = static_cast<float>(inside[j] ? p.x : 0.0);
+    py[j] = static_cast<float>(inside[j] ? p.y : 0.0);
+    pz[j] = static_cast<float>(inside[j] ? p.z : 0.0);
+  }
+  if (allInside && s.wideMip()) {
+    trilinearFast8(s, px, py, pz, v);
+  } else {
+    for (int j = 0; j < 8; ++j)
+      if (valid[j]) v[j] = inside[j] ? trilinearFast(s, glm::vec3(px[j], py[j], pz[j])) : s.sample(r.origin + t[j] * r.direction);
+  }
+  const double centre = m.t;
+  for (int j = 0; j < 8; ++j) {
+    if (!valid[j]) continue;
+    ++m.samples;
+    if (v[j] > m.value) {
+      m.value = v[j];
+      m.t = centre + kOffsets[j] * step;
+    }
+  }
+}
+
+// Samples s_k = tStart + (k + 1/2) step for s_k < tEnd, keeping those in [boxT0, boxT1] (the
+// volume box along the ray); the first strict maximum wins. With `atLeastOne`, an interval too
+// short for any sample gets one at its middle (thin vessels keep a value).
+inline void mipAlong(const VolumeSampler& s, const IndexRay& r, double tStart, double tEnd, double step, double boxT0,
+                     double boxT1, bool atLeastOne, MipSample& m) {
+  if (atLeastOne && tStart + 0.5 * step >= tEnd) {
+    const double t = 0.5 * (tStart + tEnd);
+    if (t >= boxT0 && t <= boxT1) {
+      const float v = s.sample(r.origin + t * r.direction);
+      ++m.samples;
+      if (v > m.value) {
+        m.value = v;
+        m.t = t;
+      }
+    }
+    return;
+  }
+  mipOfRun(s, sampleRun(s, r, tStart, tEnd, step, boxT0, boxT1), m);
+}
+
+}  // namespace tc

@@ -1,0 +1,136 @@
+#pragma once
+// Sampling the volume along rays: rays are taken to index space once per pixel, samples are
+// trilinear on the 16-bit store (model/trilinear.h, the one kernel) with integer strides,
+// clamped to the last voxel centres. A ray's samples form a run; the selective and block casts
+// of every mode take the same runs, so they see the same samples.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "model/trilinear.h"
+#include "model/vessel_tree.h"
+#include "model/volume.h"
+#include "renderer/camera.h"
+
+namespace tc {
+
+// Whether the CPU runs the eight-wide AVX2 kernels (renderer/cast/mip_run_x8.cpp); TC_SCALAR=1
+// forces the scalar ones, for comparisons.
+bool haveWideMip();
+
+struct IndexRay {
+  glm::dvec3 origin, direction;  // index units; direction is index units per mm of the world ray
+};
+
+class VolumeSampler {
+ public:
+  explicit VolumeSampler(const Volume& v);
+
+  IndexRay toIndex(const Ray& r) const { return {indexFromWorld_ * (r.origin - originMm_), indexFromWorld_ * r.direction}; }
+
+  // Clips t to where the ray is inside the box [lo, hi] (index space); false if it misses.
+  static bool clipToBox(const IndexRay& r, const glm::dvec3& lo, const glm::dvec3& hi, double& t0, double& t1);
+  // The volume's own box: voxel centres 0..n-1 plus half a voxel on each side.
+  glm::dvec3 boxLo() const { return glm::dvec3(-0.5); }
+  glm::dvec3 boxHi() const { return glm::dvec3(n_[0], n_[1], n_[2]) - 0.5; }
+  // Whether index position p lies inside that box.
+  bool holds(const glm::dvec3& p) const {
+    return p.x >= -0.5 && p.y >= -0.5 && p.z >= -0.5 && p.x <= n_[0] - 0.5 && p.y <= n_[1] - 0.5 && p.z <= n_[2] - 0.5;
+  }
+
+  // Trilinear sample of stored values at index position p (clamped to the voxel centres).
+  float sample(const glm::dvec3& p) const {
+    const double px = std::clamp(p.x, 0.0, max_[0]), py = std::clamp(p.y, 0.0, max_[1]), pz = std::clamp(p.z, 0.0, max_[2]);
+    const auto x0 = static_cast<std::int64_t>(px), y0 = static_cast<std::int64_t>(py), z0 = static_cast<std::int64_t>(pz);
+    const float fx = static_cast<float>(px - static_cast<double>(x0)), fy = static_cast<float>(py - static_cast<double>(y0)),
+                fz = static_cast<float>(pz - static_cast<double>(z0));
+    const std::int64_t dx = x0 + 1 < n_[0] ? 1 : 0, dy = y0 + 1 < n_[1] ? sy_ : 0, dz = z0 + 1 < n_[2] ? sz_ : 0;
+    return trilinearCell(voxels_ + x0 + sy_ * y0 + sz_ * z0, dx, dy, dz, fx, fy, fz);
+  }
+
+  // Gradient of the stored values in world space (stored units per mm): central differences one
+  // voxel apart in index space, taken to the world by the chain rule.
+  glm::dvec3 gradientWorld(const glm::dvec3& p) const {
+    const glm::dvec3 gi(sample(p + glm::dvec3(1, 0, 0)) - sample(p - glm::dvec3(1, 0, 0)),
+                        sample(p + glm::dvec3(0, 1, 0)) - sample(p - glm::dvec3(0, 1, 0)),
+                        sample(p + glm::dvec3(0, 0, 1)) - sample(p - glm::dvec3(0, 0, 1)));
+    return glm::transpose(indexFromWorld_) * (0.5 * gi);
+  }
+
+  double minSpacingMm() const { return minSpacing_; }
+  // Whether fast runs may take the eight-wide MIP (mip_run_x8.cpp): the CPU has AVX2 and voxel
+  // offsets fit its 32-bit gathers.
+  bool wideMip() const { return wideMip_; }
+  const std::int64_t* dims() const { return n_; }
+  const std::uint16_t* voxels() const { return voxels_; }
+
+ private:
+  glm::dmat3 indexFromWorld_;
+  glm::dvec3 originMm_;
+  std::int64_t n_[3];
+  double max_[3];
+  std::int64_t sy_, sz_;
+  const std::uint16_t* voxels_;
+  double minSpacing_;
+  bool wideMip_;
+};
+
+// The box of the tree's bounds (with radii) in index space (all eight corners, for oblique
+// or flipped axes), within [lo, hi]: the block casts' "vessels' box".
+void clipToTreeBox(const Volume& volume, const VesselTree& tree, glm::dvec3& lo, glm::dvec3& hi);
+
+// The samples of one ray: s_k = t0 + k step for k in [0, count). When every sample lies within
+// the voxel centres (and the volume is at least 2 wide on each axis) they are taken in float
+// without clamping (`fast`); otherwise in double with clamping at the faces. Block casts with
+// and without bricks take exactly these samples, so skipping cannot change a bit.
+struct SampleRun {
+  double t0 = 0, step = 1;
+  int count = 0;
+  bool fast = false;
+  glm::vec3 p0f{0.0f}, dpf{0.0f};
+  glm::dvec3 origin{0.0}, direction{0.0};
+};
+
+// The run of samples s_k = tStart + (k + 1/2) step with s_k < tEnd that lie in [boxT0, boxT1].
+inline SampleRun sampleRun(const VolumeSampler& s, const IndexRay& r, double tStart, double tEnd, double step, double boxT0, double boxT1) {
+  SampleRun run;
+  run.step = step;
+  run.origin = r.origin;
+  run.direction = r.direction;
+  const double end = std::min(tEnd, boxT1);
+  const double kFirst = std::max(0.0, std::ceil((boxT0 - tStart) / step - 0.5));
+  const double kEnd = std::max(kFirst, std::ceil((end - tStart) / step - 0.5));  // s_k < end for k < kEnd
+  run.count = static_cast<int>(std::min(kEnd - kFirst, 1e9));
+  run.t0 = tStart + (kFirst + 0.5) * step;
+  if (run.count <= 0) return run;
+  const glm::dvec3 p0 = r.origin + run.t0 * r.direction, p1 = r.origin + (run.t0 + (run.count - 1) * step) * r.direction;
+  const std::int64_t* n = s.dims();
+  bool inside = n[0] >= 2 && n[1] >= 2 && n[2] >= 2;
+  for (int a = 0; a < 3 && inside; ++a)
+    inside = std::min(p0[a], p1[a]) >= 0.0 && std::max(p0[a], p1[a]) <= static_cast<double>(n[a] - 1);
+  run.fast = inside;
+  run.p0f = glm::vec3(p0);
+  run.dpf = glm::vec3(step * r.direction);
+  return run;
+}
+
+// The trilinear sample at float index position p within the voxel centres (a volume at least 2
+// wide on each axis). It clamps only the cell index: rounding can put p a float ulp past the last
+// voxel centre, and its fraction then stays within [0, 1].
+inline float trilinearFast(const VolumeSampler& s, const glm::vec3& p) {
+  const std::int64_t* n = s.dims();
+  const std::int64_t sy = n[0], sz = n[0] * n[1];
+  const int x0 = std::clamp(static_cast<int>(p.x), 0, static_cast<int>(n[0] - 2));
+  const int y0 = std::clamp(static_cast<int>(p.y), 0, static_cast<int>(n[1] - 2));
+  const int z0 = std::clamp(static_cast<int>(p.z), 0, static_cast<int>(n[2] - 2));
+  const float fx = p.x - static_cast<float>(x0), fy = p.y - static_cast<float>(y0), fz = p.z - static_cast<float>(z0);
+  return trilinearCell(s.voxels() + x0 + sy * y0 + sz * z0, 1, sy, sz, fx, fy, fz);
+}
+
+// Sample k of a run.
+inline float sampleOf(const VolumeSampler& s, const SampleRun& run, int k) {
+  if (!run.fast) return s.sample(run.origin + (run.t0 + k * run.step) * run.direction);
+  return trilinearFast(s, run.p0f + static_cast<float>(k) * run.dpf);
+}
+
+}  // namespace tc
