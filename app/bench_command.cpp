@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_config.h"
 #include "bench_plots.h"
 #include "bench_scaling.h"
 #include "bench_scenes.h"
@@ -30,42 +31,8 @@ namespace tc {
 
 namespace {
 
-struct Config {
-  std::string mode;  // selective, block-vessels, block-volume
-  int size = 500;
-  double step = 0.5, margin = 1.0;
-  int threads = 2;
-  // The rendering mode: mip, or one of kRenderModes (reported as "<mode>-<rendering>").
-  std::string rendering = "mip";
-  double simplify = ViewSettings{}.simplifyTolerance;  // the projection's (selective path)
-  bool refinePeak = true;                               // MIP: refine the maximum between samples
-  std::string key() const {
-    std::ostringstream o;
-    o << mode << "/" << rendering << "/" << size << "/" << step << "/" << margin << "/" << threads;
-    return o.str();
-  }
-  std::string label() const { return rendering == "mip" ? mode : mode + "-" + rendering; }
-};
-
-// The rendering modes of issue 6 as the benchmark names them.
-const char* const kRenderModes[] = {"cvp", "dvr", "dvr-pre", "dvr-shaded", "mida", "peel", "loopback-mip", "loopback-dvr"};
-
-ModeSettings modeFor(const std::string& name, std::shared_ptr<const TransferFunction> tf) {
-  ModeSettings m;
-  m.transferFunction = std::move(tf);
-  if (name == "cvp") m.compositing = Compositing::Cvp;
-  else if (name == "dvr" || name == "dvr-pre" || name == "dvr-shaded" || name == "loopback-dvr") m.compositing = Compositing::Dvr;
-  else if (name == "mida") m.compositing = Compositing::Mida;
-  else if (name == "peel") m.compositing = Compositing::Peel;
-  else if (name != "mip" && name != "loopback-mip") throw InputError("--render-modes: '" + name + "' is not one of cvp, dvr, dvr-pre, dvr-shaded, mida, peel, loopback-mip, loopback-dvr");
-  m.preIntegrated = name == "dvr-pre";
-  m.shading = name == "dvr-shaded";
-  m.loopback.enabled = name.rfind("loopback", 0) == 0;
-  return m;
-}
-
 struct Result {
-  Config config;
+  BenchConfig config;
   int frames = 0;
   double medianMs = 0, p10Ms = 0, p90Ms = 0, projectMs = 0, castMs = 0, displayMs = 0;
   double coveredPx = 0, rays = 0, samples = 0, nsPerSampleCore = 0;
@@ -96,39 +63,27 @@ std::vector<double> parseList(const std::string& s, const char* what) {
 }
 
 // The sweeps: each parameter varied about the default (500 px, step 0.5, margin 1, all cores).
-std::vector<Config> configurations(const std::vector<double>& sizes, const std::vector<double>& steps, const std::vector<double>& margins,
+std::vector<BenchConfig> configurations(const std::vector<double>& sizes, const std::vector<double>& steps, const std::vector<double>& margins,
                                    const std::vector<double>& threads, int defaultThreads, int defaultSize) {
-  std::vector<Config> out;
+  std::vector<BenchConfig> out;
   std::map<std::string, bool> seen;
-  const auto add = [&](Config c) {
+  const auto add = [&](BenchConfig c) {
     if (!seen[c.key()]) {
       seen[c.key()] = true;
       out.push_back(c);
     }
   };
-  for (const char* mode : {"selective", "block-vessels", "block-volume"}) {
+  for (BenchPath mode : {BenchPath::Selective, BenchPath::BlockVessels, BenchPath::BlockVolume}) {
     for (double s : steps) add({mode, defaultSize, s, 1.0, defaultThreads});
     for (double px : sizes) add({mode, static_cast<int>(px), 0.5, 1.0, defaultThreads});
     for (double t : threads) add({mode, defaultSize, 0.5, 1.0, static_cast<int>(t)});
   }
-  for (double m : margins) add({"selective", defaultSize, 0.5, m, defaultThreads});
+  for (double m : margins) add({BenchPath::Selective, defaultSize, 0.5, m, defaultThreads});
   return out;
 }
 
 Camera turnCamera(const Scene& s, int frame, int frames, int size) {
   return defaultCamera(s, 360.0 * frame / frames, 20.0, 1.0, 20.0, size, size);
-}
-
-ViewSettings viewFor(const Config& c, const std::shared_ptr<const TransferFunction>& tf) {
-  ViewSettings v;
-  v.path = c.mode == "selective" ? RenderPath::Selective : RenderPath::Block;
-  v.blockVesselBox = c.mode == "block-vessels";
-  v.stepVoxels = c.step;
-  v.margin = c.margin;
-  v.simplifyTolerance = c.simplify;
-  v.refinePeak = c.refinePeak;
-  v.mode = modeFor(c.rendering, tf);
-  return v;
 }
 
 // The reference frame of the first camera, brute force at step 1/16, strided so that it stays
@@ -139,43 +94,40 @@ struct Reference {
   double seconds = 0;
 };
 
-Reference makeReference(const BenchScene& scene, const Config& c, const std::shared_ptr<const TransferFunction>& tf, TilePool& pool) {
+Reference makeReference(const BenchScene& scene, const BenchConfig& c, const std::shared_ptr<const TransferFunction>& tf, TilePool& pool) {
   const auto t0 = std::chrono::steady_clock::now();
   Reference ref;
   const Camera camera = turnCamera(scene.scene, 0, 1, c.size);
   const double pixels = static_cast<double>(c.size) * c.size;
-  if (c.rendering != "mip") {
+  if (c.rendering != BenchMode::Mip) {
     // The rendering modes: the same definition with exact solids (no simplification) at step
     // 1/16, every pixel (the projector's exact footprint equals the brute-force one, tested).
-    ViewSettings v = viewFor(c, tf);
-    v.stepVoxels = 1.0 / 16.0;
-    v.simplifyTolerance = 0;
+    ViewSettings v = benchView(c, tf);
+    v.sampling.stepVoxels = 1.0 / 16.0;
+    v.tubes.simplifyTolerance = 0;
     FrameRenderer renderer(pool);
     renderer.render(scene.scene, {}, camera, v, ref.frame);
-  } else if (c.mode == "selective") {
+  } else if (c.path == BenchPath::Selective) {
     std::size_t prims = 0;
     for (const Vessel& v : scene.scene.tree.vessels()) prims += std::max<std::size_t>(1, v.pointCount - 1);
     ref.stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(prims) * pixels / 2e9))));
     ReferenceOptions o;
-    o.footprint.margin = c.margin;
+    o.tubes.margin = c.margin;
     o.stride = ref.stride;
     Footprint fp;
     renderReferenceSelective(scene.scene.volume, scene.scene.tree, {}, camera, o, pool, fp, ref.frame);
   } else {
     ref.stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(pixels / 250000.0))));
     // The same cast without bricks at step 1/16, on the strided pixels only.
-    BlockMipOptions o;
-    o.stepVoxels = 1.0 / 16.0;
-    o.vesselBox = c.mode == "block-vessels";
-    o.stride = ref.stride;
-    o.refinePeak = false;  // the definition: the maximum of the samples at the fine step
-    castBlockMip(scene.scene.volume, nullptr, &scene.scene.tree, camera, o, pool, ref.frame);
+    const SampleSettings definition{1.0 / 16.0, false};  // the maximum of the samples at the fine step
+    const VesselTree* boxTree = c.path == BenchPath::BlockVessels ? &scene.scene.tree : nullptr;
+    castBlockMip(scene.scene.volume, nullptr, boxTree, camera, definition, pool, ref.frame, ref.stride);
   }
   ref.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return ref;
 }
 
-Result runConfig(const BenchScene& scene, const Config& c, int frames, const Reference& ref, const std::shared_ptr<const TransferFunction>& tf,
+Result runConfig(const BenchScene& scene, const BenchConfig& c, int frames, const Reference& ref, const std::shared_ptr<const TransferFunction>& tf,
                  TilePool& pool) {
   // The peak resident memory of this configuration alone: what is resident when it starts (the
   // scene, the references kept for later configurations) and what its frames add.
@@ -184,7 +136,7 @@ Result runConfig(const BenchScene& scene, const Config& c, int frames, const Ref
   r.config = c;
   r.frames = frames;
   FrameRenderer renderer(pool);
-  const ViewSettings view = viewFor(c, tf);
+  const ViewSettings view = benchView(c, tf);
   Frame frame;
   std::vector<double> total, project, cast, display;
   double covered = 0, rays = 0, samples = 0;
@@ -250,159 +202,181 @@ nlohmann::ordered_json toJson(const std::string& scene, const Result& r) {
           {"peak_rss_mb", r.peakRssMb}};
 }
 
+struct BenchOptions {
+  std::string scenes = "aorta,brava,brain", sizes = "250,500,1000,2000", steps = "0.25,0.5,1,2", margins = "1,2,2.5",
+              threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame = "lps", data = TUBECAST_SHARED_DATA,
+              renderModes = "cvp,dvr,dvr-pre,dvr-shaded,mida,peel,loopback-mip,loopback-dvr", modeSteps = "0.5,1,2";
+  int frames = 36, modeFrames = 12;
+  double simplify = kDefaultSimplifyTolerance;
+  bool quick = false, noRefine = false;
+};
+
+void addBenchOptions(CLI::App& cmd, BenchOptions& o) {
+  cmd.add_option("volume", o.volume, "Also bench this volume (with --tubes)");
+  cmd.add_option("--tubes", o.tubes, "Vessel tree for the volume");
+  cmd.add_option("--tubes-frame", o.frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
+  cmd.add_option("--scenes", o.scenes, "Built-in scenes: aorta (real CTA + VMTK tree), brava (angiogram around the BraVa tree), brain (512x512x256 phantom), phantom")
+      ->capture_default_str();
+  cmd.add_option("--sizes", o.sizes, "Square image sizes")->capture_default_str();
+  cmd.add_option("--steps", o.steps, "Sample steps in voxels")->capture_default_str();
+  cmd.add_option("--margins", o.margins, "Fuzzy margins (selective)")->capture_default_str();
+  cmd.add_option("--threads", o.threads, "Thread counts")->capture_default_str();
+  cmd.add_option("--frames", o.frames, "Frames per full turn")->check(CLI::Range(1, 3600))->capture_default_str();
+  cmd.add_option("--json", o.json, "Write results as JSON");
+  cmd.add_option("--csv", o.csv, "Write results as CSV");
+  cmd.add_option("--plot", o.plot, "Write PNG plots (gnuplot) into this folder");
+  cmd.add_option("--scaling", o.scaling, "Scene for the point and voxel scaling runs (none: skip)")->capture_default_str();
+  cmd.add_option("--data", o.data, "Folder of the shared data (for the aorta and BraVa scenes)")->capture_default_str();
+  cmd.add_option("--simplify", o.simplify, "The selective projection's simplification tolerance (fraction of the radius; 0 exact)")
+      ->check(CLI::Range(0.0, 0.5))->capture_default_str();
+  cmd.add_flag("--no-refine-peak", o.noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");
+  cmd.add_option("--render-modes", o.renderModes, "Rendering modes to time against their step-1/16 reference (none: skip)")->capture_default_str();
+  cmd.add_option("--mode-steps", o.modeSteps, "Steps for the rendering modes")->capture_default_str();
+  cmd.add_option("--mode-frames", o.modeFrames, "Frames per turn for the rendering modes")->check(CLI::Range(1, 3600))->capture_default_str();
+  cmd.add_flag("--quick", o.quick, "A small subset in under a minute: phantom and aorta, 250 px, 6 frames");
+}
+
+void applyQuick(BenchOptions& o) {
+  o.scenes = "phantom,aorta";
+  o.sizes = "250";
+  o.steps = "0.5,1";
+  o.margins = "1,2";
+  o.threads = std::to_string(defaultThreadCount());
+  o.frames = 6;
+  o.scaling = "none";
+  o.renderModes = "cvp,dvr,mida";
+  o.modeSteps = "0.5";
+  o.modeFrames = 4;
+}
+
+std::vector<std::string> splitNames(const std::string& list) {
+  std::vector<std::string> names;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) names.push_back(item);
+  return names;
+}
+
+// Every configuration of the run: the MIP sweeps, then each rendering mode on both paths.
+std::vector<BenchConfig> benchConfigs(const BenchOptions& o, int defaultSize, int& defaultThreads) {
+  const auto sizes = parseList(o.sizes, "--sizes"), steps = parseList(o.steps, "--steps"), margins = parseList(o.margins, "--margins"),
+             threads = parseList(o.threads, "--threads");
+  for (double s : sizes)
+    if (s < 1 || s > 8192) throw InputError("--sizes: " + std::to_string(s) + " is outside 1..8192");
+  for (double t : threads)
+    if (t < 1 || t > 256) throw InputError("--threads: " + std::to_string(t) + " is outside 1..256");
+  defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));
+  std::vector<BenchConfig> configs = configurations(sizes, steps, margins, threads, defaultThreads, defaultSize);
+  for (BenchConfig& c : configs) {
+    c.simplify = o.simplify;
+    c.refinePeak = !o.noRefine;
+  }
+  if (o.renderModes == "none") return configs;
+  const auto modeSteps = parseList(o.modeSteps, "--mode-steps");
+  for (const std::string& name : splitNames(o.renderModes)) {
+    const BenchMode mode = parseBenchMode(name);
+    for (BenchPath path : {BenchPath::Selective, BenchPath::BlockVessels})
+      for (double st : modeSteps) {
+        BenchConfig c{path, defaultSize, st, 1.0, defaultThreads};
+        c.rendering = mode;
+        c.simplify = o.simplify;
+        configs.push_back(c);
+      }
+  }
+  return configs;
+}
+
+// Every configuration on one scene, each against its reference (made once per path, mode, size
+// and margin); a line per configuration on stdout, a JSON row each into `results`.
+void runScene(const BenchScene& scene, const std::vector<BenchConfig>& configs, const BenchOptions& o, nlohmann::ordered_json& results) {
+  std::map<std::string, Reference> references;
+  // The scene's automatic transfer function (fitted to its vessel voxels), for the colour modes.
+  const auto tf = std::make_shared<const TransferFunction>(defaultTransferFunction(scene.scene.volume, scene.scene.tree));
+  for (const BenchConfig& c : configs) {
+    TilePool& pool = sharedPool(c.threads);
+    // Pre-integration is judged against the definition it approximates: post-classified DVR at the fine step.
+    BenchConfig refConfig = c;
+    if (refConfig.rendering == BenchMode::DvrPre) refConfig.rendering = BenchMode::Dvr;
+    std::ostringstream refKey;
+    refKey << benchPathName(c.path) << "/" << benchModeName(refConfig.rendering) << "/" << c.size << "/" << c.margin;
+    auto it = references.find(refKey.str());
+    if (it == references.end()) {
+      std::fprintf(stderr, "bench: %s: reference for %s...\n", scene.name.c_str(), refKey.str().c_str());
+      it = references.emplace(refKey.str(), makeReference(scene, refConfig, tf, sharedPool(defaultThreadCount()))).first;
+    }
+    const Result r = runConfig(scene, c, c.rendering == BenchMode::Mip ? o.frames : o.modeFrames, it->second, tf, pool);
+    std::printf("%-8s %-26s %5d %5.2f %6.2f %3d %9.2f %9.2f %9.2f %8.1f %9.3f %9.3f %9.3f %9.3f %8.3f\n", scene.name.c_str(), c.label().c_str(),
+                c.size, c.step, c.margin, c.threads, r.medianMs, r.projectMs, r.castMs, r.rays / 1000, r.error.meanPct, r.error.p99Pct,
+                r.error.maxPct, r.error.coverageMismatchPct(), r.error.depthMeanMm);
+    std::fflush(stdout);
+    results.push_back(toJson(scene.name, r));
+  }
+}
+
+nlohmann::ordered_json runScalingPart(const BenchOptions& o, int defaultSize, int defaultThreads) {
+  if (o.scaling == "none") return nlohmann::ordered_json::array();
+  const auto rows = runScaling(makeBenchScene(o.scaling, o.data), std::max(6, o.frames / 2), defaultSize, defaultThreads);
+  std::printf("\nscaling (%s, %d px, step 0.5, margin 1): kind, factor, mode, points, voxels, median_ms, project_ms, cast_ms, covered_px, samples\n",
+              o.scaling.c_str(), defaultSize);
+  for (const ScalingRow& r : rows)
+    std::printf("%-6s x%-5g %-13s %8llu %11llu %9.2f %9.2f %9.2f %9.0f %11.0f\n", r.kind.c_str(), r.factor, r.mode.c_str(),
+                static_cast<unsigned long long>(r.points), static_cast<unsigned long long>(r.voxels), r.medianMs, r.projectMs,
+                r.castMs, r.coveredPx, r.samples);
+  return scalingJson(rows);
+}
+
+void writeCsv(const std::string& path, const nlohmann::ordered_json& results) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write");
+  bool header = true;
+  for (const auto& r : results) {
+    if (header) {
+      for (auto it = r.begin(); it != r.end(); ++it) out << (it == r.begin() ? "" : ",") << it.key();
+      out << "\n";
+      header = false;
+    }
+    for (auto it = r.begin(); it != r.end(); ++it) out << (it == r.begin() ? "" : ",") << (it->is_string() ? it->get<std::string>() : it->dump());
+    out << "\n";
+  }
+  std::printf("wrote %s\n", path.c_str());
+}
+
+void writeOutputs(const BenchOptions& o, const nlohmann::ordered_json& results, const nlohmann::ordered_json& scaling) {
+  const nlohmann::ordered_json top = {
+      {"machine", machineDescription()}, {"commit", sourceCommit()}, {"results", results}, {"scaling", scaling}};
+  if (!o.plot.empty())
+    for (const std::string& f : writePlots(results, scaling, o.plot)) std::printf("wrote %s\n", f.c_str());
+  if (!o.json.empty()) {
+    std::ofstream out(o.json);
+    if (!out) throw InputError(o.json + ": cannot write");
+    out << top.dump(2) << "\n";
+    std::printf("wrote %s\n", o.json.c_str());
+  }
+  if (!o.csv.empty()) writeCsv(o.csv, results);
+}
+
+int runBench(BenchOptions o) {
+  if (o.quick) applyQuick(o);
+  const int defaultSize = o.quick ? 250 : 500;
+  int defaultThreads = 1;
+  const std::vector<BenchConfig> configs = benchConfigs(o, defaultSize, defaultThreads);
+  nlohmann::ordered_json results = nlohmann::ordered_json::array();
+  std::printf("%-8s %-26s %5s %5s %6s %3s %9s %9s %9s %8s %9s %9s %9s %9s %8s\n", "scene", "mode", "size", "step", "margin", "thr",
+              "median_ms", "project", "cast", "rays_k", "err_mean%", "err_p99%", "err_max%", "cover_mm%", "depth_mm");
+  for (const std::string& name : splitNames(o.scenes)) runScene(makeBenchScene(name, o.data), configs, o, results);
+  if (!o.volume.empty()) runScene(loadBenchScene(o.volume, o.tubes, o.frame), configs, o, results);
+  writeOutputs(o, results, runScalingPart(o, defaultSize, defaultThreads));
+  return 0;
+}
+
 }  // namespace
 
 Command addBenchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Speed against error: full turns of each scene, against the brute-force reference");
-  struct Options {
-    std::string scenes = "aorta,brava,brain", sizes = "250,500,1000,2000", steps = "0.25,0.5,1,2", margins = "1,2,2.5",
-                threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame = "lps", data = TUBECAST_SHARED_DATA,
-                renderModes = "cvp,dvr,dvr-pre,dvr-shaded,mida,peel,loopback-mip,loopback-dvr", modeSteps = "0.5,1,2";
-    int frames = 36, modeFrames = 12;
-    double simplify = ViewSettings{}.simplifyTolerance;
-    bool quick = false, noRefine = false;
-  };
-  auto o = std::make_shared<Options>();
-  cmd->add_option("volume", o->volume, "Also bench this volume (with --tubes)");
-  cmd->add_option("--tubes", o->tubes, "Vessel tree for the volume");
-  cmd->add_option("--tubes-frame", o->frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
-  cmd->add_option("--scenes", o->scenes, "Built-in scenes: aorta (real CTA + VMTK tree), brava (angiogram around the BraVa tree), brain (512x512x256 phantom), phantom")
-      ->capture_default_str();
-  cmd->add_option("--sizes", o->sizes, "Square image sizes")->capture_default_str();
-  cmd->add_option("--steps", o->steps, "Sample steps in voxels")->capture_default_str();
-  cmd->add_option("--margins", o->margins, "Fuzzy margins (selective)")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Thread counts")->capture_default_str();
-  cmd->add_option("--frames", o->frames, "Frames per full turn")->check(CLI::Range(1, 3600))->capture_default_str();
-  cmd->add_option("--json", o->json, "Write results as JSON");
-  cmd->add_option("--csv", o->csv, "Write results as CSV");
-  cmd->add_option("--plot", o->plot, "Write PNG plots (gnuplot) into this folder");
-  cmd->add_option("--scaling", o->scaling, "Scene for the point and voxel scaling runs (none: skip)")->capture_default_str();
-  cmd->add_option("--data", o->data, "Folder of the shared data (for the aorta and BraVa scenes)")->capture_default_str();
-  cmd->add_option("--simplify", o->simplify, "The selective projection's simplification tolerance (fraction of the radius; 0 exact)")
-      ->check(CLI::Range(0.0, 0.5))->capture_default_str();
-  cmd->add_flag("--no-refine-peak", o->noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");
-  cmd->add_option("--render-modes", o->renderModes, "Rendering modes to time against their step-1/16 reference (none: skip)")->capture_default_str();
-  cmd->add_option("--mode-steps", o->modeSteps, "Steps for the rendering modes")->capture_default_str();
-  cmd->add_option("--mode-frames", o->modeFrames, "Frames per turn for the rendering modes")->check(CLI::Range(1, 3600))->capture_default_str();
-  cmd->add_flag("--quick", o->quick, "A small subset in under a minute: phantom and aorta, 250 px, 6 frames");
-  return [o] {
-    if (o->quick) {
-      o->scenes = "phantom,aorta";
-      o->sizes = "250";
-      o->steps = "0.5,1";
-      o->margins = "1,2";
-      o->threads = std::to_string(defaultThreadCount());
-      o->frames = 6;
-      o->scaling = "none";
-      o->renderModes = "cvp,dvr,mida";
-      o->modeSteps = "0.5";
-      o->modeFrames = 4;
-    }
-    const auto sizes = parseList(o->sizes, "--sizes"), steps = parseList(o->steps, "--steps"), margins = parseList(o->margins, "--margins"),
-               threads = parseList(o->threads, "--threads");
-    for (double s : sizes)
-      if (s < 1 || s > 8192) throw InputError("--sizes: " + std::to_string(s) + " is outside 1..8192");
-    for (double t : threads)
-      if (t < 1 || t > 256) throw InputError("--threads: " + std::to_string(t) + " is outside 1..256");
-    const int defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));
-    const int defaultSize = o->quick ? 250 : 500;
-    std::vector<Config> configs = configurations(sizes, steps, margins, threads, defaultThreads, defaultSize);
-    for (Config& c : configs) {
-      c.simplify = o->simplify;
-      c.refinePeak = !o->noRefine;
-    }
-    if (o->renderModes != "none") {
-      const auto modeSteps = parseList(o->modeSteps, "--mode-steps");
-      std::stringstream in(o->renderModes);
-      std::string m;
-      while (std::getline(in, m, ',')) {
-        if (m.empty()) continue;
-        modeFor(m, nullptr);  // checks the name
-        for (const char* path : {"selective", "block-vessels"})
-          for (double st : modeSteps) {
-            Config c{path, defaultSize, st, 1.0, defaultThreads};
-            c.rendering = m;
-            c.simplify = o->simplify;
-            configs.push_back(c);
-          }
-      }
-    }
-
-    std::vector<std::string> names;
-    {
-      std::stringstream in(o->scenes);
-      std::string item;
-      while (std::getline(in, item, ','))
-        if (!item.empty()) names.push_back(item);
-    }
-    nlohmann::ordered_json results = nlohmann::ordered_json::array();
-    std::printf("%-8s %-26s %5s %5s %6s %3s %9s %9s %9s %8s %9s %9s %9s %9s %8s\n", "scene", "mode", "size", "step", "margin", "thr",
-                "median_ms", "project", "cast", "rays_k", "err_mean%", "err_p99%", "err_max%", "cover_mm%", "depth_mm");
-    const auto runScene = [&](const BenchScene& scene) {
-      std::map<std::string, Reference> references;
-      // The scene's automatic transfer function (fitted to its vessel voxels), for the colour modes.
-      const auto tf = std::make_shared<const TransferFunction>(defaultTransferFunction(scene.scene.volume, scene.scene.tree));
-      for (const Config& c : configs) {
-        TilePool& pool = sharedPool(c.threads);
-        std::ostringstream refKey;
-        // Pre-integration is judged against the definition it approximates: post-classified DVR at the fine step.
-        Config refConfig = c;
-        if (refConfig.rendering == "dvr-pre") refConfig.rendering = "dvr";
-        refKey << c.mode << "/" << refConfig.rendering << "/" << c.size << "/" << c.margin;
-        auto it = references.find(refKey.str());
-        if (it == references.end()) {
-          std::fprintf(stderr, "bench: %s: reference for %s...\n", scene.name.c_str(), refKey.str().c_str());
-          it = references.emplace(refKey.str(), makeReference(scene, refConfig, tf, sharedPool(defaultThreadCount()))).first;
-        }
-        const Result r = runConfig(scene, c, c.rendering == "mip" ? o->frames : o->modeFrames, it->second, tf, pool);
-        std::printf("%-8s %-26s %5d %5.2f %6.2f %3d %9.2f %9.2f %9.2f %8.1f %9.3f %9.3f %9.3f %9.3f %8.3f\n", scene.name.c_str(), c.label().c_str(),
-                    c.size, c.step, c.margin, c.threads, r.medianMs, r.projectMs, r.castMs, r.rays / 1000, r.error.meanPct, r.error.p99Pct,
-                    r.error.maxPct, r.error.coverageMismatchPct(), r.error.depthMeanMm);
-        std::fflush(stdout);
-        results.push_back(toJson(scene.name, r));
-      }
-    };
-    for (const std::string& name : names) runScene(makeBenchScene(name, o->data));
-    if (!o->volume.empty()) runScene(loadBenchScene(o->volume, o->tubes, o->frame));
-    nlohmann::ordered_json scaling = nlohmann::ordered_json::array();
-    if (o->scaling != "none") {
-      const auto rows = runScaling(makeBenchScene(o->scaling, o->data), std::max(6, o->frames / 2), defaultSize, defaultThreads);
-      std::printf("\nscaling (%s, %d px, step 0.5, margin 1): kind, factor, mode, points, voxels, median_ms, project_ms, cast_ms, covered_px, samples\n",
-                  o->scaling.c_str(), defaultSize);
-      for (const ScalingRow& r : rows)
-        std::printf("%-6s x%-5g %-13s %8llu %11llu %9.2f %9.2f %9.2f %9.0f %11.0f\n", r.kind.c_str(), r.factor, r.mode.c_str(),
-                    static_cast<unsigned long long>(r.points), static_cast<unsigned long long>(r.voxels), r.medianMs, r.projectMs,
-                    r.castMs, r.coveredPx, r.samples);
-      scaling = scalingJson(rows);
-    }
-
-    const nlohmann::ordered_json top = {
-        {"machine", machineDescription()}, {"commit", sourceCommit()}, {"results", results}, {"scaling", scaling}};
-    if (!o->plot.empty())
-      for (const std::string& f : writePlots(results, scaling, o->plot)) std::printf("wrote %s\n", f.c_str());
-    if (!o->json.empty()) {
-      std::ofstream out(o->json);
-      if (!out) throw InputError(o->json + ": cannot write");
-      out << top.dump(2) << "\n";
-      std::printf("wrote %s\n", o->json.c_str());
-    }
-    if (!o->csv.empty()) {
-      std::ofstream out(o->csv);
-      if (!out) throw InputError(o->csv + ": cannot write");
-      bool header = true;
-      for (const auto& r : results) {
-        if (header) {
-          for (auto it = r.begin(); it != r.end(); ++it) out << (it == r.begin() ? "" : ",") << it.key();
-          out << "\n";
-          header = false;
-        }
-        for (auto it = r.begin(); it != r.end(); ++it) out << (it == r.begin() ? "" : ",") << (it->is_string() ? it->get<std::string>() : it->dump());
-        out << "\n";
-      }
-      std::printf("wrote %s\n", o->csv.c_str());
-    }
-    return 0;
-  };
+  auto o = std::make_shared<BenchOptions>();
+  addBenchOptions(*cmd, *o);
+  return [o] { return runBench(*o); };
 }
 
 }  // namespace tc

@@ -45,7 +45,7 @@ ScalingRow measure(const Scene& s, const std::string& mode, int frames, int size
   FrameRenderer r(pool);
   ViewSettings v;
   v.path = mode == "selective" ? RenderPath::Selective : RenderPath::Block;
-  v.blockVesselBox = mode == "block-vessels";
+  v.blockBox = mode == "block-vessels" ? BlockBox::Vessels : BlockBox::Volume;
   Frame f;
   std::vector<double> total, project, cast;
   double covered = 0, samples = 0;

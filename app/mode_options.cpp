@@ -1,5 +1,7 @@
 #include "mode_options.h"
 
+#include <map>
+
 #include "model/input_error.h"
 #include "model/io/volume_io.h"
 #include "model/transfer_presets.h"
@@ -7,48 +9,34 @@
 namespace tc {
 
 void addModeOptions(CLI::App& cmd, ModeOptions& o) {
-  cmd.add_option("--mode", o.mode, "Compositing along the ray: mip, cvp (closest vessel), dvr, mida, peel (opacity peeling)")
-      ->check(CLI::IsMember({"mip", "cvp", "dvr", "mida", "peel"}))->capture_default_str();
+  ModeSettings& m = o.settings;
+  std::map<std::string, Compositing> modes;
+  for (Compositing c : {Compositing::Mip, Compositing::Cvp, Compositing::Dvr, Compositing::Mida, Compositing::Peel}) modes[compositingName(c)] = c;
+  cmd.add_option("--mode", m.compositing, "Compositing along the ray: mip, cvp (closest vessel), dvr, mida, peel (opacity peeling)")
+      ->transform(CLI::CheckedTransformer(modes))->default_str("mip");
   cmd.add_option("--tf", o.transferFunction, "Transfer function of dvr/mida/peel: a JSON file, a preset (cta, tof-mra, bone) or auto (fitted to the vessel voxels)")
       ->capture_default_str();
   cmd.add_option("--tf-out", o.transferFunctionOut, "Write the transfer function used as JSON");
-  cmd.add_flag("--pre-integrated", o.preIntegrated, "Pre-integrated classification (1D functions)");
-  cmd.add_flag("--shading", o.shading, "Gradient (headlight) shading in dvr/mida/peel");
-  cmd.add_option("--early-termination", o.earlyTermination, "Stop a ray at this opacity")->check(CLI::Range(0.5, 1.0))->capture_default_str();
-  cmd.add_option("--cvp-threshold", o.cvpThreshold, "CVP threshold in data units (default: --cvp-fraction of the way from the volume's minimum to its maximum)");
-  cmd.add_option("--cvp-fraction", o.cvpFraction, "CVP threshold as a fraction of the value range")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  cmd.add_option("--gamma", o.gamma, "MIDA control: -1 DVR, 0 MIDA, 1 MIP")->check(CLI::Range(-1.0, 1.0))->capture_default_str();
-  cmd.add_option("--peel-layers", o.peelLayers, "Opacity peeling: layers to skip (0 is DVR)")->check(CLI::Range(0, 64))->capture_default_str();
-  cmd.add_option("--peel-rise", o.peelRise, "Opacity peeling: a layer starts where the opacity rises to this")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  cmd.add_option("--peel-fall", o.peelFall, "Opacity peeling: and ends where it falls back to this")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  cmd.add_flag("--loopback", o.loopback, "Loopback front-face culling: show only the back walls of the structure");
-  cmd.add_option("--loopback-distance", o.loopbackDistance, "Loopback distance P2-P3 in mm (default: one voxel diagonal)")->check(CLI::Range(0.0, 1e4));
-  cmd.add_option("--min-thickness", o.minThickness, "Loopback: structures thinner than this (mm) are culled")->check(CLI::Range(0.0, 1e4))->capture_default_str();
-  cmd.add_option("--mask-threshold", o.maskThreshold, "Loopback, block path: the structure is where the value is at least this (default: the volume's median)");
+  cmd.add_flag("--pre-integrated", m.preIntegrated, "Pre-integrated classification (1D functions)");
+  cmd.add_flag("--shading", m.shading, "Gradient (headlight) shading in dvr/mida/peel");
+  cmd.add_option("--early-termination", m.earlyTermination, "Stop a ray at this opacity")->check(CLI::Range(0.5, 1.0))->capture_default_str();
+  cmd.add_option("--cvp-threshold", m.cvpThreshold, "CVP threshold in data units (default: --cvp-fraction of the way from the volume's minimum to its maximum)");
+  cmd.add_option("--cvp-fraction", m.cvpFraction, "CVP threshold as a fraction of the value range")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd.add_option("--gamma", m.midaGamma, "MIDA control: -1 DVR, 0 MIDA, 1 MIP")->check(CLI::Range(-1.0, 1.0))->capture_default_str();
+  cmd.add_option("--peel-layers", m.peelLayers, "Opacity peeling: layers to skip (0 is DVR)")->check(CLI::Range(0, 64))->capture_default_str();
+  cmd.add_option("--peel-rise", m.peelRise, "Opacity peeling: a layer starts where the opacity rises to this")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd.add_option("--peel-fall", m.peelFall, "Opacity peeling: and ends where it falls back to this")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd.add_flag("--loopback", m.loopback.enabled, "Loopback front-face culling: show only the back walls of the structure");
+  cmd.add_option("--loopback-distance", m.loopback.distanceMm, "Loopback distance P2-P3 in mm (default: one voxel diagonal)")->check(CLI::Range(0.0, 1e4));
+  cmd.add_option("--min-thickness", m.loopback.minThicknessMm, "Loopback: structures thinner than this (mm) are culled")->check(CLI::Range(0.0, 1e4))->capture_default_str();
+  cmd.add_option("--mask-threshold", m.loopback.thresholdValue, "Loopback, block path: the structure is where the value is at least this (default: the volume's median)");
   cmd.add_option("--mask", o.mask, "Loopback, block path: a mask volume (>= 0.5 inside) instead of the threshold");
 }
 
 ModeSettings modeSettingsFrom(const ModeOptions& o) {
-  ModeSettings m;
-  if (!parseCompositing(o.mode, m.compositing)) throw InputError("--mode: '" + o.mode + "' is not a mode");
-  m.cvpThreshold = o.cvpThreshold;
-  m.cvpFraction = o.cvpFraction;
-  m.midaGamma = o.gamma;
-  m.peelLayers = o.peelLayers;
-  m.peelRise = o.peelRise;
-  m.peelFall = o.peelFall;
-  if (!(o.peelFall <= o.peelRise)) throw InputError("--peel-fall " + std::to_string(o.peelFall) + " is above --peel-rise " + std::to_string(o.peelRise));
-  m.earlyTermination = o.earlyTermination;
-  m.preIntegrated = o.preIntegrated;
-  m.shading = o.shading;
-  m.loopback.enabled = o.loopback;
-  m.loopback.distanceMm = o.loopbackDistance;
-  m.loopback.minThicknessMm = o.minThickness;
-  m.loopback.thresholdValue = o.maskThreshold;
-  if (!o.mask.empty()) {
-    auto mask = std::make_shared<Volume>(readVolume(o.mask));
-    m.loopback.mask = std::move(mask);
-  }
+  ModeSettings m = o.settings;
+  if (!(m.peelFall <= m.peelRise)) throw InputError("--peel-fall " + std::to_string(m.peelFall) + " is above --peel-rise " + std::to_string(m.peelRise));
+  if (!o.mask.empty()) m.loopback.mask = std::make_shared<Volume>(readVolume(o.mask));
   return m;
 }
 

@@ -6,23 +6,21 @@
 
 #include <CLI/CLI.hpp>
 
-#include "model/phantom.h"
+#include "model/scene.h"
 #include "renderer/modes/render_mode.h"
 
 namespace tc {
 
+// The options bind straight into the settings; only what needs the scene (the transfer
+// function) or a file (the mask) is kept as text until resolveModeOptions.
 struct ModeOptions {
-  std::string mode = "mip", transferFunction = "auto", transferFunctionOut, mask;
-  double cvpThreshold = std::nan(""), cvpFraction = 0.4, gamma = 0.0, peelRise = 0.1, peelFall = 0.05, earlyTermination = 0.99;
-  double loopbackDistance = std::nan(""), minThickness = 0.0, maskThreshold = std::nan("");
-  int peelLayers = 1;
-  bool preIntegrated = false, shading = false, loopback = false;
+  ModeSettings settings;
+  std::string transferFunction = "auto", transferFunctionOut, mask;
 };
 
 void addModeOptions(CLI::App& cmd, ModeOptions& o);
 
-// Everything but the transfer function (which needs the scene); the mask volume is read here.
-// Throws InputError.
+// The settings with the mask volume read (the transfer function stays unset). Throws InputError.
 ModeSettings modeSettingsFrom(const ModeOptions& o);
 
 // The same with the transfer function for `scene`: a file, a preset (cta, tof-mra, bone) or

@@ -1,6 +1,7 @@
 // `tubecast render`: one frame to an image file, headless. With no inputs, the built-in phantom.
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <unistd.h>
@@ -25,14 +26,15 @@ namespace tc {
 Command addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render one frame headless to an image (no inputs: the built-in phantom)");
   struct Options {
-    std::string volume, tubes, output, frame = "lps", size = "500x500", path = "selective", blockBox = "volume";
+    std::string volume, tubes, output, frame = "lps", size = "500x500";
     std::string valueOut, depthOut, idsOut, cameraIn, cameraOut, gl = "osmesa";
-    double fov = 20, azimuth = 0, elevation = 0, zoom = 1, step = 0.5, margin = 1.0, extraMargin = 0.0, simplify = ViewSettings{}.simplifyTolerance;
+    double fov = 20, azimuth = 0, elevation = 0, zoom = 1;
     double window = std::nan(""), level = std::nan("");
     std::vector<int> hide;
     int isolate = -1, highlight = -1;
     bool depthCue = false, stats = false, parallel = false, noRefine = false;
     int threads = 0, rotation = 0;
+    ViewSettings view;  // the options bind straight into it (the mode's: through `mode`)
     ModeOptions mode;
   };
   auto o = std::make_shared<Options>();
@@ -40,10 +42,13 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--tubes", o->tubes, "Vessel tree (.tre .vtp .swc .vtk)");
   cmd->add_option("--tubes-frame", o->frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Output image (.png, .tif, .exr, ...)")->required();
-  cmd->add_option("--path", o->path, "selective (through the vessels' footprints) or block (the whole box)")
-      ->check(CLI::IsMember({"selective", "block"}))->capture_default_str();
+  cmd->add_option("--path", o->view.path, "selective (through the vessels' footprints) or block (the whole box)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, RenderPath>{{"selective", RenderPath::Selective}, {"block", RenderPath::Block}}))
+      ->default_str("selective");
   addModeOptions(*cmd, o->mode);
-  cmd->add_option("--block-box", o->blockBox, "Box for block rendering: volume or vessels")->check(CLI::IsMember({"volume", "vessels"}))->capture_default_str();
+  cmd->add_option("--block-box", o->view.blockBox, "Box for block rendering: volume or vessels")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, BlockBox>{{"volume", BlockBox::Volume}, {"vessels", BlockBox::Vessels}}))
+      ->default_str("volume");
   auto* sizeOpt = cmd->add_option("--size", o->size, "Image size WxH")->capture_default_str();
   cmd->add_option("--fov", o->fov, "Vertical field of view in degrees")->check(CLI::Range(0.1, 179.0))->capture_default_str();
   cmd->add_flag("--parallel", o->parallel, "Orthographic projection");
@@ -52,12 +57,12 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--zoom", o->zoom, "Zoom factor (1 fits the tree, or the volume)")->check(CLI::Range(1e-3, 1e3))->capture_default_str();
   cmd->add_option("--camera", o->cameraIn, "Camera JSON with VTK's fields (overrides azimuth/elevation/zoom/fov)");
   cmd->add_option("--camera-out", o->cameraOut, "Write the camera used as JSON (VTK's fields)");
-  cmd->add_option("--margin", o->margin, "Fuzzy margin: radius multiplier (the paper used 1.0, 2.0, 2.5)")->check(CLI::Range(0.1, 50.0))->capture_default_str();
-  cmd->add_option("--extra-margin", o->extraMargin, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
-  cmd->add_option("--simplify", o->simplify, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
+  cmd->add_option("--margin", o->view.tubes.margin, "Fuzzy margin: radius multiplier (the paper used 1.0, 2.0, 2.5)")->check(CLI::Range(0.1, 50.0))->capture_default_str();
+  cmd->add_option("--extra-margin", o->view.tubes.extraMarginMm, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
+  cmd->add_option("--simplify", o->view.tubes.simplifyTolerance, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
   cmd->add_flag("--no-refine-peak", o->noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");
-  cmd->add_option("--step", o->step, "Sample step in units of the smallest voxel spacing")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
+  cmd->add_option("--step", o->view.sampling.stepVoxels, "Sample step in units of the smallest voxel spacing")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
   cmd->add_option("--window", o->window, "Display window (value units; default: the frame's 1st (selective) or 50th (block) to 99.8th percentile)");
   cmd->add_option("--level", o->level, "Display level (value units)");
   cmd->add_flag("--depth-cue", o->depthCue, "Colour each pixel by the depth of its maximum");
@@ -81,7 +86,9 @@ Command addRenderCommand(CLI::App& app) {
     checkAllocation(LoadLimits{}, std::uint64_t{40} * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), "--size " + o->size, "the image");
     const LoadedScene loaded = loadSceneForCommand(o->volume, o->tubes, o->frame);
     const Scene& s = loaded.scene;
-    const RenderPath path = o->path == "block" ? RenderPath::Block : RenderPath::Selective;
+    ViewSettings view = o->view;
+    view.sampling.refinePeak = !o->noRefine;
+    const RenderPath path = view.path;
     if (path == RenderPath::Selective && s.tree.empty())
       throw InputError("--path selective needs a vessel tree (--tubes TREE); use --path block for the volume alone");
 
@@ -101,16 +108,8 @@ Command addRenderCommand(CLI::App& app) {
     for (int id : o->hide) visibility.hideSubtree(s.tree, vesselIndexOrThrow(s.tree, id, "--hide"));
     if (o->isolate >= 0 || o->isolate < -1) visibility.isolateSubtree(s.tree, vesselIndexOrThrow(s.tree, o->isolate, "--isolate"));
     if (o->highlight != -1) vesselIndexOrThrow(s.tree, o->highlight, "--highlight");
-
-    ViewSettings view;
-    view.path = path;
-    view.margin = o->margin;
-    view.extraMarginMm = o->extraMargin;
-    view.stepVoxels = o->step;
-    view.simplifyTolerance = o->simplify;
-    view.refinePeak = !o->noRefine;
-    view.blockVesselBox = o->blockBox == "vessels";
     view.mode = resolveModeOptions(o->mode, s);
+
     TilePool& pool = sharedPool(o->threads);
     FrameRenderer renderer(pool);
     Frame frame;
@@ -155,7 +154,8 @@ Command addRenderCommand(CLI::App& app) {
     if (!o->depthOut.empty()) writeImage(o->depthOut, w, h, 1, PixelType::Float, frame.depthMm.data());
     if (!o->idsOut.empty()) writeImage(o->idsOut, w, h, 1, PixelType::Int32, frame.vesselId.data());
     if (!o->cameraOut.empty()) writeCamera(o->cameraOut, camera);
-    std::printf("wrote %s (%dx%d, %s %s of %s, display %s)\n", o->output.c_str(), w, h, o->path.c_str(), o->mode.mode.c_str(),
+    std::printf("wrote %s (%dx%d, %s %s of %s, display %s)\n", o->output.c_str(), w, h,
+                path == RenderPath::Block ? "block" : "selective", compositingName(view.mode.compositing),
                 loaded.name.c_str(), backend.c_str());
     if (o->stats)
       std::printf("window %.9g level %.9g (data units)\n", d.window * s.volume.valueScale, s.volume.toValue(d.level));

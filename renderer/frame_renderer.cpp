@@ -5,7 +5,7 @@
 #include "renderer/cast/composite_cast.h"
 #include "model/volume.h"
 #include "renderer/cast/selective_mip.h"
-#include "renderer/sampling/volume_sampler.h"
+#include "renderer/cast/block_mip.h"
 
 namespace tc {
 
@@ -13,7 +13,7 @@ const Classifier* FrameRenderer::classifierFor(const Scene& scene, const ViewSet
   if (!compositesColour(view.mode.compositing)) return nullptr;
   if (!view.mode.transferFunction) throw std::invalid_argument(std::string(compositingName(view.mode.compositing)) + " needs a transfer function");
   const VolumeSampler sampler(scene.volume);
-  const double stepMm = std::max(1e-6, view.stepVoxels) * sampler.minSpacingMm();
+  const double stepMm = std::max(1e-6, view.sampling.stepVoxels) * sampler.minSpacingMm();
   const TransferFunction& tf = *view.mode.transferFunction;
   if (classifierVolume_ != scene.volume.voxels.get() || classifierStep_ != stepMm || classifierPre_ != view.mode.preIntegrated ||
       !(classifierFunction_ == tf)) {
@@ -26,65 +26,57 @@ const Classifier* FrameRenderer::classifierFor(const Scene& scene, const ViewSet
   return &classifier_;
 }
 
+// Plain MIP keeps its own kernels (bricks in the block path, the front interval in the selective
+// one); every other mode goes through the compositing cast.
+static bool plainMip(const ModeSettings& mode) { return mode.compositing == Compositing::Mip && !mode.loopback.enabled; }
+
+ModeConstants FrameRenderer::modeConstantsFor(const Scene& scene, const ModeSettings& mode) {
+  double median = std::nan("");
+  if (mode.loopback.enabled && !mode.loopback.mask && std::isnan(mode.loopback.thresholdValue)) {
+    if (medianFor_ != scene.volume.voxels.get()) {
+      median_ = volumePercentile(scene.volume, 0.5);
+      medianFor_ = scene.volume.voxels.get();
+    }
+    median = median_;
+  }
+  return deriveModeConstants(scene.volume, mode, median);
+}
+
 RenderStats FrameRenderer::render(const Scene& scene, std::span<const std::uint8_t> visible, const Camera& camera,
                                   const ViewSettings& view, Frame& frame) {
+  if (view.path == RenderPath::Selective) return renderSelective(scene, visible, camera, view, frame);
   RenderStats stats;
-  // Plain MIP keeps its own kernels (bricks in the block path, the front interval in the
-  // selective one); every other mode goes through the compositing cast.
-  const bool plainMip = view.mode.compositing == Compositing::Mip && !view.mode.loopback.enabled;
-  CompositeCast cc;
-  if (!plainMip) {
-    cc.mode = view.mode;
-    cc.classifier = classifierFor(scene, view);
-    cc.stepVoxels = view.stepVoxels;
-    cc.tileSize = view.tileSize;
-    cc.vesselBox = view.blockVesselBox;
-    double median = std::nan("");
-    if (view.mode.loopback.enabled && !view.mode.loopback.mask && std::isnan(view.mode.loopback.thresholdValue)) {
-      if (medianFor_ != scene.volume.voxels.get()) {
-        median_ = volumePercentile(scene.volume, 0.5);
-        medianFor_ = scene.volume.voxels.get();
-      }
-      median = median_;
-    }
-    resolveModeConstants(scene.volume, cc, median);
-  }
-  if (view.path == RenderPath::Selective) {
-    FootprintOptions fo;
-    fo.margin = view.margin;
-    fo.extraMm = view.extraMarginMm;
-    fo.tileSize = view.tileSize;
-    fo.simplifyTolerance = view.simplifyTolerance;
-    fo.layers = !plainMip;
-    stats.project = projector_.project(scene.tree, visible, camera, fo, *pool_, footprint_);
-    if (!plainMip) {
-      stats.cast = castSelectiveComposite(scene.volume, scene.tree, footprint_, camera, cc, *pool_, frame);
-      return stats;
-    }
-    CastOptions co;
-    co.stepVoxels = view.stepVoxels;
-    co.tileSize = view.tileSize;
-    co.refinePeak = view.refinePeak;
+  stats.cast = renderBlock(scene, camera, view, frame);
+  return stats;
+}
+
+RenderStats FrameRenderer::renderSelective(const Scene& scene, std::span<const std::uint8_t> visible, const Camera& camera,
+                                           const ViewSettings& view, Frame& frame) {
+  RenderStats stats;
+  const bool mip = plainMip(view.mode);
+  stats.project = projector_.project(scene.tree, visible, camera, view.tubes, !mip, *pool_, footprint_);
+  if (mip) {
     frame.setColour(false);
-    stats.cast = castSelectiveMip(scene.volume, scene.tree, footprint_, camera, co, *pool_, frame);
+    stats.cast = castSelectiveMip(scene.volume, scene.tree, footprint_, camera, view.sampling, *pool_, frame);
     return stats;
   }
-  if (!plainMip) {
-    stats.cast = castBlockComposite(scene.volume, &scene.tree, camera, cc, *pool_, frame);
-    return stats;
+  const CompositeSetup setup{view.mode, modeConstantsFor(scene, view.mode), classifierFor(scene, view)};
+  stats.cast = castSelectiveComposite(scene.volume, scene.tree, footprint_, camera, setup, view.sampling.stepVoxels, *pool_, frame);
+  return stats;
+}
+
+CastStats FrameRenderer::renderBlock(const Scene& scene, const Camera& camera, const ViewSettings& view, Frame& frame) {
+  const VesselTree* boxTree = view.blockBox == BlockBox::Vessels ? &scene.tree : nullptr;
+  if (!plainMip(view.mode)) {
+    const CompositeSetup setup{view.mode, modeConstantsFor(scene, view.mode), classifierFor(scene, view)};
+    return castBlockComposite(scene.volume, boxTree, camera, setup, view.sampling.stepVoxels, *pool_, frame);
   }
   if (bricksFor_ != scene.volume.voxels.get()) {
     bricks_ = MinMaxBricks(scene.volume);
     bricksFor_ = scene.volume.voxels.get();
   }
-  BlockMipOptions bo;
-  bo.stepVoxels = view.stepVoxels;
-  bo.vesselBox = view.blockVesselBox;
-  bo.tileSize = view.tileSize;
-  bo.refinePeak = view.refinePeak;
   frame.setColour(false);
-  stats.cast = castBlockMip(scene.volume, &bricks_, &scene.tree, camera, bo, *pool_, frame);
-  return stats;
+  return castBlockMip(scene.volume, &bricks_, boxTree, camera, view.sampling, *pool_, frame);
 }
 
 }  // namespace tc

@@ -14,22 +14,9 @@
 #include "renderer/cast/min_max_bricks.h"
 #include "model/scene.h"
 #include "renderer/tile_pool.h"
+#include "renderer/view_settings.h"
 
 namespace tc {
-
-enum class RenderPath { Selective, Block };
-
-struct ViewSettings {
-  RenderPath path = RenderPath::Selective;
-  double margin = 1.0;         // fuzzy margin: radius multiplier
-  double extraMarginMm = 0.0;  // added to every radius
-  double stepVoxels = 0.5;     // sample step, units of the smallest voxel spacing
-  double simplifyTolerance = 0.001;  // projection: see FootprintOptions (0: exact)
-  bool blockVesselBox = false; // block path: the vessels' box instead of the volume's
-  bool refinePeak = true;      // MIP: sharpen each ray's maximum between samples (refinePeak)
-  int tileSize = 32;
-  ModeSettings mode;           // MIP unless set; colour modes need mode.transferFunction
-};
 
 struct RenderStats {
   ProjectStats project;
@@ -62,6 +49,10 @@ class FrameRenderer {
   double classifierStep_ = -1;
   bool classifierPre_ = false;
   const Classifier* classifierFor(const Scene& scene, const ViewSettings& view);
+  ModeConstants modeConstantsFor(const Scene& scene, const ModeSettings& mode);
+  RenderStats renderSelective(const Scene& scene, std::span<const std::uint8_t> visible, const Camera& camera,
+                              const ViewSettings& view, Frame& frame);
+  CastStats renderBlock(const Scene& scene, const Camera& camera, const ViewSettings& view, Frame& frame);
   // The volume's median (value units), for the block path's loopback mask; computed once per volume.
   double median_ = 0;
   const std::uint16_t* medianFor_ = nullptr;

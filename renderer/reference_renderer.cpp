@@ -11,9 +11,9 @@
 namespace tc {
 
 void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
-                        const FootprintOptions& o, int stride, TilePool& pool, Footprint& fp) {
+                        const TubeSettings& o, bool layers, int stride, TilePool& pool, Footprint& fp) {
   fp.resize(camera.width, camera.height);
-  fp.setLayers(o.layers);
+  fp.setLayers(layers);
   const RayGenerator rays(camera);
   const TubeSolids solids = buildTubeSolids(tree, visible, o);
   std::vector<ScreenPrimitive> prims;
@@ -49,7 +49,7 @@ void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> vi
         fp.tIn[i] = static_cast<float>(res.tIn);
         fp.tOut[i] = static_cast<float>(res.tOut);
         std::uint64_t dropped = 0;
-        if (o.layers)
+        if (layers)
           fp.layerCount[i] = static_cast<std::uint8_t>(resolveLayers(hits, &fp.layerIn[i * Footprint::kMaxLayers], &fp.layerOut[i * Footprint::kMaxLayers], dropped));
       }
     }
@@ -58,11 +58,8 @@ void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> vi
 
 void renderReferenceSelective(const Volume& volume, const VesselTree& tree, std::span<const std::uint8_t> visible,
                               const Camera& camera, const ReferenceOptions& o, TilePool& pool, Footprint& fp, Frame& frame) {
-  referenceFootprint(tree, visible, camera, o.footprint, o.stride, pool, fp);
-  CastOptions co;
-  co.stepVoxels = o.stepVoxels;
-  co.refinePeak = false;  // the definition: the maximum of the samples at the fine step
-  castSelectiveMip(volume, tree, fp, camera, co, pool, frame);
+  referenceFootprint(tree, visible, camera, o.tubes, false, o.stride, pool, fp);
+  castSelectiveMip(volume, tree, fp, camera, o.sampling, pool, frame);
 }
 
 }  // namespace tc

@@ -9,13 +9,15 @@
 #include "renderer/frame.h"
 #include "model/vessel_tree.h"
 #include "model/volume.h"
+#include "renderer/sampling/volume_sampler.h"
 #include "renderer/tile_pool.h"
 
 namespace tc {
 
 struct ReferenceOptions {
-  FootprintOptions footprint;
-  double stepVoxels = 1.0 / 16.0;
+  TubeSettings tubes;  // exact: no simplification
+  // The definition: the maximum of the samples at the fine step, no refinement between them.
+  SampleSettings sampling{1.0 / 16.0, false};
   int stride = 1;
 };
 
@@ -26,6 +28,6 @@ void renderReferenceSelective(const Volume& volume, const VesselTree& tree, std:
 
 // The footprint alone (no volume needed).
 void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
-                        const FootprintOptions& options, int stride, TilePool& pool, Footprint& footprint);
+                        const TubeSettings& tubes, bool layers, int stride, TilePool& pool, Footprint& footprint);
 
 }  // namespace tc

@@ -8,7 +8,8 @@ namespace tc {
 
 int defaultThreadCount() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
-TilePool::TilePool(int threads) {
+TilePool::TilePool(int threads, int tileSize) {
+  setTileSize(tileSize);
   const int n = threads > 0 ? threads : defaultThreadCount();
   for (int i = 1; i < n; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
 }

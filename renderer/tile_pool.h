@@ -1,7 +1,9 @@
 #pragma once
 // A fixed pool of worker threads that runs the tiles of an image. Threads are created once and
 // reused by every frame. Each tile is written by one thread only and tiles never share pixels,
-// so the image is the same, bit for bit, for any thread count and tile size.
+// so the image is the same, bit for bit, for any thread count and tile size. The tile size is
+// the pool's, so that every pass of a frame (the projection's bins, the casts) cuts the image
+// the same way.
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -16,18 +18,22 @@ struct Tile {
 
 class TilePool {
  public:
-  explicit TilePool(int threads = 0);  // 0: all cores
+  static constexpr int kDefaultTileSize = 32;  // pixels; about 8 tiles per thread at 500x500
+
+  explicit TilePool(int threads = 0, int tileSize = kDefaultTileSize);  // threads 0: all cores
   ~TilePool();
   TilePool(const TilePool&) = delete;
   TilePool& operator=(const TilePool&) = delete;
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  int tileSize() const { return tileSize_; }
+  void setTileSize(int pixels) { tileSize_ = pixels < 1 ? 1 : pixels; }
 
   // Calls work(tile, thread) for every tile of a width x height image; thread is in [0, threads()).
   // The caller's thread takes part. Returns when all tiles are done.
   template <class Work>
-  void forEachTile(int width, int height, int tileSize, Work&& work) {
-    tileSize = tileSize < 1 ? 1 : tileSize;
+  void forEachTile(int width, int height, Work&& work) {
+    const int tileSize = tileSize_;
     const int tilesX = (width + tileSize - 1) / tileSize, tilesY = (height + tileSize - 1) / tileSize;
     // Column by column: tiles handed out one after the other, which two threads work on at
     // once, are then vertical neighbours and share no cache line of the image's row-major
@@ -53,6 +59,7 @@ class TilePool {
   void drain(int thread);
 
   std::vector<std::thread> workers_;
+  int tileSize_ = kDefaultTileSize;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
   std::uint64_t generation_ = 0;

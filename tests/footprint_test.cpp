@@ -36,12 +36,12 @@ TEST(Footprint, MatchesBruteForceOn200RandomCameras) {
   for (int k = 0; k < 200; ++k) {
     const VesselTree tree = randomTree(100 + k / 20, 12);
     const Camera camera = randomCamera(rng, tree.bounds(true));
-    FootprintOptions o;
+    TubeSettings o;
     o.margin = std::array{1.0, 2.0, 2.5}[k % 3];
-    o.tileSize = 8 + static_cast<int>(rng() % 40);
+    pool.setTileSize(8 + static_cast<int>(rng() % 40));
     Footprint fast, ref;
-    projector.project(tree, {}, camera, o, pool, fast);
-    referenceFootprint(tree, {}, camera, o, 1, pool, ref);
+    projector.project(tree, {}, camera, o, false, pool, fast);
+    referenceFootprint(tree, {}, camera, o, false, 1, pool, ref);
     for (std::size_t i = 0; i < fast.vessel.size(); ++i) {
       ++pixels;
       covered += ref.vessel[i] >= 0;
@@ -77,14 +77,14 @@ TEST(Footprint, CacheFollowsTheTreeNotItsAddress) {
   VesselTree tree = randomTree(7, 12);
   const Camera camera = Camera::fitted(tree.bounds(true), 30, 20, 1.0, 30, 40, 40);
   Footprint first, second, fresh;
-  cached.project(tree, {}, camera, {}, pool, first);
+  cached.project(tree, {}, camera, {}, false, pool, first);
   const TubePoint* before = tree.points().data();
   const VesselTree other = randomTree(8, 6);
   ASSERT_LE(other.pointCount(), tree.pointCount());
   tree = other;  // a copy into fewer points: the vector keeps its buffer
   ASSERT_EQ(tree.points().data(), before);
-  cached.project(tree, {}, camera, {}, pool, second);
-  TubeProjector().project(tree, {}, camera, {}, pool, fresh);
+  cached.project(tree, {}, camera, {}, false, pool, second);
+  TubeProjector().project(tree, {}, camera, {}, false, pool, fresh);
   EXPECT_EQ(second.vessel, fresh.vessel);
   EXPECT_EQ(second.point, fresh.point);
 }
@@ -98,11 +98,11 @@ TEST(Footprint, SameForAnyThreadCountAndTileSize) {
     TilePool pool(threads);
     for (int tile : {7, 16, 32, 64}) {
       TubeProjector projector;
-      FootprintOptions o;
-      o.tileSize = tile;
+      TubeSettings o;
+      pool.setTileSize(tile);
       o.margin = 2.0;
       Footprint f;
-      projector.project(s.tree, {}, camera, o, pool, f);
+      projector.project(s.tree, {}, camera, o, false, pool, f);
       if (!haveFirst) {
         first = f;
         haveFirst = true;
@@ -123,7 +123,7 @@ TEST(Footprint, HidingASubtreeRemovesExactlyItsVessels) {
   TilePool pool(2);
   TubeProjector projector;
   Footprint all, hidden;
-  projector.project(s.tree, {}, camera, {}, pool, all);
+  projector.project(s.tree, {}, camera, {}, false, pool, all);
   // Hide the subtree of the first root that has children.
   int target = -1;
   for (int r : s.tree.roots())
@@ -134,7 +134,7 @@ TEST(Footprint, HidingASubtreeRemovesExactlyItsVessels) {
   const std::vector<int> sub = s.tree.subtree(target);
   EXPECT_EQ(changed, static_cast<int>(sub.size()));
   const std::set<int> gone(sub.begin(), sub.end());
-  projector.project(s.tree, vis.mask(), camera, {}, pool, hidden);
+  projector.project(s.tree, vis.mask(), camera, {}, false, pool, hidden);
   std::size_t removed = 0;
   for (std::size_t i = 0; i < all.vessel.size(); ++i) {
     EXPECT_EQ(gone.count(hidden.vessel[i]), 0u) << "hidden vessel still drawn at pixel " << i;
@@ -149,7 +149,7 @@ TEST(Footprint, HidingASubtreeRemovesExactlyItsVessels) {
   iso.isolateSubtree(s.tree, target);
   EXPECT_EQ(iso.visibleCount(), static_cast<int>(sub.size()));
   Footprint isolated;
-  projector.project(s.tree, iso.mask(), camera, {}, pool, isolated);
+  projector.project(s.tree, iso.mask(), camera, {}, false, pool, isolated);
   for (std::int32_t v : isolated.vessel) EXPECT_TRUE(v < 0 || gone.count(v));
   vis.showAll();
   EXPECT_EQ(vis, Visibility(s.tree));
@@ -162,19 +162,19 @@ TEST(Footprint, WiderMarginsCoverMore) {
   TubeProjector projector;
   std::uint64_t last = 0;
   for (double m : {1.0, 2.0, 2.5, 3.0}) {
-    FootprintOptions o;
+    TubeSettings o;
     o.margin = m;
     Footprint f;
-    projector.project(s.tree, {}, camera, o, pool, f);
+    projector.project(s.tree, {}, camera, o, false, pool, f);
     EXPECT_GT(f.coveredCount(), last) << "margin " << m;
     last = f.coveredCount();
   }
-  FootprintOptions extra;
-  extra.extraMm = 1.0;
+  TubeSettings extra;
+  extra.extraMarginMm = 1.0;
   Footprint f;
-  projector.project(s.tree, {}, camera, extra, pool, f);
+  projector.project(s.tree, {}, camera, extra, false, pool, f);
   Footprint plain;
-  projector.project(s.tree, {}, camera, {}, pool, plain);
+  projector.project(s.tree, {}, camera, {}, false, pool, plain);
   EXPECT_GT(f.coveredCount(), plain.coveredCount());
 }
 

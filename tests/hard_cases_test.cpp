@@ -63,7 +63,7 @@ Footprint projectOnce(const VesselTree& tree, const Camera& c) {
   TilePool pool(2);
   TubeProjector p;
   Footprint fp;
-  p.project(tree, {}, c, {}, pool, fp);
+  p.project(tree, {}, c, {}, false, pool, fp);
   return fp;
 }
 
@@ -82,12 +82,12 @@ void forBothPaths(const Scene& s, const Camera& c, Check&& check) {
 }
 
 // The fast footprint equals the brute-force one for this camera.
-void expectFootprintMatchesReference(const VesselTree& tree, const Camera& camera, FootprintOptions o = {}) {
+void expectFootprintMatchesReference(const VesselTree& tree, const Camera& camera, TubeSettings o = {}) {
   TilePool pool(2);
   TubeProjector p;
   Footprint fast, ref;
-  p.project(tree, {}, camera, o, pool, fast);
-  referenceFootprint(tree, {}, camera, o, 1, pool, ref);
+  p.project(tree, {}, camera, o, false, pool, fast);
+  referenceFootprint(tree, {}, camera, o, false, 1, pool, ref);
   EXPECT_EQ(fast.vessel, ref.vessel) << camera.toString();
   EXPECT_EQ(std::memcmp(fast.tIn.data(), ref.tIn.data(), fast.tIn.size() * 4), 0);
 }
@@ -127,7 +127,7 @@ TEST(HardCases, EyeInsideAVessel) {
   TilePool pool(2);
   TubeProjector p;
   Footprint fp;
-  p.project(s.tree, {}, c, {}, pool, fp);
+  p.project(s.tree, {}, c, {}, false, pool, fp);
   const RayGenerator rays(c);
   for (int y = 0; y < c.height; ++y)
     for (int x = 0; x < c.width; ++x) {
@@ -156,7 +156,7 @@ TEST(HardCases, SphereAcrossTheNearPlane) {
   TilePool pool(1);
   TubeProjector p;
   Footprint fp;
-  p.project(tree, {}, c, {}, pool, fp);
+  p.project(tree, {}, c, {}, false, pool, fp);
   const RayGenerator rays(c);
   const std::size_t centre = fp.index(16, 16);
   ASSERT_EQ(fp.vessel[centre], 0);
@@ -179,7 +179,7 @@ TEST(HardCases, PrimitivesBehindTheEye) {
   TilePool pool(2);
   TubeProjector p;
   Footprint fp;
-  p.project(tree, {}, c, {}, pool, fp);
+  p.project(tree, {}, c, {}, false, pool, fp);
   bool sawOne = false;
   for (std::size_t i = 0; i < fp.vessel.size(); ++i) {
     EXPECT_NE(fp.vessel[i], 1) << "the vessel behind the eye is drawn";
@@ -203,7 +203,7 @@ TEST(HardCases, FieldOfViewFrom1To120DegreesAndOrthographic) {
   TilePool pool(1);
   TubeProjector p;
   Footprint fp;
-  p.project(tree, {}, ortho, {}, pool, fp);
+  p.project(tree, {}, ortho, {}, false, pool, fp);
   EXPECT_GT(fp.coveredCount(), 50u);
 }
 
@@ -249,8 +249,8 @@ TEST(HardCases, ConsecutiveDuplicatePointsAndZeroLengthSegments) {
   TilePool pool(1);
   TubeProjector p;
   Footprint fa, fb;
-  p.project(a, {}, c, {}, pool, fa);
-  p.project(b, {}, c, {}, pool, fb);
+  p.project(a, {}, c, {}, false, pool, fa);
+  p.project(b, {}, c, {}, false, pool, fb);
   EXPECT_EQ(fa.vessel, fb.vessel);
   for (std::size_t i = 0; i < fa.tIn.size(); ++i)
     if (fa.vessel[i] >= 0) {
@@ -260,7 +260,7 @@ TEST(HardCases, ConsecutiveDuplicatePointsAndZeroLengthSegments) {
   // A vessel that is one point repeated is a sphere.
   const VesselTree dot = treeOf({{1, -1, -1, {{{0, 0, 0}, 2.0}, {{0, 0, 0}, 2.0}, {{0, 0, 0}, 2.0}}}});
   Footprint fd;
-  p.project(dot, {}, Camera::fitted(dot.bounds(true), 0, 0, 1.0, 20, 40, 40), {}, pool, fd);
+  p.project(dot, {}, Camera::fitted(dot.bounds(true), 0, 0, 1.0, 20, 40, 40), {}, false, pool, fd);
   EXPECT_GT(fd.coveredCount(), 100u);
 }
 
@@ -283,7 +283,7 @@ void expectSameMip(const Scene& a, const Scene& b, double tolerance) {
   TilePool pool(2);
   FrameRenderer ra(pool), rb(pool);
   ViewSettings v;
-  v.margin = 1.5;  // 3 mm: still inside the 40 mm box
+  v.tubes.margin = 1.5;  // 3 mm: still inside the 40 mm box
   Frame fa, fb;
   ra.render(a, {}, c, v, fa);
   rb.render(b, {}, c, v, fb);
@@ -348,7 +348,7 @@ TEST(HardCases, Image1x1And4096x4096) {
   ASSERT_EQ(f.value.size(), 4096u * 4096u);
   // Against the reference on every 64th pixel in x and y.
   Footprint ref;
-  referenceFootprint(s.tree, {}, huge, {}, 64, pool, ref);
+  referenceFootprint(s.tree, {}, huge, {}, false, 64, pool, ref);
   const Footprint& fast = r.footprint();
   for (int y = 0; y < 4096; y += 64)
     for (int x = 0; x < 4096; x += 64) EXPECT_EQ(fast.vessel[fast.index(x, y)], ref.vessel[ref.index(x, y)]) << x << "," << y;

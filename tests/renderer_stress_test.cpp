@@ -25,7 +25,8 @@ using test::randomTree;
 struct StressCase {
   Scene scene;
   Camera camera;
-  FootprintOptions footprint;
+  TubeSettings footprint;
+  int tileSize = TilePool::kDefaultTileSize;
   std::string what;  // for failure messages
   int stride = 1;    // the brute-force comparison looks at every stride-th pixel of big images
 };
@@ -119,7 +120,7 @@ StressCase makeCase(std::mt19937_64& rng, int k) {
   cam.clipTo(scene);
   c.camera = cam;
   c.footprint.margin = std::array{1.0, 2.0, 2.5}[rng() % 3];
-  c.footprint.tileSize = 8 + static_cast<int>(rng() % 40);
+  c.tileSize = 8 + static_cast<int>(rng() % 40);
   c.stride = static_cast<std::int64_t>(w) * h > 300000 ? 7 : 1;
   std::ostringstream what;
   what << "case " << k << " (" << c.what << ", " << w << "x" << h << ", fov " << fov << (parallel ? ", parallel" : "")
@@ -170,16 +171,16 @@ TEST(RendererStress, RandomScenesAndCamerasAgreeWithBruteForce) {
     // The whole selective frame (projection with the default simplification, then the cast).
     Frame frame;
     ViewSettings view;
-    view.margin = c.footprint.margin;
-    view.tileSize = c.footprint.tileSize;
+    view.tubes.margin = c.footprint.margin;
+    pool.setTileSize(c.tileSize);
     renderer.forgetVolume();
     renderer.render(c.scene, {}, c.camera, view, frame);
     ASSERT_NO_FATAL_FAILURE(expectSaneFrame(c, frame));
 
     // The exact footprint against the definition.
     Footprint fast, ref;
-    projector.project(c.scene.tree, {}, c.camera, c.footprint, pool, fast);
-    referenceFootprint(c.scene.tree, {}, c.camera, c.footprint, c.stride, pool, ref);
+    projector.project(c.scene.tree, {}, c.camera, c.footprint, false, pool, fast);
+    referenceFootprint(c.scene.tree, {}, c.camera, c.footprint, false, c.stride, pool, ref);
     for (int y = 0; y < fast.height; y += c.stride)
       for (int x = 0; x < fast.width; x += c.stride) {
         const std::size_t i = fast.index(x, y);
@@ -222,9 +223,9 @@ TEST(RendererStress, EveryModeStaysSane) {
     const StressCase c = makeCase(rng, k);
     if (static_cast<std::int64_t>(c.camera.width) * c.camera.height > 300000) continue;  // the brute-force test covers big images
     ViewSettings view;
-    view.margin = c.footprint.margin;
+    view.tubes.margin = c.footprint.margin;
     view.path = u(rng) < 0.5 ? RenderPath::Selective : RenderPath::Block;
-    view.stepVoxels = logUniform(rng, 0.1, 3.0);
+    view.sampling.stepVoxels = logUniform(rng, 0.1, 3.0);
     ModeSettings& m = view.mode;
     m.compositing = static_cast<Compositing>(1 + rng() % 4);
     const double lo = c.scene.volume.valueMin(), hi = c.scene.volume.valueMax();

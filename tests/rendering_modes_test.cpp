@@ -32,9 +32,9 @@ Frame renderWith(const Scene& s, const Camera& cam, RenderPath path, ModeSetting
   FrameRenderer r(pool);
   ViewSettings v;
   v.path = path;
-  v.stepVoxels = step;
+  v.sampling.stepVoxels = step;
   v.mode = std::move(mode);
-  v.refinePeak = false;  // the plain MIP's samples alone: what the compositing accumulators see
+  v.sampling.refinePeak = false;  // the plain MIP's samples alone: what the compositing accumulators see
   Frame f;
   r.render(s, {}, cam, v, f);
   return f;
@@ -46,15 +46,13 @@ Frame allLayersMip(const Scene& s, const Camera& cam, double step = 0.5) {
   TilePool pool(2);
   TubeProjector projector;
   Footprint fp;
-  FootprintOptions fo;
-  fo.layers = true;
-  fo.simplifyTolerance = ViewSettings{}.simplifyTolerance;
-  projector.project(s.tree, {}, cam, fo, pool, fp);
-  CompositeCast cc;
-  cc.stepVoxels = step;
-  resolveModeConstants(s.volume, cc);
+  TubeSettings fo;
+  fo.simplifyTolerance = kDefaultSimplifyTolerance;
+  projector.project(s.tree, {}, cam, fo, true, pool, fp);
+  const ModeSettings mip;
+  const CompositeSetup setup{mip, deriveModeConstants(s.volume, mip), nullptr};
   Frame f;
-  castSelectiveComposite(s.volume, s.tree, fp, cam, cc, pool, f);
+  castSelectiveComposite(s.volume, s.tree, fp, cam, setup, step, pool, f);
   return f;
 }
 
@@ -404,7 +402,7 @@ TEST(Dvr, SelectiveThroughAllIntervalsEqualsBlockRestrictedToTheSolids) {
   m.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
   const Frame sel = renderWith(s, cam, RenderPath::Selective, m, stepVoxels);
 
-  const TubeSolids solids = buildTubeSolids(s.tree, {}, FootprintOptions{});
+  const TubeSolids solids = buildTubeSolids(s.tree, {}, TubeSettings{});
   const VolumeSampler sampler(s.volume);
   const double stepMm = stepVoxels * sampler.minSpacingMm();
   const Classifier cls(*m.transferFunction, s.volume, stepMm, sampler.minSpacingMm(), false);
@@ -531,7 +529,7 @@ TEST(Modes, SameImageForAnyThreadCountAndTile) {
       TilePool one(1), three(3);
       FrameRenderer ra(one), rb(three);
       ra.render(s, {}, cam, v, a);
-      v.tileSize = 7;
+      three.setTileSize(7);
       rb.render(s, {}, cam, v, b);
       ASSERT_EQ(a.rgba, b.rgba) << compositingName(c);
       for (std::size_t i = 0; i < a.value.size(); ++i) {

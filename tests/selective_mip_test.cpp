@@ -91,8 +91,8 @@ TEST(SelectiveMip, SameForAnyThreadCountAndTileSize) {
       TilePool pool(threads);
       FrameRenderer renderer(pool);
       ViewSettings v;
-      v.tileSize = tile;
-      v.margin = 2.5;
+      pool.setTileSize(tile);
+      v.tubes.margin = 2.5;
       Frame f;
       renderer.render(s, {}, camera, v, f);
       if (first.width == 0) {
@@ -171,12 +171,12 @@ TEST(PeakRefinement, RaisesTheMaximumTowardsTheFineStep) {
     FrameRenderer renderer(pool);
     ViewSettings view;
     view.path = path;
-    view.simplifyTolerance = 0;
+    view.tubes.simplifyTolerance = 0;
     Frame refined, plain, fine;
     renderer.render(s, {}, camera, view, refined);
-    view.refinePeak = false;
+    view.sampling.refinePeak = false;
     renderer.render(s, {}, camera, view, plain);
-    view.stepVoxels = 1.0 / 16.0;
+    view.sampling.stepVoxels = 1.0 / 16.0;
     renderer.render(s, {}, camera, view, fine);
     double errRefined = 0, errPlain = 0;
     int n = 0;
@@ -201,11 +201,10 @@ TEST(BlockMip, BricksNeverChangeTheAnswer) {
   for (double az : {0.0, 45.0, 170.0})
     for (bool vesselBox : {false, true}) {
       const Camera camera = Camera::fitted(s.tree.bounds(true), az, 25, 1.0, 20, 90, 70);
-      BlockMipOptions o;
-      o.vesselBox = vesselBox;
+      const VesselTree* boxTree = vesselBox ? &s.tree : nullptr;
       Frame with, without;
-      const CastStats a = castBlockMip(s.volume, &bricks, &s.tree, camera, o, pool, with);
-      const CastStats b = castBlockMip(s.volume, nullptr, &s.tree, camera, o, pool, without);
+      const CastStats a = castBlockMip(s.volume, &bricks, boxTree, camera, {}, pool, with);
+      const CastStats b = castBlockMip(s.volume, nullptr, boxTree, camera, {}, pool, without);
       EXPECT_TRUE(sameBytes(with.value, without.value)) << "azimuth " << az;
       EXPECT_TRUE(sameBytes(with.depthMm, without.depthMm)) << "azimuth " << az;
       EXPECT_LE(a.samples, b.samples);
@@ -222,8 +221,8 @@ TEST(BlockMip, BricksNeverChangeTheAnswerOnTheRealAorta) {
   const MinMaxBricks bricks(s.volume);
   const Camera camera = Camera::fitted(s.tree.bounds(true), 30, 60, 1.0, 20, 80, 80);
   Frame with, without;
-  const CastStats a = castBlockMip(s.volume, &bricks, &s.tree, camera, {}, pool, with);
-  const CastStats b = castBlockMip(s.volume, nullptr, &s.tree, camera, {}, pool, without);
+  const CastStats a = castBlockMip(s.volume, &bricks, nullptr, camera, {}, pool, with);
+  const CastStats b = castBlockMip(s.volume, nullptr, nullptr, camera, {}, pool, without);
   EXPECT_TRUE(sameBytes(with.value, without.value));
   EXPECT_TRUE(sameBytes(with.depthMm, without.depthMm));
   EXPECT_LT(a.samples, b.samples) << "bricks should skip something in a CT with bone";
@@ -235,8 +234,8 @@ TEST(SelectiveMip, MarginCoveringTheVolumeGivesTheBlockMip) {
   TilePool pool(2);
   FrameRenderer renderer(pool);
   ViewSettings v;
-  v.extraMarginMm = 200.0;  // every vessel swells past the volume's box
-  v.stepVoxels = 0.25;
+  v.tubes.extraMarginMm = 200.0;  // every vessel swells past the volume's box
+  v.sampling.stepVoxels = 0.25;
   Frame sel, block;
   renderer.render(s, {}, camera, v, sel);
   v.path = RenderPath::Block;

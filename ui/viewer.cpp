@@ -487,10 +487,10 @@ void Viewer::handleKeys() {
         break;
       case GLFW_KEY_RIGHT_BRACKET:
       case GLFW_KEY_LEFT_BRACKET: {
-        st_.settings.margin = std::clamp(st_.settings.margin + (k.key == GLFW_KEY_RIGHT_BRACKET ? 0.25 : -0.25), 1.0, 3.0);
+        st_.settings.tubes.margin = std::clamp(st_.settings.tubes.margin + (k.key == GLFW_KEY_RIGHT_BRACKET ? 0.25 : -0.25), 1.0, 3.0);
         dirty_ = true;
         char line[64];
-        std::snprintf(line, sizeof line, "margin %.2f", st_.settings.margin);
+        std::snprintf(line, sizeof line, "margin %.2f", st_.settings.tubes.margin);
         log(line);
         break;
       }
@@ -678,30 +678,30 @@ void Viewer::panel() {
       st_.camera.viewAngleDeg = fov;
       cameraChanged();
     }
-    float margin = static_cast<float>(st_.settings.margin);
+    float margin = static_cast<float>(st_.settings.tubes.margin);
     if (ImGui::SliderFloat("fuzzy margin", &margin, 1.0f, 3.0f, "%.2f x r")) {
-      st_.settings.margin = margin;
+      st_.settings.tubes.margin = margin;
       dirty_ = true;
       lastInput_ = Clock::now();
     }
     if (ImGui::IsItemDeactivatedAfterEdit()) {
       char line[64];
-      std::snprintf(line, sizeof line, "margin %.2f", st_.settings.margin);
+      std::snprintf(line, sizeof line, "margin %.2f", st_.settings.tubes.margin);
       log(line);
     }
-    float extra = static_cast<float>(st_.settings.extraMarginMm);
+    float extra = static_cast<float>(st_.settings.tubes.extraMarginMm);
     if (ImGui::SliderFloat("extra margin", &extra, 0.0f, 5.0f, "%.1f mm")) {
-      st_.settings.extraMarginMm = extra;
+      st_.settings.tubes.extraMarginMm = extra;
       dirty_ = true;
     }
-    float step = static_cast<float>(st_.settings.stepVoxels);
+    float step = static_cast<float>(st_.settings.sampling.stepVoxels);
     if (ImGui::SliderFloat("step", &step, 0.125f, 2.0f, "%.3f voxel")) {
-      st_.settings.stepVoxels = step;
+      st_.settings.sampling.stepVoxels = step;
       dirty_ = true;
     }
-    bool vesselsBox = st_.settings.blockVesselBox;
+    bool vesselsBox = st_.settings.blockBox == BlockBox::Vessels;
     if (ImGui::Checkbox("block: vessels' box only", &vesselsBox)) {
-      st_.settings.blockVesselBox = vesselsBox;
+      st_.settings.blockBox = vesselsBox ? BlockBox::Vessels : BlockBox::Volume;
       dirty_ = true;
     }
     float scale = static_cast<float>(st_.resolutionScale);

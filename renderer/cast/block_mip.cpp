@@ -74,18 +74,18 @@ void mipWithBricks(const VolumeSampler& s, const MinMaxBricks& bricks, const Ind
 
 }  // namespace
 
-CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const VesselTree* tree, const Camera& camera,
-                       const BlockMipOptions& o, TilePool& pool, Frame& frame) {
+CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const VesselTree* boxTree, const Camera& camera,
+                       const SampleSettings& o, TilePool& pool, Frame& frame, int stride) {
   CastPass pass(volume, camera, o.stepVoxels, pool, frame);
   const RayGenerator& rays = pass.rays;
   const VolumeSampler& sampler = pass.sampler;
   const double stepMm = pass.stepMm;
   glm::dvec3 lo = sampler.boxLo(), hi = sampler.boxHi();
-  if (o.vesselBox && tree && !tree->empty()) clipToTreeBox(volume, *tree, lo, hi);
+  if (boxTree && !boxTree->empty()) clipToTreeBox(volume, *boxTree, lo, hi);
   const bool skip = bricks && !bricks->empty();
-  pass.forEachPixel(pool, o.tileSize, frame, [&](int x, int y, std::size_t i, CastStats& st) {
+  pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
     frame.vesselId[i] = frame.pointId[i] = -1;
-    if (o.stride > 1 && (x % o.stride || y % o.stride)) return;
+    if (stride > 1 && (x % stride || y % stride)) return;
     const Ray world = rays.ray(x, y);
     const IndexRay r = sampler.toIndex(world);
     double t0 = rays.nearT(world), t1 = kInf;

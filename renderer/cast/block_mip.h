@@ -11,20 +11,15 @@
 #include "renderer/cast/min_max_bricks.h"
 #include "model/vessel_tree.h"
 #include "model/volume.h"
+#include "renderer/sampling/volume_sampler.h"
 #include "renderer/tile_pool.h"
 
 namespace tc {
 
-struct BlockMipOptions {
-  double stepVoxels = 0.5;   // in units of the smallest voxel spacing
-  bool vesselBox = false;    // clip to the tree's bounding box (with radii) instead of the volume
-  int tileSize = 32;
-  int stride = 1;            // cast only pixels whose x and y are multiples of this (references)
-  bool refinePeak = true;    // sharpen each ray's maximum between samples (refinePeak)
-};
-
-// `bricks` may be null or empty (no skipping).
-CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const VesselTree* tree, const Camera& camera,
-                       const BlockMipOptions& options, TilePool& pool, Frame& frame);
+// `bricks` may be null or empty (no skipping). `boxTree`: clip to this tree's box (with radii);
+// null: the volume's box. `stride` > 1 casts only pixels whose x and y are multiples of it
+// (references).
+CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const VesselTree* boxTree, const Camera& camera,
+                       const SampleSettings& sampling, TilePool& pool, Frame& frame, int stride = 1);
 
 }  // namespace tc

@@ -23,8 +23,8 @@ struct CastPass {
   // Runs body(x, y, i, stats) for every pixel over the tiles of `pool`, after clearing the
   // pixel's value and depth to NaN; `stats` is the running thread's counters.
   template <class Body>
-  void forEachPixel(TilePool& pool, int tileSize, Frame& frame, Body&& body) {
-    pool.forEachTile(frame.width, frame.height, tileSize, [&](const Tile& tile, int thread) {
+  void forEachPixel(TilePool& pool, Frame& frame, Body&& body) {
+    pool.forEachTile(frame.width, frame.height, [&](const Tile& tile, int thread) {
       CastStats& st = perThread[static_cast<std::size_t>(thread)];
       for (int y = tile.y0; y < tile.y1; ++y)
         for (int x = tile.x0; x < tile.x1; ++x) {

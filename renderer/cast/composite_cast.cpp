@@ -93,7 +93,7 @@ void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, dou
 }
 
 struct CastSetup {
-  const CompositeCast& cast;
+  const CompositeSetup& cast;
   ColourContext colour;
 };
 
@@ -106,7 +106,7 @@ void withAccumulator(const CastSetup& setup, Body&& body) {
     case Compositing::Cvp:
       body([&] {
         CvpAccumulator a;
-        a.threshold = setup.cast.cvpThresholdStored;
+        a.threshold = setup.cast.constants.cvpThresholdStored;
         return a;
       });
       return;
@@ -132,7 +132,7 @@ void withAccumulator(const CastSetup& setup, Body&& body) {
   }
 }
 
-ColourContext colourContext(const Volume& volume, const CompositeCast& c, double stepMm) {
+ColourContext colourContext(const Volume& volume, const CompositeSetup& c, double stepMm) {
   ColourContext cc;
   cc.classifier = c.classifier;
   cc.valueScale = std::abs(volume.valueScale);
@@ -144,37 +144,25 @@ ColourContext colourContext(const Volume& volume, const CompositeCast& c, double
   return cc;
 }
 
-void checkClassifier(const CompositeCast& c) {
+void checkClassifier(const CompositeSetup& c) {
   if (compositesColour(c.mode.compositing) && (!c.classifier || c.classifier->empty()))
     throw std::invalid_argument(std::string(compositingName(c.mode.compositing)) + " needs a transfer function");
 }
 
 }  // namespace
 
-void resolveModeConstants(const Volume& volume, CompositeCast& c, double volumeMedian) {
-  const ModeSettings& m = c.mode;
-  const double cvp = std::isnan(m.cvpThreshold) ? volume.valueMin() + m.cvpFraction * (volume.valueMax() - volume.valueMin()) : m.cvpThreshold;
-  c.cvpThresholdStored = static_cast<float>(volume.toStored(cvp));
-  if (m.loopback.enabled && !m.loopback.mask) {
-    double thr = m.loopback.thresholdValue;
-    if (std::isnan(thr)) thr = std::isnan(volumeMedian) ? volumePercentile(volume, 0.5) : volumeMedian;
-    c.loopbackThresholdStored = static_cast<float>(volume.toStored(thr));
-  }
-  c.loopbackDistanceMm = std::isnan(m.loopback.distanceMm) ? glm::length(volume.spacingMm) : m.loopback.distanceMm;
-}
-
 CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, const Footprint& fp, const Camera& camera,
-                                 const CompositeCast& c, TilePool& pool, Frame& frame) {
+                                 const CompositeSetup& c, double stepVoxels, TilePool& pool, Frame& frame) {
   checkClassifier(c);
   if (!fp.hasLayers()) throw std::invalid_argument("castSelectiveComposite: the footprint has no layers");
-  CastPass pass(volume, camera, c.stepVoxels, pool, frame);
+  CastPass pass(volume, camera, stepVoxels, pool, frame);
   frame.setColour(compositesColour(c.mode.compositing));
   CastSetup setup{c, colourContext(volume, c, pass.stepMm)};
   const auto vessels = tree.vessels();
   const bool loop = c.mode.loopback.enabled;
-  const double minThick = c.mode.loopback.minThicknessMm, back = c.loopbackDistanceMm;
+  const double minThick = c.mode.loopback.minThicknessMm, back = c.constants.loopbackDistanceMm;
   withAccumulator(setup, [&](auto make) {
-    pass.forEachPixel(pool, c.tileSize, frame, [&](int x, int y, std::size_t i, CastStats& st) {
+    pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
       const std::int32_t v = fp.vessel[i];
       frame.vesselId[i] = v >= 0 ? vessels[static_cast<std::size_t>(v)].id : -1;
       frame.pointId[i] = fp.point[i];
@@ -208,16 +196,16 @@ CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, c
   return pass.finish();
 }
 
-CastStats castBlockComposite(const Volume& volume, const VesselTree* tree, const Camera& camera, const CompositeCast& c,
-                             TilePool& pool, Frame& frame) {
+CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, const Camera& camera, const CompositeSetup& c,
+                             double stepVoxels, TilePool& pool, Frame& frame, int stride) {
   checkClassifier(c);
-  CastPass pass(volume, camera, c.stepVoxels, pool, frame);
+  CastPass pass(volume, camera, stepVoxels, pool, frame);
   frame.setColour(compositesColour(c.mode.compositing));
   CastSetup setup{c, colourContext(volume, c, pass.stepMm)};
   glm::dvec3 lo = pass.sampler.boxLo(), hi = pass.sampler.boxHi();
-  if (c.vesselBox && tree && !tree->empty()) clipToTreeBox(volume, *tree, lo, hi);
+  if (boxTree && !boxTree->empty()) clipToTreeBox(volume, *boxTree, lo, hi);
   BlockMask mask;
-  mask.thresholdStored = c.loopbackThresholdStored;
+  mask.thresholdStored = c.constants.loopbackThresholdStored;
   if (const Volume* m = c.mode.loopback.mask.get()) {
     mask.mask = m;
     const glm::dmat3 toMask = glm::inverse(m->worldFromIndexLinear());
@@ -225,12 +213,12 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* tree, const
     mask.offset = toMask * (volume.originMm - m->originMm);
   }
   const bool loop = c.mode.loopback.enabled;
-  const int back = static_cast<int>(std::ceil(c.loopbackDistanceMm / pass.stepMm));
+  const int back = static_cast<int>(std::ceil(c.constants.loopbackDistanceMm / pass.stepMm));
   withAccumulator(setup, [&](auto make) {
-    pass.forEachPixel(pool, c.tileSize, frame, [&](int x, int y, std::size_t i, CastStats& st) {
+    pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
       frame.vesselId[i] = frame.pointId[i] = -1;
       if (frame.hasColour()) std::fill_n(&frame.rgba[4 * i], 4, 0.0f);
-      if (c.stride > 1 && (x % c.stride || y % c.stride)) return;
+      if (stride > 1 && (x % stride || y % stride)) return;
       const Ray world = pass.rays.ray(x, y);
       const IndexRay r = pass.sampler.toIndex(world);
       double t0 = pass.rays.nearT(world), t1 = kInf;

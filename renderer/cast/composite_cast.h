@@ -21,29 +21,19 @@
 
 namespace tc {
 
-struct CompositeCast {
-  ModeSettings mode;
-  const Classifier* classifier = nullptr;  // needed by the colour modes
-  double stepVoxels = 0.5;
-  int tileSize = 32;
-  // Resolved by resolveModeConstants (stored units, mm):
-  float cvpThresholdStored = 0;
-  float loopbackThresholdStored = 0;
-  double loopbackDistanceMm = 1;
-  // Block path only.
-  bool vesselBox = false;
-  int stride = 1;
+// What a composite cast needs besides the step: the mode, the constants derived from it for this
+// volume, and the classifier (the colour modes).
+struct CompositeSetup {
+  const ModeSettings& mode;
+  ModeConstants constants;
+  const Classifier* classifier = nullptr;
 };
 
-// Fills the derived constants of `cast` from its mode and the volume (the CVP threshold, the
-// loopback threshold (the volume's median unless given) and distance (a voxel diagonal)).
-// `volumeMedian` (value units) saves a pass over the voxels when the caller has it; NaN: computed
-// here when loopback needs it.
-void resolveModeConstants(const Volume& volume, CompositeCast& cast, double volumeMedian = std::nan(""));
-
 CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, const Footprint& footprint, const Camera& camera,
-                                 const CompositeCast& cast, TilePool& pool, Frame& frame);
-CastStats castBlockComposite(const Volume& volume, const VesselTree* tree, const Camera& camera, const CompositeCast& cast,
-                             TilePool& pool, Frame& frame);
+                                 const CompositeSetup& setup, double stepVoxels, TilePool& pool, Frame& frame);
+// `boxTree`: clip to this tree's box (with radii); null: the volume's box. `stride` > 1 casts only
+// pixels whose x and y are multiples of it (references).
+CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, const Camera& camera, const CompositeSetup& setup,
+                             double stepVoxels, TilePool& pool, Frame& frame, int stride = 1);
 
 }  // namespace tc

@@ -10,13 +10,13 @@
 namespace tc {
 
 CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const Footprint& fp, const Camera& camera,
-                           const CastOptions& o, TilePool& pool, Frame& frame) {
+                           const SampleSettings& o, TilePool& pool, Frame& frame) {
   CastPass pass(volume, camera, o.stepVoxels, pool, frame);
   const RayGenerator& rays = pass.rays;
   const VolumeSampler& sampler = pass.sampler;
   const double stepMm = pass.stepMm;
   const auto vessels = tree.vessels();
-  pass.forEachPixel(pool, o.tileSize, frame, [&](int x, int y, std::size_t i, CastStats& st) {
+  pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
     const std::int32_t v = fp.vessel[i];
     frame.vesselId[i] = v >= 0 ? vessels[static_cast<std::size_t>(v)].id : -1;
     frame.pointId[i] = fp.point[i];

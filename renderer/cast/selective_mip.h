@@ -8,17 +8,12 @@
 #include "renderer/frame.h"
 #include "model/vessel_tree.h"
 #include "model/volume.h"
+#include "renderer/sampling/volume_sampler.h"
 #include "renderer/tile_pool.h"
 
 namespace tc {
 
-struct CastOptions {
-  double stepVoxels = 0.5;  // in units of the smallest voxel spacing
-  int tileSize = 32;
-  bool refinePeak = true;   // sharpen each ray's maximum between samples (refinePeak); the reference does not
-};
-
 CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const Footprint& footprint, const Camera& camera,
-                           const CastOptions& options, TilePool& pool, Frame& frame);
+                           const SampleSettings& sampling, TilePool& pool, Frame& frame);
 
 }  // namespace tc

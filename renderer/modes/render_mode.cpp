@@ -1,5 +1,7 @@
 #include "renderer/modes/render_mode.h"
 
+#include <glm/glm.hpp>
+
 namespace tc {
 
 namespace {
@@ -22,6 +24,19 @@ bool parseCompositing(const std::string& name, Compositing& out) {
       return true;
     }
   return false;
+}
+
+ModeConstants deriveModeConstants(const Volume& volume, const ModeSettings& m, double volumeMedian) {
+  ModeConstants c;
+  const double cvp = std::isnan(m.cvpThreshold) ? volume.valueMin() + m.cvpFraction * (volume.valueMax() - volume.valueMin()) : m.cvpThreshold;
+  c.cvpThresholdStored = static_cast<float>(volume.toStored(cvp));
+  if (m.loopback.enabled && !m.loopback.mask) {
+    double thr = m.loopback.thresholdValue;
+    if (std::isnan(thr)) thr = std::isnan(volumeMedian) ? volumePercentile(volume, 0.5) : volumeMedian;
+    c.loopbackThresholdStored = static_cast<float>(volume.toStored(thr));
+  }
+  c.loopbackDistanceMm = std::isnan(m.loopback.distanceMm) ? glm::length(volume.spacingMm) : m.loopback.distanceMm;
+  return c;
 }
 
 }  // namespace tc

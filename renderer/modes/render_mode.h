@@ -58,4 +58,17 @@ struct ModeSettings {
   LoopbackSettings loopback;
 };
 
+// What a mode's settings come to for one volume (stored units, mm): derived once per frame, in
+// one place, by deriveModeConstants.
+struct ModeConstants {
+  float cvpThresholdStored = 0;
+  float loopbackThresholdStored = 0;  // block path without a mask volume
+  double loopbackDistanceMm = 1;
+};
+
+// The CVP threshold, the loopback threshold (the volume's median unless given) and distance (a
+// voxel diagonal unless given). `volumeMedian` (value units) saves a pass over the voxels when
+// the caller has it; NaN: computed here when loopback needs it.
+ModeConstants deriveModeConstants(const Volume& volume, const ModeSettings& mode, double volumeMedian = std::nan(""));
+
 }  // namespace tc

@@ -38,10 +38,10 @@ std::uint64_t Footprint::coveredCount() const {
   return static_cast<std::uint64_t>(std::count_if(vessel.begin(), vessel.end(), [](std::int32_t v) { return v >= 0; }));
 }
 
-TubeSolids buildTubeSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const FootprintOptions& o) {
+TubeSolids buildTubeSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const TubeSettings& o) {
   TubeSolids s;
   std::vector<double> radii;
-  const auto radius = [&](const TubePoint& p) { return std::max(0.0, o.margin * p.radiusMm + o.extraMm); };
+  const auto radius = [&](const TubePoint& p) { return std::max(0.0, o.margin * p.radiusMm + o.extraMarginMm); };
   for (int v = 0; v < static_cast<int>(tree.vesselCount()); ++v) {
     if (!visible.empty() && !visible[static_cast<std::size_t>(v)]) continue;
     const auto pts = tree.pointsOf(v);
@@ -128,26 +128,53 @@ int resolveLayers(std::span<VesselHit> hits, float* in, float* out, std::uint64_
 }
 
 ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
-                                    const FootprintOptions& o, TilePool& pool, Footprint& out) {
+                                    const TubeSettings& tubes, bool layers, TilePool& pool, Footprint& out) {
   const auto start = std::chrono::steady_clock::now();
   ProjectStats stats;
   const int W = camera.width, H = camera.height;
   if (out.width != W || out.height != H) out.resize(W, H);
-  if (out.hasLayers() != o.layers) out.setLayers(o.layers);
+  if (out.hasLayers() != layers) out.setLayers(layers);
   const RayGenerator rays(camera);
-  // The solids change only with the tree, the visibility or the margins, not with the camera.
-  const bool sameSolids = solidsRevision_ == tree.revision() && solidsMargin_ == o.margin &&
-                          solidsExtra_ == o.extraMm && solidsSimplify_ == o.simplifyTolerance && std::equal(visible.begin(), visible.end(), solidsVisible_.begin(), solidsVisible_.end());
-  if (!sameSolids) {
-    solids_ = buildTubeSolids(tree, visible, o);
-    solidsRevision_ = tree.revision();
-    solidsMargin_ = o.margin;
-    solidsExtra_ = o.extraMm;
-    solidsSimplify_ = o.simplifyTolerance;
-    solidsVisible_.assign(visible.begin(), visible.end());
-  }
+  updateSolids(tree, visible, tubes);
+  projectPrimitives(rays, pool);
+  const int ts = pool.tileSize();
+  const int tilesX = (W + ts - 1) / ts, tilesY = (H + ts - 1) / ts;
+  stats.primitives = binPrimitives(tilesX, tilesY, ts);
 
-  // Per-frame screen primitives, in parallel chunks; culled ones are left out of the bins.
+  scratch_.resize(static_cast<std::size_t>(pool.threads()));
+  for (Scratch& s : scratch_) s.tests = s.hitCount = s.dropped = 0;
+  pool.forEachTile(W, H, [&](const Tile& tile, int thread) {
+    const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
+    if (binStart_[bin] == binStart_[bin + 1]) {  // nothing projects here
+      clearTile(tile, layers, out);
+      return;
+    }
+    resolveTile({tile, tile.x1 - tile.x0}, binStart_[bin], binStart_[bin + 1], rays, layers, scratch_[static_cast<std::size_t>(thread)], out);
+  });
+  for (const Scratch& s : scratch_) {
+    stats.pixelTests += s.tests;
+    stats.pixelHits += s.hitCount;
+    stats.layersDropped += s.dropped;
+  }
+  stats.covered = out.coveredCount();
+  stats.projectMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return stats;
+}
+
+// The solids change only with the tree, the visibility or the margins, not with the camera.
+void TubeProjector::updateSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const TubeSettings& tubes) {
+  const bool same = solidsRevision_ == tree.revision() && solidsTubes_.margin == tubes.margin &&
+                    solidsTubes_.extraMarginMm == tubes.extraMarginMm && solidsTubes_.simplifyTolerance == tubes.simplifyTolerance &&
+                    std::equal(visible.begin(), visible.end(), solidsVisible_.begin(), solidsVisible_.end());
+  if (same) return;
+  solids_ = buildTubeSolids(tree, visible, tubes);
+  solidsRevision_ = tree.revision();
+  solidsTubes_ = tubes;
+  solidsVisible_.assign(visible.begin(), visible.end());
+}
+
+// This frame's screen primitives, in parallel chunks.
+void TubeProjector::projectPrimitives(const RayGenerator& rays, TilePool& pool) {
   const std::size_t n = solids_.cones.size();
   prims_.resize(n);
   constexpr std::size_t kChunk = 1024;
@@ -160,193 +187,197 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
       p.point1 = solids_.point1[i];
     }
   });
+}
 
-  // Bin primitives to tiles (CSR: count, prefix sum, fill), in primitive order.
-  const int ts = std::max(1, o.tileSize);
-  const int tilesX = (W + ts - 1) / ts, tilesY = (H + ts - 1) / ts;
+// Bins the primitives to tiles (CSR: count, prefix sum, fill), in primitive order; culled ones
+// are left out. Returns how many were binned.
+std::uint64_t TubeProjector::binPrimitives(int tilesX, int tilesY, int ts) {
+  std::uint64_t binned = 0;
   binStart_.assign(static_cast<std::size_t>(tilesX) * tilesY + 1, 0);
   for (const ScreenPrimitive& p : prims_) {
     if (p.culled()) continue;
-    ++stats.primitives;
+    ++binned;
     for (int ty = p.y0 / ts; ty <= p.y1 / ts; ++ty)
       for (int tx = p.x0 / ts; tx <= p.x1 / ts; ++tx) ++binStart_[static_cast<std::size_t>(ty) * tilesX + tx + 1];
   }
   for (std::size_t i = 1; i < binStart_.size(); ++i) binStart_[i] += binStart_[i - 1];
   binItems_.resize(binStart_.back());
-  {
-    std::vector<std::uint32_t>& fill = binFill_;
-    fill.assign(binStart_.begin(), binStart_.end() - 1);
-    for (std::uint32_t i = 0; i < prims_.size(); ++i) {
-      const ScreenPrimitive& p = prims_[i];
-      if (p.culled()) continue;
-      for (int ty = p.y0 / ts; ty <= p.y1 / ts; ++ty)
-        for (int tx = p.x0 / ts; tx <= p.x1 / ts; ++tx) binItems_[fill[static_cast<std::size_t>(ty) * tilesX + tx]++] = i;
-    }
+  binFill_.assign(binStart_.begin(), binStart_.end() - 1);
+  for (std::uint32_t i = 0; i < prims_.size(); ++i) {
+    const ScreenPrimitive& p = prims_[i];
+    if (p.culled()) continue;
+    for (int ty = p.y0 / ts; ty <= p.y1 / ts; ++ty)
+      for (int tx = p.x0 / ts; tx <= p.x1 / ts; ++tx) binItems_[binFill_[static_cast<std::size_t>(ty) * tilesX + tx]++] = i;
   }
+  return binned;
+}
 
-  // Names a piece's point from the primitive whose entry starts it (once).
-  const auto nameEntryPoint = [this](Scratch& s, std::size_t piece, std::size_t pixel) {
-    std::uint32_t& prim = s.entryPrim[piece];
-    if (prim == kNoPrimitive) return;
-    PixelHit& m = s.hits[piece].hit;
-    m.point = entryPoint(prims_[prim], s.rays[pixel], m.tIn);
-    prim = kNoPrimitive;
-  };
-  scratch_.resize(static_cast<std::size_t>(pool.threads()));
-  for (Scratch& s : scratch_) s.tests = s.hitCount = s.dropped = 0;
-  pool.forEachTile(W, H, ts, [&](const Tile& tile, int thread) {
-    Scratch& s = scratch_[static_cast<std::size_t>(thread)];
-    const int tw = tile.x1 - tile.x0, th = tile.y1 - tile.y0;
-    const std::size_t tilePixels = static_cast<std::size_t>(tw) * th;
-    const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
-    if (binStart_[bin] == binStart_[bin + 1]) {  // nothing projects here: clear and go
-      for (int y = tile.y0; y < tile.y1; ++y) {
-        const std::size_t i = out.index(tile.x0, y);
-        std::fill_n(out.vessel.begin() + static_cast<std::ptrdiff_t>(i), tw, -1);
-        std::fill_n(out.point.begin() + static_cast<std::ptrdiff_t>(i), tw, -1);
-        std::fill_n(out.tIn.begin() + static_cast<std::ptrdiff_t>(i), tw, std::numeric_limits<float>::quiet_NaN());
-        std::fill_n(out.tOut.begin() + static_cast<std::ptrdiff_t>(i), tw, std::numeric_limits<float>::quiet_NaN());
-        if (o.layers) std::fill_n(out.layerCount.begin() + static_cast<std::ptrdiff_t>(i), tw, std::uint8_t{0});
+void TubeProjector::clearTile(const Tile& tile, bool layers, Footprint& out) {
+  const int tw = tile.x1 - tile.x0;
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    const auto i = static_cast<std::ptrdiff_t>(out.index(tile.x0, y));
+    std::fill_n(out.vessel.begin() + i, tw, -1);
+    std::fill_n(out.point.begin() + i, tw, -1);
+    std::fill_n(out.tIn.begin() + i, tw, std::numeric_limits<float>::quiet_NaN());
+    std::fill_n(out.tOut.begin() + i, tw, std::numeric_limits<float>::quiet_NaN());
+    if (layers) std::fill_n(out.layerCount.begin() + i, tw, std::uint8_t{0});
+  }
+}
+
+// The tile's rays, once; their directions also as three arrays, padded by three lanes, for the
+// four-ray test.
+void TubeProjector::setUpRays(const TileView& t, const RayGenerator& rays, Scratch& s) {
+  const std::size_t tilePixels = static_cast<std::size_t>(t.width) * (t.tile.y1 - t.tile.y0);
+  s.rays.resize(tilePixels);
+  s.tNear.resize(tilePixels);
+  for (std::vector<double>* d : {&s.dx, &s.dy, &s.dz}) d->assign(tilePixels + 3, 0.0);
+  for (std::size_t k = tilePixels; k < tilePixels + 3; ++k) s.dz[k] = 1.0;
+  for (int y = t.tile.y0; y < t.tile.y1; ++y)
+    for (int x = t.tile.x0; x < t.tile.x1; ++x) {
+      const std::size_t k = t.pixel(x, y);
+      s.rays[k] = rays.ray(x, y);
+      s.tNear[k] = rays.nearT(s.rays[k]);
+      s.dx[k] = s.rays[k].direction.x;
+      s.dy[k] = s.rays[k].direction.y;
+      s.dz[k] = s.rays[k].direction.z;
+    }
+  s.hits.clear();
+  s.pixelOf.clear();
+  s.entryPrim.clear();
+  s.last.assign(tilePixels, -1);
+}
+
+void TubeProjector::resolveTile(const TileView& t, std::uint32_t binBegin, std::uint32_t binEnd, const RayGenerator& rays,
+                                bool layers, Scratch& s, Footprint& out) {
+  setUpRays(t, rays, s);
+  std::uint64_t tests = 0, met = 0;  // counted locally: the scratch of another thread may share a cache line
+  const bool wide = haveWideConeTest();
+  for (std::uint32_t b = binBegin; b < binEnd; ++b) testPrimitive(t, binItems_[b], wide, s, tests, met);
+  for (std::size_t li = 0; li < s.hits.size(); ++li) nameEntryPoint(s, li, s.pixelOf[li]);
+  s.tests += tests;
+  s.hitCount += met;
+  writeTile(t, layers, s, out);
+}
+
+// Tests one primitive on every pixel of its bound within the tile, a row at a time.
+void TubeProjector::testPrimitive(const TileView& t, std::uint32_t primIndex, bool wide, Scratch& s, std::uint64_t& tests,
+                                  std::uint64_t& met) {
+  const ScreenPrimitive& p = prims_[primIndex];
+  const Tile& tile = t.tile;
+  const int x0 = std::max(p.x0, tile.x0), x1 = std::min(p.x1, tile.x1 - 1);
+  const int y0 = std::max(p.y0, tile.y0), y1 = std::min(p.y1, tile.y1 - 1);
+  tests += static_cast<std::uint64_t>(x1 - x0 + 1) * static_cast<std::uint64_t>(y1 - y0 + 1);
+  // The four-ray test costs about three scalar ones: worth it from three pixels a row.
+  if (wide && p.perspective && !p.cone->sphereOnly && x1 - x0 >= 2) {
+    // Four pixels of a row at a time; the same answers as testPixelInterval, lane by lane.
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; x += 4) {
+        const std::size_t k0 = t.pixel(x, y);
+        double t0[4], t1[4];
+        const unsigned metMask = intersect4(*p.cone, p.fromEye, &s.dx[k0], &s.dy[k0], &s.dz[k0], t0, t1);
+        const int lanes = std::min(4, x1 - x + 1);
+        for (int j = 0; j < lanes; ++j) {
+          const std::size_t k = k0 + static_cast<std::size_t>(j);
+          PixelHit h;
+          if ((metMask >> j & 1u) && t1[j] > s.tNear[k]) {
+            h.tIn = std::max(t0[j], s.tNear[k]);
+            h.tOut = t1[j];
+            h.point = -1;
+            ++met;
+            addHit(p, primIndex, k, h, true, s);
+          } else if (p.mayBeThin && thinRuleHit(p, s.rays[k], s.tNear[k], x + j, y, h)) {
+            ++met;
+            addHit(p, primIndex, k, h, false, s);
+          }
+        }
       }
+    return;
+  }
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t k = t.pixel(x, y);
+      PixelHit h;
+      bool solid;
+      if (!testPixelInterval(p, s.rays[k], s.tNear[k], x, y, p.mayBeThin, h, solid)) continue;
+      ++met;
+      addHit(p, primIndex, k, h, solid, s);
+    }
+}
+
+// Consecutive cones of a vessel overlap along most rays: a hit merges into the pixel's last piece
+// when it is the same vessel and overlaps (the union, and so the resolved interval, is
+// unchanged), which keeps about one piece per vessel and pixel. A piece names its point only at
+// the end (one division per piece, not per hit), except on a tie of entries, where the smaller
+// point wins.
+void TubeProjector::addHit(const ScreenPrimitive& p, std::uint32_t primIndex, std::size_t k, PixelHit h, bool solid, Scratch& s) {
+  const std::uint32_t entry = solid ? primIndex : kNoPrimitive;  // whose entry names the point, if still unnamed
+  const std::int32_t last = s.last[k];
+  if (last >= 0) {
+    const auto li = static_cast<std::size_t>(last);
+    PixelHit& m = s.hits[li].hit;
+    if (s.hits[li].vessel == p.vessel && h.tIn <= m.tOut && h.tOut >= m.tIn) {
+      if (h.tIn == m.tIn) [[unlikely]] {
+        nameEntryPoint(s, li, k);
+        if (solid) h.point = entryPoint(p, s.rays[k], h.tIn);
+        if (h.point < m.point) m.point = h.point;
+      }
+      // Which of the two entries is nearer is a coin toss along a tube: selects, not a branch
+      // the CPU would mispredict half the time.
+      const bool earlier = h.tIn < m.tIn;
+      m.tIn = earlier ? h.tIn : m.tIn;
+      m.point = earlier ? h.point : m.point;
+      s.entryPrim[li] = earlier ? entry : s.entryPrim[li];
+      m.tOut = std::max(m.tOut, h.tOut);
       return;
     }
-    // Rays of the tile, once.
-    s.rays.resize(tilePixels);
-    s.tNear.resize(tilePixels);
-    // Their directions also as three arrays, padded by three lanes, for the four-ray test.
-    for (std::vector<double>* d : {&s.dx, &s.dy, &s.dz}) d->assign(tilePixels + 3, 0.0);
-    for (std::size_t k = tilePixels; k < tilePixels + 3; ++k) s.dz[k] = 1.0;
-    for (int y = tile.y0; y < tile.y1; ++y)
-      for (int x = tile.x0; x < tile.x1; ++x) {
-        const std::size_t k = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
-        s.rays[k] = rays.ray(x, y);
-        s.tNear[k] = rays.nearT(s.rays[k]);
-        s.dx[k] = s.rays[k].direction.x;
-        s.dy[k] = s.rays[k].direction.y;
-        s.dz[k] = s.rays[k].direction.z;
-      }
-    s.hits.clear();
-    s.pixelOf.clear();
-    s.entryPrim.clear();
-    s.last.assign(tilePixels, -1);
-    std::uint64_t tests = 0, met = 0;  // counted locally: the scratch of another thread may share a cache line
-    // Consecutive cones of a vessel overlap along most rays: a hit merges into the pixel's last
-    // piece when it is the same vessel and overlaps (the union, and so the resolved interval, is
-    // unchanged), which keeps about one piece per vessel and pixel. A piece names its point only
-    // at the end (one division per piece, not per hit), except on a tie of entries, where the
-    // smaller point wins.
-    const auto addHit = [&](const ScreenPrimitive& p, std::uint32_t primIndex, std::size_t k, PixelHit h, bool solid) {
-      const std::uint32_t entry = solid ? primIndex : kNoPrimitive;  // whose entry names the point, if still unnamed
-      const std::int32_t last = s.last[k];
-      if (last >= 0) {
-        const auto li = static_cast<std::size_t>(last);
-        PixelHit& m = s.hits[li].hit;
-        if (s.hits[li].vessel == p.vessel && h.tIn <= m.tOut && h.tOut >= m.tIn) {
-          if (h.tIn == m.tIn) [[unlikely]] {
-            nameEntryPoint(s, li, k);
-            if (solid) h.point = entryPoint(p, s.rays[k], h.tIn);
-            if (h.point < m.point) m.point = h.point;
-          }
-          // Which of the two entries is nearer is a coin toss along a tube: selects, not a
-          // branch the CPU would mispredict half the time.
-          const bool earlier = h.tIn < m.tIn;
-          m.tIn = earlier ? h.tIn : m.tIn;
-          m.point = earlier ? h.point : m.point;
-          s.entryPrim[li] = earlier ? entry : s.entryPrim[li];
-          m.tOut = std::max(m.tOut, h.tOut);
-          return;
-        }
-      }
-      s.last[k] = static_cast<std::int32_t>(s.hits.size());
-      s.hits.push_back({p.vessel, h});
-      s.pixelOf.push_back(static_cast<std::uint32_t>(k));
-      s.entryPrim.push_back(entry);
-    };
-    const bool wide = haveWideConeTest();
-    for (std::uint32_t b = binStart_[bin]; b < binStart_[bin + 1]; ++b) {
-      const std::uint32_t primIndex = binItems_[b];
-      const ScreenPrimitive& p = prims_[primIndex];
-      const int x0 = std::max(p.x0, tile.x0), x1 = std::min(p.x1, tile.x1 - 1);
-      const int y0 = std::max(p.y0, tile.y0), y1 = std::min(p.y1, tile.y1 - 1);
-      tests += static_cast<std::uint64_t>(x1 - x0 + 1) * static_cast<std::uint64_t>(y1 - y0 + 1);
-      // The four-ray test costs about three scalar ones: worth it from three pixels a row.
-      if (wide && p.perspective && !p.cone->sphereOnly && x1 - x0 >= 2) {
-        // Four pixels of a row at a time; the same answers as testPixelInterval, lane by lane.
-        for (int y = y0; y <= y1; ++y)
-          for (int x = x0; x <= x1; x += 4) {
-            const std::size_t k0 = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
-            double t0[4], t1[4];
-            const unsigned metMask = intersect4(*p.cone, p.fromEye, &s.dx[k0], &s.dy[k0], &s.dz[k0], t0, t1);
-            const int lanes = std::min(4, x1 - x + 1);
-            for (int j = 0; j < lanes; ++j) {
-              const std::size_t k = k0 + static_cast<std::size_t>(j);
-              PixelHit h;
-              if ((metMask >> j & 1u) && t1[j] > s.tNear[k]) {
-                h.tIn = std::max(t0[j], s.tNear[k]);
-                h.tOut = t1[j];
-                h.point = -1;
-                ++met;
-                addHit(p, primIndex, k, h, true);
-              } else if (p.mayBeThin && thinRuleHit(p, s.rays[k], s.tNear[k], x + j, y, h)) {
-                ++met;
-                addHit(p, primIndex, k, h, false);
-              }
-            }
-          }
-        continue;
-      }
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          const std::size_t k = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
-          PixelHit h;
-          bool solid;
-          if (!testPixelInterval(p, s.rays[k], s.tNear[k], x, y, p.mayBeThin, h, solid)) continue;
-          ++met;
-          addHit(p, primIndex, k, h, solid);
-        }
-    }
-    for (std::size_t li = 0; li < s.hits.size(); ++li) nameEntryPoint(s, li, s.pixelOf[li]);
-    s.tests += tests;
-    s.hitCount += met;
-    // Group the hits by pixel (counting sort), then resolve each pixel.
-    s.start.assign(tilePixels + 1, 0);
-    for (std::uint32_t k : s.pixelOf) ++s.start[k + 1];
-    for (std::size_t k = 1; k <= tilePixels; ++k) s.start[k] += s.start[k - 1];
-    s.order.assign(s.start.begin(), s.start.end() - 1);
-    std::vector<VesselHit>& sorted = s.grouped;
-    sorted.resize(s.hits.size());
-    for (std::size_t h = 0; h < s.hits.size(); ++h) sorted[s.order[s.pixelOf[h]]++] = s.hits[h];
-    for (int y = tile.y0; y < tile.y1; ++y)
-      for (int x = tile.x0; x < tile.x1; ++x) {
-        const std::size_t k = static_cast<std::size_t>(y - tile.y0) * tw + (x - tile.x0);
-        const std::size_t i = out.index(x, y);
-        std::int32_t v;
-        PixelHit r;
-        const std::span<VesselHit> pixelHits(sorted.data() + s.start[k], s.start[k + 1] - s.start[k]);
-        if (resolvePixel(pixelHits, v, r)) {
-          out.vessel[i] = v;
-          out.point[i] = r.point;
-          out.tIn[i] = static_cast<float>(r.tIn);
-          out.tOut[i] = static_cast<float>(r.tOut);
-          if (o.layers)
-            out.layerCount[i] = static_cast<std::uint8_t>(resolveLayers(pixelHits, &out.layerIn[i * Footprint::kMaxLayers],
-                                                                        &out.layerOut[i * Footprint::kMaxLayers], s.dropped));
-        } else {
-          if (o.layers) out.layerCount[i] = 0;
-          out.vessel[i] = -1;
-          out.point[i] = -1;
-          out.tIn[i] = out.tOut[i] = std::numeric_limits<float>::quiet_NaN();
-        }
-      }
-  });
-  for (const Scratch& s : scratch_) {
-    stats.pixelTests += s.tests;
-    stats.pixelHits += s.hitCount;
-    stats.layersDropped += s.dropped;
   }
-  stats.covered = out.coveredCount();
-  stats.projectMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return stats;
+  s.last[k] = static_cast<std::int32_t>(s.hits.size());
+  s.hits.push_back({p.vessel, h});
+  s.pixelOf.push_back(static_cast<std::uint32_t>(k));
+  s.entryPrim.push_back(entry);
+}
+
+// Names a piece's point from the primitive whose entry starts it (once).
+void TubeProjector::nameEntryPoint(Scratch& s, std::size_t piece, std::size_t pixel) const {
+  std::uint32_t& prim = s.entryPrim[piece];
+  if (prim == kNoPrimitive) return;
+  PixelHit& m = s.hits[piece].hit;
+  m.point = entryPoint(prims_[prim], s.rays[pixel], m.tIn);
+  prim = kNoPrimitive;
+}
+
+// Groups the tile's hits by pixel (counting sort), then resolves each pixel into the footprint.
+void TubeProjector::writeTile(const TileView& t, bool layers, Scratch& s, Footprint& out) {
+  const std::size_t tilePixels = s.last.size();
+  s.start.assign(tilePixels + 1, 0);
+  for (std::uint32_t k : s.pixelOf) ++s.start[k + 1];
+  for (std::size_t k = 1; k <= tilePixels; ++k) s.start[k] += s.start[k - 1];
+  s.order.assign(s.start.begin(), s.start.end() - 1);
+  std::vector<VesselHit>& sorted = s.grouped;
+  sorted.resize(s.hits.size());
+  for (std::size_t h = 0; h < s.hits.size(); ++h) sorted[s.order[s.pixelOf[h]]++] = s.hits[h];
+  for (int y = t.tile.y0; y < t.tile.y1; ++y)
+    for (int x = t.tile.x0; x < t.tile.x1; ++x) {
+      const std::size_t k = t.pixel(x, y);
+      const std::size_t i = out.index(x, y);
+      std::int32_t v;
+      PixelHit r;
+      const std::span<VesselHit> pixelHits(sorted.data() + s.start[k], s.start[k + 1] - s.start[k]);
+      if (resolvePixel(pixelHits, v, r)) {
+        out.vessel[i] = v;
+        out.point[i] = r.point;
+        out.tIn[i] = static_cast<float>(r.tIn);
+        out.tOut[i] = static_cast<float>(r.tOut);
+        if (layers)
+          out.layerCount[i] = static_cast<std::uint8_t>(resolveLayers(pixelHits, &out.layerIn[i * Footprint::kMaxLayers],
+                                                                      &out.layerOut[i * Footprint::kMaxLayers], s.dropped));
+      } else {
+        if (layers) out.layerCount[i] = 0;
+        out.vessel[i] = -1;
+        out.point[i] = -1;
+        out.tIn[i] = out.tOut[i] = std::numeric_limits<float>::quiet_NaN();
+      }
+    }
 }
 
 }  // namespace tc

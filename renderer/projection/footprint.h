@@ -39,14 +39,13 @@ struct Footprint {
   std::uint64_t coveredCount() const;
 };
 
-struct FootprintOptions {
-  double margin = 1.0;    // radius multiplier (the paper's fuzzy margins: 1.0, 2.0, 2.5)
-  double extraMm = 0.0;   // added to every radius after the multiplier
+// How the vessels' solids are made from the tree: the projection's part of the view settings.
+struct TubeSettings {
+  double margin = 1.0;         // radius multiplier (the paper's fuzzy margins: 1.0, 2.0, 2.5)
+  double extraMarginMm = 0.0;  // added to every radius after the multiplier
   // Projection only: drop centreline points whose sphere lies within this fraction of its
   // radius of the simplified tube (tube_simplify.h); 0 projects the exact definition.
   double simplifyTolerance = 0.0;
-  int tileSize = 32;
-  bool layers = false;  // also fill the footprint's layer lists
 };
 
 struct ProjectStats {
@@ -64,7 +63,7 @@ struct TubeSolids {
   std::vector<RoundCone> cones;
   std::vector<std::int32_t> vessel, point0, point1;  // per cone: vessel index, indices of its end points
 };
-TubeSolids buildTubeSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const FootprintOptions& options);
+TubeSolids buildTubeSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const TubeSettings& tubes);
 
 // Resolves the hits of one pixel into its footprint, by the rule above; false if there is
 // none. Each vessel's hits must be contiguous (primitives come in vessel order); their order
@@ -80,33 +79,53 @@ bool resolvePixel(std::span<VesselHit> hits, std::int32_t& vessel, PixelHit& res
 int resolveLayers(std::span<VesselHit> hits, float* in, float* out, std::uint64_t& dropped);
 
 // Holds its buffers between frames, so that a frame allocates nothing once sizes settle.
+// A frame: the solids (kept while the tree, visibility and margins stay), their screen
+// primitives, the primitives binned to the pool's tiles, then each tile resolved on its own.
 class TubeProjector {
  public:
-  // `visible` is one flag per vessel index (empty: all visible).
+  // `visible` is one flag per vessel index (empty: all visible). `layers` also fills the
+  // footprint's layer lists (the compositing modes need them).
   ProjectStats project(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
-                       const FootprintOptions& options, TilePool& pool, Footprint& out);
+                       const TubeSettings& tubes, bool layers, TilePool& pool, Footprint& out);
 
  private:
-  TubeSolids solids_;
-  // What solids_ was built from.
-  std::uint64_t solidsRevision_ = ~std::uint64_t{0};
-  double solidsMargin_ = -1, solidsExtra_ = -1, solidsSimplify_ = -1;
-  std::vector<std::uint8_t> solidsVisible_;
-  std::vector<ScreenPrimitive> prims_;
-  std::vector<std::uint32_t> binStart_, binItems_, binFill_;
+  // One thread's buffers for the tile in work.
   struct alignas(64) Scratch {
     std::vector<Ray> rays;
     std::vector<double> tNear;
     std::vector<double> dx, dy, dz;  // the rays' directions by component, padded (round_cone_x4.h)
-    std::vector<double> rowIn, rowOut;  // one primitive's intervals along a row of the tile
-    std::vector<unsigned> rowMet;       // and which of them met it, four pixels a word
-    std::vector<std::uint32_t> pixelOf;  // per piece, its pixel within the tile
+    std::vector<std::uint32_t> pixelOf;    // per piece, its pixel within the tile
     std::vector<std::uint32_t> entryPrim;  // per piece, the primitive that names its point (none: named)
     std::vector<VesselHit> hits, grouped;
     std::vector<std::uint32_t> order, start;
     std::vector<std::int32_t> last;  // per tile pixel: its latest piece in hits, -1 none
     std::uint64_t tests = 0, hitCount = 0, dropped = 0;
   };
+  struct TileView {
+    Tile tile;
+    int width;  // pixels of the tile's row
+    std::size_t pixel(int x, int y) const { return static_cast<std::size_t>(y - tile.y0) * width + (x - tile.x0); }
+  };
+
+  void updateSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const TubeSettings& tubes);
+  void projectPrimitives(const RayGenerator& rays, TilePool& pool);
+  std::uint64_t binPrimitives(int tilesX, int tilesY, int tileSize);
+  void resolveTile(const TileView& t, std::uint32_t binBegin, std::uint32_t binEnd, const RayGenerator& rays, bool layers,
+                   Scratch& s, Footprint& out);
+  static void clearTile(const Tile& tile, bool layers, Footprint& out);
+  static void setUpRays(const TileView& t, const RayGenerator& rays, Scratch& s);
+  void testPrimitive(const TileView& t, std::uint32_t primIndex, bool wide, Scratch& s, std::uint64_t& tests, std::uint64_t& met);
+  void addHit(const ScreenPrimitive& p, std::uint32_t primIndex, std::size_t k, PixelHit h, bool solid, Scratch& s);
+  void nameEntryPoint(Scratch& s, std::size_t piece, std::size_t pixel) const;
+  static void writeTile(const TileView& t, bool layers, Scratch& s, Footprint& out);
+
+  TubeSolids solids_;
+  // What solids_ was built from.
+  std::uint64_t solidsRevision_ = ~std::uint64_t{0};
+  TubeSettings solidsTubes_{-1.0, -1.0, -1.0};
+  std::vector<std::uint8_t> solidsVisible_;
+  std::vector<ScreenPrimitive> prims_;
+  std::vector<std::uint32_t> binStart_, binItems_, binFill_;
   std::vector<Scratch> scratch_;
 };
 

@@ -14,6 +14,12 @@
 
 namespace tc {
 
+// How rays are sampled: the casts' part of the view settings.
+struct SampleSettings {
+  double stepVoxels = 0.5;  // sample step, in units of the smallest voxel spacing
+  bool refinePeak = true;   // MIP: sharpen each ray's maximum between samples (refinePeak)
+};
+
 // Whether the CPU runs the eight-wide AVX2 kernels (renderer/cast/mip_run_x8.cpp); TC_SCALAR=1
 // forces the scalar ones, for comparisons.
 bool haveWideMip();

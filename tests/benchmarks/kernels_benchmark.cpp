@@ -127,10 +127,10 @@ struct PhantomView {
 
 void BM_ProjectionOnly(benchmark::State& state) {
   PhantomView v;
-  FootprintOptions o;
+  TubeSettings o;
   o.simplifyTolerance = static_cast<double>(state.range(0)) / 1000.0;
   ProjectStats st{};
-  for (auto _ : state) st = v.projector.project(v.s.tree, {}, v.c, o, v.pool, v.fp);
+  for (auto _ : state) st = v.projector.project(v.s.tree, {}, v.c, o, false, v.pool, v.fp);
   state.counters["tests"] = static_cast<double>(st.pixelTests);
   state.counters["ns_per_test"] = benchmark::Counter(static_cast<double>(st.pixelTests), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
@@ -138,7 +138,7 @@ BENCHMARK(BM_ProjectionOnly)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_CastOnly(benchmark::State& state) {
   PhantomView v;
-  v.projector.project(v.s.tree, {}, v.c, {}, v.pool, v.fp);
+  v.projector.project(v.s.tree, {}, v.c, {}, false, v.pool, v.fp);
   Frame f;
   CastStats st{};
   for (auto _ : state) st = castSelectiveMip(v.s.volume, v.s.tree, v.fp, v.c, {}, v.pool, f);

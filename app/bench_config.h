@@ -1,0 +1,42 @@
+#pragma once
+// What one benchmark configuration renders: a path (selective, or block over the vessels' box
+// or the volume), a rendering mode, and the settings varied about the defaults. Chosen by enum;
+// the names are those of the JSON output and the --render-modes option.
+#include <memory>
+#include <string>
+
+#include "model/transfer_function.h"
+#include "renderer/view_settings.h"
+
+namespace tc {
+
+enum class BenchPath { Selective, BlockVessels, BlockVolume };
+
+// The rendering modes the benchmark times against their step-1/16 reference.
+enum class BenchMode { Mip, Cvp, Dvr, DvrPre, DvrShaded, Mida, Peel, LoopbackMip, LoopbackDvr };
+
+const char* benchPathName(BenchPath path);  // selective, block-vessels, block-volume
+const char* benchModeName(BenchMode mode);  // mip, cvp, dvr, dvr-pre, ...
+// The mode of a name, or InputError naming --render-modes.
+BenchMode parseBenchMode(const std::string& name);
+
+struct BenchConfig {
+  BenchPath path = BenchPath::Selective;
+  int size = 500;
+  double step = 0.5, margin = 1.0;
+  int threads = 2;
+  BenchMode rendering = BenchMode::Mip;
+  double simplify = kDefaultSimplifyTolerance;  // the projection's (selective path)
+  bool refinePeak = true;                       // MIP: refine the maximum between samples
+
+  std::string key() const;    // unique per configuration
+  std::string label() const;  // "<path>" for MIP, "<path>-<mode>" otherwise
+};
+
+// The mode's settings (the transfer function is the scene's automatic one, for the colour modes).
+ModeSettings benchModeSettings(BenchMode mode, std::shared_ptr<const TransferFunction> tf);
+
+// The view settings of a configuration.
+ViewSettings benchView(const BenchConfig& c, const std::shared_ptr<const TransferFunction>& tf);
+
+}  // namespace tc
