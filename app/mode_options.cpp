@@ -1,6 +1,6 @@
 #include "mode_options.h"
 
-#include <map>
+#include "cli_enum.h"
 
 #include "model/input_error.h"
 #include "model/io/volume_io.h"
@@ -10,10 +10,9 @@ namespace tc {
 
 void addModeOptions(CLI::App& cmd, ModeOptions& o) {
   ModeSettings& m = o.settings;
-  std::map<std::string, Compositing> modes;
-  for (Compositing c : {Compositing::Mip, Compositing::Cvp, Compositing::Dvr, Compositing::Mida, Compositing::Peel}) modes[compositingName(c)] = c;
-  cmd.add_option("--mode", m.compositing, "Compositing along the ray: mip, cvp (closest vessel), dvr, mida, peel (opacity peeling)")
-      ->transform(CLI::CheckedTransformer(modes))->default_str("mip");
+  std::vector<std::pair<std::string, Compositing>> modes;
+  for (Compositing c : {Compositing::Mip, Compositing::Cvp, Compositing::Dvr, Compositing::Mida, Compositing::Peel}) modes.emplace_back(compositingName(c), c);
+  addEnumOption(cmd, "--mode", m.compositing, modes, "Compositing along the ray: mip, cvp (closest vessel), dvr, mida, peel (opacity peeling)");
   cmd.add_option("--tf", o.transferFunction, "Transfer function of dvr/mida/peel: a JSON file, a preset (cta, tof-mra, bone) or auto (fitted to the vessel voxels)")
       ->capture_default_str();
   cmd.add_option("--tf-out", o.transferFunctionOut, "Write the transfer function used as JSON");

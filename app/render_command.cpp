@@ -1,12 +1,12 @@
 // `tubecast render`: one frame to an image file, headless. With no inputs, the built-in phantom.
 #include <algorithm>
 #include <chrono>
-#include <map>
 #include <cmath>
 #include <cstdio>
 #include <unistd.h>
 
 
+#include "cli_enum.h"
 #include "commands.h"
 #include "ui/image_output.h"
 #include "model/input_error.h"
@@ -42,13 +42,11 @@ Command addRenderCommand(CLI::App& app) {
   cmd->add_option("--tubes", o->tubes, "Vessel tree (.tre .vtp .swc .vtk)");
   cmd->add_option("--tubes-frame", o->frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Output image (.png, .tif, .exr, ...)")->required();
-  cmd->add_option("--path", o->view.path, "selective (through the vessels' footprints) or block (the whole box)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, RenderPath>{{"selective", RenderPath::Selective}, {"block", RenderPath::Block}}))
-      ->default_str("selective");
+  addEnumOption(*cmd, "--path", o->view.path, {{"selective", RenderPath::Selective}, {"block", RenderPath::Block}},
+                "selective (through the vessels' footprints) or block (the whole box)");
   addModeOptions(*cmd, o->mode);
-  cmd->add_option("--block-box", o->view.blockBox, "Box for block rendering: volume or vessels")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, BlockBox>{{"volume", BlockBox::Volume}, {"vessels", BlockBox::Vessels}}))
-      ->default_str("volume");
+  addEnumOption(*cmd, "--block-box", o->view.blockBox, {{"volume", BlockBox::Volume}, {"vessels", BlockBox::Vessels}},
+                "Box for block rendering: the volume's or the vessels'");
   auto* sizeOpt = cmd->add_option("--size", o->size, "Image size WxH")->capture_default_str();
   cmd->add_option("--fov", o->fov, "Vertical field of view in degrees")->check(CLI::Range(0.1, 179.0))->capture_default_str();
   cmd->add_flag("--parallel", o->parallel, "Orthographic projection");
