@@ -1,0 +1,277 @@
+// The panel on the right of the window: panel() only dispatches, one function per section, as
+// Dear ImGui's demo does. Each section edits the view state and marks the frame dirty when the
+// picture must change.
+#include "viewer_window.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "model/transfer_presets.h"
+
+namespace tc {
+
+void Viewer::panel() {
+  ImGui::SetNextWindowPos(ImVec2(areaWidth(), 0));
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(winH_)));
+  ImGui::Begin("tubecast", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  errorSection();
+  if (loader_.busy()) {
+    ImGui::Text("loading...");
+    ImGui::ProgressBar(static_cast<float>(loader_.progress()));
+  }
+  if (haveScene_) ImGui::TextWrapped("%s", sceneName_.c_str());
+  if (ImGui::CollapsingHeader("Open", ImGuiTreeNodeFlags_DefaultOpen)) openSection();
+  if (haveScene_) {
+    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) viewSection();
+    if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) renderingSection();
+    if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) selectionSection();
+    if (ImGui::CollapsingHeader("Vessels")) vesselsSection();
+    if (ImGui::CollapsingHeader("Screenshot")) screenshotSection();
+    statusSection();
+  }
+  ImGui::End();
+}
+
+void Viewer::errorSection() {
+  if (error_.empty()) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+  ImGui::TextWrapped("%s", error_.c_str());
+  ImGui::PopStyleColor();
+  if (ImGui::SmallButton("dismiss")) error_.clear();
+  ImGui::Separator();
+}
+
+void Viewer::openSection() {
+  if (focusFileField_) {
+    ImGui::SetKeyboardFocusHere();
+    focusFileField_ = false;
+  }
+  bool go = ImGui::InputText("volume", volumeField_, sizeof volumeField_, ImGuiInputTextFlags_EnterReturnsTrue);
+  go |= ImGui::InputText("tubes", tubesField_, sizeof tubesField_, ImGuiInputTextFlags_EnterReturnsTrue);
+  if (ImGui::Button("Open") || go) requestLoad(volumeField_, tubesField_);
+  ImGui::SameLine();
+  if (ImGui::Button("Phantom")) requestLoad("", "");
+  ImGui::TextDisabled("or drop files on the window");
+}
+
+void Viewer::viewSection() {
+  int mode = static_cast<int>(st_.mode);
+  if (ImGui::Combo("mode", &mode, "selective\0block\0side by side\0")) {
+    st_.mode = static_cast<ViewMode>(mode);
+    dirty_ = true;
+  }
+  cameraControls();
+  samplingControls();
+  windowLevelControls();
+}
+
+void Viewer::cameraControls() {
+  if (ImGui::Button("Anterior")) setView(0, 0);
+  ImGui::SameLine();
+  if (ImGui::Button("Lateral")) setView(90, 0);
+  ImGui::SameLine();
+  if (ImGui::Button("Superior")) setView(0, 90);
+  ImGui::SameLine();
+  if (ImGui::Button("Reset (R)")) {
+    st_.camera = st_.home;
+    cameraChanged();
+  }
+  if (ImGui::Checkbox("orthographic (P)", &st_.camera.parallel)) {
+    st_.camera.parallelScale = st_.camera.distance() * std::tan(0.5 * st_.camera.viewAngleDeg * M_PI / 180.0);
+    cameraChanged();
+  }
+  float fov = static_cast<float>(st_.camera.viewAngleDeg);
+  if (!st_.camera.parallel && ImGui::SliderFloat("field of view", &fov, 1.0f, 120.0f, "%.0f deg")) {
+    st_.camera.viewAngleDeg = fov;
+    cameraChanged();
+  }
+}
+
+void Viewer::samplingControls() {
+  float margin = static_cast<float>(st_.settings.tubes.margin);
+  if (ImGui::SliderFloat("fuzzy margin", &margin, 1.0f, 3.0f, "%.2f x r")) {
+    st_.settings.tubes.margin = margin;
+    dirty_ = true;
+    lastInput_ = ViewerClock::now();
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit()) {
+    char line[64];
+    std::snprintf(line, sizeof line, "margin %.2f", st_.settings.tubes.margin);
+    log(line);
+  }
+  float extra = static_cast<float>(st_.settings.tubes.extraMarginMm);
+  if (ImGui::SliderFloat("extra margin", &extra, 0.0f, 5.0f, "%.1f mm")) {
+    st_.settings.tubes.extraMarginMm = extra;
+    dirty_ = true;
+  }
+  float step = static_cast<float>(st_.settings.sampling.stepVoxels);
+  if (ImGui::SliderFloat("step", &step, 0.125f, 2.0f, "%.3f voxel")) {
+    st_.settings.sampling.stepVoxels = step;
+    dirty_ = true;
+  }
+  bool vesselsBox = st_.settings.blockBox == BlockBox::Vessels;
+  if (ImGui::Checkbox("block: vessels' box only", &vesselsBox)) {
+    st_.settings.blockBox = vesselsBox ? BlockBox::Vessels : BlockBox::Volume;
+    dirty_ = true;
+  }
+  float scale = static_cast<float>(st_.resolutionScale);
+  if (ImGui::SliderFloat("resolution", &scale, 0.25f, 1.0f, "%.2f")) {
+    st_.resolutionScale = scale;
+    dirty_ = true;
+  }
+}
+
+void Viewer::windowLevelControls() {
+  const double lo = scene_->volume.valueMin(), hi = scene_->volume.valueMax();
+  float window = static_cast<float>(st_.display.window * scene_->volume.valueScale);
+  float level = static_cast<float>(scene_->volume.toValue(st_.display.level));
+  bool wl = ImGui::SliderFloat("window", &window, static_cast<float>((hi - lo) * 0.001 + 1e-6), static_cast<float>(hi - lo), "%.1f");
+  wl |= ImGui::SliderFloat("level", &level, static_cast<float>(lo), static_cast<float>(hi), "%.1f");
+  if (wl) {
+    st_.display.window = window / scene_->volume.valueScale;
+    st_.display.level = scene_->volume.toStored(level);
+    st_.autoWindowPending = false;
+    dirty_ = true;
+  }
+  ImGui::TextDisabled("Ctrl + right drag: window / level");
+  if (ImGui::Button("Auto window")) {
+    st_.autoWindowPending = true;
+    dirty_ = true;
+  }
+  ImGui::SameLine();
+  ImGui::Checkbox("depth cue (D)", &st_.display.depthCue);
+}
+
+void Viewer::renderingSection() {
+  std::string event;
+  const bool blockPath = st_.mode == ViewMode::Block || scene_->tree.empty();
+  if (modeControls(st_.settings.mode, scene_->volume, blockPath, event)) dirty_ = true;
+  log(event);
+  if (ImGui::CollapsingHeader("Transfer function", compositesColour(st_.settings.mode.compositing) ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+    transferFunctionSection();
+}
+
+// A preset, "auto" or a file; one that fails to load leaves the current function as it is.
+void Viewer::useTransferFunction(const std::string& spec) {
+  try {
+    tf_.function = resolveTransferFunction(spec, scene_->volume, scene_->tree);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    log(std::string("transfer function failed: ") + e.what());
+    return;
+  }
+  tf_.spec = spec;
+  if (tf_.function.kind == TransferFunction::Kind::TwoD) st_.settings.mode.preIntegrated = false;
+  tf_.editor = {};
+  transferFunctionChanged();
+  log("transfer function " + spec);
+}
+
+void Viewer::transferFunctionSection() {
+  ImGui::TextDisabled("DVR, MIDA and peeling; now: %s", tf_.spec.c_str());
+  if (ImGui::Button("auto")) useTransferFunction("auto");
+  for (const std::string& name : transferPresetNames()) {
+    ImGui::SameLine();
+    if (ImGui::Button(name.c_str())) useTransferFunction(name);
+  }
+  ImGui::InputText("file", tf_.pathField, sizeof tf_.pathField);
+  if (ImGui::Button("Load")) useTransferFunction(tf_.pathField);
+  ImGui::SameLine();
+  if (ImGui::Button("Save")) {
+    try {
+      writeTransferFunction(tf_.pathField, tf_.function);
+      log(std::string("saved transfer function ") + tf_.pathField);
+    } catch (const std::exception& e) {
+      error_ = std::string("save failed: ") + e.what();
+      log(error_);
+    }
+  }
+  // The local histogram follows the visible vessels.
+  const auto mask = st_.visibility.mask();
+  if (!tf_.localValid || !std::equal(mask.begin(), mask.end(), tf_.localMask.begin(), tf_.localMask.end())) {
+    tf_.local = vesselHistogram(scene_->volume, scene_->tree, mask, 256);
+    tf_.localMask.assign(mask.begin(), mask.end());
+    tf_.localValid = true;
+  }
+  if (ImGui::Button("fit to the visible vessels")) {
+    const GaussianFit fit = fitGaussian(tf_.local);
+    if (fit.ok) {
+      tf_.function = automaticTransferFunction(fit);
+      tf_.editor = {};
+      transferFunctionChanged();
+      char line[128];
+      std::snprintf(line, sizeof line, "transfer function fitted: mu %.1f sigma %.1f", fit.mu, fit.sigma);
+      log(line);
+    }
+  }
+  std::string event;
+  if (transferFunctionEditor(tf_.function, tf_.global, tf_.local, tf_.editor, event)) transferFunctionChanged();
+  log(event);
+}
+
+void Viewer::selectionSection() {
+  if (pick_.hit) {
+    ImGui::Text("vessel %d  (parent %d, depth %d)", pick_.vesselId, pick_.parentId, pick_.depthInTree);
+    ImGui::Text("points %d, point %d", pick_.pointCount, pick_.pointIndex);
+    ImGui::Text("at %.1f, %.1f, %.1f mm", pick_.positionMm.x, pick_.positionMm.y, pick_.positionMm.z);
+    ImGui::Text("radius %.2f mm", pick_.radiusMm);
+    if (std::isnan(pick_.value)) ImGui::Text("no image data here");
+    else ImGui::Text("%s %.1f at depth %.1f mm", st_.settings.mode.compositing == Compositing::Mip ? "MIP" : "value", pick_.value, pick_.depthMm);
+    if (ImGui::Button("Hide subtree (H)")) log(st_.hideSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Isolate (I)")) log(st_.isolateSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
+  } else {
+    ImGui::TextDisabled("click a vessel; Alt+click hides its subtree");
+  }
+  if (ImGui::Button("Show all (A)")) apply(ViewerAction::ShowAll);
+  ImGui::SameLine();
+  if (ImGui::Button("Undo (Ctrl+Z)")) apply(ViewerAction::Undo);
+}
+
+void Viewer::vesselsSection() {
+  ImGui::BeginChild("vessels", ImVec2(0, 220), true);
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(scene_->tree.vesselCount()));
+  while (clipper.Step())
+    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+      const Vessel& v = scene_->tree.vessels()[static_cast<std::size_t>(i)];
+      ImGui::PushID(i);
+      bool on = st_.visibility.visible(i);
+      if (ImGui::Checkbox("##visible", &on)) log(st_.setVisible(*scene_, i, on)), dirty_ = true;
+      ImGui::SameLine();
+      char label[96];
+      std::snprintf(label, sizeof label, "%*svessel %d (%u points)", 2 * std::min(scene_->tree.depth(i), 8), "", v.id, v.pointCount);
+      if (ImGui::Selectable(label, st_.selected == i)) {
+        select(i);
+        pick_ = {};
+        pick_.hit = true;
+        pick_.vesselIndex = i;
+        pick_.vesselId = v.id;
+        pick_.parentId = v.parentId;
+        pick_.depthInTree = scene_->tree.depth(i);
+        pick_.pointCount = static_cast<int>(v.pointCount);
+        pick_.value = NAN;
+        log("selected vessel " + std::to_string(v.id));
+      }
+      ImGui::PopID();
+    }
+  ImGui::EndChild();
+}
+
+void Viewer::screenshotSection() {
+  ImGui::Checkbox("with depth (.exr)", &shots_.withDepth);
+  ImGui::SameLine();
+  ImGui::Checkbox("with ids (.tif)", &shots_.withIds);
+  if (ImGui::Button("Screenshot (S)")) shots_.pending = true;
+}
+
+void Viewer::statusSection() {
+  ImGui::Separator();
+  ImGui::Text("%.1f fps, %.1f ms per frame%s", times_.fps, times_.lastFullMs, reduced_ ? " (reduced)" : "");
+  ImGui::Text("project %.1f ms, cast %.1f ms, display %.2f ms", times_.projectMs, times_.castMs, times_.displayMs);
+  ImGui::Text("%llu rays, %d x %d px, %d threads", static_cast<unsigned long long>(times_.rays), frame_.width, frame_.height, worker_->threads());
+}
+
+}  // namespace tc

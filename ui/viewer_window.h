@@ -1,0 +1,151 @@
+#pragma once
+// The window's own state, shared by its three files: viewer.cpp (the window and the frame loop:
+// load, render in the background, display, screenshots), viewer_panels.cpp (the ImGui panel, one
+// function per section) and viewer_input.cpp (GLFW and ImGui events turned into the actions of
+// input_actions.h). Internal to ui/.
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "async_loader.h"
+#include "gl_display.h"
+#include "input_actions.h"
+#include "mode_panel.h"
+#include "pick.h"
+#include "render_worker.h"
+#include "viewer.h"
+#include "viewer_state.h"
+
+struct GLFWwindow;
+
+namespace tc {
+
+using ViewerClock = std::chrono::steady_clock;
+
+// How long the last frames took, for the status lines and the exit summary.
+struct FrameTimes {
+  double lastFullMs = 0, projectMs = 0, castMs = 0, displayMs = 0, fps = 0;
+  std::uint64_t rays = 0;
+  std::vector<double> fullFrameMs;  // every full-resolution frame, for the exit summary
+};
+
+// The transfer function being edited, what it was loaded from, and the histograms under it.
+struct TransferState {
+  std::string spec;  // "auto", a preset name or a file
+  TransferFunction function;
+  Histogram global, local;
+  std::vector<std::uint8_t> localMask;  // the visibility the local histogram was made for
+  bool localValid = false;
+  TransferEditorState editor;
+  char pathField[2048] = {};
+};
+
+// A press, drag or click of the mouse in the image area.
+struct PointerState {
+  bool dragging = false, moved = false;
+  double pressX = 0, pressY = 0;
+  int releaseMods = 0;  // the modifiers GLFW reported with the last left-button release
+};
+
+struct ScreenshotState {
+  bool pending = false, windowPending = false, withDepth = false, withIds = false;
+  int count = 0;
+};
+
+class Viewer {
+ public:
+  static constexpr float kPanelWidth = 360.0f;
+
+  explicit Viewer(const ViewerOptions& o);
+  ~Viewer() { shutdown(); }
+  int run();
+
+ private:
+  // viewer.cpp: the window and the frame loop.
+  void openWindow();
+  void installCallbacks();
+  void shutdown();
+  void log(const std::string& line) const;
+  void requestLoad(const std::string& volume, const std::string& tubes);
+  void pollLoad();
+  void adoptScene(AsyncSceneLoader::Result& result);
+  void openDropped();
+  void loadTransferFunction();
+  void transferFunctionChanged();
+  void updateFrame();
+  void submitFrame(bool interacting);
+  void receiveFrames();
+  void drawImage();
+  void takeScreenshot();
+  void takeWindowShot();
+  void saveRegion(int width, int height, const std::string& path);
+  void logExitSummary() const;
+  void cameraChanged();
+  void setView(double azimuth, double elevation);
+  void select(int vesselIndex);
+  float areaWidth() const { return std::max(1.0f, static_cast<float>(winW_) - kPanelWidth); }
+  int areaFramebufferWidth() const;
+  bool frameAt(double mx, double my, const Frame*& frame, int& x, int& y) const;
+  int renderWidth() const;
+  int renderHeight() const;
+
+  // viewer_panels.cpp: one function per section of the panel.
+  void panel();
+  void errorSection();
+  void openSection();
+  void viewSection();
+  void cameraControls();
+  void samplingControls();
+  void windowLevelControls();
+  void renderingSection();
+  void transferFunctionSection();
+  void useTransferFunction(const std::string& spec);
+  void selectionSection();
+  void vesselsSection();
+  void screenshotSection();
+  void statusSection();
+
+  // viewer_input.cpp: events to actions.
+  void handleInput();
+  void handleDrag(double mx, double my);
+  void handleClick(double mx, double my);
+  void handleKeys();
+  void apply(ViewerAction action);
+
+  ViewerOptions options_;
+  GLFWwindow* window_ = nullptr;
+  bool imgui_ = false;
+  GlFunctions gl_;
+  std::unique_ptr<GlDisplayPass> pass_;
+  std::unique_ptr<RenderWorker> worker_;
+  std::uint64_t submittedId_ = 0, displayedId_ = 0;
+  int fullWidth_ = 0, fullHeight_ = 0;  // the size of the last full-resolution job
+
+  std::shared_ptr<Scene> scene_ = std::make_shared<Scene>();
+  std::string sceneName_;
+  bool haveScene_ = false;
+  ViewerState st_;
+  Frame frame_, blockFrame_;  // blockFrame_: the right half when side by side
+  bool dirty_ = true, reduced_ = false;
+  double reduction_ = 1.0;
+  FrameTimes times_;
+  ViewerClock::time_point lastInput_ = ViewerClock::now(), lastLoop_ = ViewerClock::now();
+
+  PickInfo pick_;
+  AsyncSceneLoader loader_;
+  std::string error_;
+  bool initialLoad_ = true;
+  int exitStatus_ = 0;
+  char volumeField_[2048] = {}, tubesField_[2048] = {};
+  bool focusFileField_ = false;
+  ScreenshotState shots_;
+  TransferState tf_;
+  PointerState pointer_;
+  int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;
+  bool hidden_ = false;  // minimised or zero-sized
+  std::vector<std::string> dropped_;
+  std::vector<KeyChord> keys_;  // queued by the key callback with GLFW's modifiers
+};
+
+}  // namespace tc
