@@ -23,152 +23,180 @@
 
 namespace tc {
 
+namespace {
+
+struct RenderOptions {
+  std::string volume, tubes, output, frame = "lps", size = "500x500";
+  std::string valueOut, depthOut, idsOut, cameraIn, cameraOut, gl = "osmesa";
+  double fov = 20, azimuth = 0, elevation = 0, zoom = 1;
+  double window = std::nan(""), level = std::nan("");
+  std::vector<int> hide;
+  int isolate = -1, highlight = -1;
+  bool depthCue = false, stats = false, parallel = false, noRefine = false;
+  int threads = 0, rotation = 0;
+  ViewSettings view;  // the options bind straight into it (the mode's: through `mode`)
+  ModeOptions mode;
+};
+
+// Registers the options; returns --size's, whose count says whether the size was given.
+CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
+  cmd.add_option("volume", o.volume, "Volume file or DICOM folder");
+  cmd.add_option("--tubes", o.tubes, "Vessel tree (.tre .vtp .swc .vtk)");
+  cmd.add_option("--tubes-frame", o.frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
+  cmd.add_option("-o,--output", o.output, "Output image (.png, .tif, .exr, ...)")->required();
+  addEnumOption(cmd, "--path", o.view.path, {{"selective", RenderPath::Selective}, {"block", RenderPath::Block}},
+                "selective (through the vessels' footprints) or block (the whole box)");
+  addModeOptions(cmd, o.mode);
+  addEnumOption(cmd, "--block-box", o.view.blockBox, {{"volume", BlockBox::Volume}, {"vessels", BlockBox::Vessels}},
+                "Box for block rendering: the volume's or the vessels'");
+  CLI::Option* sizeOpt = cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
+  cmd.add_option("--fov", o.fov, "Vertical field of view in degrees")->check(CLI::Range(0.1, 179.0))->capture_default_str();
+  cmd.add_flag("--parallel", o.parallel, "Orthographic projection");
+  cmd.add_option("--azimuth", o.azimuth, "Degrees about the superior axis (0: anterior view)")->capture_default_str();
+  cmd.add_option("--elevation", o.elevation, "Degrees towards superior")->check(CLI::Range(-90.0, 90.0))->capture_default_str();
+  cmd.add_option("--zoom", o.zoom, "Zoom factor (1 fits the tree, or the volume)")->check(CLI::Range(1e-3, 1e3))->capture_default_str();
+  cmd.add_option("--camera", o.cameraIn, "Camera JSON with VTK's fields (overrides azimuth/elevation/zoom/fov)");
+  cmd.add_option("--camera-out", o.cameraOut, "Write the camera used as JSON (VTK's fields)");
+  cmd.add_option("--margin", o.view.tubes.margin, "Fuzzy margin: radius multiplier (the paper used 1.0, 2.0, 2.5)")->check(CLI::Range(0.1, 50.0))->capture_default_str();
+  cmd.add_option("--extra-margin", o.view.tubes.extraMarginMm, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
+  cmd.add_option("--simplify", o.view.tubes.simplifyTolerance, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
+      ->check(CLI::Range(0.0, 0.5))->capture_default_str();
+  cmd.add_flag("--no-refine-peak", o.noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");
+  cmd.add_option("--step", o.view.sampling.stepVoxels, "Sample step in units of the smallest voxel spacing")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
+  cmd.add_option("--window", o.window, "Display window (value units; default: the frame's 1st (selective) or 50th (block) to 99.8th percentile)");
+  cmd.add_option("--level", o.level, "Display level (value units)");
+  cmd.add_flag("--depth-cue", o.depthCue, "Colour each pixel by the depth of its maximum");
+  cmd.add_option("--hide", o.hide, "Hide these vessels and their subtrees (ids, comma separated)")->delimiter(',');
+  cmd.add_option("--isolate", o.isolate, "Show only this vessel's subtree");
+  cmd.add_option("--highlight", o.highlight, "Highlight this vessel");
+  cmd.add_option("--value-out", o.valueOut, "Float image of the chosen sample's value (MIP, CVP: the maximum; colour modes: the largest contribution) in data units (NaN where no value), e.g. .tif or .exr");
+  cmd.add_option("--depth-out", o.depthOut, "Float image of the depth of the maximum in mm");
+  cmd.add_option("--ids-out", o.idsOut, "32-bit image of the vessel id per pixel (-1 none), e.g. .tif");
+  cmd.add_option("--gl", o.gl, "Display pass: osmesa, egl (headless GL) or none (CPU)")
+      ->check(CLI::IsMember({"osmesa", "egl", "none"}))->capture_default_str();
+  cmd.add_option("--threads", o.threads, "Threads (0: all cores)")->check(CLI::Range(0, 256));
+  cmd.add_option("--rotation", o.rotation, "Also time N frames of a full turn about the focal point and print medians")
+      ->check(CLI::Range(0, 3600));
+  cmd.add_flag("--stats", o.stats, "Print pixels covered, rays cast, samples and the time of each pass");
+  return sizeOpt;
+}
+
+// Fitted to the tree's bounding sphere (or the volume's), or read from JSON (then resized only
+// if --size was given, and clipped to the scene if the file has no clipping range).
+Camera cameraFor(const RenderOptions& o, const Scene& s, int w, int h, bool sizeGiven) {
+  Camera camera = defaultCamera(s, o.azimuth, o.elevation, o.zoom, o.fov, w, h, o.parallel);
+  if (o.cameraIn.empty()) return camera;
+  bool hasClip = false;
+  camera = readCamera(o.cameraIn, camera, &hasClip);
+  if (sizeGiven) {
+    camera.width = w;
+    camera.height = h;
+  }
+  if (!hasClip) camera.clipTo(sceneBounds(s));
+  return camera;
+}
+
+Visibility visibilityFor(const RenderOptions& o, const Scene& s) {
+  Visibility visibility(s.tree);
+  for (int id : o.hide) visibility.hideSubtree(s.tree, vesselIndexOrThrow(s.tree, id, "--hide"));
+  if (o.isolate >= 0 || o.isolate < -1) visibility.isolateSubtree(s.tree, vesselIndexOrThrow(s.tree, o.isolate, "--isolate"));
+  if (o.highlight != -1) vesselIndexOrThrow(s.tree, o.highlight, "--highlight");
+  return visibility;
+}
+
+double medianOf(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// The same view turned about the view up in N steps; medians of each pass.
+void timeRotation(FrameRenderer& renderer, const Scene& s, const Visibility& visibility, Camera c, const ViewSettings& view, int frames) {
+  std::vector<double> project, cast, total;
+  Frame f;
+  for (int k = 0; k < frames; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const RenderStats st = renderer.render(s, visibility.mask(), c, view, f);
+    total.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    project.push_back(st.project.projectMs);
+    cast.push_back(st.cast.castMs);
+    c.orbit(360.0 / frames, 0.0);
+  }
+  std::printf("rotation of %d frames: median %.2f ms per frame (project %.2f ms, cast %.2f ms), min %.2f, max %.2f\n", frames,
+              medianOf(total), medianOf(project), medianOf(cast), *std::min_element(total.begin(), total.end()),
+              *std::max_element(total.begin(), total.end()));
+}
+
+// The float and id planes and the camera, where asked for.
+void writeExtras(const RenderOptions& o, const Scene& s, const Frame& frame, const Camera& camera) {
+  const int w = frame.width, h = frame.height;
+  if (!o.valueOut.empty()) {
+    std::vector<float> values(frame.value.size());
+    for (std::size_t i = 0; i < values.size(); ++i)
+      values[i] = std::isnan(frame.value[i]) ? frame.value[i] : static_cast<float>(s.volume.toValue(frame.value[i]));
+    writeImage(o.valueOut, w, h, 1, PixelType::Float, values.data());
+  }
+  if (!o.depthOut.empty()) writeImage(o.depthOut, w, h, 1, PixelType::Float, frame.depthMm.data());
+  if (!o.idsOut.empty()) writeImage(o.idsOut, w, h, 1, PixelType::Int32, frame.vesselId.data());
+  if (!o.cameraOut.empty()) writeCamera(o.cameraOut, camera);
+}
+
+void printStats(const RenderStats& stats, const DisplayOptions& d, const Scene& s, double displayMs, int threads) {
+  std::printf("window %.9g level %.9g (data units)\n", d.window * s.volume.valueScale, s.volume.toValue(d.level));
+  // Compositing modes cast through at most Footprint::kMaxLayers intervals per pixel.
+  const std::string dropped = stats.project.layersDropped ? ", intervals beyond " + std::to_string(Footprint::kMaxLayers) +
+                                                                " per pixel dropped: " + std::to_string(stats.project.layersDropped)
+                                                          : "";
+  std::printf("primitives %llu, pixel tests %llu (%llu hits), pixels covered %llu, rays cast %llu, samples %llu; project %.2f ms, cast %.2f ms, display %.2f ms; threads %d%s\n",
+              static_cast<unsigned long long>(stats.project.primitives), static_cast<unsigned long long>(stats.project.pixelTests),
+              static_cast<unsigned long long>(stats.project.pixelHits), static_cast<unsigned long long>(stats.project.covered),
+              static_cast<unsigned long long>(stats.cast.raysCast), static_cast<unsigned long long>(stats.cast.samples), stats.project.projectMs,
+              stats.cast.castMs, displayMs, threads, dropped.c_str());
+}
+
+int runRender(const RenderOptions& o, bool sizeGiven) {
+  int w = 0, h = 0;
+  if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
+    throw InputError("--size: '" + o.size + "', expected WxH with 1..16384 each");
+  // A frame and a footprint hold about 40 bytes per pixel.
+  checkAllocation(LoadLimits{}, std::uint64_t{40} * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), "--size " + o.size, "the image");
+  const LoadedScene loaded = loadSceneForCommand(o.volume, o.tubes, o.frame);
+  const Scene& s = loaded.scene;
+  ViewSettings view = o.view;
+  view.sampling.refinePeak = !o.noRefine;
+  const RenderPath path = view.path;
+  if (path == RenderPath::Selective && s.tree.empty())
+    throw InputError("--path selective needs a vessel tree (--tubes TREE); use --path block for the volume alone");
+  const Camera camera = cameraFor(o, s, w, h, sizeGiven);
+  const Visibility visibility = visibilityFor(o, s);
+  view.mode = resolveModeOptions(o.mode, s);
+  TilePool& pool = sharedPool(o.threads);
+  FrameRenderer renderer(pool);
+  Frame frame;
+  const RenderStats stats = renderer.render(s, visibility.mask(), camera, view, frame);
+
+  DisplayOptions d = displayForFrame(s, camera, frame, path == RenderPath::Selective, o.window, o.level);
+  d.depthCue = o.depthCue;
+  d.highlightVesselId = o.highlight;
+  const auto displayStart = std::chrono::steady_clock::now();
+  std::string backend;
+  const auto rgb = runDisplayPass(frame, d, parseDisplayBackend(o.gl), &backend);
+  const double displayMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - displayStart).count();
+  if (o.rotation > 0) timeRotation(renderer, s, visibility, camera, view, o.rotation);
+  writeImage(o.output, w, h, 3, PixelType::UInt8, rgb.data());
+  writeExtras(o, s, frame, camera);
+  std::printf("wrote %s (%dx%d, %s %s of %s, display %s)\n", o.output.c_str(), w, h, path == RenderPath::Block ? "block" : "selective",
+              compositingName(view.mode.compositing), loaded.name.c_str(), backend.c_str());
+  if (o.stats) printStats(stats, d, s, displayMs, pool.threads());
+  return 0;
+}
+
+}  // namespace
+
 Command addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render one frame headless to an image (no inputs: the built-in phantom)");
-  struct Options {
-    std::string volume, tubes, output, frame = "lps", size = "500x500";
-    std::string valueOut, depthOut, idsOut, cameraIn, cameraOut, gl = "osmesa";
-    double fov = 20, azimuth = 0, elevation = 0, zoom = 1;
-    double window = std::nan(""), level = std::nan("");
-    std::vector<int> hide;
-    int isolate = -1, highlight = -1;
-    bool depthCue = false, stats = false, parallel = false, noRefine = false;
-    int threads = 0, rotation = 0;
-    ViewSettings view;  // the options bind straight into it (the mode's: through `mode`)
-    ModeOptions mode;
-  };
-  auto o = std::make_shared<Options>();
-  cmd->add_option("volume", o->volume, "Volume file or DICOM folder");
-  cmd->add_option("--tubes", o->tubes, "Vessel tree (.tre .vtp .swc .vtk)");
-  cmd->add_option("--tubes-frame", o->frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
-  cmd->add_option("-o,--output", o->output, "Output image (.png, .tif, .exr, ...)")->required();
-  addEnumOption(*cmd, "--path", o->view.path, {{"selective", RenderPath::Selective}, {"block", RenderPath::Block}},
-                "selective (through the vessels' footprints) or block (the whole box)");
-  addModeOptions(*cmd, o->mode);
-  addEnumOption(*cmd, "--block-box", o->view.blockBox, {{"volume", BlockBox::Volume}, {"vessels", BlockBox::Vessels}},
-                "Box for block rendering: the volume's or the vessels'");
-  auto* sizeOpt = cmd->add_option("--size", o->size, "Image size WxH")->capture_default_str();
-  cmd->add_option("--fov", o->fov, "Vertical field of view in degrees")->check(CLI::Range(0.1, 179.0))->capture_default_str();
-  cmd->add_flag("--parallel", o->parallel, "Orthographic projection");
-  cmd->add_option("--azimuth", o->azimuth, "Degrees about the superior axis (0: anterior view)")->capture_default_str();
-  cmd->add_option("--elevation", o->elevation, "Degrees towards superior")->check(CLI::Range(-90.0, 90.0))->capture_default_str();
-  cmd->add_option("--zoom", o->zoom, "Zoom factor (1 fits the tree, or the volume)")->check(CLI::Range(1e-3, 1e3))->capture_default_str();
-  cmd->add_option("--camera", o->cameraIn, "Camera JSON with VTK's fields (overrides azimuth/elevation/zoom/fov)");
-  cmd->add_option("--camera-out", o->cameraOut, "Write the camera used as JSON (VTK's fields)");
-  cmd->add_option("--margin", o->view.tubes.margin, "Fuzzy margin: radius multiplier (the paper used 1.0, 2.0, 2.5)")->check(CLI::Range(0.1, 50.0))->capture_default_str();
-  cmd->add_option("--extra-margin", o->view.tubes.extraMarginMm, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
-  cmd->add_option("--simplify", o->view.tubes.simplifyTolerance, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
-      ->check(CLI::Range(0.0, 0.5))->capture_default_str();
-  cmd->add_flag("--no-refine-peak", o->noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");
-  cmd->add_option("--step", o->view.sampling.stepVoxels, "Sample step in units of the smallest voxel spacing")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
-  cmd->add_option("--window", o->window, "Display window (value units; default: the frame's 1st (selective) or 50th (block) to 99.8th percentile)");
-  cmd->add_option("--level", o->level, "Display level (value units)");
-  cmd->add_flag("--depth-cue", o->depthCue, "Colour each pixel by the depth of its maximum");
-  cmd->add_option("--hide", o->hide, "Hide these vessels and their subtrees (ids, comma separated)")->delimiter(',');
-  cmd->add_option("--isolate", o->isolate, "Show only this vessel's subtree");
-  cmd->add_option("--highlight", o->highlight, "Highlight this vessel");
-  cmd->add_option("--value-out", o->valueOut, "Float image of the chosen sample's value (MIP, CVP: the maximum; colour modes: the largest contribution) in data units (NaN where no value), e.g. .tif or .exr");
-  cmd->add_option("--depth-out", o->depthOut, "Float image of the depth of the maximum in mm");
-  cmd->add_option("--ids-out", o->idsOut, "32-bit image of the vessel id per pixel (-1 none), e.g. .tif");
-  cmd->add_option("--gl", o->gl, "Display pass: osmesa, egl (headless GL) or none (CPU)")
-      ->check(CLI::IsMember({"osmesa", "egl", "none"}))->capture_default_str();
-  cmd->add_option("--threads", o->threads, "Threads (0: all cores)")->check(CLI::Range(0, 256));
-  cmd->add_option("--rotation", o->rotation, "Also time N frames of a full turn about the focal point and print medians")
-      ->check(CLI::Range(0, 3600));
-  cmd->add_flag("--stats", o->stats, "Print pixels covered, rays cast, samples and the time of each pass");
-  return [o, sizeOpt] {
-    int w = 0, h = 0;
-    if (std::sscanf(o->size.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
-      throw InputError("--size: '" + o->size + "', expected WxH with 1..16384 each");
-    // A frame and a footprint hold about 40 bytes per pixel.
-    checkAllocation(LoadLimits{}, std::uint64_t{40} * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), "--size " + o->size, "the image");
-    const LoadedScene loaded = loadSceneForCommand(o->volume, o->tubes, o->frame);
-    const Scene& s = loaded.scene;
-    ViewSettings view = o->view;
-    view.sampling.refinePeak = !o->noRefine;
-    const RenderPath path = view.path;
-    if (path == RenderPath::Selective && s.tree.empty())
-      throw InputError("--path selective needs a vessel tree (--tubes TREE); use --path block for the volume alone");
-
-    // Camera: fitted to the tree's bounding sphere (or the volume's), or read from JSON.
-    Camera camera = defaultCamera(s, o->azimuth, o->elevation, o->zoom, o->fov, w, h, o->parallel);
-    if (!o->cameraIn.empty()) {
-      bool hasClip = false;
-      camera = readCamera(o->cameraIn, camera, &hasClip);
-      if (sizeOpt->count() > 0) {
-        camera.width = w;
-        camera.height = h;
-      }
-      if (!hasClip) camera.clipTo(sceneBounds(s));
-    }
-
-    Visibility visibility(s.tree);
-    for (int id : o->hide) visibility.hideSubtree(s.tree, vesselIndexOrThrow(s.tree, id, "--hide"));
-    if (o->isolate >= 0 || o->isolate < -1) visibility.isolateSubtree(s.tree, vesselIndexOrThrow(s.tree, o->isolate, "--isolate"));
-    if (o->highlight != -1) vesselIndexOrThrow(s.tree, o->highlight, "--highlight");
-    view.mode = resolveModeOptions(o->mode, s);
-
-    TilePool& pool = sharedPool(o->threads);
-    FrameRenderer renderer(pool);
-    Frame frame;
-    const RenderStats stats = renderer.render(s, visibility.mask(), camera, view, frame);
-
-    DisplayOptions d = displayForFrame(s, camera, frame, path == RenderPath::Selective, o->window, o->level);
-    d.depthCue = o->depthCue;
-    d.highlightVesselId = o->highlight;
-    const auto displayStart = std::chrono::steady_clock::now();
-    std::string backend;
-    const auto rgb = runDisplayPass(frame, d, parseDisplayBackend(o->gl), &backend);
-    const double displayMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - displayStart).count();
-
-    if (o->rotation > 0) {
-      // The same view turned about the view up in N steps; medians of each pass.
-      std::vector<double> project, cast, total;
-      Camera c = camera;
-      Frame f;
-      for (int k = 0; k < o->rotation; ++k) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const RenderStats st = renderer.render(s, visibility.mask(), c, view, f);
-        total.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        project.push_back(st.project.projectMs);
-        cast.push_back(st.cast.castMs);
-        c.orbit(360.0 / o->rotation, 0.0);
-      }
-      const auto median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-      };
-      std::printf("rotation of %d frames: median %.2f ms per frame (project %.2f ms, cast %.2f ms), min %.2f, max %.2f\n",
-                  o->rotation, median(total), median(project), median(cast), *std::min_element(total.begin(), total.end()),
-                  *std::max_element(total.begin(), total.end()));
-    }
-    writeImage(o->output, w, h, 3, PixelType::UInt8, rgb.data());
-    if (!o->valueOut.empty()) {
-      std::vector<float> values(frame.value.size());
-      for (std::size_t i = 0; i < values.size(); ++i)
-        values[i] = std::isnan(frame.value[i]) ? frame.value[i] : static_cast<float>(s.volume.toValue(frame.value[i]));
-      writeImage(o->valueOut, w, h, 1, PixelType::Float, values.data());
-    }
-    if (!o->depthOut.empty()) writeImage(o->depthOut, w, h, 1, PixelType::Float, frame.depthMm.data());
-    if (!o->idsOut.empty()) writeImage(o->idsOut, w, h, 1, PixelType::Int32, frame.vesselId.data());
-    if (!o->cameraOut.empty()) writeCamera(o->cameraOut, camera);
-    std::printf("wrote %s (%dx%d, %s %s of %s, display %s)\n", o->output.c_str(), w, h,
-                path == RenderPath::Block ? "block" : "selective", compositingName(view.mode.compositing),
-                loaded.name.c_str(), backend.c_str());
-    if (o->stats)
-      std::printf("window %.9g level %.9g (data units)\n", d.window * s.volume.valueScale, s.volume.toValue(d.level));
-    if (o->stats)
-      std::printf("primitives %llu, pixel tests %llu (%llu hits), pixels covered %llu, rays cast %llu, samples %llu; project %.2f ms, cast %.2f ms, display %.2f ms; threads %d%s\n",
-                  static_cast<unsigned long long>(stats.project.primitives), static_cast<unsigned long long>(stats.project.pixelTests), static_cast<unsigned long long>(stats.project.pixelHits),
-                  static_cast<unsigned long long>(stats.project.covered), static_cast<unsigned long long>(stats.cast.raysCast),
-                  static_cast<unsigned long long>(stats.cast.samples), stats.project.projectMs, stats.cast.castMs, displayMs,
-                  pool.threads(),
-                  // Compositing modes cast through at most Footprint::kMaxLayers intervals per pixel.
-                  stats.project.layersDropped ? (", intervals beyond " + std::to_string(Footprint::kMaxLayers) + " per pixel dropped: " +
-                                                 std::to_string(stats.project.layersDropped)).c_str()
-                                              : "");
-    return 0;
-  };
+  auto o = std::make_shared<RenderOptions>();
+  CLI::Option* sizeOpt = addRenderOptions(*cmd, *o);
+  return [o, sizeOpt] { return runRender(*o, sizeOpt->count() > 0); };
 }
 
 }  // namespace tc

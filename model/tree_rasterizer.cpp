@@ -49,92 +49,106 @@ Volume volumeAround(const VesselTree& tree, double spacingMm, double padMm) {
   return v;
 }
 
+namespace {
+
+// The voxel grid being stamped, and the blur of the vessel walls.
+struct StampGrid {
+  std::uint16_t* occ;
+  std::int64_t nx, ny, nz;
+  glm::dmat3 worldFromIndex, toIndex;
+  glm::dvec3 origin;
+  double sigma, reach;
+};
+
+// Occupancy of a solid given as a capsule with radii r0 -> r1 (a sphere when a == b), kept as the
+// maximum per voxel, over the slices [z0, z1).
+void stampCapsule(const StampGrid& g, const glm::dvec3& a, double r0, const glm::dvec3& b, double r1, std::int64_t z0, std::int64_t z1) {
+  const double rMax = std::max(r0, r1) + g.reach;
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const glm::dvec3& c : {a, b})
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::dvec3 p = c + glm::dvec3(corner & 1 ? rMax : -rMax, corner & 2 ? rMax : -rMax, corner & 4 ? rMax : -rMax);
+      const glm::dvec3 idx = g.toIndex * (p - g.origin);
+      lo = glm::min(lo, idx);
+      hi = glm::max(hi, idx);
+    }
+  const auto clampAxis = [](double v, std::int64_t n) { return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(v)), 0, n - 1); };
+  const std::int64_t x0 = clampAxis(lo.x, g.nx), x1 = clampAxis(hi.x + 1, g.nx);
+  const std::int64_t y0 = clampAxis(lo.y, g.ny), y1 = clampAxis(hi.y + 1, g.ny);
+  const std::int64_t za = std::max(z0, clampAxis(lo.z, g.nz)), zb = std::min(z1 - 1, clampAxis(hi.z + 1, g.nz));
+  if (hi.x < 0 || hi.y < 0 || hi.z < 0 || lo.x > static_cast<double>(g.nx - 1) || lo.y > static_cast<double>(g.ny - 1) ||
+      lo.z > static_cast<double>(g.nz - 1))
+    return;
+  const glm::dvec3 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  for (std::int64_t z = za; z <= zb; ++z)
+    for (std::int64_t y = y0; y <= y1; ++y)
+      for (std::int64_t x = x0; x <= x1; ++x) {
+        const glm::dvec3 p = g.origin + g.worldFromIndex * glm::dvec3(x, y, z);
+        const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+        const double d = glm::distance(p, a + t * ab) - (r0 + t * (r1 - r0));
+        if (d > g.reach) continue;
+        const auto o = static_cast<std::uint16_t>(std::lround(65535.0 * occupancy(d, g.sigma)));
+        std::uint16_t& cell = g.occ[static_cast<std::size_t>(x + g.nx * (y + g.ny * z))];
+        cell = std::max(cell, o);
+      }
+}
+
+// Occupancy to intensity in place over the slices [z0, z1): tissue to blood, the brighter blobs
+// (a second, sparse pass), the bias field and the noise (a seeded stream per slice).
+void shadeSlab(const StampGrid& g, const AngiogramStyle& style, std::int64_t z0, std::int64_t z1) {
+  const auto blobOccupancy = [&](const glm::dvec3& p) {
+    double best = 0.0;
+    for (const Sphere& s : style.blobs) best = std::max(best, occupancy(glm::distance(p, s.centreMm) - s.radiusMm, 2.0 * g.sigma));
+    return best;
+  };
+  const glm::dvec3 extent = glm::dvec3(g.nx, g.ny, g.nz);
+  for (std::int64_t z = z0; z < z1; ++z) {
+    std::uint64_t rng = style.seed * 0x100000001B3ull + static_cast<std::uint64_t>(z) * 0x9E3779B97F4A7C15ull;
+    for (std::int64_t y = 0; y < g.ny; ++y)
+      for (std::int64_t x = 0; x < g.nx; ++x) {
+        const std::size_t i = static_cast<std::size_t>(x + g.nx * (y + g.ny * z));
+        const double vessel = g.occ[i] / 65535.0;
+        const glm::dvec3 u = glm::dvec3(x, y, z) / extent;  // 0..1 across the box
+        const double bias = 1.0 + style.biasAmplitude * std::sin(2.1 * u.x + 0.7) * std::cos(1.7 * u.y - 0.4) * (0.6 + 0.4 * u.z);
+        double value = style.tissue + (style.blood - style.tissue) * vessel;
+        if (!style.blobs.empty()) {
+          const double blob = blobOccupancy(g.origin + g.worldFromIndex * glm::dvec3(x, y, z));
+          if (blob > 0.0) value = value + (style.blobValue - value) * blob;
+        }
+        // Box-Muller: one Gaussian sample per voxel from two uniform ones.
+        const double gauss = std::sqrt(-2.0 * std::log(uniform01(rng))) * std::cos(6.283185307179586 * uniform01(rng));
+        value = bias * value + style.noiseSigma * gauss;
+        g.occ[i] = static_cast<std::uint16_t>(std::clamp(std::lround(value), 0l, 65535l));
+      }
+  }
+}
+
+}  // namespace
+
 void rasterizeAngiogram(Volume& volume, const VesselTree& tree, const AngiogramStyle& style) {
   const std::uint64_t count = volume.voxelCount();
   // Occupancy is accumulated as 16-bit fixed point in the voxel buffer itself, then turned into
   // intensities in place: one buffer for the whole scene.
   volume.voxels.reset(static_cast<std::uint16_t*>(std::calloc(count, sizeof(std::uint16_t))));
   if (!volume.voxels) throw std::bad_alloc();
-  std::uint16_t* occ = volume.voxels.get();
-  const auto nx = volume.dims[0], ny = volume.dims[1], nz = volume.dims[2];
   const glm::dmat3 worldFromIndex = volume.worldFromIndexLinear();
-  const glm::dmat3 toIndex = glm::inverse(worldFromIndex);
-  const glm::dvec3 origin = volume.originMm;
   const double minSpacing = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
   const double sigma = style.blurVoxels * minSpacing;
-  const double reach = 3.0 * sigma;
-
-  // A solid given as a capsule with radii r0 -> r1 (a sphere when a == b).
-  const auto stamp = [&](const glm::dvec3& a, double r0, const glm::dvec3& b, double r1, std::int64_t z0, std::int64_t z1) {
-    const double rMax = std::max(r0, r1) + reach;
-    glm::dvec3 lo(1e300), hi(-1e300);
-    for (const glm::dvec3& c : {a, b})
-      for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec3 p = c + glm::dvec3(corner & 1 ? rMax : -rMax, corner & 2 ? rMax : -rMax, corner & 4 ? rMax : -rMax);
-        const glm::dvec3 idx = toIndex * (p - volume.originMm);
-        lo = glm::min(lo, idx);
-        hi = glm::max(hi, idx);
-      }
-    const auto clampAxis = [](double v, std::int64_t n) { return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(v)), 0, n - 1); };
-    const std::int64_t x0 = clampAxis(lo.x, nx), x1 = clampAxis(hi.x + 1, nx);
-    const std::int64_t y0 = clampAxis(lo.y, ny), y1 = clampAxis(hi.y + 1, ny);
-    const std::int64_t za = std::max(z0, clampAxis(lo.z, nz)), zb = std::min(z1 - 1, clampAxis(hi.z + 1, nz));
-    if (hi.x < 0 || hi.y < 0 || hi.z < 0 || lo.x > static_cast<double>(nx - 1) || lo.y > static_cast<double>(ny - 1) || lo.z > static_cast<double>(nz - 1)) return;
-    const glm::dvec3 ab = b - a;
-    const double len2 = glm::dot(ab, ab);
-    for (std::int64_t z = za; z <= zb; ++z)
-      for (std::int64_t y = y0; y <= y1; ++y)
-        for (std::int64_t x = x0; x <= x1; ++x) {
-          const glm::dvec3 p = origin + worldFromIndex * glm::dvec3(x, y, z);
-          const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-          const double d = glm::distance(p, a + t * ab) - (r0 + t * (r1 - r0));
-          if (d > reach) continue;
-          const auto o = static_cast<std::uint16_t>(std::lround(65535.0 * occupancy(d, sigma)));
-          std::uint16_t& cell = occ[static_cast<std::size_t>(x + nx * (y + ny * z))];
-          cell = std::max(cell, o);
-        }
-  };
-
-  parallelSlabs(nz, [&](std::int64_t z0, std::int64_t z1) {
+  const StampGrid g{volume.voxels.get(), volume.dims[0], volume.dims[1], volume.dims[2], worldFromIndex, glm::inverse(worldFromIndex),
+                    volume.originMm, sigma, 3.0 * sigma};
+  parallelSlabs(g.nz, [&](std::int64_t z0, std::int64_t z1) {
     for (std::size_t v = 0; v < tree.vesselCount(); ++v) {
       const auto pts = tree.pointsOf(static_cast<int>(v));
       for (std::size_t i = 0; i < pts.size(); ++i) {
         const TubePoint& p = pts[i];
         const TubePoint& q = i + 1 < pts.size() ? pts[i + 1] : pts[i];
-        stamp(p.positionMm, p.radiusMm, q.positionMm, q.radiusMm, z0, z1);
+        stampCapsule(g, p.positionMm, p.radiusMm, q.positionMm, q.radiusMm, z0, z1);
       }
     }
-    for (const Sphere& s : style.aneurysms) stamp(s.centreMm, s.radiusMm, s.centreMm, s.radiusMm, z0, z1);
+    for (const Sphere& s : style.aneurysms) stampCapsule(g, s.centreMm, s.radiusMm, s.centreMm, s.radiusMm, z0, z1);
   });
-
-  // Blobs are stamped into a second, sparse pass: they are brighter than blood.
-  const auto blobOccupancy = [&](const glm::dvec3& p) {
-    double best = 0.0;
-    for (const Sphere& s : style.blobs) best = std::max(best, occupancy(glm::distance(p, s.centreMm) - s.radiusMm, 2.0 * sigma));
-    return best;
-  };
-  const glm::dvec3 extent = glm::dvec3(nx, ny, nz);
-  parallelSlabs(nz, [&](std::int64_t z0, std::int64_t z1) {
-    for (std::int64_t z = z0; z < z1; ++z) {
-      std::uint64_t rng = style.seed * 0x100000001B3ull + static_cast<std::uint64_t>(z) * 0x9E3779B97F4A7C15ull;
-      for (std::int64_t y = 0; y < ny; ++y)
-        for (std::int64_t x = 0; x < nx; ++x) {
-          const std::size_t i = static_cast<std::size_t>(x + nx * (y + ny * z));
-          const double vessel = occ[i] / 65535.0;
-          const glm::dvec3 u = glm::dvec3(x, y, z) / extent;  // 0..1 across the box
-          const double bias = 1.0 + style.biasAmplitude * std::sin(2.1 * u.x + 0.7) * std::cos(1.7 * u.y - 0.4) * (0.6 + 0.4 * u.z);
-          double value = style.tissue + (style.blood - style.tissue) * vessel;
-          if (!style.blobs.empty()) {
-            const double blob = blobOccupancy(origin + worldFromIndex * glm::dvec3(x, y, z));
-            if (blob > 0.0) value = value + (style.blobValue - value) * blob;
-          }
-          // Box-Muller: one Gaussian sample per voxel from two uniform ones.
-          const double g = std::sqrt(-2.0 * std::log(uniform01(rng))) * std::cos(6.283185307179586 * uniform01(rng));
-          value = bias * value + style.noiseSigma * g;
-          occ[i] = static_cast<std::uint16_t>(std::clamp(std::lround(value), 0l, 65535l));
-        }
-    }
-  });
+  parallelSlabs(g.nz, [&](std::int64_t z0, std::int64_t z1) { shadeSlab(g, style, z0, z1); });
   volume.valueOffset = 0.0;
   volume.valueScale = 1.0;
   volume.sourceType = ElementType::UInt16;

@@ -4,28 +4,40 @@ include(GoogleTest)
 # Tests read real data from ../shared/data beside the repository (never copied in).
 get_filename_component(TUBECAST_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
+# The suite mirrors the rooms: tests/model, tests/renderer, tests/ui, tests/app, one file per
+# unit; tests/scenarios holds the cross-cutting suites (goldens, stress, hard cases).
 add_executable(tubecast_tests
-  volume_test.cpp
-  vessel_tree_test.cpp
-  real_data_test.cpp
-  round_trip_test.cpp
-  phantom_test.cpp
-  malformed_input_test.cpp
-  vtp_encoding_test.cpp
-  tre_reader_test.cpp
-  round_cone_test.cpp
-  footprint_test.cpp
-  selective_mip_test.cpp
-  hard_cases_test.cpp
-  display_test.cpp
-  camera_test.cpp
-  golden_test.cpp
-  rendering_modes_test.cpp
-  render_command_test.cpp
-  renderer_stress_test.cpp
-  render_worker_test.cpp
-  resource_limits_test.cpp
-  transfer_function_test.cpp)
+  model/volume_test.cpp
+  model/vessel_tree_test.cpp
+  model/real_data_test.cpp
+  model/round_trip_test.cpp
+  model/phantom_test.cpp
+  model/vtp_encoding_test.cpp
+  model/tre_reader_test.cpp
+  model/transfer_function_test.cpp
+  model/resource_limits_test.cpp
+  renderer/camera_test.cpp
+  renderer/tile_pool_test.cpp
+  renderer/round_cone_test.cpp
+  renderer/screen_primitive_test.cpp
+  renderer/tube_simplify_test.cpp
+  renderer/footprint_test.cpp
+  renderer/volume_sampler_test.cpp
+  renderer/mip_kernels_test.cpp
+  renderer/selective_mip_test.cpp
+  renderer/block_mip_test.cpp
+  renderer/classification_test.cpp
+  renderer/composite_cast_test.cpp
+  renderer/rendering_modes_test.cpp
+  ui/display_test.cpp
+  ui/render_worker_test.cpp
+  ui/input_actions_test.cpp
+  app/render_command_test.cpp
+  app/malformed_input_test.cpp
+  scenarios/golden_test.cpp
+  scenarios/hard_cases_test.cpp
+  scenarios/renderer_stress_test.cpp)
+target_include_directories(tubecast_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
 target_link_libraries(tubecast_tests PRIVATE tubecast_ui_core tubecast_gl tubecast_renderer tubecast_model PkgConfig::OIIO GTest::gtest_main ${ITK_LIBRARIES} tubecast_warnings)
 target_include_directories(tubecast_tests SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_compile_definitions(tubecast_tests PRIVATE
@@ -38,7 +50,8 @@ gtest_discover_tests(tubecast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # The window under Xvfb, driven by xdotool (needs the window build).
 if(TARGET tubecast_viewer)
   find_program(XVFB_RUN xvfb-run REQUIRED)
-  add_executable(tubecast_viewer_tests viewer_test.cpp)
+  add_executable(tubecast_viewer_tests ui/viewer_test.cpp)
+  target_include_directories(tubecast_viewer_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
   target_link_libraries(tubecast_viewer_tests PRIVATE PkgConfig::OIIO ZLIB::ZLIB GTest::gtest_main tubecast_warnings)
   target_compile_definitions(tubecast_viewer_tests PRIVATE
     TUBECAST_SHARED_DATA="${TUBECAST_SHARED_DATA}"
@@ -51,6 +64,10 @@ if(TARGET tubecast_viewer)
   endforeach()
 endif()
 
+# The layout rules of docs/architecture.md: includes follow the rooms, functions fit on a screen.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Layout.IncludesFollowTheRoomsAndFunctionsFitOnAScreen COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/scripts/check-layout")
+
 # Every fuzz target replayed over its corpus.
 add_subdirectory(fuzz)
 
@@ -58,3 +75,4 @@ add_subdirectory(fuzz)
 find_package(benchmark REQUIRED)
 add_executable(tubecast_kernels benchmarks/kernels_benchmark.cpp)
 target_link_libraries(tubecast_kernels PRIVATE tubecast_renderer tubecast_model benchmark::benchmark tubecast_warnings)
+target_include_directories(tubecast_kernels PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")

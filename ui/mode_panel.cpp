@@ -87,71 +87,77 @@ bool modeControls(ModeSettings& m, const Volume& volume, bool blockPath, std::st
   return changed;
 }
 
-bool transferFunctionEditor(TransferFunction& tf, const Histogram& global, const Histogram& local, TransferEditorState& st,
-                            std::string& event) {
+namespace {
+
+// 2D widgets: their boxes as sliders.
+bool widgetEditor(TransferFunction& tf, std::string& event) {
   bool changed = false;
-  if (tf.kind == TransferFunction::Kind::TwoD) {
-    // 2D widgets: their boxes as sliders.
-    for (std::size_t i = 0; i < tf.widgets.size(); ++i) {
-      Widget2D& w = tf.widgets[i];
-      ImGui::PushID(static_cast<int>(i));
-      ImGui::Text("widget %zu (%s)", i, w.shape == WidgetShape::Rectangle ? "rectangle" : "trapezoid");
-      float v[2] = {static_cast<float>(w.valueLo), static_cast<float>(w.valueHi)};
-      float g[2] = {static_cast<float>(w.gradientLo), static_cast<float>(w.gradientHi)};
-      if (ImGui::DragFloat2("value", v, 1.0f)) w.valueLo = v[0], w.valueHi = std::max(v[1], v[0] + 1e-3f), changed = true;
-      if (ImGui::DragFloat2("gradient", g, 1.0f)) w.gradientLo = g[0], w.gradientHi = std::max(g[1], g[0] + 1e-3f), changed = true;
-      if (w.shape == WidgetShape::Trapezoid) {
-        float t[2] = {static_cast<float>(w.topLo), static_cast<float>(w.topHi)};
-        if (ImGui::DragFloat2("top", t, 1.0f)) w.topLo = std::clamp<double>(t[0], w.valueLo, w.valueHi), w.topHi = std::clamp<double>(t[1], w.topLo, w.valueHi), changed = true;
-      }
-      changed |= ImGui::ColorEdit3("colour", w.color.data());
-      changed |= ImGui::SliderFloat("opacity", &w.opacity, 0.0f, 1.0f);
-      ImGui::PopID();
+  for (std::size_t i = 0; i < tf.widgets.size(); ++i) {
+    Widget2D& w = tf.widgets[i];
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::Text("widget %zu (%s)", i, w.shape == WidgetShape::Rectangle ? "rectangle" : "trapezoid");
+    float v[2] = {static_cast<float>(w.valueLo), static_cast<float>(w.valueHi)};
+    float g[2] = {static_cast<float>(w.gradientLo), static_cast<float>(w.gradientHi)};
+    if (ImGui::DragFloat2("value", v, 1.0f)) w.valueLo = v[0], w.valueHi = std::max(v[1], v[0] + 1e-3f), changed = true;
+    if (ImGui::DragFloat2("gradient", g, 1.0f)) w.gradientLo = g[0], w.gradientHi = std::max(g[1], g[0] + 1e-3f), changed = true;
+    if (w.shape == WidgetShape::Trapezoid) {
+      float t[2] = {static_cast<float>(w.topLo), static_cast<float>(w.topHi)};
+      if (ImGui::DragFloat2("top", t, 1.0f)) w.topLo = std::clamp<double>(t[0], w.valueLo, w.valueHi), w.topHi = std::clamp<double>(t[1], w.topLo, w.valueHi), changed = true;
     }
-    if (changed) event = "transfer function edited";
-    return changed;
+    changed |= ImGui::ColorEdit3("colour", w.color.data());
+    changed |= ImGui::SliderFloat("opacity", &w.opacity, 0.0f, 1.0f);
+    ImGui::PopID();
   }
-  // 1D: a canvas with both histograms behind the opacity curve; drag points, double-click adds.
-  const ImVec2 size(ImGui::GetContentRegionAvail().x, 140.0f);
-  const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  ImGui::InvisibleButton("tf canvas", size);
-  const bool hovered = ImGui::IsItemHovered();
+  if (changed) event = "transfer function edited";
+  return changed;
+}
+
+// The 1D editor's canvas: where it is on the screen and the value range it spans.
+struct Canvas {
+  ImVec2 p0, size;
+  double lo, hi;
+  float xOf(double value) const { return p0.x + static_cast<float>((value - lo) / (hi - lo)) * size.x; }
+  float yOf(double opacity) const { return p0.y + size.y - static_cast<float>(opacity) * size.y; }
+};
+
+void drawHistogram(const Canvas& cv, const Histogram& h, bool logScale, ImU32 colour) {
+  if (h.counts.empty()) return;
+  double peak = 0;
+  for (double c : h.counts) peak = std::max(peak, logScale ? std::log1p(c) : c);
+  if (peak <= 0) return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(p0, ImVec2(p0.x + size.x, p0.y + size.y), IM_COL32(25, 25, 30, 255));
-  const double lo = global.lo, hi = std::max(global.hi, global.lo + 1e-9);
-  const auto xOf = [&](double value) { return p0.x + static_cast<float>((value - lo) / (hi - lo)) * size.x; };
-  const auto yOf = [&](double opacity) { return p0.y + size.y - static_cast<float>(opacity) * size.y; };
-  const auto drawHistogram = [&](const Histogram& h, ImU32 colour) {
-    if (h.counts.empty()) return;
-    double peak = 0;
-    for (double c : h.counts) peak = std::max(peak, st.logScale ? std::log1p(c) : c);
-    if (peak <= 0) return;
-    const float bw = size.x / static_cast<float>(h.counts.size());
-    for (std::size_t k = 0; k < h.counts.size(); ++k) {
-      const double c = st.logScale ? std::log1p(h.counts[k]) : h.counts[k];
-      if (c <= 0) continue;
-      const float x = p0.x + bw * static_cast<float>(k);
-      dl->AddRectFilled(ImVec2(x, yOf(c / peak)), ImVec2(x + std::max(1.0f, bw), p0.y + size.y), colour);
-    }
-  };
-  drawHistogram(global, IM_COL32(110, 110, 120, 150));
-  drawHistogram(local, IM_COL32(230, 140, 60, 150));
+  const float bw = cv.size.x / static_cast<float>(h.counts.size());
+  for (std::size_t k = 0; k < h.counts.size(); ++k) {
+    const double c = logScale ? std::log1p(h.counts[k]) : h.counts[k];
+    if (c <= 0) continue;
+    const float x = cv.p0.x + bw * static_cast<float>(k);
+    dl->AddRectFilled(ImVec2(x, cv.yOf(c / peak)), ImVec2(x + std::max(1.0f, bw), cv.p0.y + cv.size.y), colour);
+  }
+}
+
+void drawCurve(const Canvas& cv, const TransferFunction& tf, int selected) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
   for (std::size_t i = 0; i + 1 < tf.points.size(); ++i)
-    dl->AddLine(ImVec2(xOf(tf.points[i].value), yOf(tf.points[i].opacity)), ImVec2(xOf(tf.points[i + 1].value), yOf(tf.points[i + 1].opacity)),
-                IM_COL32(255, 255, 255, 230), 1.5f);
+    dl->AddLine(ImVec2(cv.xOf(tf.points[i].value), cv.yOf(tf.points[i].opacity)),
+                ImVec2(cv.xOf(tf.points[i + 1].value), cv.yOf(tf.points[i + 1].opacity)), IM_COL32(255, 255, 255, 230), 1.5f);
   for (std::size_t i = 0; i < tf.points.size(); ++i) {
     const ControlPoint& p = tf.points[i];
     const ImU32 fill = IM_COL32(static_cast<int>(255 * p.color[0]), static_cast<int>(255 * p.color[1]), static_cast<int>(255 * p.color[2]), 255);
-    dl->AddCircleFilled(ImVec2(xOf(p.value), yOf(p.opacity)), 5.0f, fill);
-    dl->AddCircle(ImVec2(xOf(p.value), yOf(p.opacity)), 5.0f, static_cast<int>(i) == st.selected ? IM_COL32(255, 255, 0, 255) : IM_COL32(0, 0, 0, 255));
+    dl->AddCircleFilled(ImVec2(cv.xOf(p.value), cv.yOf(p.opacity)), 5.0f, fill);
+    dl->AddCircle(ImVec2(cv.xOf(p.value), cv.yOf(p.opacity)), 5.0f, static_cast<int>(i) == selected ? IM_COL32(255, 255, 0, 255) : IM_COL32(0, 0, 0, 255));
   }
+}
+
+// Mouse on the canvas: a click picks a point, a double-click adds one, a drag moves it.
+bool editPointsWithMouse(const Canvas& cv, bool hovered, TransferFunction& tf, TransferEditorState& st, std::string& event) {
+  bool changed = false;
   const ImVec2 mouse = ImGui::GetIO().MousePos;
-  const double mouseValue = lo + (mouse.x - p0.x) / size.x * (hi - lo);
-  const double mouseOpacity = std::clamp(1.0 - (mouse.y - p0.y) / size.y, 0.0, 1.0);
+  const double mouseValue = cv.lo + (mouse.x - cv.p0.x) / cv.size.x * (cv.hi - cv.lo);
+  const double mouseOpacity = std::clamp(1.0 - (mouse.y - cv.p0.y) / cv.size.y, 0.0, 1.0);
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     st.dragging = -1;
     for (std::size_t i = 0; i < tf.points.size(); ++i)
-      if (std::abs(xOf(tf.points[i].value) - mouse.x) < 7 && std::abs(yOf(tf.points[i].opacity) - mouse.y) < 7) st.dragging = st.selected = static_cast<int>(i);
+      if (std::abs(cv.xOf(tf.points[i].value) - mouse.x) < 7 && std::abs(cv.yOf(tf.points[i].opacity) - mouse.y) < 7) st.dragging = st.selected = static_cast<int>(i);
   }
   if (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && st.dragging < 0) {
     ControlPoint p;
@@ -168,9 +174,9 @@ bool transferFunctionEditor(TransferFunction& tf, const Histogram& global, const
   }
   if (st.dragging >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left) && static_cast<std::size_t>(st.dragging) < tf.points.size()) {
     const std::size_t i = static_cast<std::size_t>(st.dragging);
-    const double span = hi - lo;
-    const double left = i > 0 ? tf.points[i - 1].value + 1e-6 * span : lo - span;
-    const double right = i + 1 < tf.points.size() ? tf.points[i + 1].value - 1e-6 * span : hi + span;
+    const double span = cv.hi - cv.lo;
+    const double left = i > 0 ? tf.points[i - 1].value + 1e-6 * span : cv.lo - span;
+    const double right = i + 1 < tf.points.size() ? tf.points[i + 1].value - 1e-6 * span : cv.hi + span;
     const double v = std::clamp(mouseValue, left, right);
     const auto a = static_cast<float>(mouseOpacity);
     if (v != tf.points[i].value || a != tf.points[i].opacity) tf.points[i].value = v, tf.points[i].opacity = a, changed = true;
@@ -179,29 +185,53 @@ bool transferFunctionEditor(TransferFunction& tf, const Histogram& global, const
     st.dragging = -1;
     event = "transfer function edited";
   }
+  return changed;
+}
+
+// The selected point's fields, and its deletion.
+bool selectedPointControls(const Canvas& cv, TransferFunction& tf, TransferEditorState& st, std::string& event) {
+  if (st.selected < 0 || static_cast<std::size_t>(st.selected) >= tf.points.size()) {
+    ImGui::TextDisabled("click a point to edit it; double-click to add one");
+    return false;
+  }
+  bool changed = false;
+  ControlPoint& p = tf.points[static_cast<std::size_t>(st.selected)];
+  ImGui::Text("point %d", st.selected);
+  float value = static_cast<float>(p.value);
+  if (ImGui::DragFloat("value", &value, static_cast<float>((cv.hi - cv.lo) / 500))) {
+    const std::size_t i = static_cast<std::size_t>(st.selected);
+    const double left = i > 0 ? tf.points[i - 1].value : -1e300, right = i + 1 < tf.points.size() ? tf.points[i + 1].value : 1e300;
+    if (value > left && value < right) p.value = value, changed = true;
+  }
+  changed |= ImGui::SliderFloat("opacity", &p.opacity, 0.0f, 1.0f);
+  changed |= ImGui::ColorEdit3("colour", p.color.data());
+  if (ImGui::IsItemDeactivatedAfterEdit()) event = "transfer function edited";
+  if (tf.points.size() > 1 && ImGui::Button("delete point")) {
+    tf.points.erase(tf.points.begin() + st.selected);
+    st.selected = -1;
+    changed = true;
+    event = "transfer function point deleted";
+  }
+  return changed;
+}
+
+}  // namespace
+
+bool transferFunctionEditor(TransferFunction& tf, const Histogram& global, const Histogram& local, TransferEditorState& st,
+                            std::string& event) {
+  if (tf.kind == TransferFunction::Kind::TwoD) return widgetEditor(tf, event);
+  // 1D: a canvas with both histograms behind the opacity curve.
+  Canvas cv{ImGui::GetCursorScreenPos(), ImVec2(ImGui::GetContentRegionAvail().x, 140.0f), global.lo, std::max(global.hi, global.lo + 1e-9)};
+  ImGui::InvisibleButton("tf canvas", cv.size);
+  const bool hovered = ImGui::IsItemHovered();
+  ImGui::GetWindowDrawList()->AddRectFilled(cv.p0, ImVec2(cv.p0.x + cv.size.x, cv.p0.y + cv.size.y), IM_COL32(25, 25, 30, 255));
+  drawHistogram(cv, global, st.logScale, IM_COL32(110, 110, 120, 150));
+  drawHistogram(cv, local, st.logScale, IM_COL32(230, 140, 60, 150));
+  drawCurve(cv, tf, st.selected);
+  bool changed = editPointsWithMouse(cv, hovered, tf, st, event);
   ImGui::TextDisabled("grey: all voxels; orange: inside the visible vessels");
   ImGui::Checkbox("log scale", &st.logScale);
-  if (st.selected >= 0 && static_cast<std::size_t>(st.selected) < tf.points.size()) {
-    ControlPoint& p = tf.points[static_cast<std::size_t>(st.selected)];
-    ImGui::Text("point %d", st.selected);
-    float value = static_cast<float>(p.value);
-    if (ImGui::DragFloat("value", &value, static_cast<float>((hi - lo) / 500))) {
-      const std::size_t i = static_cast<std::size_t>(st.selected);
-      const double left = i > 0 ? tf.points[i - 1].value : -1e300, right = i + 1 < tf.points.size() ? tf.points[i + 1].value : 1e300;
-      if (value > left && value < right) p.value = value, changed = true;
-    }
-    changed |= ImGui::SliderFloat("opacity", &p.opacity, 0.0f, 1.0f);
-    changed |= ImGui::ColorEdit3("colour", p.color.data());
-    if (ImGui::IsItemDeactivatedAfterEdit()) event = "transfer function edited";
-    if (tf.points.size() > 1 && ImGui::Button("delete point")) {
-      tf.points.erase(tf.points.begin() + st.selected);
-      st.selected = -1;
-      changed = true;
-      event = "transfer function point deleted";
-    }
-  } else {
-    ImGui::TextDisabled("click a point to edit it; double-click to add one");
-  }
+  changed |= selectedPointControls(cv, tf, st, event);
   return changed;
 }
 

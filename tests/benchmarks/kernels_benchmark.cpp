@@ -6,7 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "../render_fixtures.h"
+#include "render_fixtures.h"
 #include "renderer/projection/footprint.h"
 #include "renderer/projection/round_cone_x4.h"
 #include "renderer/frame_renderer.h"

@@ -1,0 +1,114 @@
+// The MIP kernels shared by both casts: the eight-wide AVX2 kernel against the scalar one, and
+// the refinement of a ray's maximum between samples.
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "model/io/volume_io.h"
+#include "model/scene_loader.h"
+#include "render_fixtures.h"
+#include "renderer/cast/block_mip.h"
+#include "renderer/frame_renderer.h"
+#include "renderer/reference_renderer.h"
+#include "renderer/cast/selective_mip.h"
+#include "renderer/cast/mip_kernels.h"
+#include "renderer/sampling/volume_sampler.h"
+#include "test_paths.h"
+
+namespace tc {
+namespace {
+
+
+
+// The eight-wide kernels give the scalar fast path's bits: random runs through the real aorta
+// (anisotropic voxels), each sample and each run's maximum and its position.
+TEST(WideMip, SameBitsAsTheScalarFastPath) {
+  SceneRequest req;
+  req.volumePath = test::dataPath("vmtk-aorta-cta/aorta.mha");
+  const Volume v = loadScene(req).scene.volume;
+  const VolumeSampler s(v);
+  if (!haveWideMip()) {  // no AVX2 here (or TC_SCALAR): the sampler must then keep to the scalar kernels
+    EXPECT_FALSE(s.wideMip());
+    return;
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::int64_t* n = s.dims();
+  int runs = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const glm::dvec3 a(u(rng) * (n[0] - 1), u(rng) * (n[1] - 1), u(rng) * (n[2] - 1));
+    const glm::dvec3 b(u(rng) * (n[0] - 1), u(rng) * (n[1] - 1), u(rng) * (n[2] - 1));
+    const double len = glm::length(b - a);
+    if (len < 1e-3) continue;
+    const IndexRay r{a, (b - a) / len};
+    const double step = 0.05 + u(rng);
+    const SampleRun run = sampleRun(s, r, 0.0, len, step, -1e9, 1e9);
+    if (!run.fast || run.count <= 0) continue;
+    ++runs;
+    MipSample wide, scalar;
+    mipOfFastRunWide(s, run, wide);
+    int bestK = -1;
+    for (int k = 0; k < run.count; ++k) {
+      const float x = trilinearFast(s, run.p0f + static_cast<float>(k) * run.dpf);
+      if (x > scalar.value) {
+        scalar.value = x;
+        bestK = k;
+      }
+    }
+    ASSERT_EQ(std::memcmp(&wide.value, &scalar.value, sizeof(float)), 0) << "run " << i;
+    ASSERT_EQ(wide.t, run.t0 + bestK * run.step) << "run " << i;
+    float px[8], py[8], pz[8], out[8];
+    for (int j = 0; j < 8; ++j) {
+      const glm::vec3 p = run.p0f + static_cast<float>(j % run.count) * run.dpf;
+      px[j] = p.x;
+      py[j] = p.y;
+      pz[j] = p.z;
+    }
+    trilinearFast8(s, px, py, pz, out);
+    for (int j = 0; j < 8; ++j) {
+      const float x = trilinearFast(s, glm::vec3(px[j], py[j], pz[j]));
+      ASSERT_EQ(std::memcmp(&x, &out[j], sizeof x), 0) << "run " << i << " lane " << j;
+    }
+  }
+  EXPECT_GT(runs, 1000);
+}
+
+// Refining the peak between samples only ever raises a ray's maximum, keeps every pixel's ids and
+// coverage, and brings the step-0.5 MIP much closer to the step-1/16 definition (selective
+// and block alike).
+TEST(PeakRefinement, RaisesTheMaximumTowardsTheFineStep) {
+  const Scene& s = test::smallPhantom();
+  const Camera camera = Camera::fitted(s.tree.bounds(true), 40, 15, 1.2, 20, 96, 96);
+  TilePool pool(2);
+  const double range = s.volume.storedMax - s.volume.storedMin;
+  for (RenderPath path : {RenderPath::Selective, RenderPath::Block}) {
+    FrameRenderer renderer(pool);
+    ViewSettings view;
+    view.path = path;
+    view.tubes.simplifyTolerance = 0;
+    Frame refined, plain, fine;
+    renderer.render(s, {}, camera, view, refined);
+    view.sampling.refinePeak = false;
+    renderer.render(s, {}, camera, view, plain);
+    view.sampling.stepVoxels = 1.0 / 16.0;
+    renderer.render(s, {}, camera, view, fine);
+    double errRefined = 0, errPlain = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < plain.value.size(); ++i) {
+      ASSERT_EQ(refined.vesselId[i], plain.vesselId[i]);
+      ASSERT_EQ(std::isnan(refined.value[i]), std::isnan(plain.value[i])) << i;
+      if (std::isnan(plain.value[i])) continue;
+      ASSERT_GE(refined.value[i], plain.value[i]) << i;
+      errRefined += std::abs(refined.value[i] - fine.value[i]) / range;
+      errPlain += std::abs(plain.value[i] - fine.value[i]) / range;
+      ++n;
+    }
+    ASSERT_GT(n, 500);
+    EXPECT_LT(errRefined, 0.5 * errPlain) << "mean error " << 100 * errRefined / n << "% refined, " << 100 * errPlain / n << "% plain";
+  }
+}
+
+}  // namespace
+}  // namespace tc

@@ -1,0 +1,138 @@
+// The selective MIP cast: against the fine-step reference, NaN-free where covered, the same for
+// any thread count and tile size, and equal to the block MIP when the margin covers the volume.
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "model/io/volume_io.h"
+#include "model/scene_loader.h"
+#include "render_fixtures.h"
+#include "renderer/cast/block_mip.h"
+#include "renderer/frame_renderer.h"
+#include "renderer/reference_renderer.h"
+#include "renderer/cast/selective_mip.h"
+#include "renderer/cast/mip_kernels.h"
+#include "renderer/sampling/volume_sampler.h"
+#include "test_paths.h"
+
+namespace tc {
+namespace {
+
+bool sameBytes(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+
+TEST(SelectiveMip, CloseToTheFineStepReference) {
+  const Scene& s = test::smallPhantom();
+  const Camera camera = Camera::fitted(s.tree.bounds(true), 40, 15, 1.2, 20, 96, 96);
+  TilePool pool(2);
+  FrameRenderer renderer(pool);
+  ViewSettings view;
+  Frame fast, ref;
+  renderer.render(s, {}, camera, view, fast);
+  ReferenceOptions ro;
+  Footprint refFp;
+  renderReferenceSelective(s.volume, s.tree, {}, camera, ro, pool, refFp, ref);
+  const double range = s.volume.storedMax - s.volume.storedMin;
+  double sum = 0, worst = 0;
+  int n = 0;
+  std::size_t idMismatch = 0, refCovered = 0;
+  for (std::size_t i = 0; i < fast.value.size(); ++i) {
+    refCovered += ref.vesselId[i] >= 0;
+    if (fast.vesselId[i] != ref.vesselId[i]) {  // the default projection simplifies the tubes a little
+      ++idMismatch;
+      continue;
+    }
+    if (std::isnan(ref.value[i])) continue;
+    ASSERT_FALSE(std::isnan(fast.value[i]));
+    const double e = std::abs(fast.value[i] - ref.value[i]) / range;
+    sum += e;
+    worst = std::max(worst, e);
+    ++n;
+  }
+  ASSERT_GT(n, 500);
+  EXPECT_LE(idMismatch * 200, refCovered) << idMismatch << " of " << refCovered << " covered pixels differ in vessel id";
+  // Step 0.5 voxel against 1/16: a MIP can only miss a little of a peak.
+  EXPECT_LT(sum / n, 0.01) << "mean error " << 100 * sum / n << "% of the range";
+  EXPECT_LT(worst, 0.10) << "max error " << 100 * worst << "%";
+  // Fast values never exceed the reference's maximum along the same interval by more than noise:
+  // the finer sampling sees every peak the coarse one sees.
+}
+
+TEST(SelectiveMip, NoNaNWhereCoveredInsideTheVolume) {
+  const Scene& s = test::smallPhantom();
+  TilePool pool(2);
+  FrameRenderer renderer(pool);
+  for (double az : {0.0, 90.0, 200.0}) {
+    const Camera camera = Camera::fitted(s.tree.bounds(true), az, 30, 1.0, 20, 80, 80);
+    Frame f;
+    renderer.render(s, {}, camera, {}, f);
+    for (std::size_t i = 0; i < f.value.size(); ++i) {
+      if (f.vesselId[i] < 0) {
+        EXPECT_TRUE(std::isnan(f.value[i]));
+        EXPECT_EQ(f.pointId[i], -1);
+        continue;
+      }
+      EXPECT_FALSE(std::isnan(f.value[i])) << "pixel " << i;  // the phantom's tree lies inside its volume
+      EXPECT_TRUE(std::isfinite(f.depthMm[i]));
+      EXPECT_GE(f.pointId[i], 0);
+    }
+  }
+}
+
+TEST(SelectiveMip, SameForAnyThreadCountAndTileSize) {
+  const Scene& s = test::smallPhantom();
+  const Camera camera = Camera::fitted(s.tree.bounds(true), 123, -20, 1.5, 30, 101, 77);
+  Frame first;
+  for (int threads : {1, 2, 4})
+    for (int tile : {5, 32, 128}) {
+      TilePool pool(threads);
+      FrameRenderer renderer(pool);
+      ViewSettings v;
+      pool.setTileSize(tile);
+      v.tubes.margin = 2.5;
+      Frame f;
+      renderer.render(s, {}, camera, v, f);
+      if (first.width == 0) {
+        first = f;
+        continue;
+      }
+      EXPECT_TRUE(sameBytes(f.value, first.value)) << threads << " threads, tile " << tile;
+      EXPECT_TRUE(sameBytes(f.depthMm, first.depthMm));
+      EXPECT_EQ(f.vesselId, first.vesselId);
+      EXPECT_EQ(f.pointId, first.pointId);
+    }
+}
+
+TEST(SelectiveMip, MarginCoveringTheVolumeGivesTheBlockMip) {
+  const Scene& s = test::smallPhantom();
+  const Camera camera = Camera::fitted(s.tree.bounds(true), 20, 10, 1.0, 20, 64, 64);
+  TilePool pool(2);
+  FrameRenderer renderer(pool);
+  ViewSettings v;
+  v.tubes.extraMarginMm = 200.0;  // every vessel swells past the volume's box
+  v.sampling.stepVoxels = 0.25;
+  Frame sel, block;
+  renderer.render(s, {}, camera, v, sel);
+  v.path = RenderPath::Block;
+  renderer.render(s, {}, camera, v, block);
+  const double range = s.volume.storedMax - s.volume.storedMin;
+  int compared = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < sel.value.size(); ++i) {
+    if (std::isnan(block.value[i])) continue;
+    ASSERT_GE(sel.vesselId[i], 0);
+    ASSERT_FALSE(std::isnan(sel.value[i]));
+    // Same ray, same step; only the phase of the samples differs (box entry vs vessel entry).
+    worst = std::max(worst, std::abs(sel.value[i] - block.value[i]) / range);
+    ++compared;
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_LT(worst, 0.03) << "max difference " << 100 * worst << "% of the range";
+}
+
+}  // namespace
+}  // namespace tc
