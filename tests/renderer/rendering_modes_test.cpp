@@ -1,4 +1,4 @@
-// The defining properties of each rendering mode (issue 6): CVP against MIP and against the
+// The defining properties of each rendering mode: CVP against MIP and against the
 // first local maximum; MIDA at its ends; peeling with no layer; loopback on a hollow sphere and
 // a thin wall; DVR against the closed form of a slab; opacity correction across steps;
 // selective DVR through all intervals against block DVR restricted to the solids;
