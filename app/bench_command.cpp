@@ -74,11 +74,11 @@ std::vector<BenchConfig> configurations(const std::vector<double>& sizes, const 
     }
   };
   for (BenchPath mode : {BenchPath::Selective, BenchPath::BlockVessels, BenchPath::BlockVolume}) {
-    for (double s : steps) add({mode, defaultSize, s, 1.0, defaultThreads});
-    for (double px : sizes) add({mode, static_cast<int>(px), 0.5, 1.0, defaultThreads});
-    for (double t : threads) add({mode, defaultSize, 0.5, 1.0, static_cast<int>(t)});
+    for (double s : steps) add(BenchConfig::make(mode, defaultSize, s, 1.0, defaultThreads));
+    for (double px : sizes) add(BenchConfig::make(mode, static_cast<int>(px), 0.5, 1.0, defaultThreads));
+    for (double t : threads) add(BenchConfig::make(mode, defaultSize, 0.5, 1.0, static_cast<int>(t)));
   }
-  for (double m : margins) add({BenchPath::Selective, defaultSize, 0.5, m, defaultThreads});
+  for (double m : margins) add(BenchConfig::make(BenchPath::Selective, defaultSize, 0.5, m, defaultThreads));
   return out;
 }
 
@@ -112,7 +112,7 @@ Reference makeReference(const BenchScene& scene, const BenchConfig& c, const std
     for (const Vessel& v : scene.scene.tree.vessels()) prims += std::max<std::size_t>(1, v.pointCount - 1);
     ref.stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(prims) * pixels / 2e9))));
     ReferenceOptions o;
-    o.tubes.margin = c.margin;
+    o.tubes.margin = c.tubes.margin;
     o.stride = ref.stride;
     Footprint fp;
     renderReferenceSelective(scene.scene.volume, scene.scene.tree, {}, camera, o, pool, fp, ref.frame);
@@ -180,8 +180,8 @@ nlohmann::ordered_json toJson(const std::string& scene, const Result& r) {
           {"mode", r.config.label()},
           {"width", r.config.size},
           {"height", r.config.size},
-          {"step_vox", r.config.step},
-          {"margin", r.config.margin},
+          {"step_vox", r.config.sampling.stepVoxels},
+          {"margin", r.config.tubes.margin},
           {"threads", r.config.threads},
           {"frames", r.frames},
           {"median_ms", r.medianMs},
@@ -269,8 +269,8 @@ std::vector<BenchConfig> benchConfigs(const BenchOptions& o, int defaultSize, in
   defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));
   std::vector<BenchConfig> configs = configurations(sizes, steps, margins, threads, defaultThreads, defaultSize);
   for (BenchConfig& c : configs) {
-    c.simplify = o.simplify;
-    c.refinePeak = !o.noRefine;
+    c.tubes.simplifyTolerance = o.simplify;
+    c.sampling.refinePeak = !o.noRefine;
   }
   if (o.renderModes == "none") return configs;
   const auto modeSteps = parseList(o.modeSteps, "--mode-steps");
@@ -278,9 +278,9 @@ std::vector<BenchConfig> benchConfigs(const BenchOptions& o, int defaultSize, in
     const BenchMode mode = parseBenchMode(name);
     for (BenchPath path : {BenchPath::Selective, BenchPath::BlockVessels})
       for (double st : modeSteps) {
-        BenchConfig c{path, defaultSize, st, 1.0, defaultThreads};
+        BenchConfig c = BenchConfig::make(path, defaultSize, st, 1.0, defaultThreads);
         c.rendering = mode;
-        c.simplify = o.simplify;
+        c.tubes.simplifyTolerance = o.simplify;
         configs.push_back(c);
       }
   }
@@ -299,7 +299,7 @@ void runScene(const BenchScene& scene, const std::vector<BenchConfig>& configs, 
     BenchConfig refConfig = c;
     if (refConfig.rendering == BenchMode::DvrPre) refConfig.rendering = BenchMode::Dvr;
     std::ostringstream refKey;
-    refKey << benchPathName(c.path) << "/" << benchModeName(refConfig.rendering) << "/" << c.size << "/" << c.margin;
+    refKey << benchPathName(c.path) << "/" << benchModeName(refConfig.rendering) << "/" << c.size << "/" << c.tubes.margin;
     auto it = references.find(refKey.str());
     if (it == references.end()) {
       std::fprintf(stderr, "bench: %s: reference for %s...\n", scene.name.c_str(), refKey.str().c_str());
@@ -307,7 +307,7 @@ void runScene(const BenchScene& scene, const std::vector<BenchConfig>& configs, 
     }
     const Result r = runConfig(scene, c, c.rendering == BenchMode::Mip ? o.frames : o.modeFrames, it->second, tf, pool);
     std::printf("%-8s %-26s %5d %5.2f %6.2f %3d %9.2f %9.2f %9.2f %8.1f %9.3f %9.3f %9.3f %9.3f %8.3f\n", scene.name.c_str(), c.label().c_str(),
-                c.size, c.step, c.margin, c.threads, r.medianMs, r.projectMs, r.castMs, r.rays / 1000, r.error.meanPct, r.error.p99Pct,
+                c.size, c.sampling.stepVoxels, c.tubes.margin, c.threads, r.medianMs, r.projectMs, r.castMs, r.rays / 1000, r.error.meanPct, r.error.p99Pct,
                 r.error.maxPct, r.error.coverageMismatchPct(), r.error.depthMeanMm);
     std::fflush(stdout);
     results.push_back(toJson(scene.name, r));

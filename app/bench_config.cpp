@@ -36,9 +36,20 @@ BenchMode parseBenchMode(const std::string& name) {
   throw InputError("--render-modes: '" + name + "' is not one of cvp, dvr, dvr-pre, dvr-shaded, mida, peel, loopback-mip, loopback-dvr");
 }
 
+BenchConfig BenchConfig::make(BenchPath path, int size, double stepVoxels, double margin, int threads) {
+  BenchConfig c;
+  c.path = path;
+  c.size = size;
+  c.threads = threads;
+  c.sampling.stepVoxels = stepVoxels;
+  c.tubes.margin = margin;
+  return c;
+}
+
 std::string BenchConfig::key() const {
   std::ostringstream o;
-  o << benchPathName(path) << "/" << benchModeName(rendering) << "/" << size << "/" << step << "/" << margin << "/" << threads;
+  o << benchPathName(path) << "/" << benchModeName(rendering) << "/" << size << "/" << sampling.stepVoxels << "/" << tubes.margin << "/"
+    << threads;
   return o.str();
 }
 
@@ -70,10 +81,8 @@ ViewSettings benchView(const BenchConfig& c, const std::shared_ptr<const Transfe
   ViewSettings v;
   v.path = c.path == BenchPath::Selective ? RenderPath::Selective : RenderPath::Block;
   v.blockBox = c.path == BenchPath::BlockVessels ? BlockBox::Vessels : BlockBox::Volume;
-  v.sampling.stepVoxels = c.step;
-  v.sampling.refinePeak = c.refinePeak;
-  v.tubes.margin = c.margin;
-  v.tubes.simplifyTolerance = c.simplify;
+  v.sampling = c.sampling;
+  v.tubes = c.tubes;
   v.mode = benchModeSettings(c.rendering, tf);
   return v;
 }

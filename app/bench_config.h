@@ -22,12 +22,13 @@ BenchMode parseBenchMode(const std::string& name);
 
 struct BenchConfig {
   BenchPath path = BenchPath::Selective;
-  int size = 500;
-  double step = 0.5, margin = 1.0;
-  int threads = 2;
   BenchMode rendering = BenchMode::Mip;
-  double simplify = kDefaultSimplifyTolerance;  // the projection's (selective path)
-  bool refinePeak = true;                       // MIP: refine the maximum between samples
+  int size = 500;  // square images
+  int threads = 2;
+  TubeSettings tubes{1.0, 0.0, kDefaultSimplifyTolerance};
+  SampleSettings sampling;
+
+  static BenchConfig make(BenchPath path, int size, double stepVoxels, double margin, int threads);
 
   std::string key() const;    // unique per configuration
   std::string label() const;  // "<path>" for MIP, "<path>-<mode>" otherwise

@@ -32,7 +32,7 @@ struct RenderOptions {
   double window = std::nan(""), level = std::nan("");
   std::vector<int> hide;
   int isolate = -1, highlight = -1;
-  bool depthCue = false, stats = false, parallel = false, noRefine = false;
+  bool depthCue = false, stats = false, parallel = false;
   int threads = 0, rotation = 0;
   ViewSettings view;  // the options bind straight into it (the mode's: through `mode`)
   ModeOptions mode;
@@ -61,7 +61,8 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--extra-margin", o.view.tubes.extraMarginMm, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
   cmd.add_option("--simplify", o.view.tubes.simplifyTolerance, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
-  cmd.add_flag("--no-refine-peak", o.noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");
+  cmd.add_flag_callback("--no-refine-peak", [&o] { o.view.sampling.refinePeak = false; },
+                        "MIP: keep the maximum of the samples at the step (no refinement about it)");
   cmd.add_option("--step", o.view.sampling.stepVoxels, "Sample step in units of the smallest voxel spacing")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
   cmd.add_option("--window", o.window, "Display window (value units; default: the frame's 1st (selective) or 50th (block) to 99.8th percentile)");
   cmd.add_option("--level", o.level, "Display level (value units)");
@@ -162,7 +163,6 @@ int runRender(const RenderOptions& o, bool sizeGiven) {
   const LoadedScene loaded = loadSceneForCommand(o.volume, o.tubes, o.frame);
   const Scene& s = loaded.scene;
   ViewSettings view = o.view;
-  view.sampling.refinePeak = !o.noRefine;
   const RenderPath path = view.path;
   if (path == RenderPath::Selective && s.tree.empty())
     throw InputError("--path selective needs a vessel tree (--tubes TREE); use --path block for the volume alone");
