@@ -320,7 +320,7 @@ nlohmann::ordered_json runScalingPart(const BenchOptions& o, int defaultSize, in
   std::printf("\nscaling (%s, %d px, step 0.5, margin 1): kind, factor, mode, points, voxels, median_ms, project_ms, cast_ms, covered_px, samples\n",
               o.scaling.c_str(), defaultSize);
   for (const ScalingRow& r : rows)
-    std::printf("%-6s x%-5g %-13s %8llu %11llu %9.2f %9.2f %9.2f %9.0f %11.0f\n", r.kind.c_str(), r.factor, r.mode.c_str(),
+    std::printf("%-6s x%-5g %-13s %8llu %11llu %9.2f %9.2f %9.2f %9.0f %11.0f\n", r.kind.c_str(), r.factor, benchPathName(r.path),
                 static_cast<unsigned long long>(r.points), static_cast<unsigned long long>(r.voxels), r.medianMs, r.projectMs,
                 r.castMs, r.coveredPx, r.samples);
   return scalingJson(rows);

@@ -37,15 +37,15 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-ScalingRow measure(const Scene& s, const std::string& mode, int frames, int size, TilePool& pool) {
+ScalingRow measure(const Scene& s, BenchPath path, int frames, int size, TilePool& pool) {
   ScalingRow row;
-  row.mode = mode;
+  row.path = path;
   row.points = s.tree.pointCount();
   row.voxels = s.volume.voxelCount();
   FrameRenderer r(pool);
   ViewSettings v;
-  v.path = mode == "selective" ? RenderPath::Selective : RenderPath::Block;
-  v.blockBox = mode == "block-vessels" ? BlockBox::Vessels : BlockBox::Volume;
+  v.path = path == BenchPath::Selective ? RenderPath::Selective : RenderPath::Block;
+  v.blockBox = path == BenchPath::BlockVessels ? BlockBox::Vessels : BlockBox::Volume;
   Frame f;
   std::vector<double> total, project, cast;
   double covered = 0, samples = 0;
@@ -87,7 +87,7 @@ std::vector<ScalingRow> runScaling(const BenchScene& scene, int frames, int size
     Scene s;
     s.volume = upsampled(scene.scene.volume, 1);  // a copy (Volume holds a unique buffer)
     s.tree = scene.scene.tree.resampled(spacing * f);
-    ScalingRow row = measure(s, "selective", frames, size, pool);
+    ScalingRow row = measure(s, BenchPath::Selective, frames, size, pool);
     row.kind = "points";
     row.factor = f;
     std::fprintf(stderr, "bench: scaling %s: spacing x%g: %llu points, %.2f ms\n", scene.name.c_str(), f,
@@ -98,12 +98,12 @@ std::vector<ScalingRow> runScaling(const BenchScene& scene, int frames, int size
     Scene s;
     s.volume = upsampled(scene.scene.volume, k);
     s.tree = scene.scene.tree;
-    for (const char* mode : {"selective", "block-vessels", "block-volume"}) {
-      ScalingRow row = measure(s, mode, frames, size, pool);
+    for (BenchPath path : {BenchPath::Selective, BenchPath::BlockVessels, BenchPath::BlockVolume}) {
+      ScalingRow row = measure(s, path, frames, size, pool);
       row.kind = "voxels";
       row.factor = k;
       std::fprintf(stderr, "bench: scaling %s: voxels x%d per axis (%llu), %s: %.2f ms\n", scene.name.c_str(), k,
-                   static_cast<unsigned long long>(row.voxels), mode, row.medianMs);
+                   static_cast<unsigned long long>(row.voxels), benchPathName(path), row.medianMs);
       rows.push_back(row);
     }
   }
@@ -113,7 +113,7 @@ std::vector<ScalingRow> runScaling(const BenchScene& scene, int frames, int size
 nlohmann::ordered_json scalingJson(const std::vector<ScalingRow>& rows) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
   for (const ScalingRow& r : rows)
-    a.push_back({{"kind", r.kind}, {"mode", r.mode}, {"factor", r.factor}, {"points", r.points}, {"voxels", r.voxels},
+    a.push_back({{"kind", r.kind}, {"mode", benchPathName(r.path)}, {"factor", r.factor}, {"points", r.points}, {"voxels", r.voxels},
                  {"median_ms", r.medianMs}, {"project_ms", r.projectMs}, {"cast_ms", r.castMs}, {"covered_px", r.coveredPx},
                  {"samples", r.samples}});
   return a;

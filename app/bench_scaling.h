@@ -3,6 +3,8 @@
 // (the tree resampled at 0.25x to 4x its median point spacing) and against the voxel count
 // at a fixed tree (the volume resampled to 1x, 2x and 4x voxels per axis).
 #include <string>
+
+#include "bench_config.h"
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -13,7 +15,7 @@ namespace tc {
 
 struct ScalingRow {
   std::string kind;  // "points" or "voxels"
-  std::string mode;  // selective, block-vessels, block-volume
+  BenchPath path = BenchPath::Selective;
   double factor = 1;
   std::uint64_t points = 0, voxels = 0;
   double medianMs = 0, projectMs = 0, castMs = 0, coveredPx = 0, samples = 0;
