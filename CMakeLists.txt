@@ -71,7 +71,8 @@ find_package(nlohmann_json REQUIRED)
 # OpenImageIO's CMake config names an OpenCV include folder Debian does not install; use pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM)
+find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM
+  ITKImageFeature ITKRegionGrowing ITKDistanceMap)
 
 add_subdirectory(model)
 add_subdirectory(renderer)

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     commands["phantom"] = tc::addPhantomCommand(app);
     commands["render"] = tc::addRenderCommand(app);
     commands["bench"] = tc::addBenchCommand(app);
+    commands["extract"] = tc::addExtractCommand(app);
     view = tc::addViewCommand(app);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tubecast: %s\n", e.what());

@@ -9,7 +9,7 @@ tubecast_embed_text("${PRESETS_HEADER}"
   "kPresetBone=${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json")
 
 if(NOT TUBECAST_FUZZ)
-add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp)
+add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp extraction/image_filters.cpp)
 target_link_libraries(tubecast_model_itk PRIVATE ${ITK_LIBRARIES} glm::glm tubecast_warnings)
 target_include_directories(tubecast_model_itk SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 set_target_properties(tubecast_model_itk PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -38,6 +38,11 @@ add_library(tubecast_model STATIC
   vessel_histogram.cpp
   visibility.cpp
   transfer_presets.cpp
+  extraction/thinning.cpp
+  extraction/skeleton_tree.cpp
+  extraction/extract.cpp
+  extraction/centerline_correction.cpp
+  extraction/tree_evaluation.cpp
   "${PRESETS_HEADER}")
 target_include_directories(tubecast_model PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 # Debian's ITK headers accept only g++; the clang fuzz build links just the parsers, which do not

@@ -16,6 +16,7 @@ add_executable(tubecast_tests
   model/tre_reader_test.cpp
   model/transfer_function_test.cpp
   model/resource_limits_test.cpp
+  model/extraction_test.cpp
   renderer/camera_test.cpp
   renderer/tile_pool_test.cpp
   renderer/round_cone_test.cpp
@@ -34,6 +35,7 @@ add_executable(tubecast_tests
   ui/input_actions_test.cpp
   app/render_command_test.cpp
   app/malformed_input_test.cpp
+  app/extract_command_test.cpp
   scenarios/golden_test.cpp
   scenarios/hard_cases_test.cpp
   scenarios/renderer_stress_test.cpp)

@@ -1,0 +1,144 @@
+// `tubecast extract`: from an angiogram alone to a vessel tree (.tre), with the vesselness and
+// the mask on request, and an evaluation against a known tree.
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <unistd.h>
+
+#include "cli_enum.h"
+#include "commands.h"
+#include "model/extraction/extract.h"
+#include "model/extraction/tree_evaluation.h"
+#include "model/input_error.h"
+#include "model/io/tree_io.h"
+#include "model/io/volume_io.h"
+#include "model/tubes_frame.h"
+
+namespace tc {
+
+namespace {
+
+struct ExtractOptions {
+  std::string volume, output, maskOut, vesselnessOut, evaluate, evaluateFrame = "lps", threshold = "auto", scaled = "on";
+  std::vector<std::string> seeds;
+  std::vector<double> scales{1.0, 2.0, 4.0};
+  ExtractSettings settings;
+};
+
+void addExtractOptions(CLI::App& cmd, ExtractOptions& o) {
+  cmd.add_option("volume", o.volume, "The angiogram (a volume file or DICOM folder)")->required();
+  cmd.add_option("-o,--output", o.output, "The vessel tree to write (.tre)");
+  cmd.add_option("--seed", o.seeds, "A seed point X,Y,Z in mm in the volume's LPS frame (repeat for more; none: the voxel of largest vesselness)");
+  addEnumOption(cmd, "--method", o.settings.method, {{"region", ExtractMethod::Region}, {"vesselness", ExtractMethod::Vesselness}},
+                "Grow the region on the intensities or on the vesselness");
+  cmd.add_option("--scales", o.scales, "Vesselness scales in mm")->delimiter(',')->capture_default_str();
+  cmd.add_option("--alpha", o.settings.vesselness.alpha, "Vesselness: plate-like against line-like")->capture_default_str();
+  cmd.add_option("--beta", o.settings.vesselness.beta, "Vesselness: blob-like against line-like")->capture_default_str();
+  cmd.add_option("--gamma", o.settings.vesselness.gamma, "Vesselness: second-order structureness")->capture_default_str();
+  cmd.add_option("--scaled", o.scaled, "Vesselness scaled by the largest eigenvalue (VMTK's ScaledVesselness)")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd.add_option("--threshold", o.threshold, "The interval the region grows over: auto (from the seeds' neighbourhood) or LO,HI")->capture_default_str();
+  cmd.add_flag_callback("--no-correction", [&o] { o.settings.correction = false; }, "Keep the skeleton's points and radii (no centerline correction)");
+  cmd.add_option("--mask-out", o.maskOut, "Write the segmentation mask (e.g. .mha)");
+  cmd.add_option("--vesselness-out", o.vesselnessOut, "Write the vesselness (e.g. .mha); without -o, only the vesselness");
+  cmd.add_option("--evaluate", o.evaluate, "Compare the tree with this known tree (overlap, distances, radii, branch points)");
+  cmd.add_option("--evaluate-frame", o.evaluateFrame, "Frame of the known tree's points: lps, ras, vtk or index")->capture_default_str();
+}
+
+glm::dvec3 parseSeed(const std::string& text) {
+  glm::dvec3 p;
+  char c1 = 0, c2 = 0;
+  std::istringstream in(text);
+  if (!(in >> p.x >> c1 >> p.y >> c2 >> p.z) || c1 != ',' || c2 != ',' || !std::isfinite(p.x + p.y + p.z))
+    throw InputError("--seed: '" + text + "', expected X,Y,Z in mm");
+  return p;
+}
+
+std::optional<std::pair<double, double>> parseThreshold(const std::string& text) {
+  if (text == "auto") return std::nullopt;
+  double lo = 0, hi = 0;
+  char comma = 0;
+  std::istringstream in(text);
+  if (!(in >> lo >> comma >> hi) || comma != ',' || !(lo <= hi)) throw InputError("--threshold: '" + text + "', expected auto or LO,HI with LO <= HI");
+  return std::make_pair(lo, hi);
+}
+
+Volume maskVolume(const Volume& grid, const VoxelMask& mask) {
+  Volume m;
+  m.dims = grid.dims;
+  m.spacingMm = grid.spacingMm;
+  m.originMm = grid.originMm;
+  m.direction = grid.direction;
+  void* buffer = allocateConversionBuffer(ElementType::UInt8, m.voxelCount());
+  std::copy(mask.begin(), mask.end(), static_cast<std::uint8_t*>(buffer));
+  adoptAndQuantize(m, buffer, ElementType::UInt8, m.voxelCount());
+  return m;
+}
+
+// Progress on stderr, a line per stage (rewritten in place on a terminal).
+ExtractionControl progressOnStderr() {
+  ExtractionControl c;
+  const bool tty = isatty(2);
+  c.progress = [tty, last = std::string()](const char* stage, double f) mutable {
+    if (!tty && stage == last) return;
+    last = stage;
+    std::fprintf(stderr, tty ? "\rextract: %s %3.0f %%   " : "extract: %s\n", stage, 100 * f);
+    if (tty && f >= 1.0) std::fprintf(stderr, "\n");
+  };
+  return c;
+}
+
+void printEvaluation(const ExtractOptions& o, const Volume& volume, const VesselTree& tree) {
+  const auto frame = parseTubesFrame(o.evaluateFrame);
+  if (!frame) throw InputError("--evaluate-frame: '" + o.evaluateFrame + "', expected lps, ras, vtk or index");
+  const VesselTree truth = placeTree(readTree(o.evaluate), *frame, volume);
+  const double voxel = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
+  const TreeEvaluation all = evaluateTree(tree, truth, 0.0, 0.25 * voxel), thick = evaluateTree(tree, truth, voxel, 0.25 * voxel);
+  std::printf("against %s, vessels of radius >= 1 voxel (%.3f mm): %s\n", o.evaluate.c_str(), voxel, thick.toString().c_str());
+  std::printf("against %s, all vessels: %s\n", o.evaluate.c_str(), all.toString().c_str());
+}
+
+int runExtract(ExtractOptions o) {
+  if (o.output.empty() && o.vesselnessOut.empty()) throw InputError("extract: give -o TREE.tre, --vesselness-out V.mha, or both");
+  const auto t0 = std::chrono::steady_clock::now();
+  const Volume volume = readVolume(o.volume);
+  for (const std::string& s : o.seeds) o.settings.seedsMm.push_back(parseSeed(s));
+  o.settings.threshold = parseThreshold(o.threshold);
+  o.settings.vesselness.scalesMm = o.scales;
+  o.settings.vesselness.scaled = o.scaled == "on";
+  for (double s : o.scales)
+    if (!(s > 0)) throw InputError("--scales: " + std::to_string(s) + ", expected scales > 0 mm");
+  o.settings.sourcePath = o.volume;
+  const ExtractionControl control = progressOnStderr();
+  if (o.output.empty()) {
+    writeVolume(o.vesselnessOut, vesselnessOfFile(o.volume, volume, o.settings.vesselness, control));
+    std::printf("wrote %s\n", o.vesselnessOut.c_str());
+    return 0;
+  }
+  const ExtractResult r = extractTree(volume, o.settings, control);
+  writeTree(o.output, r.tree);
+  if (!o.maskOut.empty()) writeVolume(o.maskOut, maskVolume(volume, r.mask));
+  if (!o.vesselnessOut.empty()) {
+    if (r.vesselness) writeVolume(o.vesselnessOut, *r.vesselness);
+    else writeVolume(o.vesselnessOut, vesselnessOfFile(o.volume, volume, o.settings.vesselness, control));
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("wrote %s (%zu vessels, %zu points; interval %.6g .. %.6g; %.1f s)\n", o.output.c_str(), r.tree.vesselCount(), r.tree.pointCount(),
+              r.threshold.first, r.threshold.second, s);
+  if (o.settings.correction)
+    std::printf("centerline correction: moved %zu points (mean %.3f mm, max %.3f mm over all points), %zu kept\n", r.correction.corrected,
+                r.correction.meanMoveMm, r.correction.maxMoveMm, r.correction.kept);
+  if (!o.evaluate.empty()) printEvaluation(o, volume, r.tree);
+  return 0;
+}
+
+}  // namespace
+
+Command addExtractCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("extract", "A vessel tree from an angiogram alone: region growing from seeds, 3D thinning, radii");
+  auto o = std::make_shared<ExtractOptions>();
+  addExtractOptions(*cmd, *o);
+  return [o] { return runExtract(*o); };
+}
+
+}  // namespace tc

@@ -1,0 +1,96 @@
+#include "extract.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "../input_error.h"
+#include "thinning.h"
+
+namespace tc {
+
+namespace {
+
+std::array<std::int64_t, 3> seedIndex(const Volume& v, const glm::dvec3& mm) {
+  const glm::dvec3 idx = v.indexFromWorld(mm);
+  std::array<std::int64_t, 3> out{};
+  for (int a = 0; a < 3; ++a) {
+    const double r = std::round(idx[a]);
+    if (!(r >= 0 && r < static_cast<double>(v.dims[static_cast<std::size_t>(a)]))) {
+      std::ostringstream msg;
+      msg << "--seed " << mm.x << "," << mm.y << "," << mm.z << ": outside the volume (index " << idx.x << ", " << idx.y << ", "
+          << idx.z << "; the volume is " << v.dims[0] << " x " << v.dims[1] << " x " << v.dims[2] << ")";
+      throw InputError(msg.str());
+    }
+    out[static_cast<std::size_t>(a)] = static_cast<std::int64_t>(r);
+  }
+  return out;
+}
+
+std::array<std::int64_t, 3> largestVoxel(const Volume& v) {
+  const auto s = v.stored();
+  const auto i = static_cast<std::int64_t>(std::max_element(s.begin(), s.end()) - s.begin());
+  return {i % v.dims[0], i / v.dims[0] % v.dims[1], i / (v.dims[0] * v.dims[1])};
+}
+
+// The values of the 3x3x3 neighbourhoods of the seeds.
+std::vector<double> seedValues(const Volume& v, const std::vector<std::array<std::int64_t, 3>>& seeds) {
+  std::vector<double> values;
+  for (const auto& s : seeds)
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::int64_t x = s[0] + dx, y = s[1] + dy, z = s[2] + dz;
+          if (x < 0 || y < 0 || z < 0 || x >= v.dims[0] || y >= v.dims[1] || z >= v.dims[2]) continue;
+          values.push_back(v.toValue(v.at(x, y, z)));
+        }
+  return values;
+}
+
+}  // namespace
+
+std::pair<double, double> automaticInterval(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& seeds) {
+  std::vector<double> values = seedValues(volume, seeds);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+  const double vessel = values[values.size() / 2], background = volumePercentile(volume, 0.5);
+  if (!(vessel > background)) throw InputError("no vessels found: the seeds are no brighter than the volume's median");
+  const double lo = 0.5 * (vessel + background);
+  return {lo, vessel + 2.0 * (vessel - lo)};
+}
+
+ExtractResult extractTree(const Volume& volume, const ExtractSettings& s, const ExtractionControl& control) {
+  ExtractResult r;
+  for (const glm::dvec3& mm : s.seedsMm) r.seeds.push_back(seedIndex(volume, mm));
+  const bool needVesselness = s.method == ExtractMethod::Vesselness || r.seeds.empty();
+  if (needVesselness)
+    r.vesselness = s.sourcePath.empty() ? vesselness(volume, s.vesselness, control) : vesselnessOfFile(s.sourcePath, volume, s.vesselness, control);
+  if (r.seeds.empty()) r.seeds.push_back(largestVoxel(*r.vesselness));
+  const Volume& grown = s.method == ExtractMethod::Vesselness ? *r.vesselness : volume;
+  r.threshold = s.threshold ? *s.threshold : automaticInterval(grown, r.seeds);
+  control.checkCancel();
+  control.report("region growing", 0.0);
+  r.mask = growRegion(grown, r.seeds, r.threshold.first, r.threshold.second);
+  const auto inside = static_cast<double>(std::count(r.mask.begin(), r.mask.end(), std::uint8_t{1}));
+  if (inside < 8) throw InputError("no vessels found: the region about the seeds holds " + std::to_string(static_cast<int>(inside)) + " voxels");
+  if (inside > s.maxMaskFraction * static_cast<double>(volume.voxelCount())) {
+    std::ostringstream msg;
+    msg << "the region leaked into " << 100.0 * inside / static_cast<double>(volume.voxelCount()) << " % of the volume (interval "
+        << r.threshold.first << " .. " << r.threshold.second << "); give --threshold LO,HI";
+    throw InputError(msg.str());
+  }
+  control.report("distance map", 0.0);
+  const std::vector<float> distance = insideDistanceMm(volume, r.mask);
+  std::vector<std::uint8_t> skeleton = r.mask;
+  thin3d(skeleton, volume.dims, distance, control);
+  control.report("tree", 0.0);
+  const auto& root = r.seeds.front();
+  r.tree = skeletonToTree(volume, skeleton, distance, volume.worldFromIndex(glm::dvec3(root[0], root[1], root[2])), s.tree);
+  if (s.correction) {
+    control.report("centerline correction", 0.0);
+    r.tree = correctCenterlines(r.tree, volume, s.correctionSettings, &r.correction);
+  }
+  control.report("tree", 1.0);
+  return r;
+}
+
+}  // namespace tc

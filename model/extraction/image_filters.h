@@ -1,0 +1,42 @@
+#pragma once
+// The ITK filters extraction uses, behind plain types (ITK stays in image_filters.cpp). Masks
+// are one byte per voxel on the volume's grid (x fastest), 1 inside.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "../volume.h"
+#include "extraction_control.h"
+
+namespace tc {
+
+using VoxelMask = std::vector<std::uint8_t>;
+
+// Frangi's vesselness (section 3.3 of the vessel-visualization paper) through ITK's
+// HessianToObjectnessMeasureImageFilter in MultiScaleHessianBasedMeasureImageFilter: bright
+// tubes (object dimension 1), the maximum over the scales (sigma in mm, the Hessian normalised
+// across scales). `scaled` is ITK's ScaleObjectnessMeasure (VMTK's ScaledVesselness).
+struct VesselnessSettings {
+  std::vector<double> scalesMm{1.0};
+  double alpha = 0.5, beta = 0.5, gamma = 5.0;
+  bool scaled = true;
+};
+// The vesselness on the volume's grid (stored in 16 bits with a value map; unscaled values lie in
+// 0..1, scaled ones in value units per mm^2), from the volume's stored values.
+Volume vesselness(const Volume& volume, const VesselnessSettings& settings, const ExtractionControl& control = {});
+// The same from the file's own samples where ITK reads the format as float (MetaImage, NIfTI,
+// NRRD): the 16-bit store rounds a float source, and where a Hessian eigenvalue is near zero that
+// rounding can flip its sign and the measure with it. Other formats: from `volume`.
+Volume vesselnessOfFile(const std::string& path, const Volume& volume, const VesselnessSettings& settings,
+                        const ExtractionControl& control = {});
+
+// Region growing from seeds (index positions) over voxels whose value lies in [lo, hi]
+// (face-connected). The seeds must lie inside the volume.
+VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& seeds, double lo, double hi);
+
+// The Euclidean distance in mm from each inside voxel's centre to the mask's wall (0 outside),
+// honouring anisotropic spacing: the mean of the distances to the nearest of the mask's contour
+// voxels and to the nearest outside voxel.
+std::vector<float> insideDistanceMm(const Volume& grid, const VoxelMask& mask);
+
+}  // namespace tc

@@ -1,0 +1,186 @@
+#include "skeleton_tree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+#include "../input_error.h"
+
+namespace tc {
+
+namespace {
+
+// The skeleton as a graph: node k is a skeleton voxel, with its world position and radius.
+struct SkeletonGraph {
+  std::vector<glm::dvec3> position;
+  std::vector<double> radius;
+  std::vector<std::vector<int>> neighbours;
+};
+
+SkeletonGraph graphOf(const Volume& grid, const std::vector<std::uint8_t>& skeleton, const std::vector<float>& distanceMm) {
+  SkeletonGraph g;
+  std::unordered_map<std::int64_t, int> node;
+  const auto n = grid.dims;
+  for (std::int64_t i = 0; i < static_cast<std::int64_t>(skeleton.size()); ++i) {
+    if (!skeleton[static_cast<std::size_t>(i)]) continue;
+    node[i] = static_cast<int>(g.position.size());
+    g.position.push_back(grid.worldFromIndex(glm::dvec3(i % n[0], i / n[0] % n[1], i / (n[0] * n[1]))));
+    g.radius.push_back(distanceMm[static_cast<std::size_t>(i)]);
+  }
+  g.neighbours.resize(g.position.size());
+  for (const auto& [i, k] : node) {
+    const std::int64_t x = i % n[0], y = i / n[0] % n[1], z = i / (n[0] * n[1]);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!dx && !dy && !dz) continue;
+          const std::int64_t xx = x + dx, yy = y + dy, zz = z + dz;
+          if (xx < 0 || yy < 0 || zz < 0 || xx >= n[0] || yy >= n[1] || zz >= n[2]) continue;
+          const auto it = node.find(xx + n[0] * (yy + n[1] * zz));
+          if (it != node.end()) g.neighbours[static_cast<std::size_t>(k)].push_back(it->second);
+        }
+  }
+  for (auto& nb : g.neighbours) std::sort(nb.begin(), nb.end());  // deterministic order
+  return g;
+}
+
+// A spanning tree by breadth-first search from the root (shortest hop paths; cycles broken).
+struct Spanning {
+  std::vector<int> parent;                 // -1 for the root and for nodes not reached
+  std::vector<std::vector<int>> children;  // in discovery order
+  int root = -1;
+};
+
+Spanning spanFrom(const SkeletonGraph& g, int root) {
+  Spanning s;
+  s.root = root;
+  s.parent.assign(g.position.size(), -1);
+  s.children.resize(g.position.size());
+  std::vector<char> seen(g.position.size(), 0);
+  std::queue<int> q;
+  q.push(root);
+  seen[static_cast<std::size_t>(root)] = 1;
+  while (!q.empty()) {
+    const int a = q.front();
+    q.pop();
+    for (int b : g.neighbours[static_cast<std::size_t>(a)]) {
+      if (seen[static_cast<std::size_t>(b)]) continue;
+      seen[static_cast<std::size_t>(b)] = 1;
+      s.parent[static_cast<std::size_t>(b)] = a;
+      s.children[static_cast<std::size_t>(a)].push_back(b);
+      q.push(b);
+    }
+  }
+  return s;
+}
+
+double stepMm(const SkeletonGraph& g, int a, int b) {
+  return glm::distance(g.position[static_cast<std::size_t>(a)], g.position[static_cast<std::size_t>(b)]);
+}
+
+// Removes end branches shorter than spurFactor x the radius of the node they leave from; repeated
+// until none is left, so that a frayed end goes too.
+void pruneSpurs(const SkeletonGraph& g, Spanning& s, double spurFactor) {
+  for (bool pruned = true; pruned;) {
+    pruned = false;
+    for (std::size_t leaf = 0; leaf < s.children.size(); ++leaf) {
+      if (!s.children[leaf].empty() || s.parent[leaf] < 0 || static_cast<int>(leaf) == s.root) continue;
+      // Walk up to the branch node.
+      double length = 0;
+      int a = static_cast<int>(leaf);
+      while (s.parent[static_cast<std::size_t>(a)] >= 0 && s.children[static_cast<std::size_t>(s.parent[static_cast<std::size_t>(a)])].size() == 1 &&
+             s.parent[static_cast<std::size_t>(a)] != s.root) {
+        length += stepMm(g, a, s.parent[static_cast<std::size_t>(a)]);
+        a = s.parent[static_cast<std::size_t>(a)];
+      }
+      const int branch = s.parent[static_cast<std::size_t>(a)];
+      if (branch < 0 || s.children[static_cast<std::size_t>(branch)].size() < 2) continue;
+      length += stepMm(g, a, branch);
+      if (length >= spurFactor * g.radius[static_cast<std::size_t>(branch)]) continue;
+      auto& siblings = s.children[static_cast<std::size_t>(branch)];
+      siblings.erase(std::find(siblings.begin(), siblings.end(), a));
+      for (int k = static_cast<int>(leaf); k != branch;) {  // detach the spur's nodes
+        const int up = s.parent[static_cast<std::size_t>(k)];
+        s.children[static_cast<std::size_t>(k)].clear();
+        s.parent[static_cast<std::size_t>(k)] = -1;
+        k = up;
+      }
+      pruned = true;
+    }
+  }
+}
+
+// The longest path (mm) from each node down its subtree, to choose which child continues a vessel.
+std::vector<double> longestDown(const SkeletonGraph& g, const Spanning& s) {
+  std::vector<int> order{s.root};
+  for (std::size_t k = 0; k < order.size(); ++k)
+    for (int c : s.children[static_cast<std::size_t>(order[k])]) order.push_back(c);
+  std::vector<double> best(s.children.size(), 0.0);
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+    for (int c : s.children[static_cast<std::size_t>(*it)])
+      best[static_cast<std::size_t>(*it)] = std::max(best[static_cast<std::size_t>(*it)], best[static_cast<std::size_t>(c)] + stepMm(g, *it, c));
+  return best;
+}
+
+std::vector<TubePoint> smoothed(std::vector<TubePoint> pts, int passes) {
+  for (int p = 0; p < passes && pts.size() > 2; ++p) {
+    std::vector<TubePoint> next = pts;
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+      next[i].positionMm = (pts[i - 1].positionMm + pts[i].positionMm + pts[i + 1].positionMm) / 3.0;
+      next[i].radiusMm = (pts[i - 1].radiusMm + pts[i].radiusMm + pts[i + 1].radiusMm) / 3.0;
+    }
+    pts = std::move(next);
+  }
+  return pts;
+}
+
+struct PendingVessel {
+  int start;             // first node (the branch point of its parent, or the root)
+  int first;             // the node after it (-1 for the root vessel: starts at the root itself)
+  int parentId, parentPoint;
+};
+
+}  // namespace
+
+VesselTree skeletonToTree(const Volume& grid, const std::vector<std::uint8_t>& skeleton, const std::vector<float>& distanceMm,
+                          const glm::dvec3& rootMm, const SkeletonTreeSettings& settings) {
+  const SkeletonGraph g = graphOf(grid, skeleton, distanceMm);
+  if (g.position.empty()) throw InputError("no vessels found");
+  int root = 0;
+  for (std::size_t k = 1; k < g.position.size(); ++k)
+    if (glm::distance(g.position[k], rootMm) < glm::distance(g.position[static_cast<std::size_t>(root)], rootMm)) root = static_cast<int>(k);
+  Spanning s = spanFrom(g, root);
+  pruneSpurs(g, s, settings.spurFactor);
+  const std::vector<double> down = longestDown(g, s);
+  VesselTreeBuilder builder;
+  std::vector<PendingVessel> pending{{root, -1, Vessel::kNoParent, -1}};
+  int nextId = 1;
+  while (!pending.empty()) {
+    const PendingVessel pv = pending.back();
+    pending.pop_back();
+    const int id = nextId++;
+    std::vector<int> nodes{pv.start};
+    int at = pv.first >= 0 ? pv.first : pv.start;
+    if (pv.first >= 0) nodes.push_back(at);
+    for (;;) {
+      const auto& ch = s.children[static_cast<std::size_t>(at)];
+      if (ch.empty()) break;
+      // The child with the longest way down continues this vessel; the others branch off here.
+      const int next = *std::max_element(ch.begin(), ch.end(), [&](int a, int b) {
+        return down[static_cast<std::size_t>(a)] + stepMm(g, at, a) < down[static_cast<std::size_t>(b)] + stepMm(g, at, b);
+      });
+      for (int c : ch)
+        if (c != next) pending.push_back({at, c, id, static_cast<int>(nodes.size()) - 1});
+      nodes.push_back(next);
+      at = next;
+    }
+    std::vector<TubePoint> pts;
+    for (int k : nodes) pts.push_back({g.position[static_cast<std::size_t>(k)], std::max(1e-3, g.radius[static_cast<std::size_t>(k)])});
+    builder.addVessel(id, pv.parentId, pv.parentPoint, smoothed(std::move(pts), settings.smoothingPasses));
+  }
+  return std::move(builder).build();
+}
+
+}  // namespace tc

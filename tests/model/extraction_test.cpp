@@ -1,0 +1,241 @@
+// Vessel extraction: the simple-point test, thinning of known shapes, the skeleton made into a
+// tree, radii from the distance map, Frangi's vesselness against VMTK's own output, and the
+// phantom extracted end to end.
+#include <cmath>
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "model/extraction/centerline_correction.h"
+#include "model/extraction/extract.h"
+#include "model/extraction/thinning.h"
+#include "model/extraction/tree_evaluation.h"
+#include "model/input_error.h"
+#include "model/io/volume_io.h"
+#include "model/phantom.h"
+#include "render_fixtures.h"
+#include "test_paths.h"
+
+namespace tc {
+namespace {
+
+struct Shape {
+  Volume grid;
+  VoxelMask mask;
+};
+
+// A mask of the voxels whose centre satisfies `inside` (world mm), on a grid of n voxels.
+Shape shapeOf(std::array<std::int64_t, 3> n, glm::dvec3 spacing, const std::function<bool(glm::dvec3)>& inside) {
+  Shape s;
+  s.grid = test::volumeOf(n, spacing, glm::dvec3(0), glm::dmat3(1.0), [&](glm::dvec3 p) { return inside(p) ? 1000.0 : 0.0; });
+  for (std::uint16_t v : s.grid.stored()) s.mask.push_back(v > s.grid.storedMin ? 1 : 0);
+  return s;
+}
+
+// The skeleton's voxels by their number of 26-neighbours in the skeleton.
+std::array<int, 27> neighbourCounts(const Shape& s, const VoxelMask& skel) {
+  std::array<int, 27> counts{};
+  const auto n = s.grid.dims;
+  for (std::int64_t z = 0; z < n[2]; ++z)
+    for (std::int64_t y = 0; y < n[1]; ++y)
+      for (std::int64_t x = 0; x < n[0]; ++x) {
+        if (!skel[static_cast<std::size_t>(x + n[0] * (y + n[1] * z))]) continue;
+        int k = 0;
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              const std::int64_t xx = x + dx, yy = y + dy, zz = z + dz;
+              if ((dx || dy || dz) && xx >= 0 && yy >= 0 && zz >= 0 && xx < n[0] && yy < n[1] && zz < n[2])
+                k += skel[static_cast<std::size_t>(xx + n[0] * (yy + n[1] * zz))];
+            }
+        ++counts[static_cast<std::size_t>(k)];
+      }
+  return counts;
+}
+
+VoxelMask thinned(const Shape& s) {
+  VoxelMask skel = s.mask;
+  thin3d(skel, s.grid.dims, insideDistanceMm(s.grid, s.mask));
+  return skel;
+}
+
+double distanceToSegment(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
+  const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
+  return glm::distance(p, a + t * (b - a));
+}
+
+TEST(Thinning, SimplePointsOfSmallNeighbourhoods) {
+  std::array<std::uint8_t, 27> nb{};
+  nb[13] = 1;
+  nb[12] = 1;
+  EXPECT_TRUE(isSimplePoint(nb)) << "the end of a line";
+  nb[14] = 1;
+  EXPECT_FALSE(isSimplePoint(nb)) << "the middle of a line joins two parts";
+  nb.fill(1);
+  EXPECT_FALSE(isSimplePoint(nb)) << "an interior voxel would open a cavity";
+  nb[4] = 0;
+  EXPECT_TRUE(isSimplePoint(nb)) << "a voxel on a flat face";
+}
+
+TEST(Thinning, StraightCylinderGivesOneLine) {
+  const Shape s = shapeOf({40, 21, 21}, glm::dvec3(0.5), [](glm::dvec3 p) { return p.x > 2 && p.x < 17 && std::hypot(p.y - 5, p.z - 5) < 3.0; });
+  const VoxelMask skel = thinned(s);
+  const auto counts = neighbourCounts(s, skel);
+  EXPECT_EQ(counts[1], 2) << "two ends";
+  for (int k = 3; k < 27; ++k) EXPECT_EQ(counts[static_cast<std::size_t>(k)], 0) << "no branch point: " << k << " neighbours";
+  EXPECT_GE(counts[2], 16) << "the line runs the cylinder's length less about a radius at each end";
+  // On the axis.
+  const auto n = s.grid.dims;
+  for (std::size_t i = 0; i < skel.size(); ++i)
+    if (skel[i]) {
+      const glm::dvec3 p = s.grid.worldFromIndex(glm::dvec3(static_cast<double>(i % n[0]), static_cast<double>(i / n[0] % n[1]), static_cast<double>(i / (n[0] * n[1]))));
+      EXPECT_LE(std::hypot(p.y - 5, p.z - 5), 0.75) << "skeleton voxel off the axis";
+    }
+}
+
+TEST(Thinning, AnisotropicCylinderStaysOnItsAxis) {
+  const Shape s = shapeOf({50, 25, 10}, glm::dvec3(0.4, 0.4, 1.2), [](glm::dvec3 p) { return p.x > 2 && p.x < 17 && std::hypot(p.y - 5, p.z - 5.4) < 3.0; });
+  const VoxelMask skel = thinned(s);
+  const auto counts = neighbourCounts(s, skel);
+  EXPECT_EQ(counts[1], 2);
+  const auto n = s.grid.dims;
+  for (std::size_t i = 0; i < skel.size(); ++i)
+    if (skel[i]) {
+      const glm::dvec3 p = s.grid.worldFromIndex(glm::dvec3(static_cast<double>(i % n[0]), static_cast<double>(i / n[0] % n[1]), static_cast<double>(i / (n[0] * n[1]))));
+      EXPECT_LE(std::hypot(p.y - 5, p.z - 5.4), 1.2) << "skeleton voxel off the axis by more than the largest spacing (mm)";
+    }
+}
+
+TEST(SkeletonTree, YGivesOneBranchPointAndTorusLoopIsBroken) {
+  const glm::dvec3 o(10, 10, 5), a(2, 10, 5), b(17, 16, 5), c(17, 4, 5);
+  const Shape y = shapeOf({40, 40, 20}, glm::dvec3(0.5), [&](glm::dvec3 p) {
+    return distanceToSegment(p, a, o) < 1.6 || distanceToSegment(p, o, b) < 1.6 || distanceToSegment(p, o, c) < 1.6;
+  });
+  const VoxelMask ys = thinned(y);
+  const VesselTree yt = skeletonToTree(y.grid, ys, insideDistanceMm(y.grid, y.mask), a);
+  EXPECT_EQ(yt.vesselCount(), 2u) << "a trunk from the root through the fork, and one branch";
+  EXPECT_EQ(yt.roots().size(), 1u);
+  const Shape torus = shapeOf({50, 50, 16}, glm::dvec3(0.5), [](glm::dvec3 p) {
+    return std::hypot(std::hypot(p.x - 12.5, p.y - 12.5) - 8.0, p.z - 4.0) < 1.8;
+  });
+  const VoxelMask ts = thinned(torus);
+  const auto counts = neighbourCounts(torus, ts);
+  EXPECT_EQ(counts[1], 0) << "a closed loop has no ends";
+  EXPECT_GT(counts[2], 40);
+  const VesselTree tt = skeletonToTree(torus.grid, ts, insideDistanceMm(torus.grid, torus.mask), glm::dvec3(20.5, 12.5, 4));
+  EXPECT_EQ(tt.roots().size(), 1u) << "the loop is broken into a tree";
+  EXPECT_GE(tt.pointCount(), 40u);
+}
+
+TEST(SkeletonTree, RadiusFromTheDistanceMap) {
+  for (glm::dvec3 spacing : {glm::dvec3(0.25), glm::dvec3(0.25, 0.25, 0.75)}) {
+    const double r = 2.0;
+    const std::array<std::int64_t, 3> dims{static_cast<std::int64_t>(22 / spacing.x), static_cast<std::int64_t>(10.5 / spacing.y),
+                                        static_cast<std::int64_t>(10.5 / spacing.z)};
+    const Shape s = shapeOf(dims, spacing, [&](glm::dvec3 p) { return p.x > 2 && p.x < 20 && std::hypot(p.y - 5, p.z - 5.25) < r; });
+    const VoxelMask skel = thinned(s);
+    const VesselTree t = skeletonToTree(s.grid, skel, insideDistanceMm(s.grid, s.mask), glm::dvec3(2, 5, 5));
+    double sum = 0;
+    int n = 0;
+    for (const TubePoint& p : t.points())
+      if (p.positionMm.x > 5 && p.positionMm.x < 17) sum += p.radiusMm, ++n;
+    ASSERT_GT(n, 5);
+    EXPECT_NEAR(sum / n, r, 0.15 * r) << "spacing " << spacing.x << ", " << spacing.z;
+  }
+}
+
+TEST(Vesselness, EqualsVmtksFrangiOnTheAorta) {
+  const Volume aorta = readVolume(test::dataPath("vmtk-aorta-cta/aorta.mha"));
+  for (double gamma : {5.0, 8.0}) {
+    const Volume reference = readVolume(test::dataPath(gamma == 5.0 ? "vmtk-aorta-cta/vmtk-references/frangi-scaled-a0.5-b0.5-g5.mha"
+                                                                     : "vmtk-aorta-cta/vmtk-references/frangi-scaled-a0.5-b0.5-g8.mha"));
+    const Volume v = vesselnessOfFile(test::dataPath("vmtk-aorta-cta/aorta.mha"), aorta, {{1.0}, 0.5, 0.5, gamma, true});
+    ASSERT_EQ(v.dims, reference.dims);
+    const double range = reference.valueMax() - reference.valueMin();
+    double worst = 0, dot = 0, rr = 0;
+    std::size_t bad = 0, worstAt = 0;
+    for (std::size_t i = 0; i < v.voxelCount(); ++i) {
+      const double ours = v.toValue(v.stored()[i]), theirs = reference.toValue(reference.stored()[i]);
+      if (std::abs(ours - theirs) > worst) worst = std::abs(ours - theirs), worstAt = i;
+      bad += std::abs(ours - theirs) > 1e-4 * range;
+      dot += ours * theirs;
+      rr += theirs * theirs;
+    }
+    EXPECT_LE(worst, 1e-4 * range) << "gamma " << gamma << ": largest difference " << worst << " of a range " << range << " at voxel "
+                                   << worstAt % 157 << "," << worstAt / 157 % 393 << "," << worstAt / (157 * 393) << " (ours "
+                                   << v.toValue(v.stored()[worstAt]) << ", VMTK's " << reference.toValue(reference.stored()[worstAt]) << "); "
+                                   << bad << " voxels over; ours / VMTK's by least squares " << dot / rr << "; our range " << v.valueMin()
+                                   << " .. " << v.valueMax();
+  }
+}
+
+// From the 16-bit store (the source's floats rounded by at most 0.02 HU), only voxels whose
+// Hessian eigenvalue is near zero can differ: a few in a million.
+TEST(Vesselness, FromTheStoredValuesDiffersOnlyWhereAnEigenvalueFlips) {
+  const Volume aorta = readVolume(test::dataPath("vmtk-aorta-cta/aorta.mha"));
+  const Volume reference = readVolume(test::dataPath("vmtk-aorta-cta/vmtk-references/frangi-scaled-a0.5-b0.5-g5.mha"));
+  const Volume v = vesselness(aorta, {{1.0}, 0.5, 0.5, 5.0, true});
+  const double range = reference.valueMax() - reference.valueMin();
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < v.voxelCount(); ++i) bad += std::abs(v.toValue(v.stored()[i]) - reference.toValue(reference.stored()[i])) > 1e-4 * range;
+  EXPECT_LE(bad, v.voxelCount() / 10000) << bad << " voxels differ";
+}
+
+// The phantom's own tree is the truth. The bounds are what the pipeline reaches today, as a guard
+// (the extraction's targets are higher: docs/extraction.md).
+TEST(Extract, PhantomEndToEnd) {
+  PhantomOptions po;
+  po.size = 96;
+  const Scene s = makePhantom(po);
+  ExtractSettings settings;
+  settings.seedsMm = {s.tree.pointsOf(s.tree.roots().front())[2].positionMm};
+  const double voxel = s.volume.spacingMm.x;
+  const ExtractResult corrected = extractTree(s.volume, settings);
+  settings.correction = false;
+  const ExtractResult raw = extractTree(s.volume, settings);
+  const TreeEvaluation e = evaluateTree(corrected.tree, s.tree, voxel, 0.25 * voxel), e0 = evaluateTree(raw.tree, s.tree, voxel, 0.25 * voxel);
+  RecordProperty("evaluation", e.toString());
+  EXPECT_GE(e.overlap, 0.85) << e.toString();
+  EXPECT_LE(e.meanDistanceMm, voxel) << e.toString();
+  EXPECT_GE(e0.overlap, 0.85) << "without the correction: " << e0.toString();
+  EXPECT_GT(corrected.correction.corrected, corrected.correction.kept);
+}
+
+// Equation 1 on a cylinder whose centreline was given 1 mm off its axis: the points move back
+// onto the axis and the radius becomes the cylinder's.
+TEST(CenterlineCorrection, OffCentreCylinderMovesOntoItsAxis) {
+  const double r = 2.5;
+  const Volume v = test::volumeOf({80, 40, 40}, glm::dvec3(0.25), glm::dvec3(0), glm::dmat3(1.0), [&](glm::dvec3 p) {
+    return 100.0 + 900.0 / (1.0 + std::exp((std::hypot(p.y - 5, p.z - 5) - r) / 0.2));  // a soft wall at radius r
+  });
+  std::vector<TubePoint> pts;
+  for (int i = 0; i <= 20; ++i) pts.push_back({glm::dvec3(2 + 0.8 * i, 6.0, 5.0), 1.0});
+  const VesselTree off = test::treeOf({{1, -1, -1, pts}});
+  CorrectionReport report;
+  const VesselTree fixed = correctCenterlines(off, v, {}, &report);
+  for (const TubePoint& p : fixed.points())
+    if (p.positionMm.x > 4 && p.positionMm.x < 16) {
+      EXPECT_LE(std::hypot(p.positionMm.y - 5, p.positionMm.z - 5), 0.1) << "at x " << p.positionMm.x;
+      EXPECT_NEAR(p.radiusMm, r, 0.1 * r) << "at x " << p.positionMm.x;
+    }
+  EXPECT_NEAR(report.meanMoveMm, 1.0, 0.2);
+}
+
+TEST(Extract, RefusesASeedOutsideAndAVolumeWithoutVessels) {
+  const Scene& s = test::smallPhantom();
+  ExtractSettings outside;
+  outside.seedsMm = {glm::dvec3(1e4, 0, 0)};
+  EXPECT_THROW(extractTree(s.volume, outside), InputError);
+  const Volume flat = test::volumeOf({20, 20, 20}, glm::dvec3(1.0), glm::dvec3(0), glm::dmat3(1.0), [](glm::dvec3) { return 100.0; });
+  ExtractSettings seeded;
+  seeded.seedsMm = {glm::dvec3(10, 10, 10)};
+  try {
+    extractTree(flat, seeded);
+    ADD_FAILURE() << "a flat volume has no vessels";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no vessels found"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tc
