@@ -85,30 +85,52 @@ struct Grid {
   }
 };
 
-// One directional pass: border voxels whose neighbour in `dir` is outside, nearest the
-// background first, removed one by one while each is still simple and not a line end.
-bool thinDirection(Grid& g, int dir, const std::vector<float>& distance) {
+bool onBorder(const Grid& g, std::size_t i) {
+  const auto x = static_cast<std::int64_t>(i) % g.nx, y = static_cast<std::int64_t>(i) / g.nx % g.ny, z = static_cast<std::int64_t>(i) / (g.nx * g.ny);
+  return g.m[i] && (!g.at(x - 1, y, z) || !g.at(x + 1, y, z) || !g.at(x, y - 1, z) || !g.at(x, y + 1, z) || !g.at(x, y, z - 1) || !g.at(x, y, z + 1));
+}
+
+// One directional pass over the border voxels whose neighbour in `dir` is outside, nearest the
+// background first, each removed while it is still simple and not a line end. Removed voxels
+// go to `removed`.
+void thinDirection(Grid& g, int dir, const std::vector<std::size_t>& active, const std::vector<float>& distance, std::vector<std::size_t>& removed) {
   static constexpr int kDir[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
   std::vector<std::size_t> border;
-  for (std::int64_t z = 0; z < g.nz; ++z)
-    for (std::int64_t y = 0; y < g.ny; ++y)
-      for (std::int64_t x = 0; x < g.nx; ++x) {
-        const auto i = static_cast<std::size_t>(x + g.nx * (y + g.ny * z));
-        if (g.m[i] && !g.at(x + kDir[dir][0], y + kDir[dir][1], z + kDir[dir][2])) border.push_back(i);
-      }
+  for (std::size_t i : active) {
+    const auto x = static_cast<std::int64_t>(i) % g.nx, y = static_cast<std::int64_t>(i) / g.nx % g.ny, z = static_cast<std::int64_t>(i) / (g.nx * g.ny);
+    if (g.m[i] && !g.at(x + kDir[dir][0], y + kDir[dir][1], z + kDir[dir][2])) border.push_back(i);
+  }
   if (!distance.empty())
     std::stable_sort(border.begin(), border.end(), [&](std::size_t a, std::size_t b) { return distance[a] < distance[b]; });
-  bool changed = false;
   for (std::size_t i : border) {
-    const std::int64_t x = static_cast<std::int64_t>(i) % g.nx, y = static_cast<std::int64_t>(i) / g.nx % g.ny,
-                       z = static_cast<std::int64_t>(i) / (g.nx * g.ny);
+    const auto x = static_cast<std::int64_t>(i) % g.nx, y = static_cast<std::int64_t>(i) / g.nx % g.ny, z = static_cast<std::int64_t>(i) / (g.nx * g.ny);
     const auto nb = g.neighbourhood(x, y, z);
     const int neighbours = std::accumulate(nb.begin(), nb.end(), 0) - 1;
     if (neighbours <= 1 || !isSimplePoint(nb)) continue;  // a line end, or removal would change the topology
     g.m[i] = 0;
-    changed = true;
+    removed.push_back(i);
   }
-  return changed;
+}
+
+// The border voxels after a pass: those of `active` still on the border, and the mask voxels
+// next to a removed one (they may have become border), each once.
+std::vector<std::size_t> nextActive(const Grid& g, const std::vector<std::size_t>& active, const std::vector<std::size_t>& removed) {
+  std::vector<std::size_t> next;
+  for (std::size_t i : active)
+    if (onBorder(g, i)) next.push_back(i);
+  for (std::size_t i : removed) {
+    const auto x = static_cast<std::int64_t>(i) % g.nx, y = static_cast<std::int64_t>(i) / g.nx % g.ny, z = static_cast<std::int64_t>(i) / (g.nx * g.ny);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!g.at(x + dx, y + dy, z + dz)) continue;
+          const auto j = static_cast<std::size_t>((x + dx) + g.nx * ((y + dy) + g.ny * (z + dz)));
+          if (onBorder(g, j)) next.push_back(j);
+        }
+  }
+  std::sort(next.begin(), next.end());
+  next.erase(std::unique(next.begin(), next.end()), next.end());
+  return next;
 }
 
 }  // namespace
@@ -116,12 +138,16 @@ bool thinDirection(Grid& g, int dir, const std::vector<float>& distance) {
 void thin3d(std::vector<std::uint8_t>& mask, const std::array<std::int64_t, 3>& n, const std::vector<float>& distanceMm,
             const ExtractionControl& control) {
   Grid g{mask, n[0], n[1], n[2]};
+  std::vector<std::size_t> active;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (onBorder(g, i)) active.push_back(i);
   for (int pass = 0;; ++pass) {
     control.checkCancel();
     control.report("thinning", std::min(0.95, pass / 20.0));
-    bool changed = false;
-    for (int dir = 0; dir < 6; ++dir) changed |= thinDirection(g, dir, distanceMm);
-    if (!changed) break;
+    std::vector<std::size_t> removed;
+    for (int dir = 0; dir < 6; ++dir) thinDirection(g, dir, active, distanceMm, removed);
+    if (removed.empty()) break;
+    active = nextActive(g, active, removed);
   }
   control.report("thinning", 1.0);
 }
