@@ -63,18 +63,6 @@ std::optional<std::pair<double, double>> parseThreshold(const std::string& text)
   return std::make_pair(lo, hi);
 }
 
-Volume maskVolume(const Volume& grid, const VoxelMask& mask) {
-  Volume m;
-  m.dims = grid.dims;
-  m.spacingMm = grid.spacingMm;
-  m.originMm = grid.originMm;
-  m.direction = grid.direction;
-  void* buffer = allocateConversionBuffer(ElementType::UInt8, m.voxelCount());
-  std::copy(mask.begin(), mask.end(), static_cast<std::uint8_t*>(buffer));
-  adoptAndQuantize(m, buffer, ElementType::UInt8, m.voxelCount());
-  return m;
-}
-
 // Progress on stderr, a line per stage (rewritten in place on a terminal).
 ExtractionControl progressOnStderr() {
   ExtractionControl c;
@@ -117,7 +105,7 @@ int runExtract(ExtractOptions o) {
   }
   const ExtractResult r = extractTree(volume, o.settings, control);
   writeTree(o.output, r.tree);
-  if (!o.maskOut.empty()) writeVolume(o.maskOut, maskVolume(volume, r.mask));
+  if (!o.maskOut.empty()) writeVolume(o.maskOut, volumeOnGrid(volume, std::span<const std::uint8_t>(r.mask)));
   if (!o.vesselnessOut.empty()) {
     if (r.vesselness) writeVolume(o.vesselnessOut, *r.vesselness);
     else writeVolume(o.vesselnessOut, vesselnessOfFile(o.volume, volume, o.settings.vesselness, control));

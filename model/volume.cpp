@@ -6,6 +6,7 @@
 #include <limits>
 #include <new>
 #include <sstream>
+#include <stdexcept>
 
 #include "input_error.h"
 #include "trilinear.h"
@@ -199,5 +200,24 @@ double volumePercentile(const Volume& v, double fraction) {
   }
   return v.valueMax();
 }
+
+namespace {
+template <class T>
+Volume onGrid(const Volume& grid, std::span<const T> values, ElementType type) {
+  Volume v;
+  v.dims = grid.dims;
+  v.spacingMm = grid.spacingMm;
+  v.originMm = grid.originMm;
+  v.direction = grid.direction;
+  if (values.size() != v.voxelCount()) throw std::invalid_argument("volumeOnGrid: " + std::to_string(values.size()) + " values for " + std::to_string(v.voxelCount()) + " voxels");
+  void* buffer = allocateConversionBuffer(type, v.voxelCount());
+  std::copy(values.begin(), values.end(), static_cast<T*>(buffer));
+  adoptAndQuantize(v, buffer, type, v.voxelCount());
+  return v;
+}
+}  // namespace
+
+Volume volumeOnGrid(const Volume& grid, std::span<const float> values) { return onGrid(grid, values, ElementType::Float32); }
+Volume volumeOnGrid(const Volume& grid, std::span<const std::uint8_t> values) { return onGrid(grid, values, ElementType::UInt8); }
 
 }  // namespace tc

@@ -103,6 +103,11 @@ void adoptAndQuantize(Volume& volume, void* buffer, ElementType type, std::uint6
 // Allocates a conversion buffer for adoptAndQuantize (throws std::bad_alloc on failure).
 void* allocateConversionBuffer(ElementType type, std::uint64_t count);
 
+// A volume on `grid`'s grid (dims, spacing, origin, direction) holding `values`, one per voxel, x
+// fastest: a derived image (vesselness, a mask) stored like a loaded one.
+Volume volumeOnGrid(const Volume& grid, std::span<const float> values);
+Volume volumeOnGrid(const Volume& grid, std::span<const std::uint8_t> values);
+
 // Value percentile (0..1) of the whole volume, from a histogram of the stored values.
 double volumePercentile(const Volume& volume, double fraction);
 

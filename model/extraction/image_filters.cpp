@@ -88,15 +88,7 @@ Volume vesselnessOf(const FloatImage::Pointer& input, const Volume& volume, cons
     for (std::size_t i = 0; i < best.size(); ++i) best[i] = std::max(best[i], std::isfinite(v[i]) ? v[i] : 0.0f);
   }
   control.report("vesselness", 1.0);
-  Volume out;
-  out.dims = volume.dims;
-  out.spacingMm = volume.spacingMm;
-  out.originMm = volume.originMm;
-  out.direction = volume.direction;
-  void* buffer = allocateConversionBuffer(ElementType::Float32, out.voxelCount());
-  std::copy(best.begin(), best.end(), static_cast<float*>(buffer));
-  adoptAndQuantize(out, buffer, ElementType::Float32, out.voxelCount());
-  return out;
+  return volumeOnGrid(volume, std::span<const float>(best));
 }
 
 }  // namespace

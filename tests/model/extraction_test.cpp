@@ -53,6 +53,13 @@ std::array<int, 27> neighbourCounts(const Shape& s, const VoxelMask& skel) {
   return counts;
 }
 
+// The world position of voxel i (x fastest).
+glm::dvec3 worldOf(const Volume& grid, std::size_t i) {
+  const auto n = grid.dims;
+  const auto k = static_cast<std::int64_t>(i);
+  return grid.worldFromIndex(glm::dvec3(static_cast<double>(k % n[0]), static_cast<double>(k / n[0] % n[1]), static_cast<double>(k / (n[0] * n[1]))));
+}
+
 VoxelMask thinned(const Shape& s) {
   VoxelMask skel = s.mask;
   thin3d(skel, s.grid.dims, insideDistanceMm(s.grid, s.mask));
@@ -84,11 +91,9 @@ TEST(Thinning, StraightCylinderGivesOneLine) {
   EXPECT_EQ(counts[1], 2) << "two ends";
   for (int k = 3; k < 27; ++k) EXPECT_EQ(counts[static_cast<std::size_t>(k)], 0) << "no branch point: " << k << " neighbours";
   EXPECT_GE(counts[2], 16) << "the line runs the cylinder's length less about a radius at each end";
-  // On the axis.
-  const auto n = s.grid.dims;
   for (std::size_t i = 0; i < skel.size(); ++i)
     if (skel[i]) {
-      const glm::dvec3 p = s.grid.worldFromIndex(glm::dvec3(static_cast<double>(i % n[0]), static_cast<double>(i / n[0] % n[1]), static_cast<double>(i / (n[0] * n[1]))));
+      const glm::dvec3 p = worldOf(s.grid, i);
       EXPECT_LE(std::hypot(p.y - 5, p.z - 5), 0.75) << "skeleton voxel off the axis";
     }
 }
@@ -98,10 +103,9 @@ TEST(Thinning, AnisotropicCylinderStaysOnItsAxis) {
   const VoxelMask skel = thinned(s);
   const auto counts = neighbourCounts(s, skel);
   EXPECT_EQ(counts[1], 2);
-  const auto n = s.grid.dims;
   for (std::size_t i = 0; i < skel.size(); ++i)
     if (skel[i]) {
-      const glm::dvec3 p = s.grid.worldFromIndex(glm::dvec3(static_cast<double>(i % n[0]), static_cast<double>(i / n[0] % n[1]), static_cast<double>(i / (n[0] * n[1]))));
+      const glm::dvec3 p = worldOf(s.grid, i);
       EXPECT_LE(std::hypot(p.y - 5, p.z - 5.4), 1.2) << "skeleton voxel off the axis by more than the largest spacing (mm)";
     }
 }
