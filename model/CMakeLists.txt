@@ -13,6 +13,12 @@ add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp extraction/image_filt
 target_link_libraries(tubecast_model_itk PRIVATE ${ITK_LIBRARIES} glm::glm tubecast_warnings)
 target_include_directories(tubecast_model_itk SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 set_target_properties(tubecast_model_itk PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# ITK 5.2's own headers offset a null pointer in BinaryContourImageFilter's neighbourhood
+# iterator (reached through the Maurer distance map); UBSan's pointer-overflow check stops there.
+# That check is left out for this file only: the rest of UBSan, and ASan, still cover it.
+if(TUBECAST_SANITIZE)
+  set_source_files_properties(extraction/image_filters.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=pointer-overflow")
+endif()
 endif()
 
 add_library(tubecast_model STATIC
