@@ -13,7 +13,7 @@ const Classifier* FrameRenderer::classifierFor(const Scene& scene, const ViewSet
   if (!compositesColour(view.mode.compositing)) return nullptr;
   if (!view.mode.transferFunction) throw std::invalid_argument(std::string(compositingName(view.mode.compositing)) + " needs a transfer function");
   const VolumeSampler sampler(scene.volume);
-  const double stepMm = std::max(1e-6, view.sampling.stepVoxels) * sampler.minSpacingMm();
+  const double stepMm = stepMmFor(sampler, view.sampling.stepVoxels);
   const TransferFunction& tf = *view.mode.transferFunction;
   if (classifierVolume_ != scene.volume.voxels.get() || classifierStep_ != stepMm || classifierPre_ != view.mode.preIntegrated ||
       !(classifierFunction_ == tf)) {

@@ -18,7 +18,7 @@ struct CastPass {
   CastPass(const Volume& volume, const Camera& camera, double stepVoxels, const TilePool& pool, Frame& frame)
       : start(std::chrono::steady_clock::now()), rays(camera), sampler(volume), perThread(static_cast<std::size_t>(pool.threads())) {
     if (frame.width != camera.width || frame.height != camera.height) frame.resize(camera.width, camera.height);
-    stepMm = std::max(1e-6, stepVoxels) * sampler.minSpacingMm();
+    stepMm = stepMmFor(sampler, stepVoxels);
   }
   // Runs body(x, y, i, stats) for every pixel over the tiles of `pool`, after clearing the
   // pixel's value and depth to NaN; `stats` is the running thread's counters.

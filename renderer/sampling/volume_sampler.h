@@ -81,6 +81,9 @@ class VolumeSampler {
   bool wideMip_;
 };
 
+// The sample step in mm: `stepVoxels` of the smallest voxel spacing (at least 1e-6 of it).
+inline double stepMmFor(const VolumeSampler& sampler, double stepVoxels) { return std::max(1e-6, stepVoxels) * sampler.minSpacingMm(); }
+
 // The box of the tree's bounds (with radii) in index space (all eight corners, for oblique
 // or flipped axes), within [lo, hi]: the block casts' "vessels' box".
 void clipToTreeBox(const Volume& volume, const VesselTree& tree, glm::dvec3& lo, glm::dvec3& hi);
