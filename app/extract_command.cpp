@@ -19,8 +19,8 @@ namespace tc {
 namespace {
 
 struct ExtractOptions {
-  std::string volume, output, maskOut, vesselnessOut, evaluate, evaluateFrame = "lps", threshold = "auto", scaled = "on";
-  std::vector<std::string> seeds;
+  std::string volume, output, maskOut, vesselnessOut, volumeOut, evaluate, evaluateFrame = "lps", threshold = "auto", scaled = "on", focus;
+  std::vector<std::string> seeds, bones;
   std::vector<double> scales{1.0, 2.0, 4.0};
   ExtractSettings settings;
 };
@@ -29,8 +29,13 @@ void addExtractOptions(CLI::App& cmd, ExtractOptions& o) {
   cmd.add_option("volume", o.volume, "The angiogram (a volume file or DICOM folder)")->required();
   cmd.add_option("-o,--output", o.output, "The vessel tree to write (.tre)");
   cmd.add_option("--seed", o.seeds, "A seed point X,Y,Z in mm in the volume's LPS frame (repeat for more; none: the voxel of largest vesselness)");
-  addEnumOption(cmd, "--method", o.settings.method, {{"region", ExtractMethod::Region}, {"vesselness", ExtractMethod::Vesselness}},
-                "Grow the region on the intensities or on the vesselness");
+  addEnumOption(cmd, "--method", o.settings.method,
+                {{"region", ExtractMethod::Region}, {"vesselness", ExtractMethod::Vesselness}, {"mra-mask", ExtractMethod::MraMask}},
+                "Grow the region on the intensities or on the vesselness, or take the cerebral MRA mask's arteries");
+  cmd.add_option("--bone", o.bones, "A point X,Y,Z (mm, LPS) on a bone to remove from the region and the rendering (repeat for more)");
+  cmd.add_option("--focus", o.focus, "mra-mask: the proximity region's centre X,Y,Z (mm, LPS), e.g. the aneurysm");
+  cmd.add_option("--focus-radius", o.settings.mra.focusRadiusMm, "mra-mask: the proximity region's radius in mm")->capture_default_str()->check(CLI::Range(0.0, 1e4));
+  cmd.add_option("--volume-out", o.volumeOut, "Write the volume with the bone removed (and, for mra-mask, weighted by its mask), for rendering");
   cmd.add_option("--scales", o.scales, "Vesselness scales in mm")->delimiter(',')->capture_default_str();
   cmd.add_option("--alpha", o.settings.vesselness.alpha, "Vesselness: plate-like against line-like")->capture_default_str();
   cmd.add_option("--beta", o.settings.vesselness.beta, "Vesselness: blob-like against line-like")->capture_default_str();
@@ -39,18 +44,18 @@ void addExtractOptions(CLI::App& cmd, ExtractOptions& o) {
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd.add_option("--threshold", o.threshold, "The interval the region grows over: auto (from the seeds' neighbourhood) or LO,HI")->capture_default_str();
   cmd.add_flag_callback("--no-correction", [&o] { o.settings.correction = false; }, "Keep the skeleton's points and radii (no centerline correction)");
-  cmd.add_option("--mask-out", o.maskOut, "Write the segmentation mask (e.g. .mha)");
+  cmd.add_option("--mask-out", o.maskOut, "Write the segmentation mask (e.g. .mha; mra-mask: its weights in 0..1), for render --mask");
   cmd.add_option("--vesselness-out", o.vesselnessOut, "Write the vesselness (e.g. .mha); without -o, only the vesselness");
   cmd.add_option("--evaluate", o.evaluate, "Compare the tree with this known tree (overlap, distances, radii, branch points)");
   cmd.add_option("--evaluate-frame", o.evaluateFrame, "Frame of the known tree's points: lps, ras, vtk or index")->capture_default_str();
 }
 
-glm::dvec3 parseSeed(const std::string& text) {
+glm::dvec3 parsePoint(const std::string& text, const char* option) {
   glm::dvec3 p;
   char c1 = 0, c2 = 0;
   std::istringstream in(text);
   if (!(in >> p.x >> c1 >> p.y >> c2 >> p.z) || c1 != ',' || c2 != ',' || !std::isfinite(p.x + p.y + p.z))
-    throw InputError("--seed: '" + text + "', expected X,Y,Z in mm");
+    throw InputError(std::string(option) + ": '" + text + "', expected X,Y,Z in mm");
   return p;
 }
 
@@ -86,11 +91,24 @@ void printEvaluation(const ExtractOptions& o, const Volume& volume, const Vessel
   std::printf("against %s, all vessels: %s\n", o.evaluate.c_str(), all.toString().c_str());
 }
 
+// The mask (the MRA weights for mra-mask), the vesselness and the cleaned volume, as asked.
+void writeOutputs(const ExtractOptions& o, const Volume& volume, const ExtractResult& r, const ExtractionControl& control) {
+  if (!o.maskOut.empty())
+    writeVolume(o.maskOut, r.mraWeight.empty() ? volumeOnGrid(volume, std::span<const std::uint8_t>(r.mask)) : volumeOnGrid(volume, std::span<const float>(r.mraWeight)));
+  if (!o.vesselnessOut.empty()) {
+    if (r.vesselness) writeVolume(o.vesselnessOut, *r.vesselness);
+    else writeVolume(o.vesselnessOut, vesselnessOfFile(o.volume, volume, o.settings.vesselness, control));
+  }
+  if (!o.volumeOut.empty()) writeVolume(o.volumeOut, cleanedVolume(volume, r.bone, r.mraWeight.empty() ? nullptr : &r.mraWeight));
+}
+
 int runExtract(ExtractOptions o) {
   if (o.output.empty() && o.vesselnessOut.empty()) throw InputError("extract: give -o TREE.tre, --vesselness-out V.mha, or both");
   const auto t0 = std::chrono::steady_clock::now();
   const Volume volume = readVolume(o.volume);
-  for (const std::string& s : o.seeds) o.settings.seedsMm.push_back(parseSeed(s));
+  for (const std::string& s : o.seeds) o.settings.seedsMm.push_back(parsePoint(s, "--seed"));
+  for (const std::string& s : o.bones) o.settings.boneSeedsMm.push_back(parsePoint(s, "--bone"));
+  if (!o.focus.empty()) o.settings.mra.focusMm = parsePoint(o.focus, "--focus");
   o.settings.threshold = parseThreshold(o.threshold);
   o.settings.vesselness.scalesMm = o.scales;
   o.settings.vesselness.scaled = o.scaled == "on";
@@ -105,11 +123,7 @@ int runExtract(ExtractOptions o) {
   }
   const ExtractResult r = extractTree(volume, o.settings, control);
   writeTree(o.output, r.tree);
-  if (!o.maskOut.empty()) writeVolume(o.maskOut, volumeOnGrid(volume, std::span<const std::uint8_t>(r.mask)));
-  if (!o.vesselnessOut.empty()) {
-    if (r.vesselness) writeVolume(o.vesselnessOut, *r.vesselness);
-    else writeVolume(o.vesselnessOut, vesselnessOfFile(o.volume, volume, o.settings.vesselness, control));
-  }
+  writeOutputs(o, volume, r, control);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("wrote %s (%zu vessels, %zu points; interval %.6g .. %.6g; %.1f s)\n", o.output.c_str(), r.tree.vesselCount(), r.tree.pointCount(),
               r.threshold.first, r.threshold.second, s);

@@ -19,6 +19,7 @@ Command addPhantomCommand(CLI::App& app) {
     std::string fromTree;
     double spacingMm = 0.5;
     std::uint64_t seed = 20011;
+    PhantomOptions harder;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("-o,--output", o->outDir, "Output folder")->required();
@@ -26,6 +27,11 @@ Command addPhantomCommand(CLI::App& app) {
   cmd->add_option("--from-tree", o->fromTree, "Rasterize this tree (.tre .vtp .swc .vtk) instead of the phantom's");
   cmd->add_option("--spacing", o->spacingMm, "Voxel spacing in mm for --from-tree")->capture_default_str()->check(CLI::Range(0.01, 100.0));
   cmd->add_option("--seed", o->seed, "Noise and tree seed")->capture_default_str();
+  cmd->add_option("--noise", o->harder.noiseScale, "Noise, times the default (sigma 35 against a contrast of 1200)")->capture_default_str()->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--bias", o->harder.biasAmplitude, "Smooth intensity inhomogeneity, +- this share")->capture_default_str()->check(CLI::Range(0.0, 0.9));
+  cmd->add_flag("--touching", o->harder.touching, "Add a vessel touching the first root's wall (it is in the tree)");
+  cmd->add_flag("--bone", o->harder.bone, "Add a bone-like blob touching the first root (bright shell, marrow like blood)");
+  cmd->add_flag("--head", o->harder.head, "Add skin patches and noise specks about the vessels (for --method mra-mask)");
   return [o] {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -35,13 +41,13 @@ Command addPhantomCommand(CLI::App& app) {
     Scene scene;
     std::string stem = "phantom";
     if (o->fromTree.empty()) {
-      PhantomOptions po;
+      PhantomOptions po = o->harder;
       po.size = o->size;
       po.seed = o->seed;
       scene = makePhantom(po);
     } else {
       VesselTree tree = readTree(o->fromTree);
-      scene = makeAngiogramAround(std::move(tree), o->spacingMm, o->seed);
+      scene = makeAngiogramAround(std::move(tree), o->spacingMm, o->seed, o->harder.head);
       stem = fs::path(o->fromTree).stem().string() + "-angiogram";
     }
     const auto t1 = std::chrono::steady_clock::now();

@@ -9,15 +9,16 @@ tubecast_embed_text("${PRESETS_HEADER}"
   "kPresetBone=${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json")
 
 if(NOT TUBECAST_FUZZ)
-add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp extraction/image_filters.cpp)
+add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp extraction/image_filters.cpp extraction/mask_filters.cpp)
 target_link_libraries(tubecast_model_itk PRIVATE ${ITK_LIBRARIES} glm::glm tubecast_warnings)
 target_include_directories(tubecast_model_itk SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 set_target_properties(tubecast_model_itk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # ITK 5.2's own headers offset a null pointer in BinaryContourImageFilter's neighbourhood
-# iterator (reached through the Maurer distance map); UBSan's pointer-overflow check stops there.
-# That check is left out for this file only: the rest of UBSan, and ASan, still cover it.
+# iterator (reached through the Maurer distance map and the dilation); UBSan's pointer-overflow
+# check stops there. That check is left out for these two files only: the rest of UBSan, and
+# ASan, still cover them.
 if(TUBECAST_SANITIZE)
-  set_source_files_properties(extraction/image_filters.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=pointer-overflow")
+  set_source_files_properties(extraction/image_filters.cpp extraction/mask_filters.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=pointer-overflow")
 endif()
 endif()
 
@@ -47,6 +48,7 @@ add_library(tubecast_model STATIC
   extraction/thinning.cpp
   extraction/skeleton_tree.cpp
   extraction/extract.cpp
+  extraction/mra_mask.cpp
   extraction/centerline_correction.cpp
   extraction/tree_evaluation.cpp
   "${PRESETS_HEADER}")

@@ -119,21 +119,74 @@ VesselTree makePhantomTree(const PhantomOptions& o, AngiogramStyle* pathology) {
   return std::move(g.builder).build();
 }
 
+namespace {
+
+// The tree with one more root vessel alongside the first root's middle half, its wall touching.
+VesselTree withTouchingVessel(const VesselTree& tree) {
+  VesselTreeBuilder b;
+  for (std::size_t i = 0; i < tree.vesselCount(); ++i) {
+    const Vessel& v = tree.vessels()[i];
+    b.addVessel(v.id, v.parentId, v.parentPoint, tree.pointsOf(static_cast<int>(i)));
+  }
+  const auto first = tree.pointsOf(tree.roots().front());
+  const std::size_t a = first.size() / 4, e = 3 * first.size() / 4;
+  const glm::dvec3 along = glm::normalize(first[e].positionMm - first[a].positionMm);
+  const glm::dvec3 side = glm::normalize(glm::cross(along, glm::dvec3(1, 0, 0)) + 1e-9);
+  std::vector<TubePoint> pts;
+  for (std::size_t k = a; k <= e; ++k) {
+    const double r = 0.7 * first[k].radiusMm;
+    pts.push_back({first[k].positionMm + side * (first[k].radiusMm + r), r});
+  }
+  int id = 0;
+  for (const Vessel& v : tree.vessels()) id = std::max(id, v.id);
+  b.addVessel(id + 1, Vessel::kNoParent, -1, pts);
+  return std::move(b).build();
+}
+
+// Bright skin patches at the box's sides and specks in the tissue (deterministic).
+void addHeadContext(AngiogramStyle& style, const Volume& v, std::uint64_t seed) {
+  const double spacing = std::min({v.spacingMm.x, v.spacingMm.y, v.spacingMm.z});
+  style.skinThicknessMm = 4.0 * spacing;
+  Random rng(seed ^ 0x5EC5);
+  for (int k = 0; k < 40; ++k) {
+    const glm::dvec3 u(rng.uniform(0.15, 0.85), rng.uniform(0.15, 0.85), rng.uniform(0.05, 0.95));
+    const glm::dvec3 index = u * (glm::dvec3(v.dims[0], v.dims[1], v.dims[2]) - 1.0);
+    style.specks.push_back({v.worldFromIndex(index), 1.2 * spacing});
+  }
+}
+
+}  // namespace
+
 Scene makePhantom(const PhantomOptions& o) {
   Scene scene;
   AngiogramStyle style;
   style.seed = o.seed;
+  style.noiseSigma *= o.noiseScale;
+  style.biasAmplitude = o.biasAmplitude;
   scene.tree = makePhantomTree(o, &style);
+  if (o.touching) scene.tree = withTouchingVessel(scene.tree);
   Volume& v = scene.volume;
   v.dims = {o.size, o.size, std::max(1, o.size / 2)};
+  if (o.head) {  // room for the skin outside the vessels, as the skull keeps it apart in a head
+    v.dims[0] = v.dims[1] = o.size * 8 / 5;
+  }
   v.spacingMm = glm::dvec3(o.spacingMm);
   // Centred on the world origin, so default cameras look at the middle.
   v.originMm = -0.5 * (glm::dvec3(v.dims[0], v.dims[1], v.dims[2]) - 1.0) * o.spacingMm;
+  if (o.bone) {
+    // Beside the first root's start, touching its wall: a shell brighter than blood about marrow
+    // as bright as blood, as a vertebra beside the aorta.
+    const TubePoint at = scene.tree.pointsOf(scene.tree.roots().front())[2];
+    const double r = 0.12 * v.dims[0] * o.spacingMm;
+    const glm::dvec3 c = at.positionMm + glm::dvec3(0, 1, 0) * (at.radiusMm + r);
+    style.bones.push_back({c, r});
+  }
+  if (o.head) addHeadContext(style, v, o.seed);
   rasterizeAngiogram(v, scene.tree, style);
   return scene;
 }
 
-Scene makeAngiogramAround(VesselTree tree, double spacingMm, std::uint64_t seed) {
+Scene makeAngiogramAround(VesselTree tree, double spacingMm, std::uint64_t seed, bool head) {
   Scene scene;
   scene.volume = volumeAround(tree, spacingMm, 6.0);
   AngiogramStyle style;
@@ -149,6 +202,7 @@ Scene makeAngiogramAround(VesselTree tree, double spacingMm, std::uint64_t seed)
     }
   if (best < 1e300) style.blobs.push_back({site.positionMm + glm::dvec3(0, 0, site.radiusMm + 5.0), 4.0});
   scene.tree = std::move(tree);
+  if (head) addHeadContext(style, scene.volume, seed);
   rasterizeAngiogram(scene.volume, scene.tree, style);
   return scene;
 }

@@ -17,6 +17,12 @@ struct PhantomOptions {
   int size = 128;            // voxels along x; the volume is size x size x size/2
   double spacingMm = 0.4;    // isotropic
   std::uint64_t seed = 20011;
+  // Harder variants, for how extraction degrades (the tree stays the truth):
+  double noiseScale = 1.0;      // x the default noise (sigma 35 against a contrast of 1200)
+  double biasAmplitude = 0.12;  // the smooth intensity inhomogeneity, +- this share
+  bool touching = false;        // a vessel alongside the first root, touching its wall (in the tree)
+  bool bone = false;            // a bone-like blob (bright shell, marrow like blood) touching a root
+  bool head = false;            // skin and specks about the vessels (the MRA mask's context)
 };
 
 // Number of roots and generations grow with the size: 128 gives 62 vessels, 512 (brain
@@ -28,6 +34,6 @@ VesselTree makePhantomTree(const PhantomOptions& options, AngiogramStyle* pathol
 
 // A synthetic angiogram of a real tree that has no image (e.g. the BraVa cerebral arteries):
 // the volume box around it at `spacingMm`, with a clot placed beside one of its larger vessels.
-Scene makeAngiogramAround(VesselTree tree, double spacingMm, std::uint64_t seed = 20011);
+Scene makeAngiogramAround(VesselTree tree, double spacingMm, std::uint64_t seed = 20011, bool head = false);
 
 }  // namespace tc

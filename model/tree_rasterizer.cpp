@@ -94,6 +94,16 @@ void stampCapsule(const StampGrid& g, const glm::dvec3& a, double r0, const glm:
       }
 }
 
+// The skin's occupancy at box position u (0..1 per axis): a vertical elliptic shell at 0.92 of
+// the half extent, `thickness` of the half extent thick, with eight gaps between its patches.
+double skinOccupancy(const glm::dvec3& u, double thickness) {
+  const double ex = (u.x - 0.5) / 0.46, ey = (u.y - 0.5) / 0.46;
+  const double rho = std::sqrt(ex * ex + ey * ey);
+  if (std::abs(rho - 1.0) * 0.46 > 0.5 * thickness) return 0.0;
+  const double sector = (std::atan2(ey, ex) + 3.141592653589793) * 8.0 / 6.283185307179586;
+  return sector - std::floor(sector) < 0.1 ? 0.0 : 1.0;
+}
+
 // Occupancy to intensity in place over the slices [z0, z1): tissue to blood, the brighter blobs
 // (a second, sparse pass), the bias field and the noise (a seeded stream per slice).
 void shadeSlab(const StampGrid& g, const AngiogramStyle& style, std::int64_t z0, std::int64_t z1) {
@@ -102,7 +112,21 @@ void shadeSlab(const StampGrid& g, const AngiogramStyle& style, std::int64_t z0,
     for (const Sphere& s : style.blobs) best = std::max(best, occupancy(glm::distance(p, s.centreMm) - s.radiusMm, 2.0 * g.sigma));
     return best;
   };
+  const auto speckOccupancy = [&](const glm::dvec3& p) {
+    double best = 0.0;
+    for (const Sphere& s : style.specks) best = std::max(best, occupancy(glm::distance(p, s.centreMm) - s.radiusMm, g.sigma));
+    return best;
+  };
+  const auto boneValue = [&](const glm::dvec3& p) {
+    double best = 0.0;
+    for (const Sphere& s : style.bones) {
+      const double d = glm::distance(p, s.centreMm), outer = occupancy(d - s.radiusMm, g.sigma), inner = occupancy(d - 0.75 * s.radiusMm, g.sigma);
+      best = std::max(best, style.tissue + (style.cortexValue - style.tissue) * (outer - inner) + (style.blood - style.tissue) * inner);
+    }
+    return best;
+  };
   const glm::dvec3 extent = glm::dvec3(g.nx, g.ny, g.nz);
+  const double skinThickness = style.skinThicknessMm / (static_cast<double>(g.nx) * glm::length(g.worldFromIndex[0]));  // in box units
   for (std::int64_t z = z0; z < z1; ++z) {
     std::uint64_t rng = style.seed * 0x100000001B3ull + static_cast<std::uint64_t>(z) * 0x9E3779B97F4A7C15ull;
     for (std::int64_t y = 0; y < g.ny; ++y)
@@ -115,6 +139,11 @@ void shadeSlab(const StampGrid& g, const AngiogramStyle& style, std::int64_t z0,
         if (!style.blobs.empty()) {
           const double blob = blobOccupancy(g.origin + g.worldFromIndex * glm::dvec3(x, y, z));
           if (blob > 0.0) value = value + (style.blobValue - value) * blob;
+        }
+        if (!style.bones.empty()) value = std::max(value, boneValue(g.origin + g.worldFromIndex * glm::dvec3(x, y, z)));
+        if (skinThickness > 0.0 || !style.specks.empty()) {
+          const double head = std::max(skinOccupancy(u, skinThickness), speckOccupancy(g.origin + g.worldFromIndex * glm::dvec3(x, y, z)));
+          value = std::max(value, style.tissue + (style.skinValue - style.tissue) * head);
         }
         // Box-Muller: one Gaussian sample per voxel from two uniform ones.
         const double gauss = std::sqrt(-2.0 * std::log(uniform01(rng))) * std::cos(6.283185307179586 * uniform01(rng));

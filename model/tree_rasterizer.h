@@ -27,6 +27,15 @@ struct AngiogramStyle {
   std::uint64_t seed = 1;
   std::vector<Sphere> blobs;      // bright, solid
   std::vector<Sphere> aneurysms;  // filled like blood
+  // A head's context for the MRA mask (case study 6.1): bright skin as a vertical elliptic shell
+  // inside the box's sides, cut into eight patches, and bright noise specks in the tissue.
+  double skinThicknessMm = 0.0;  // 0: none
+  double skinValue = 1400.0;
+  std::vector<Sphere> specks;  // valued like the skin
+  // Bone-like blobs: a cortical shell (the outer quarter of the radius) brighter than blood about
+  // marrow as bright as blood.
+  std::vector<Sphere> bones;
+  double cortexValue = 2400.0;
 };
 
 // Fills `volume` (geometry set, voxels allocated here) from `tree` (world mm, same frame).

@@ -2,23 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <new>
 #include <sstream>
 
 #include "../input_error.h"
+#include "mask_filters.h"
 #include "thinning.h"
 
 namespace tc {
 
 namespace {
 
-std::array<std::int64_t, 3> seedIndex(const Volume& v, const glm::dvec3& mm) {
+std::array<std::int64_t, 3> seedIndex(const Volume& v, const glm::dvec3& mm, const char* option) {
   const glm::dvec3 idx = v.indexFromWorld(mm);
   std::array<std::int64_t, 3> out{};
   for (int a = 0; a < 3; ++a) {
     const double r = std::round(idx[a]);
     if (!(r >= 0 && r < static_cast<double>(v.dims[static_cast<std::size_t>(a)]))) {
       std::ostringstream msg;
-      msg << "--seed " << mm.x << "," << mm.y << "," << mm.z << ": outside the volume (index " << idx.x << ", " << idx.y << ", "
+      msg << option << " " << mm.x << "," << mm.y << "," << mm.z << ": outside the volume (index " << idx.x << ", " << idx.y << ", "
           << idx.z << "; the volume is " << v.dims[0] << " x " << v.dims[1] << " x " << v.dims[2] << ")";
       throw InputError(msg.str());
     }
@@ -47,20 +51,69 @@ std::vector<double> seedValues(const Volume& v, const std::vector<std::array<std
   return values;
 }
 
+double medianOf(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
+
 }  // namespace
 
 std::pair<double, double> automaticInterval(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& seeds) {
-  std::vector<double> values = seedValues(volume, seeds);
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-  const double vessel = values[values.size() / 2], background = volumePercentile(volume, 0.5);
+  const double vessel = medianOf(seedValues(volume, seeds)), background = volumePercentile(volume, 0.5);
   if (!(vessel > background)) throw InputError("no vessels found: the seeds are no brighter than the volume's median");
   const double lo = 0.5 * (vessel + background);
   return {lo, vessel + 2.0 * (vessel - lo)};
 }
 
-ExtractResult extractTree(const Volume& volume, const ExtractSettings& s, const ExtractionControl& control) {
-  ExtractResult r;
-  for (const glm::dvec3& mm : s.seedsMm) r.seeds.push_back(seedIndex(volume, mm));
+VoxelMask boneMask(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& boneSeeds,
+                   const std::vector<std::array<std::int64_t, 3>>& vesselSeeds) {
+  const double bone = medianOf(seedValues(volume, boneSeeds)), background = volumePercentile(volume, 0.5);
+  const double vessel = vesselSeeds.empty() ? background : medianOf(seedValues(volume, vesselSeeds));
+  if (!(bone > background)) throw InputError("bone removal: the click is no brighter than the volume's median; click on the bone");
+  const double lo = 0.5 * (bone + (bone > vessel ? vessel : background));
+  return dilateBox(volume, growRegion(volume, boneSeeds, lo, std::numeric_limits<double>::max()));
+}
+
+Volume cleanedVolume(const Volume& v, const VoxelMask& bone, const std::vector<float>* weight) {
+  Volume out;
+  out.dims = v.dims;
+  out.spacingMm = v.spacingMm;
+  out.originMm = v.originMm;
+  out.direction = v.direction;
+  out.valueOffset = v.valueOffset;
+  out.valueScale = v.valueScale;
+  out.sourceType = v.sourceType;
+  out.quantizationErrorMax = v.quantizationErrorMax;
+  out.voxels.reset(static_cast<std::uint16_t*>(std::malloc(v.voxelCount() * sizeof(std::uint16_t))));
+  if (!out.voxels) throw std::bad_alloc();
+  const double background = v.toStored(volumePercentile(v, 0.5));
+  const auto in = v.stored();
+  const auto to = out.stored();
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    double s = in[i];
+    if (!bone.empty() && bone[i]) s = background;
+    else if (weight && s > background) s = background + (s - background) * std::clamp((*weight)[i], 0.0f, 1.0f);
+    to[i] = static_cast<std::uint16_t>(std::lround(s));
+  }
+  out.updateStoredRange();
+  return out;
+}
+
+namespace {
+
+// The region for the tree, by the method chosen; fills the threshold (and the vesselness or the
+// MRA weights) in `r`.
+VoxelMask regionFor(const Volume& volume, const ExtractSettings& s, ExtractResult& r, const ExtractionControl& control) {
+  const VoxelMask* bone = r.bone.empty() ? nullptr : &r.bone;
+  if (s.method == ExtractMethod::MraMask) {
+    MraMask m = cerebralMraMask(volume, s.mra, control);
+    r.threshold = {m.threshold, volume.valueMax()};
+    if (bone)
+      for (std::size_t i = 0; i < bone->size(); ++i)
+        if ((*bone)[i]) m.arteries[i] = 0, m.weight[i] = 0.0f;
+    r.mraWeight = std::move(m.weight);
+    return std::move(m.arteries);
+  }
   const bool needVesselness = s.method == ExtractMethod::Vesselness || r.seeds.empty();
   if (needVesselness)
     r.vesselness = s.sourcePath.empty() ? vesselness(volume, s.vesselness, control) : vesselnessOfFile(s.sourcePath, volume, s.vesselness, control);
@@ -69,22 +122,41 @@ ExtractResult extractTree(const Volume& volume, const ExtractSettings& s, const 
   r.threshold = s.threshold ? *s.threshold : automaticInterval(grown, r.seeds);
   control.checkCancel();
   control.report("region growing", 0.0);
-  r.mask = growRegion(grown, r.seeds, r.threshold.first, r.threshold.second);
+  return growRegion(grown, r.seeds, r.threshold.first, r.threshold.second, bone);
+}
+
+void checkRegionSize(const Volume& volume, const ExtractSettings& s, const ExtractResult& r) {
   const auto inside = static_cast<double>(std::count(r.mask.begin(), r.mask.end(), std::uint8_t{1}));
   if (inside < 8) throw InputError("no vessels found: the region about the seeds holds " + std::to_string(static_cast<int>(inside)) + " voxels");
   if (inside > s.maxMaskFraction * static_cast<double>(volume.voxelCount())) {
     std::ostringstream msg;
     msg << "the region leaked into " << 100.0 * inside / static_cast<double>(volume.voxelCount()) << " % of the volume (interval "
-        << r.threshold.first << " .. " << r.threshold.second << "); give --threshold LO,HI";
+        << r.threshold.first << " .. " << r.threshold.second << "); give --threshold LO,HI, or --bone on what it leaked into";
     throw InputError(msg.str());
   }
+}
+
+}  // namespace
+
+ExtractResult extractTree(const Volume& volume, const ExtractSettings& s, const ExtractionControl& control) {
+  ExtractResult r;
+  for (const glm::dvec3& mm : s.seedsMm) r.seeds.push_back(seedIndex(volume, mm, "--seed"));
+  std::vector<std::array<std::int64_t, 3>> boneSeeds;
+  for (const glm::dvec3& mm : s.boneSeedsMm) boneSeeds.push_back(seedIndex(volume, mm, "--bone"));
+  if (!boneSeeds.empty()) {
+    control.report("bone removal", 0.0);
+    r.bone = boneMask(volume, boneSeeds, r.seeds);
+  }
+  r.mask = regionFor(volume, s, r, control);
+  checkRegionSize(volume, s, r);
   control.report("distance map", 0.0);
   const std::vector<float> distance = insideDistanceMm(volume, r.mask);
   std::vector<std::uint8_t> skeleton = r.mask;
   thin3d(skeleton, volume.dims, distance, control);
   control.report("tree", 0.0);
-  const auto& root = r.seeds.front();
-  r.tree = skeletonToTree(volume, skeleton, distance, volume.worldFromIndex(glm::dvec3(root[0], root[1], root[2])), s.tree);
+  std::vector<glm::dvec3> roots;
+  for (const auto& i : r.seeds) roots.push_back(volume.worldFromIndex(glm::dvec3(i[0], i[1], i[2])));
+  r.tree = skeletonToTree(volume, skeleton, distance, roots, s.tree);
   if (s.correction) {
     control.report("centerline correction", 0.0);
     r.tree = correctCenterlines(r.tree, volume, s.correctionSettings, &r.correction);

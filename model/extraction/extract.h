@@ -10,6 +10,7 @@
 #include "../volume.h"
 #include "image_filters.h"
 #include "centerline_correction.h"
+#include "mra_mask.h"
 #include "skeleton_tree.h"
 
 namespace tc {
@@ -17,14 +18,17 @@ namespace tc {
 enum class ExtractMethod {
   Region,      // region growing on the intensities
   Vesselness,  // region growing on Frangi's vesselness
+  MraMask,     // the cerebral MRA mask of case study 6.1 (the seeds, if any, root the trees)
 };
 
 struct ExtractSettings {
   ExtractMethod method = ExtractMethod::Region;
   std::vector<glm::dvec3> seedsMm;  // LPS world mm; empty: the voxel of largest vesselness
+  std::vector<glm::dvec3> boneSeedsMm;  // a click on each bone to remove (section 3.1)
   // Region: value units; vesselness: vesselness units. Empty: from the seeds' neighbourhood.
   std::optional<std::pair<double, double>> threshold;
   VesselnessSettings vesselness{{1.0, 2.0, 4.0}, 0.5, 0.5, 5.0, true};
+  MraMaskSettings mra;
   SkeletonTreeSettings tree;
   bool correction = true;  // centerline correction (equation 1) of the skeleton's points and radii
   CorrectionSettings correctionSettings;
@@ -34,7 +38,9 @@ struct ExtractSettings {
 
 struct ExtractResult {
   VesselTree tree;
-  VoxelMask mask;                   // on the volume's grid
+  VoxelMask mask;                   // on the volume's grid: the region the tree was made from
+  VoxelMask bone;                   // the removed bone (empty without bone seeds)
+  std::vector<float> mraWeight;     // the MRA mask's weights (MraMask method only)
   std::optional<Volume> vesselness; // when it was computed
   std::pair<double, double> threshold;  // the interval used
   std::vector<std::array<std::int64_t, 3>> seeds;  // index positions used
@@ -50,5 +56,16 @@ ExtractResult extractTree(const Volume& volume, const ExtractSettings& settings,
 // background (the volume's median) and the seeds' median value, to that median plus twice the
 // span (bright vessels, partial volume at the wall: the half-maximum boundary).
 std::pair<double, double> automaticInterval(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& seeds);
+
+// Bone removal (section 3.1): the bone grown from clicks on it over the values from halfway
+// between the vessels' and the bone's (halfway from the background when the bone is no brighter
+// than the vessels, or no vessel seed is given) upwards, then dilated by one voxel to take its
+// partial-volume rim.
+VoxelMask boneMask(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& boneSeeds,
+                   const std::vector<std::array<std::int64_t, 3>>& vesselSeeds);
+
+// The volume with the removed bone at the background (the volume's median), and, when `weight`
+// is given, every value's rise above the background scaled by it (the MRA mask applied).
+Volume cleanedVolume(const Volume& volume, const VoxelMask& bone, const std::vector<float>* weight = nullptr);
 
 }  // namespace tc

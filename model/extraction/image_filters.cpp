@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <cctype>
 
@@ -16,6 +17,8 @@
 #include <itkSignedMaurerDistanceMapImageFilter.h>
 #include <itkSymmetricSecondRankTensor.h>
 
+#include "itk_grid.h"
+
 namespace tc {
 
 namespace {
@@ -23,32 +26,8 @@ namespace {
 using FloatImage = itk::Image<float, 3>;
 using ByteImage = itk::Image<std::uint8_t, 3>;
 
-// An ITK image with the volume's grid (size, spacing, origin, direction), buffer allocated.
-template <class Image>
-typename Image::Pointer imageLike(const Volume& v) {
-  auto image = Image::New();
-  typename Image::RegionType region;
-  typename Image::SizeType size;
-  typename Image::SpacingType spacing;
-  typename Image::PointType origin;
-  typename Image::DirectionType direction;
-  for (unsigned a = 0; a < 3; ++a) {
-    size[a] = static_cast<itk::SizeValueType>(v.dims[a]);
-    spacing[a] = v.spacingMm[static_cast<int>(a)];
-    origin[a] = v.originMm[static_cast<int>(a)];
-    for (unsigned b = 0; b < 3; ++b) direction[a][b] = v.direction[static_cast<int>(b)][static_cast<int>(a)];  // glm: column-major
-  }
-  region.SetSize(size);
-  image->SetRegions(region);
-  image->SetSpacing(spacing);
-  image->SetOrigin(origin);
-  image->SetDirection(direction);
-  image->Allocate();
-  return image;
-}
-
 FloatImage::Pointer valuesOf(const Volume& v) {
-  auto image = imageLike<FloatImage>(v);
+  auto image = itkImageLike<FloatImage>(v);
   float* out = image->GetBufferPointer();
   const auto stored = v.stored();
   for (std::size_t i = 0; i < stored.size(); ++i) out[i] = static_cast<float>(v.toValue(stored[i]));
@@ -120,10 +99,17 @@ Volume vesselnessOfFile(const std::string& path, const Volume& volume, const Ves
   return vesselnessOf(input, volume, s, control);
 }
 
-VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& seeds, double lo, double hi) {
+VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& seeds, double lo, double hi,
+                     const VoxelMask* excluded) {
   using Grow = itk::ConnectedThresholdImageFilter<FloatImage, ByteImage>;
   auto grow = Grow::New();
-  grow->SetInput(valuesOf(volume));
+  FloatImage::Pointer values = valuesOf(volume);
+  if (excluded) {
+    float* v = values->GetBufferPointer();
+    for (std::size_t i = 0; i < excluded->size(); ++i)
+      if ((*excluded)[i]) v[i] = std::numeric_limits<float>::lowest();  // below any interval
+  }
+  grow->SetInput(values);
   grow->SetLower(static_cast<float>(lo));
   grow->SetUpper(static_cast<float>(hi));
   grow->SetReplaceValue(1);
@@ -144,7 +130,7 @@ namespace {
 // voxel outside the object to the nearest contour voxel of the object, taken positive.
 std::vector<float> distanceToContour(const Volume& grid, const VoxelMask& mask, std::uint8_t object) {
   using Distance = itk::SignedMaurerDistanceMapImageFilter<ByteImage, FloatImage>;
-  auto image = imageLike<ByteImage>(grid);
+  auto image = itkImageLike<ByteImage>(grid);
   std::uint8_t* p = image->GetBufferPointer();
   for (std::size_t i = 0; i < mask.size(); ++i) p[i] = mask[i] == object ? 1 : 0;
   auto distance = Distance::New();

@@ -31,8 +31,10 @@ Volume vesselnessOfFile(const std::string& path, const Volume& volume, const Ves
                         const ExtractionControl& control = {});
 
 // Region growing from seeds (index positions) over voxels whose value lies in [lo, hi]
-// (face-connected). The seeds must lie inside the volume.
-VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& seeds, double lo, double hi);
+// (face-connected), never into `excluded` voxels (removed bone). The seeds must lie inside the
+// volume.
+VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& seeds, double lo, double hi,
+                     const VoxelMask* excluded = nullptr);
 
 // The Euclidean distance in mm from each inside voxel's centre to the mask's wall (0 outside),
 // honouring anisotropic spacing: the mean of the distances to the nearest of the mask's contour

@@ -46,34 +46,69 @@ SkeletonGraph graphOf(const Volume& grid, const std::vector<std::uint8_t>& skele
   return g;
 }
 
-// A spanning tree by breadth-first search from the root (shortest hop paths; cycles broken).
+// A spanning forest by breadth-first search from each root in turn (shortest hop paths; cycles
+// broken); a root already reached from an earlier one is skipped.
 struct Spanning {
-  std::vector<int> parent;                 // -1 for the root and for nodes not reached
+  std::vector<int> parent;                 // -1 for the roots and for nodes not reached
   std::vector<std::vector<int>> children;  // in discovery order
-  int root = -1;
+  std::vector<int> roots;
+  std::vector<char> reached;
 };
 
-Spanning spanFrom(const SkeletonGraph& g, int root) {
+Spanning emptySpanning(std::size_t nodes) {
   Spanning s;
-  s.root = root;
-  s.parent.assign(g.position.size(), -1);
-  s.children.resize(g.position.size());
-  std::vector<char> seen(g.position.size(), 0);
+  s.parent.assign(nodes, -1);
+  s.children.resize(nodes);
+  s.reached.assign(nodes, 0);
+  return s;
+}
+
+void spanFrom(const SkeletonGraph& g, Spanning& s, int root) {
+  if (s.reached[static_cast<std::size_t>(root)]) return;
+  s.roots.push_back(root);
   std::queue<int> q;
   q.push(root);
-  seen[static_cast<std::size_t>(root)] = 1;
+  s.reached[static_cast<std::size_t>(root)] = 1;
   while (!q.empty()) {
     const int a = q.front();
     q.pop();
     for (int b : g.neighbours[static_cast<std::size_t>(a)]) {
-      if (seen[static_cast<std::size_t>(b)]) continue;
-      seen[static_cast<std::size_t>(b)] = 1;
+      if (s.reached[static_cast<std::size_t>(b)]) continue;
+      s.reached[static_cast<std::size_t>(b)] = 1;
       s.parent[static_cast<std::size_t>(b)] = a;
       s.children[static_cast<std::size_t>(a)].push_back(b);
       q.push(b);
     }
   }
-  return s;
+}
+
+// The node nearest a point.
+int nearestNode(const SkeletonGraph& g, const glm::dvec3& p) {
+  int best = 0;
+  for (std::size_t k = 1; k < g.position.size(); ++k)
+    if (glm::distance(g.position[k], p) < glm::distance(g.position[static_cast<std::size_t>(best)], p)) best = static_cast<int>(k);
+  return best;
+}
+
+// Roots at the given points first; then each part of the skeleton they do not reach is rooted
+// at its thickest end (an artery's inflow), or its thickest node where it has no end (a loop).
+Spanning spanForest(const SkeletonGraph& g, const std::vector<glm::dvec3>& rootsMm) {
+  Spanning s = emptySpanning(g.position.size());
+  for (const glm::dvec3& p : rootsMm) spanFrom(g, s, nearestNode(g, p));
+  for (;;) {
+    int best = -1;
+    bool bestIsEnd = false;
+    for (std::size_t k = 0; k < g.position.size(); ++k) {
+      if (s.reached[k]) continue;
+      const bool end = g.neighbours[k].size() <= 1;
+      if (best < 0 || (end && !bestIsEnd) || (end == bestIsEnd && g.radius[k] > g.radius[static_cast<std::size_t>(best)])) {
+        best = static_cast<int>(k);
+        bestIsEnd = end;
+      }
+    }
+    if (best < 0) return s;
+    spanFrom(g, s, best);
+  }
 }
 
 double stepMm(const SkeletonGraph& g, int a, int b) {
@@ -86,12 +121,12 @@ void pruneSpurs(const SkeletonGraph& g, Spanning& s, double spurFactor) {
   for (bool pruned = true; pruned;) {
     pruned = false;
     for (std::size_t leaf = 0; leaf < s.children.size(); ++leaf) {
-      if (!s.children[leaf].empty() || s.parent[leaf] < 0 || static_cast<int>(leaf) == s.root) continue;
+      if (!s.children[leaf].empty() || s.parent[leaf] < 0) continue;
       // Walk up to the branch node.
       double length = 0;
       int a = static_cast<int>(leaf);
       while (s.parent[static_cast<std::size_t>(a)] >= 0 && s.children[static_cast<std::size_t>(s.parent[static_cast<std::size_t>(a)])].size() == 1 &&
-             s.parent[static_cast<std::size_t>(a)] != s.root) {
+             s.parent[static_cast<std::size_t>(s.parent[static_cast<std::size_t>(a)])] >= 0) {
         length += stepMm(g, a, s.parent[static_cast<std::size_t>(a)]);
         a = s.parent[static_cast<std::size_t>(a)];
       }
@@ -114,7 +149,7 @@ void pruneSpurs(const SkeletonGraph& g, Spanning& s, double spurFactor) {
 
 // The longest path (mm) from each node down its subtree, to choose which child continues a vessel.
 std::vector<double> longestDown(const SkeletonGraph& g, const Spanning& s) {
-  std::vector<int> order{s.root};
+  std::vector<int> order = s.roots;
   for (std::size_t k = 0; k < order.size(); ++k)
     for (int c : s.children[static_cast<std::size_t>(order[k])]) order.push_back(c);
   std::vector<double> best(s.children.size(), 0.0);
@@ -145,17 +180,17 @@ struct PendingVessel {
 }  // namespace
 
 VesselTree skeletonToTree(const Volume& grid, const std::vector<std::uint8_t>& skeleton, const std::vector<float>& distanceMm,
-                          const glm::dvec3& rootMm, const SkeletonTreeSettings& settings) {
+                          const std::vector<glm::dvec3>& rootsMm, const SkeletonTreeSettings& settings) {
   const SkeletonGraph g = graphOf(grid, skeleton, distanceMm);
   if (g.position.empty()) throw InputError("no vessels found");
-  int root = 0;
-  for (std::size_t k = 1; k < g.position.size(); ++k)
-    if (glm::distance(g.position[k], rootMm) < glm::distance(g.position[static_cast<std::size_t>(root)], rootMm)) root = static_cast<int>(k);
-  Spanning s = spanFrom(g, root);
+  Spanning s = spanForest(g, rootsMm);
   pruneSpurs(g, s, settings.spurFactor);
   const std::vector<double> down = longestDown(g, s);
   VesselTreeBuilder builder;
-  std::vector<PendingVessel> pending{{root, -1, Vessel::kNoParent, -1}};
+  std::vector<PendingVessel> pending;
+  for (auto it = s.roots.rbegin(); it != s.roots.rend(); ++it)  // the first root's tree first
+    if (down[static_cast<std::size_t>(*it)] >= settings.minTreeLengthMm) pending.push_back({*it, -1, Vessel::kNoParent, -1});
+  if (pending.empty()) throw InputError("no vessels found: every skeleton part is shorter than " + std::to_string(settings.minTreeLengthMm) + " mm");
   int nextId = 1;
   while (!pending.empty()) {
     const PendingVessel pv = pending.back();

@@ -116,7 +116,7 @@ TEST(SkeletonTree, YGivesOneBranchPointAndTorusLoopIsBroken) {
     return distanceToSegment(p, a, o) < 1.6 || distanceToSegment(p, o, b) < 1.6 || distanceToSegment(p, o, c) < 1.6;
   });
   const VoxelMask ys = thinned(y);
-  const VesselTree yt = skeletonToTree(y.grid, ys, insideDistanceMm(y.grid, y.mask), a);
+  const VesselTree yt = skeletonToTree(y.grid, ys, insideDistanceMm(y.grid, y.mask), {a});
   EXPECT_EQ(yt.vesselCount(), 2u) << "a trunk from the root through the fork, and one branch";
   EXPECT_EQ(yt.roots().size(), 1u);
   const Shape torus = shapeOf({50, 50, 16}, glm::dvec3(0.5), [](glm::dvec3 p) {
@@ -126,7 +126,7 @@ TEST(SkeletonTree, YGivesOneBranchPointAndTorusLoopIsBroken) {
   const auto counts = neighbourCounts(torus, ts);
   EXPECT_EQ(counts[1], 0) << "a closed loop has no ends";
   EXPECT_GT(counts[2], 40);
-  const VesselTree tt = skeletonToTree(torus.grid, ts, insideDistanceMm(torus.grid, torus.mask), glm::dvec3(20.5, 12.5, 4));
+  const VesselTree tt = skeletonToTree(torus.grid, ts, insideDistanceMm(torus.grid, torus.mask), {glm::dvec3(20.5, 12.5, 4)});
   EXPECT_EQ(tt.roots().size(), 1u) << "the loop is broken into a tree";
   EXPECT_GE(tt.pointCount(), 40u);
 }
@@ -138,7 +138,7 @@ TEST(SkeletonTree, RadiusFromTheDistanceMap) {
                                         static_cast<std::int64_t>(10.5 / spacing.z)};
     const Shape s = shapeOf(dims, spacing, [&](glm::dvec3 p) { return p.x > 2 && p.x < 20 && std::hypot(p.y - 5, p.z - 5.25) < r; });
     const VoxelMask skel = thinned(s);
-    const VesselTree t = skeletonToTree(s.grid, skel, insideDistanceMm(s.grid, s.mask), glm::dvec3(2, 5, 5));
+    const VesselTree t = skeletonToTree(s.grid, skel, insideDistanceMm(s.grid, s.mask), {glm::dvec3(2, 5, 5)});
     double sum = 0;
     int n = 0;
     for (const TubePoint& p : t.points())
