@@ -157,6 +157,13 @@ void addHeadContext(AngiogramStyle& style, const Volume& v, std::uint64_t seed) 
 
 }  // namespace
 
+Sphere phantomBone(const VesselTree& tree, const PhantomOptions& o) {
+  const auto pts = tree.pointsOf(tree.roots().front());
+  const TubePoint at = pts[pts.size() / 4];
+  const double r = 0.1 * o.size * o.spacingMm;
+  return {at.positionMm + glm::dvec3(0, 1, 0) * (at.radiusMm + r), r};
+}
+
 Scene makePhantom(const PhantomOptions& o) {
   Scene scene;
   AngiogramStyle style;
@@ -173,14 +180,7 @@ Scene makePhantom(const PhantomOptions& o) {
   v.spacingMm = glm::dvec3(o.spacingMm);
   // Centred on the world origin, so default cameras look at the middle.
   v.originMm = -0.5 * (glm::dvec3(v.dims[0], v.dims[1], v.dims[2]) - 1.0) * o.spacingMm;
-  if (o.bone) {
-    // Beside the first root's start, touching its wall: a shell brighter than blood about marrow
-    // as bright as blood, as a vertebra beside the aorta.
-    const TubePoint at = scene.tree.pointsOf(scene.tree.roots().front())[2];
-    const double r = 0.12 * v.dims[0] * o.spacingMm;
-    const glm::dvec3 c = at.positionMm + glm::dvec3(0, 1, 0) * (at.radiusMm + r);
-    style.bones.push_back({c, r});
-  }
+  if (o.bone) style.bones.push_back(phantomBone(scene.tree, o));
   if (o.head) addHeadContext(style, v, o.seed);
   rasterizeAngiogram(v, scene.tree, style);
   return scene;

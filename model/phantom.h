@@ -29,6 +29,10 @@ struct PhantomOptions {
 // scale: 512x512x256) gives >= 200 vessels and >= 20k points.
 Scene makePhantom(const PhantomOptions& options = {});
 
+// Where the bone of `bone` lies: beside the first root, touching its wall (as a vertebra beside
+// the aorta).
+Sphere phantomBone(const VesselTree& tree, const PhantomOptions& options);
+
 // The tree alone (fast; used by tests that need no volume).
 VesselTree makePhantomTree(const PhantomOptions& options, AngiogramStyle* pathology = nullptr);
 

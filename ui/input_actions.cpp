@@ -14,6 +14,7 @@ ViewerAction actionForKey(const KeyChord& k) {
       case 'Z': return ViewerAction::Undo;
       case 'Q': return ViewerAction::Quit;
       case 'O': return ViewerAction::FocusOpen;
+      case 'S': return ViewerAction::SaveTree;
       default: return ViewerAction::None;
     }
   }
@@ -30,6 +31,7 @@ ViewerAction actionForKey(const KeyChord& k) {
     case '[': return ViewerAction::MarginDown;
     case 'M': return ViewerAction::NextMode;
     case 'L': return ViewerAction::ToggleLoopback;
+    case 'E': return ViewerAction::Extract;
     case '1': return ViewerAction::ViewSelective;
     case '2': return ViewerAction::ViewBlock;
     case '3': return ViewerAction::ViewSideBySide;

@@ -30,6 +30,8 @@ enum class ViewerAction {
   Undo,              // Ctrl+Z
   Quit,              // Ctrl+Q
   FocusOpen,         // Ctrl+O: the file field
+  Extract,           // E: extract a tree from the seeds clicked (again: cancel)
+  SaveTree,          // Ctrl+S: write the tree to the Extract panel's path
 };
 
 // A key press: the key by GLFW's codes (letters and digits are their upper-case ASCII, Escape
@@ -62,8 +64,12 @@ DragAction dragActionFor(int button, bool shift, bool ctrl);
 // (one half when side by side): the camera or the window/level moved. True if the camera moved.
 bool applyDrag(DragAction action, double x, double y, double dx, double dy, double width, double height, ViewerState& state);
 
-// A click without a drag: a plain click picks, Alt+click hides the picked vessel's subtree.
-enum class ClickAction { Pick, HideSubtree };
-inline ClickAction clickActionFor(bool alt) { return alt ? ClickAction::HideSubtree : ClickAction::Pick; }
+// A click without a drag: a plain click picks, Alt+click hides the picked vessel's subtree; while
+// clicks seed an extraction (on the block view), a click seeds a vessel and Alt+click a bone.
+enum class ClickAction { Pick, HideSubtree, SeedVessel, SeedBone };
+inline ClickAction clickActionFor(bool alt, bool seeding = false) {
+  if (seeding) return alt ? ClickAction::SeedBone : ClickAction::SeedVessel;
+  return alt ? ClickAction::HideSubtree : ClickAction::Pick;
+}
 
 }  // namespace tc

@@ -30,4 +30,15 @@ PickInfo pickAt(const Frame& f, const Scene& s, int x, int y) {
   return p;
 }
 
+std::optional<glm::dvec3> pointOfMaximum(const Frame& f, const Camera& camera, int x, int y) {
+  if (x < 0 || y < 0 || x >= f.width || y >= f.height) return std::nullopt;
+  const double t = f.depthMm[f.index(x, y)];
+  if (!std::isfinite(t) || std::isnan(f.value[f.index(x, y)])) return std::nullopt;
+  Camera c = camera;
+  c.width = f.width;
+  c.height = f.height;
+  const Ray r = RayGenerator(c).ray(x, y);
+  return r.origin + t * r.direction;
+}
+
 }  // namespace tc

@@ -1,9 +1,12 @@
 #pragma once
 // Answering a click from the Frame alone (no 3D search): the footprint already recorded which
 // vessel and point cover each pixel.
+#include <optional>
+
 #include <glm/glm.hpp>
 
 #include "model/scene.h"
+#include "renderer/camera.h"
 #include "renderer/frame.h"
 
 namespace tc {
@@ -17,5 +20,10 @@ struct PickInfo {
 
 // Pixel (x, y) of the frame (row 0 at the top); outside or background: hit = false.
 PickInfo pickAt(const Frame& frame, const Scene& scene, int x, int y);
+
+// The 3D point (LPS mm) of the maximum a MIP frame found at pixel (x, y): on the pixel's ray of
+// `camera` (the camera the frame was rendered with, at the frame's size) at the depth the frame
+// stores. Empty where the ray met nothing.
+std::optional<glm::dvec3> pointOfMaximum(const Frame& frame, const Camera& camera, int x, int y);
 
 }  // namespace tc

@@ -164,6 +164,7 @@ void Viewer::adoptScene(AsyncSceneLoader::Result& result) {
   tf_.localValid = false;
   loadTransferFunction();
   initialLoad_ = false;
+  resetExtraction();
   dirty_ = true;
   glfwSetWindowTitle(window_, ("tubecast: " + sceneName_).c_str());
   log("loaded " + result.what);
@@ -394,7 +395,7 @@ int Viewer::run() {
   requestLoad(options_.volume, options_.tubes);
   while (!glfwWindowShouldClose(window_)) {
     // Wait for input or for the worker's frame; the loop itself never waits for a render.
-    if (!dirty_ && !loader_.busy() && !shots_.pending && !shots_.windowPending) glfwWaitEventsTimeout(loader_.busy() ? 0.05 : 0.1);
+    if (!dirty_ && !loader_.busy() && !extract_.job.busy() && !shots_.pending && !shots_.windowPending) glfwWaitEventsTimeout(loader_.busy() ? 0.05 : 0.1);
     else glfwWaitEventsTimeout(0.01);
     glfwGetWindowSize(window_, &winW_, &winH_);
     glfwGetFramebufferSize(window_, &fbW_, &fbH_);
@@ -404,6 +405,7 @@ int Viewer::run() {
     hidden_ = hidden;
     if (hidden) continue;
     pollLoad();
+    pollExtraction();
     openDropped();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();

@@ -52,9 +52,12 @@ void Viewer::handleClick(double mx, double my) {
   int x, y;
   if (!frameAt(mx, my, f, x, y)) return;
   const auto t0 = ViewerClock::now();
-  pick_ = pickAt(*f, *scene_, x, y);
   const bool alt = ImGui::GetIO().KeyAlt || (pointer_.releaseMods & GLFW_MOD_ALT);
-  if (pick_.hit && clickActionFor(alt) == ClickAction::HideSubtree) {
+  const bool onBlock = f == &blockFrame_ || st_.mode == ViewMode::Block || scene_->tree.empty();
+  const ClickAction action = clickActionFor(alt, extract_.clickSeeds && onBlock);
+  if (action == ClickAction::SeedVessel || action == ClickAction::SeedBone) return seedAt(*f, x, y, action == ClickAction::SeedBone);
+  pick_ = pickAt(*f, *scene_, x, y);
+  if (pick_.hit && action == ClickAction::HideSubtree) {
     log(st_.hideSubtree(*scene_, pick_.vesselIndex));
     pick_ = {};
     select(-1);
@@ -84,6 +87,8 @@ void Viewer::apply(ViewerAction action) {
     case ViewerAction::FocusOpen: focusFileField_ = true; return;
     case ViewerAction::Screenshot: shots_.pending = true; return;
     case ViewerAction::WindowScreenshot: shots_.windowPending = true; return;
+    case ViewerAction::Extract: startOrCancelExtraction(); return;
+    case ViewerAction::SaveTree: saveTree(); return;
     case ViewerAction::ClearSelection:
       select(-1);
       pick_ = {};

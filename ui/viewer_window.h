@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "async_loader.h"
+#include "extraction_job.h"
 #include "gl_display.h"
 #include "input_actions.h"
 #include "mode_panel.h"
@@ -51,6 +52,15 @@ struct PointerState {
 struct ScreenshotState {
   bool pending = false, windowPending = false, withDepth = false, withIds = false;
   int count = 0;
+};
+
+// The Extract panel: the clicks gathered, the job in the background, where the tree is saved.
+struct ExtractPanelState {
+  bool clickSeeds = false;  // clicks on the block view seed (Alt+click: bone) instead of picking
+  ExtractSettings settings;
+  ExtractionJob job;
+  std::string lastResult;
+  char savePath[2048] = {};
 };
 
 class Viewer {
@@ -106,6 +116,14 @@ class Viewer {
   void screenshotSection();
   void statusSection();
 
+  // viewer_extract.cpp: the Extract panel and its background job.
+  void resetExtraction();
+  void extractSection();
+  void seedAt(const Frame& frame, int x, int y, bool bone);
+  void startOrCancelExtraction();
+  void pollExtraction();
+  void saveTree();
+
   // viewer_input.cpp: events to actions.
   void handleInput();
   void handleDrag(double mx, double my);
@@ -141,6 +159,7 @@ class Viewer {
   bool focusFileField_ = false;
   ScreenshotState shots_;
   TransferState tf_;
+  ExtractPanelState extract_;
   PointerState pointer_;
   int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;
   bool hidden_ = false;  // minimised or zero-sized

@@ -71,7 +71,7 @@ VoxelMask boneMask(const Volume& volume, const std::vector<std::array<std::int64
   const double vessel = vesselSeeds.empty() ? background : medianOf(seedValues(volume, vesselSeeds));
   if (!(bone > background)) throw InputError("bone removal: the click is no brighter than the volume's median; click on the bone");
   const double lo = 0.5 * (bone + (bone > vessel ? vessel : background));
-  return dilateBox(volume, growRegion(volume, boneSeeds, lo, std::numeric_limits<double>::max()));
+  return dilateBox(volume, fillHoles(volume, growRegion(volume, boneSeeds, lo, std::numeric_limits<double>::max())));
 }
 
 Volume cleanedVolume(const Volume& v, const VoxelMask& bone, const std::vector<float>* weight) {

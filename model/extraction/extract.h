@@ -59,8 +59,8 @@ std::pair<double, double> automaticInterval(const Volume& volume, const std::vec
 
 // Bone removal (section 3.1): the bone grown from clicks on it over the values from halfway
 // between the vessels' and the bone's (halfway from the background when the bone is no brighter
-// than the vessels, or no vessel seed is given) upwards, then dilated by one voxel to take its
-// partial-volume rim.
+// than the vessels, or no vessel seed is given) upwards, its holes filled (the marrow inside
+// the cortex), then dilated by one voxel to take its partial-volume rim.
 VoxelMask boneMask(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& boneSeeds,
                    const std::vector<std::array<std::int64_t, 3>>& vesselSeeds);
 

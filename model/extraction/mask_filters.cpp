@@ -1,6 +1,7 @@
 #include "mask_filters.h"
 
 #include <itkBinaryDilateImageFilter.h>
+#include <itkBinaryFillholeImageFilter.h>
 #include <itkConnectedComponentImageFilter.h>
 #include <itkFlatStructuringElement.h>
 #include <itkImage.h>
@@ -37,6 +38,16 @@ Components labelComponents(const Volume& grid, const VoxelMask& mask, std::uint6
   c.labels.assign(l, l + mask.size());
   c.count = static_cast<std::uint32_t>(relabel->GetNumberOfObjects());
   return c;
+}
+
+VoxelMask fillHoles(const Volume& grid, const VoxelMask& mask) {
+  auto fill = itk::BinaryFillholeImageFilter<ByteImage>::New();
+  fill->SetInput(byteImageOf(grid, mask));
+  fill->SetForegroundValue(1);
+  fill->SetFullyConnected(false);
+  fill->Update();
+  const std::uint8_t* m = fill->GetOutput()->GetBufferPointer();
+  return VoxelMask(m, m + mask.size());
 }
 
 VoxelMask dilateBox(const Volume& grid, const VoxelMask& mask) {

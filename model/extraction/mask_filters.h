@@ -17,6 +17,10 @@ struct Components {
 };
 Components labelComponents(const Volume& grid, const VoxelMask& mask, std::uint64_t minVoxels);
 
+// The mask with its holes filled: background not connected to the volume's border (face
+// connectivity), such as a bone's marrow inside its cortex.
+VoxelMask fillHoles(const Volume& grid, const VoxelMask& mask);
+
 // A 3x3x3 (box) dilation of a mask.
 VoxelMask dilateBox(const Volume& grid, const VoxelMask& mask);
 
