@@ -26,6 +26,15 @@ TEST(InputActions, KeysMapToTheirActions) {
   EXPECT_EQ(actionForKey({'3'}), ViewerAction::ViewSideBySide);
   EXPECT_EQ(actionForKey({kKeyEscape}), ViewerAction::ClearSelection);
   EXPECT_EQ(actionForKey({'X'}), ViewerAction::None);
+  EXPECT_EQ(actionForKey({'E'}), ViewerAction::Extract);
+  EXPECT_EQ(actionForKey({'S', true}), ViewerAction::SaveTree);
+}
+
+TEST(InputActions, ClicksSeedWhileExtractingAndPickOtherwise) {
+  EXPECT_EQ(clickActionFor(false), ClickAction::Pick);
+  EXPECT_EQ(clickActionFor(true), ClickAction::HideSubtree);
+  EXPECT_EQ(clickActionFor(false, true), ClickAction::SeedVessel);
+  EXPECT_EQ(clickActionFor(true, true), ClickAction::SeedBone);
 }
 
 TEST(InputActions, HideUndoAndShowAllChangeTheVisibility) {

@@ -9,8 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include "model/phantom.h"
+
 #include "render_fixtures.h"
 #include "ui/async_loader.h"
+#include "ui/extraction_job.h"
 #include "ui/render_worker.h"
 
 namespace tc {
@@ -77,6 +80,33 @@ TEST(AsyncSceneLoader, LoadsOnItsThreadAndReportsErrors) {
   while (!(result = loader.take())) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_TRUE(result->scene);
   EXPECT_GT(result->scene->scene.tree.vesselCount(), 0u);
+}
+
+TEST(ExtractionJob, RunsOnItsThreadReportsErrorsAndCancels) {
+  auto scene = std::make_shared<const Scene>(makePhantom({64, 0.4, 20011}));
+  ExtractionJob job;
+  ExtractSettings outside;
+  outside.seedsMm = {glm::dvec3(1e4, 0, 0)};
+  ASSERT_TRUE(job.start(scene, outside));
+  std::optional<ExtractionJob::Outcome> o;
+  while (!(o = job.take())) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_NE(o->error.find("outside the volume"), std::string::npos) << o->error;
+
+  ExtractSettings seeded;
+  seeded.seedsMm = {scene->tree.pointsOf(scene->tree.roots().front())[2].positionMm};
+  ASSERT_TRUE(job.start(scene, seeded));
+  EXPECT_FALSE(job.start(scene, seeded)) << "one at a time";
+  while (!(o = job.take())) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ASSERT_TRUE(o->result) << o->error;
+  EXPECT_EQ(o->source, scene);
+  const Scene made = sceneFromExtraction(*scene, *o->result);
+  EXPECT_GT(made.tree.vesselCount(), 3u);
+  EXPECT_EQ(made.volume.voxelCount(), scene->volume.voxelCount());
+
+  ASSERT_TRUE(job.start(scene, seeded));
+  job.cancel();
+  while (!(o = job.take())) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  EXPECT_TRUE(o->cancelled || o->result) << "cancelled, unless it had finished already";
 }
 
 }  // namespace

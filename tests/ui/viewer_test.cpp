@@ -4,7 +4,8 @@
 // turns the view; the margin key changes the image; a bad file shows an error and the scene
 // stays. A second session goes through faults: a tree that does not fit its volume, a file that
 // fails halfway through loading, a screenshot folder that cannot be written, a window shrunk to
-// 1x1 and minimised; each gets a message and the session goes on.
+// 1x1 and minimised; each gets a message and the session goes on. A third opens a volume alone
+// and extracts a tree from clicks.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -293,6 +294,64 @@ TEST(Viewer, RenderingModes) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const Image mip = screenshot();
   EXPECT_GT(pixelsDiffering(mip, dvr, 2), 500u);
+  if (!HasFailure()) fs::remove_all(dir);
+  else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
+}
+
+// A volume opened without a tree: the block view and the Extract panel. A click on a vessel
+// seeds at the depth of the maximum; E extracts in the background (a second E cancels); the tree
+// then appears, a click picks a vessel of it, and Ctrl+S saves it.
+TEST(Viewer, ExtractsATreeFromClicks) {
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
+  const fs::path dir = test::scratchDir("viewer-extract");
+  auto r = runTubecast("phantom -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string volume = (dir / "phantom.mha").string(), cam = (dir / "cam.json").string();
+  // Where the thickest vessel covers the image, from the id buffer of the phantom with its tree.
+  r = runTubecast("render " + volume + " --tubes " + (dir / "phantom.tre").string() + " --size 400x400 -o " + (dir / "ref.png").string() +
+                  " --ids-out " + (dir / "ids.tif").string() + " --camera-out " + cam);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Image ids = readIds(dir / "ids.tif");
+  ASSERT_EQ(ids.w, 400);
+  int px = -1, py = -1, best = 0;
+  std::map<int, int> count;
+  for (int id : ids.ids) ++count[id];
+  for (int y = 4; y < 396; ++y)
+    for (int x = 4; x < 396; ++x) {
+      const int id = ids.ids[static_cast<std::size_t>(y) * 400 + x];
+      if (id < 0 || count[id] <= best) continue;
+      bool uniform = true;
+      for (int dy = -4; dy <= 4 && uniform; ++dy)
+        for (int dx = -4; dx <= 4 && uniform; ++dx) uniform = ids.ids[static_cast<std::size_t>(y + dy) * 400 + x + dx] == id;
+      if (uniform) px = x, py = y, best = count[id];
+    }
+  ASSERT_GE(px, 0);
+
+  Window w("view " + volume + " --size 400x400 --camera " + cam + " --log-events --screenshots " + (dir / "shots").string(), dir);
+  std::size_t at = 0;
+  ASSERT_FALSE(w.waitFor("loaded ", at).empty()) << w.log();
+  const std::string win = w.id();
+  ASSERT_FALSE(win.empty()) << w.log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const std::string click = "xdotool mousemove --window " + win + " " + std::to_string(px) + " " + std::to_string(py) + " click 1";
+  sh(click);
+  EXPECT_FALSE(w.waitFor("seed at ", at).empty()) << w.log();
+  sh("xdotool key --window " + win + " e key --window " + win + " e");
+  EXPECT_FALSE(w.waitFor("extracting from 1 seeds", at).empty()) << w.log();
+  EXPECT_FALSE(w.waitFor("extraction cancelled", at).empty()) << w.log();
+  sh("xdotool key --window " + win + " e");
+  EXPECT_FALSE(w.waitFor("extracting from 1 seeds", at).empty()) << w.log();
+  const std::string done = w.waitFor("extracted ", at, 60);
+  ASSERT_FALSE(done.empty()) << w.log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  sh(click);
+  EXPECT_FALSE(w.waitFor("picked vessel ", at).empty()) << "the tree is there and picks: " << w.log();
+  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " s keyup --window " + win + " ctrl");
+  const std::string saved = w.waitFor("saved tree ", at);
+  ASSERT_FALSE(saved.empty()) << w.log();
+  r = runTubecast("info " + saved.substr(std::string("saved tree ").size()));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("vessel tree"), std::string::npos) << r.output;
   if (!HasFailure()) fs::remove_all(dir);
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }
