@@ -75,9 +75,14 @@ class SampleGrid {
 };
 
 // Where each child vessel leaves its parent, with the parent's radius there (a junction found
-// anywhere in the parent's lumen about it counts).
-std::vector<Sample> branchPoints(const VesselTree& t) {
-  std::vector<Sample> out;
+// anywhere in the parent's lumen about it counts) and the child's radius near its start.
+struct BranchPoint {
+  Sample at;
+  double childRadiusMm;
+};
+
+std::vector<BranchPoint> branchPoints(const VesselTree& t) {
+  std::vector<BranchPoint> out;
   for (std::size_t i = 0; i < t.vesselCount(); ++i) {
     const Vessel& v = t.vessels()[i];
     const int parent = t.parentIndex(static_cast<int>(i));
@@ -85,7 +90,8 @@ std::vector<Sample> branchPoints(const VesselTree& t) {
     const auto pp = t.pointsOf(parent);
     const double r = v.parentPoint >= 0 && static_cast<std::size_t>(v.parentPoint) < pp.size() ? pp[static_cast<std::size_t>(v.parentPoint)].radiusMm
                                                                                                   : t.pointsOf(static_cast<int>(i))[0].radiusMm;
-    out.push_back({t.pointsOf(static_cast<int>(i))[0].positionMm, r});
+    const auto own = t.pointsOf(static_cast<int>(i));
+    out.push_back({{own[0].positionMm, r}, own[std::min<std::size_t>(own.size() - 1, 2)].radiusMm});
   }
   return out;
 }
@@ -131,12 +137,12 @@ TreeEvaluation evaluateTree(const VesselTree& extracted, const VesselTree& truth
   ev.meanDistanceMm = right ? distSum / right : 0;
   ev.meanRadiusError = right ? radiusSum / right : 0;
   ev.meanRadiusRatio = right ? ratioSum / right : 0;
-  const std::vector<Sample> tb = branchPoints(truth), eb = branchPoints(extracted);
-  for (const Sample& b : tb) {
-    if (b.r < minRadiusMm) continue;
+  const std::vector<BranchPoint> tb = branchPoints(truth), eb = branchPoints(extracted);
+  for (const BranchPoint& b : tb) {
+    if (b.childRadiusMm < minRadiusMm) continue;  // a branch of the vessels judged: the child as thick as they
     ++ev.truthBranchPoints;
-    const double reach = std::max(b.r, 2 * stepMm);
-    ev.branchPointsFound += std::any_of(eb.begin(), eb.end(), [&](const Sample& x) { return glm::distance(x.p, b.p) <= reach; });
+    const double reach = std::max(b.at.r, 2 * stepMm);
+    ev.branchPointsFound += std::any_of(eb.begin(), eb.end(), [&](const BranchPoint& x) { return glm::distance(x.at.p, b.at.p) <= reach; });
   }
   return ev;
 }
