@@ -31,8 +31,7 @@ void Viewer::resetExtraction() {
 }
 
 void Viewer::seedAt(const Frame& frame, int x, int y, bool bone) {
-  Camera c = st_.camera;
-  const std::optional<glm::dvec3> p = pointOfMaximum(frame, c, x, y);
+  const std::optional<glm::dvec3> p = pointOfMaximum(frame, st_.camera, x, y);
   if (!p) return;
   (bone ? extract_.settings.boneSeedsMm : extract_.settings.seedsMm).push_back(*p);
   log(std::string(bone ? "bone at " : "seed at ") + mmText(*p));
@@ -48,7 +47,7 @@ void Viewer::startOrCancelExtraction() {
     return;
   }
   extract_.job.start(scene_, extract_.settings);
-  log("extracting from " + std::to_string(extract_.settings.seedsMm.size()) + " seeds, " + std::to_string(extract_.settings.boneSeedsMm.size()) + " bones");
+  log("extracting (seeds " + std::to_string(extract_.settings.seedsMm.size()) + ", bones " + std::to_string(extract_.settings.boneSeedsMm.size()) + ")");
 }
 
 void Viewer::pollExtraction() {
@@ -97,7 +96,10 @@ void Viewer::extractSection() {
   ImGui::Checkbox("centerline correction", &extract_.settings.correction);
   ImGui::Text("%zu seeds, %zu bones", extract_.settings.seedsMm.size(), extract_.settings.boneSeedsMm.size());
   ImGui::SameLine();
-  if (ImGui::SmallButton("clear")) extract_.settings.seedsMm.clear(), extract_.settings.boneSeedsMm.clear();
+  if (ImGui::SmallButton("clear")) {
+    extract_.settings.seedsMm.clear();
+    extract_.settings.boneSeedsMm.clear();
+  }
   if (extract_.job.busy()) {
     const ExtractionJob::Progress p = extract_.job.progress();
     ImGui::ProgressBar(static_cast<float>(p.fraction), ImVec2(-1, 0), p.stage.c_str());

@@ -110,7 +110,10 @@ VoxelMask regionFor(const Volume& volume, const ExtractSettings& s, ExtractResul
     r.threshold = {m.threshold, volume.valueMax()};
     if (bone)
       for (std::size_t i = 0; i < bone->size(); ++i)
-        if ((*bone)[i]) m.arteries[i] = 0, m.weight[i] = 0.0f;
+        if ((*bone)[i]) {
+          m.arteries[i] = 0;
+          m.weight[i] = 0.0f;
+        }
     r.mraWeight = std::move(m.weight);
     return std::move(m.arteries);
   }

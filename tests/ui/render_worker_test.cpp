@@ -1,7 +1,8 @@
 // The viewer's frame loop without a window: an "event loop" thread submits views faster than the
 // worker renders them and takes whatever is finished. The newest view must always be the one
 // rendered last, every finished frame must equal a direct render of its view, and the scene
-// may change under the worker. Also run under ThreadSanitizer (scripts/tsan).
+// may change under the worker. The scene loader and the extraction job on their threads. Also
+// run under ThreadSanitizer (scripts/tsan).
 #include <atomic>
 #include <chrono>
 #include <cstring>

@@ -337,10 +337,10 @@ TEST(Viewer, ExtractsATreeFromClicks) {
   sh(click);
   EXPECT_FALSE(w.waitFor("seed at ", at).empty()) << w.log();
   sh("xdotool key --window " + win + " e key --window " + win + " e");
-  EXPECT_FALSE(w.waitFor("extracting from 1 seeds", at).empty()) << w.log();
+  EXPECT_FALSE(w.waitFor("extracting (seeds 1, bones 0)", at).empty()) << w.log();
   EXPECT_FALSE(w.waitFor("extraction cancelled", at).empty()) << w.log();
   sh("xdotool key --window " + win + " e");
-  EXPECT_FALSE(w.waitFor("extracting from 1 seeds", at).empty()) << w.log();
+  EXPECT_FALSE(w.waitFor("extracting (seeds 1, bones 0)", at).empty()) << w.log();
   const std::string done = w.waitFor("extracted ", at, 60);
   ASSERT_FALSE(done.empty()) << w.log();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
