@@ -153,7 +153,7 @@ ExtractResult extractTree(const Volume& volume, const ExtractSettings& s, const 
   r.mask = regionFor(volume, s, r, control);
   checkRegionSize(volume, s, r);
   control.report("distance map", 0.0);
-  const std::vector<float> distance = insideDistanceMm(volume, r.mask);
+  const DistanceMap distance = insideDistanceMm(volume, r.mask);
   std::vector<std::uint8_t> skeleton = r.mask;
   thin3d(skeleton, volume.dims, distance, control);
   control.report("tree", 0.0);

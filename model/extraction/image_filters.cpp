@@ -99,40 +99,82 @@ Volume vesselnessOfFile(const std::string& path, const Volume& volume, const Ves
   return vesselnessOf(input, volume, s, control);
 }
 
-VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& seeds, double lo, double hi,
-                     const VoxelMask* excluded) {
-  using Grow = itk::ConnectedThresholdImageFilter<FloatImage, ByteImage>;
+namespace {
+
+using StoredImage = itk::Image<std::uint16_t, 3>;
+
+// The volume's stored values as an ITK image without a copy (ITK only reads them).
+StoredImage::Pointer storedImageOf(const Volume& v) {
+  auto image = StoredImage::New();
+  setItkGrid(*image, v);
+  image->GetPixelContainer()->SetImportPointer(const_cast<std::uint16_t*>(v.stored().data()), v.voxelCount(), false);
+  return image;
+}
+
+template <class Image>
+VoxelMask grow(const typename Image::Pointer& input, const std::vector<std::array<std::int64_t, 3>>& seeds, typename Image::PixelType lo,
+               typename Image::PixelType hi) {
+  using Grow = itk::ConnectedThresholdImageFilter<Image, ByteImage>;
   auto grow = Grow::New();
-  FloatImage::Pointer values = valuesOf(volume);
-  if (excluded) {
-    float* v = values->GetBufferPointer();
-    for (std::size_t i = 0; i < excluded->size(); ++i)
-      if ((*excluded)[i]) v[i] = std::numeric_limits<float>::lowest();  // below any interval
-  }
-  grow->SetInput(values);
-  grow->SetLower(static_cast<float>(lo));
-  grow->SetUpper(static_cast<float>(hi));
+  grow->SetInput(input);
+  grow->SetLower(lo);
+  grow->SetUpper(hi);
   grow->SetReplaceValue(1);
   grow->SetConnectivity(Grow::ConnectivityEnum::FaceConnectivity);
   for (const auto& s : seeds) {
-    FloatImage::IndexType index;
+    typename Image::IndexType index;
     for (unsigned a = 0; a < 3; ++a) index[a] = static_cast<itk::IndexValueType>(s[a]);
     grow->AddSeed(index);
   }
   grow->Update();
   const std::uint8_t* m = grow->GetOutput()->GetBufferPointer();
-  return VoxelMask(m, m + volume.voxelCount());
+  return VoxelMask(m, m + input->GetLargestPossibleRegion().GetNumberOfPixels());
+}
+
+}  // namespace
+
+VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int64_t, 3>>& seeds, double lo, double hi,
+                     const VoxelMask* excluded) {
+  if (excluded) {
+    // Removed voxels below any interval: a float copy (bone removal only).
+    FloatImage::Pointer values = valuesOf(volume);
+    float* v = values->GetBufferPointer();
+    for (std::size_t i = 0; i < excluded->size(); ++i)
+      if ((*excluded)[i]) v[i] = std::numeric_limits<float>::lowest();
+    return grow<FloatImage>(values, seeds, static_cast<float>(lo), static_cast<float>(hi));
+  }
+  // On the stored values themselves (no copy): the interval in stored units, the stored values
+  // whose value lies in [lo, hi].
+  const double a = volume.toStored(lo), b = volume.toStored(hi);
+  const double sLo = std::ceil(std::min(a, b) - 1e-9), sHi = std::floor(std::max(a, b) + 1e-9);
+  if (sLo > 65535.0 || sHi < 0.0 || sLo > sHi) return VoxelMask(volume.voxelCount(), 0);
+  return grow<StoredImage>(storedImageOf(volume), seeds, static_cast<std::uint16_t>(std::max(0.0, sLo)), static_cast<std::uint16_t>(std::min(65535.0, sHi)));
 }
 
 namespace {
 
-// Maurer's signed distance (mm, spacing honoured) of the voxels with value `object`: from each
-// voxel outside the object to the nearest contour voxel of the object, taken positive.
-std::vector<float> distanceToContour(const Volume& grid, const VoxelMask& mask, std::uint8_t object) {
+// Maurer's signed distance (mm, spacing honoured) on slices [z0, z1) of the grid, for the voxels
+// with value `object` (negative inside it, positive outside), each given to visit(j, d) with j
+// the voxel's index in the slab.
+template <class Visit>
+void slabDistance(const Volume& grid, const VoxelMask& mask, std::uint8_t object, std::int64_t z0, std::int64_t z1, Visit&& visit) {
   using Distance = itk::SignedMaurerDistanceMapImageFilter<ByteImage, FloatImage>;
-  auto image = itkImageLike<ByteImage>(grid);
+  auto image = ByteImage::New();
+  ByteImage::RegionType region;
+  ByteImage::SizeType size;
+  ByteImage::SpacingType spacing;
+  for (unsigned a = 0; a < 3; ++a) {
+    size[a] = static_cast<itk::SizeValueType>(a == 2 ? z1 - z0 : grid.dims[a]);
+    spacing[a] = grid.spacingMm[static_cast<int>(a)];
+  }
+  region.SetSize(size);
+  image->SetRegions(region);
+  image->SetSpacing(spacing);
+  image->Allocate();
+  const std::size_t count = static_cast<std::size_t>(z1 - z0) * static_cast<std::size_t>(grid.dims[0] * grid.dims[1]);
+  const std::size_t first = static_cast<std::size_t>(z0) * static_cast<std::size_t>(grid.dims[0] * grid.dims[1]);
   std::uint8_t* p = image->GetBufferPointer();
-  for (std::size_t i = 0; i < mask.size(); ++i) p[i] = mask[i] == object ? 1 : 0;
+  for (std::size_t j = 0; j < count; ++j) p[j] = mask[first + j] == object ? 1 : 0;
   auto distance = Distance::New();
   distance->SetInput(image);
   distance->SetUseImageSpacing(true);
@@ -141,20 +183,51 @@ std::vector<float> distanceToContour(const Volume& grid, const VoxelMask& mask, 
   distance->SetBackgroundValue(0);
   distance->Update();
   const float* d = distance->GetOutput()->GetBufferPointer();
-  return std::vector<float>(d, d + mask.size());
+  for (std::size_t j = 0; j < count; ++j) visit(j, d[j]);
+}
+
+// The inside distances of slices [c0, c1) from a slab padded by `pad` slices each side; false
+// where a distance could reach past the slab (the nearest wall may then lie outside it).
+bool slabInsideDistance(const Volume& grid, const VoxelMask& mask, std::int64_t c0, std::int64_t c1, std::int64_t pad, DistanceMap& out) {
+  const std::int64_t nz = grid.dims[2], z0 = std::max<std::int64_t>(0, c0 - pad), z1 = std::min(nz, c1 + pad);
+  const std::size_t slice = static_cast<std::size_t>(grid.dims[0] * grid.dims[1]), core0 = static_cast<std::size_t>(c0 - z0) * slice,
+                    core1 = static_cast<std::size_t>(c1 - z0) * slice, first = static_cast<std::size_t>(z0) * slice;
+  // A distance is exact when no voxel beyond the slab could be nearer (one slice spare, for a
+  // contour the slab's own edge may have made).
+  const auto reach = [&](std::size_t j) {
+    const auto z = z0 + static_cast<std::int64_t>(j / slice);
+    const double below = z0 > 0 ? static_cast<double>(z - z0 - 1) : 1e300, above = z1 < nz ? static_cast<double>(z1 - z - 2) : 1e300;
+    return std::min(below, above) * grid.spacingMm.z;
+  };
+  // The wall lies between the mask's own contour voxels and the first outside voxels: the mean
+  // of the distances to both is the distance to the wall, whichever axis it is nearest along (a
+  // half-voxel correction would depend on that axis's spacing). The first half goes into `out`
+  // until the second is known.
+  bool exact = true;
+  slabDistance(grid, mask, 0, z0, z1, [&](std::size_t j, float d) {  // to the outside's contour: the first outside voxels
+    if (j < core0 || j >= core1 || !mask[first + j]) return;
+    exact = exact && d <= reach(j);
+    out.set(first + j, 0.5 * std::max(0.0f, d));
+  });
+  if (!exact) return false;
+  slabDistance(grid, mask, 1, z0, z1, [&](std::size_t j, float d) {  // to the mask's own contour: negative inside
+    if (j < core0 || j >= core1 || !mask[first + j]) return;
+    exact = exact && -d <= reach(j);
+    out.set(first + j, out[first + j] + 0.5 * std::max(0.0f, -d));
+  });
+  return exact;
 }
 
 }  // namespace
 
-std::vector<float> insideDistanceMm(const Volume& grid, const VoxelMask& mask) {
-  // The wall lies between the mask's own contour voxels and the first outside voxels: the mean
-  // of the distances to both is the distance to the wall, whichever axis it is nearest along (a
-  // half-voxel correction would depend on that axis's spacing).
-  const std::vector<float> toFirstOutside = distanceToContour(grid, mask, 0);  // the outside's contour: the first outside voxels
-  const std::vector<float> toOwnContour = distanceToContour(grid, mask, 1);   // negative inside the mask
-  std::vector<float> out(mask.size(), 0.0f);
-  for (std::size_t i = 0; i < out.size(); ++i)
-    if (mask[i]) out[i] = 0.5f * (std::max(0.0f, toFirstOutside[i]) + std::max(0.0f, -toOwnContour[i]));
+DistanceMap insideDistanceMm(const Volume& grid, const VoxelMask& mask, std::int64_t slabSlices) {
+  // Slab by slab (each padded until its distances are exact), so that ITK's images hold a few
+  // dozen slices rather than the whole volume.
+  DistanceMap out(mask.size(), std::min({grid.spacingMm.x, grid.spacingMm.y, grid.spacingMm.z}));
+  for (std::int64_t c0 = 0; c0 < grid.dims[2]; c0 += slabSlices) {
+    const std::int64_t c1 = std::min(grid.dims[2], c0 + slabSlices);
+    for (std::int64_t pad = 16; !slabInsideDistance(grid, mask, c0, c1, pad, out); pad *= 2) {}
+  }
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "../volume.h"
+#include "distance_map.h"
 #include "extraction_control.h"
 
 namespace tc {
@@ -38,7 +39,8 @@ VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int
 
 // The Euclidean distance in mm from each inside voxel's centre to the mask's wall (0 outside),
 // honouring anisotropic spacing: the mean of the distances to the nearest of the mask's contour
-// voxels and to the nearest outside voxel.
-std::vector<float> insideDistanceMm(const Volume& grid, const VoxelMask& mask);
+// voxels and to the nearest outside voxel. Computed `slabSlices` slices at a time (each slab
+// padded until its distances are exact), which bounds ITK's images.
+DistanceMap insideDistanceMm(const Volume& grid, const VoxelMask& mask, std::int64_t slabSlices = 16);
 
 }  // namespace tc

@@ -6,10 +6,9 @@
 
 namespace tc {
 
-// An ITK image with the volume's grid (size, spacing, origin, direction), buffer allocated.
+// Gives an ITK image the volume's grid (size, spacing, origin, direction); no buffer.
 template <class Image>
-typename Image::Pointer itkImageLike(const Volume& v) {
-  auto image = Image::New();
+void setItkGrid(Image& image, const Volume& v) {
   typename Image::RegionType region;
   typename Image::SizeType size;
   typename Image::SpacingType spacing;
@@ -22,10 +21,17 @@ typename Image::Pointer itkImageLike(const Volume& v) {
     for (unsigned b = 0; b < 3; ++b) direction[a][b] = v.direction[static_cast<int>(b)][static_cast<int>(a)];  // glm: column-major
   }
   region.SetSize(size);
-  image->SetRegions(region);
-  image->SetSpacing(spacing);
-  image->SetOrigin(origin);
-  image->SetDirection(direction);
+  image.SetRegions(region);
+  image.SetSpacing(spacing);
+  image.SetOrigin(origin);
+  image.SetDirection(direction);
+}
+
+// An ITK image with the volume's grid, buffer allocated.
+template <class Image>
+typename Image::Pointer itkImageLike(const Volume& v) {
+  auto image = Image::New();
+  setItkGrid(*image, v);
   image->Allocate();
   return image;
 }

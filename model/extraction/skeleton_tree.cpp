@@ -19,7 +19,7 @@ struct SkeletonGraph {
   std::vector<std::vector<int>> neighbours;
 };
 
-SkeletonGraph graphOf(const Volume& grid, const std::vector<std::uint8_t>& skeleton, const std::vector<float>& distanceMm) {
+SkeletonGraph graphOf(const Volume& grid, const std::vector<std::uint8_t>& skeleton, const DistanceMap& distanceMm) {
   SkeletonGraph g;
   std::unordered_map<std::int64_t, int> node;
   const auto n = grid.dims;
@@ -179,7 +179,7 @@ struct PendingVessel {
 
 }  // namespace
 
-VesselTree skeletonToTree(const Volume& grid, const std::vector<std::uint8_t>& skeleton, const std::vector<float>& distanceMm,
+VesselTree skeletonToTree(const Volume& grid, const std::vector<std::uint8_t>& skeleton, const DistanceMap& distanceMm,
                           const std::vector<glm::dvec3>& rootsMm, const SkeletonTreeSettings& settings) {
   const SkeletonGraph g = graphOf(grid, skeleton, distanceMm);
   if (g.position.empty()) throw InputError("no vessels found");

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "distance_map.h"
+
 #include "../vessel_tree.h"
 #include "../volume.h"
 
@@ -22,7 +24,7 @@ struct SkeletonTreeSettings {
 
 // `grid` gives the geometry (its voxels are not read). `distanceMm` is insideDistanceMm of the
 // mask the skeleton came from. Throws InputError("no vessels found") for an empty skeleton.
-VesselTree skeletonToTree(const Volume& grid, const std::vector<std::uint8_t>& skeleton, const std::vector<float>& distanceMm,
+VesselTree skeletonToTree(const Volume& grid, const std::vector<std::uint8_t>& skeleton, const DistanceMap& distanceMm,
                           const std::vector<glm::dvec3>& rootsMm, const SkeletonTreeSettings& settings = {});
 
 }  // namespace tc

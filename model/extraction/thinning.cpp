@@ -93,7 +93,7 @@ bool onBorder(const Grid& g, std::size_t i) {
 // One directional pass over the border voxels whose neighbour in `dir` is outside, nearest the
 // background first, each removed while it is still simple and not a line end. Removed voxels
 // go to `removed`.
-void thinDirection(Grid& g, int dir, const std::vector<std::size_t>& active, const std::vector<float>& distance, std::vector<std::size_t>& removed) {
+void thinDirection(Grid& g, int dir, const std::vector<std::size_t>& active, const DistanceMap& distance, std::vector<std::size_t>& removed) {
   static constexpr int kDir[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
   std::vector<std::size_t> border;
   for (std::size_t i : active) {
@@ -135,7 +135,7 @@ std::vector<std::size_t> nextActive(const Grid& g, const std::vector<std::size_t
 
 }  // namespace
 
-void thin3d(std::vector<std::uint8_t>& mask, const std::array<std::int64_t, 3>& n, const std::vector<float>& distanceMm,
+void thin3d(std::vector<std::uint8_t>& mask, const std::array<std::int64_t, 3>& n, const DistanceMap& distanceMm,
             const ExtractionControl& control) {
   Grid g{mask, n[0], n[1], n[2]};
   std::vector<std::size_t> active;

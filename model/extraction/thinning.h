@@ -8,13 +8,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "distance_map.h"
+
 #include "extraction_control.h"
 
 namespace tc {
 
 // `mask` (1 inside, x fastest, dims n) is thinned in place. `distanceMm` gives the removal order
 // (the same size as the mask); may be empty (then index order).
-void thin3d(std::vector<std::uint8_t>& mask, const std::array<std::int64_t, 3>& n, const std::vector<float>& distanceMm,
+void thin3d(std::vector<std::uint8_t>& mask, const std::array<std::int64_t, 3>& n, const DistanceMap& distanceMm,
             const ExtractionControl& control = {});
 
 // Whether the voxel at the centre of a 3x3x3 neighbourhood (index x + 3 y + 9 z, centre 13, 1

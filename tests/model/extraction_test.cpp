@@ -131,6 +131,18 @@ TEST(SkeletonTree, YGivesOneBranchPointAndTorusLoopIsBroken) {
   EXPECT_GE(tt.pointCount(), 40u);
 }
 
+TEST(InsideDistance, SlabsEqualTheWholeVolume) {
+  // Thick and thin tubes along and across z, so that slabs cut them and need their padding.
+  const Shape s = shapeOf({40, 40, 70}, glm::dvec3(0.5, 0.5, 0.4), [](glm::dvec3 p) {
+    return std::hypot(p.x - 10, p.y - 10) < 6.0 || std::hypot(p.x - 3, p.z - 14) < 1.2 || std::hypot(p.y - 16, p.z - 20) < 2.5;
+  });
+  const DistanceMap whole = insideDistanceMm(s.grid, s.mask, s.grid.dims[2]), slabs = insideDistanceMm(s.grid, s.mask, 4);
+  double worst = 0, largest = 0;
+  for (std::size_t i = 0; i < s.mask.size(); ++i) worst = std::max(worst, std::abs(double(whole[i]) - slabs[i])), largest = std::max(largest, double(whole[i]));
+  EXPECT_LE(worst, 2 * 0.4 / 256) << "equal but for the map's rounding (a 256th of a voxel)";
+  EXPECT_GT(largest, 5.0) << "the thick tube's axis is deeper than a 4-slice slab and its first padding";
+}
+
 TEST(SkeletonTree, RadiusFromTheDistanceMap) {
   for (glm::dvec3 spacing : {glm::dvec3(0.25), glm::dvec3(0.25, 0.25, 0.75)}) {
     const double r = 2.0;

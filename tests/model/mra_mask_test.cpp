@@ -119,7 +119,7 @@ TEST(SkeletonTree, EachPartOfTheSkeletonIsATree) {
   });
   VoxelMask mask;
   for (std::uint16_t x : v.stored()) mask.push_back(x > v.storedMin ? 1 : 0);
-  const std::vector<float> d = insideDistanceMm(v, mask);
+  const DistanceMap d = insideDistanceMm(v, mask);
   VoxelMask skel = mask;
   thin3d(skel, v.dims, d);
   const VesselTree t = skeletonToTree(v, skel, d, {glm::dvec3(3, 4, 5)});
