@@ -32,6 +32,20 @@ struct Correction {
   bool ok;
 };
 
+// Hits much farther than the median ray ran down a branch or into a touching vessel, not to
+// this vessel's wall: they would pull the centre towards the junction.
+void dropFarHits(std::vector<glm::dvec3>& hits, const glm::dvec3& centre) {
+  std::vector<double> d;
+  for (const glm::dvec3& h : hits) d.push_back(glm::distance(h, centre));
+  std::vector<double> sorted = d;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const double limit = 1.5 * sorted[sorted.size() / 2];
+  std::vector<glm::dvec3> kept;
+  for (std::size_t i = 0; i < hits.size(); ++i)
+    if (d[i] <= limit) kept.push_back(hits[i]);
+  hits = std::move(kept);
+}
+
 // Equation 1 for one point, with tangent `t`.
 Correction correctPoint(const Volume& v, const TubePoint& p, const glm::dvec3& t, double background, const CorrectionSettings& s) {
   const double voxel = std::min({v.spacingMm.x, v.spacingMm.y, v.spacingMm.z});
@@ -47,6 +61,8 @@ Correction correctPoint(const Volume& v, const TubePoint& p, const glm::dvec3& t
     if (wallHit(v, p.positionMm, std::cos(a) * u + std::sin(a) * w, wall, s.reachRadii * p.radiusMm + 2 * voxel, 0.125 * voxel, h)) hits.push_back(h);
   }
   if (static_cast<int>(hits.size()) < (3 * s.rays) / 4) return {p.positionMm, p.radiusMm, false};
+  dropFarHits(hits, p.positionMm);
+  if (static_cast<int>(hits.size()) < s.rays / 2) return {p.positionMm, p.radiusMm, false};
   const std::size_t n = hits.size();
   std::vector<double> d(n);
   for (std::size_t i = 0; i < n; ++i) d[i] = glm::distance(hits[i], hits[(i + 1) % n]);
