@@ -212,9 +212,25 @@ TEST(Extract, PhantomEndToEnd) {
   const TreeEvaluation e = evaluateTree(corrected.tree, s.tree, voxel, 0.25 * voxel), e0 = evaluateTree(raw.tree, s.tree, voxel, 0.25 * voxel);
   RecordProperty("evaluation", e.toString());
   EXPECT_GE(e.overlap, 0.85) << e.toString();
-  EXPECT_LE(e.meanDistanceMm, voxel) << e.toString();
+  EXPECT_LE(e.meanDistanceMm, 0.75 * voxel) << e.toString();
+  EXPECT_LE(e.meanRadiusError, 0.3) << e.toString();
   EXPECT_GE(e0.overlap, 0.85) << "without the correction: " << e0.toString();
   EXPECT_GT(corrected.correction.corrected, corrected.correction.kept);
+}
+
+// The default phantom against the targets of docs/extraction.md for vessels of at least a voxel:
+// overlap >= 90 %, mean centreline distance <= 0.5 voxel, radius error <= 20 % (the branch-point
+// target is not met yet).
+TEST(Extract, DefaultPhantomMeetsTheTargets) {
+  const Scene s = makePhantom();
+  ExtractSettings settings;
+  settings.seedsMm = {s.tree.pointsOf(s.tree.roots().front())[2].positionMm};
+  const double voxel = s.volume.spacingMm.x;
+  const TreeEvaluation e = evaluateTree(extractTree(s.volume, settings).tree, s.tree, voxel, 0.25 * voxel);
+  RecordProperty("evaluation", e.toString());
+  EXPECT_GE(e.overlap, 0.9) << e.toString();
+  EXPECT_LE(e.meanDistanceMm, 0.5 * voxel) << e.toString();
+  EXPECT_LE(e.meanRadiusError, 0.2) << e.toString();
 }
 
 // Equation 1 on a cylinder whose centreline was given 1 mm off its axis: the points move back
