@@ -332,7 +332,8 @@ TEST(Viewer, ExtractsATreeFromClicks) {
   ASSERT_FALSE(w.waitFor("loaded ", at).empty()) << w.log();
   const std::string win = w.id();
   ASSERT_FALSE(win.empty()) << w.log();
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // A screenshot waits for the first full frame (slow under the sanitizers): clicks need it.
+  ASSERT_EQ(w.screenshot(win, at).w, 400) << w.log();
   const std::string click = "xdotool mousemove --window " + win + " " + std::to_string(px) + " " + std::to_string(py) + " click 1";
   sh(click);
   EXPECT_FALSE(w.waitFor("seed at ", at).empty()) << w.log();
@@ -341,9 +342,9 @@ TEST(Viewer, ExtractsATreeFromClicks) {
   EXPECT_FALSE(w.waitFor("extraction cancelled", at).empty()) << w.log();
   sh("xdotool key --window " + win + " e");
   EXPECT_FALSE(w.waitFor("extracting (seeds 1, bones 0)", at).empty()) << w.log();
-  const std::string done = w.waitFor("extracted ", at, 60);
+  const std::string done = w.waitFor("extracted ", at, 120);
   ASSERT_FALSE(done.empty()) << w.log();
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_EQ(w.screenshot(win, at).w, 400) << "the tree's first frame: " << w.log();
   sh(click);
   EXPECT_FALSE(w.waitFor("picked vessel ", at).empty()) << "the tree is there and picks: " << w.log();
   sh("xdotool keydown --window " + win + " ctrl key --window " + win + " s keyup --window " + win + " ctrl");
