@@ -95,7 +95,7 @@ void stampCapsule(const StampGrid& g, const glm::dvec3& a, double r0, const glm:
 }
 
 // The skin's occupancy at box position u (0..1 per axis): a vertical elliptic shell at 0.92 of
-// the half extent, `thickness` of the half extent thick, with eight gaps between its patches.
+// the half extent, `thickness` thick (in box units), with eight gaps between its patches.
 double skinOccupancy(const glm::dvec3& u, double thickness) {
   const double ex = (u.x - 0.5) / 0.46, ey = (u.y - 0.5) / 0.46;
   const double rho = std::sqrt(ex * ex + ey * ey);
@@ -136,13 +136,14 @@ void shadeSlab(const StampGrid& g, const AngiogramStyle& style, std::int64_t z0,
         const glm::dvec3 u = glm::dvec3(x, y, z) / extent;  // 0..1 across the box
         const double bias = 1.0 + style.biasAmplitude * std::sin(2.1 * u.x + 0.7) * std::cos(1.7 * u.y - 0.4) * (0.6 + 0.4 * u.z);
         double value = style.tissue + (style.blood - style.tissue) * vessel;
+        const glm::dvec3 p = g.origin + g.worldFromIndex * glm::dvec3(x, y, z);
         if (!style.blobs.empty()) {
-          const double blob = blobOccupancy(g.origin + g.worldFromIndex * glm::dvec3(x, y, z));
+          const double blob = blobOccupancy(p);
           if (blob > 0.0) value = value + (style.blobValue - value) * blob;
         }
-        if (!style.bones.empty()) value = std::max(value, boneValue(g.origin + g.worldFromIndex * glm::dvec3(x, y, z)));
+        if (!style.bones.empty()) value = std::max(value, boneValue(p));
         if (skinThickness > 0.0 || !style.specks.empty()) {
-          const double head = std::max(skinOccupancy(u, skinThickness), speckOccupancy(g.origin + g.worldFromIndex * glm::dvec3(x, y, z)));
+          const double head = std::max(skinOccupancy(u, skinThickness), speckOccupancy(p));
           value = std::max(value, style.tissue + (style.skinValue - style.tissue) * head);
         }
         // Box-Muller: one Gaussian sample per voxel from two uniform ones.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <new>
@@ -202,13 +203,18 @@ double volumePercentile(const Volume& v, double fraction) {
 }
 
 namespace {
-template <class T>
-Volume onGrid(const Volume& grid, std::span<const T> values, ElementType type) {
+Volume withGridOf(const Volume& grid) {
   Volume v;
   v.dims = grid.dims;
   v.spacingMm = grid.spacingMm;
   v.originMm = grid.originMm;
   v.direction = grid.direction;
+  return v;
+}
+
+template <class T>
+Volume onGrid(const Volume& grid, std::span<const T> values, ElementType type) {
+  Volume v = withGridOf(grid);
   if (values.size() != v.voxelCount()) throw std::invalid_argument("volumeOnGrid: " + std::to_string(values.size()) + " values for " + std::to_string(v.voxelCount()) + " voxels");
   void* buffer = allocateConversionBuffer(type, v.voxelCount());
   std::copy(values.begin(), values.end(), static_cast<T*>(buffer));
@@ -219,5 +225,21 @@ Volume onGrid(const Volume& grid, std::span<const T> values, ElementType type) {
 
 Volume volumeOnGrid(const Volume& grid, std::span<const float> values) { return onGrid(grid, values, ElementType::Float32); }
 Volume volumeOnGrid(const Volume& grid, std::span<const std::uint8_t> values) { return onGrid(grid, values, ElementType::UInt8); }
+
+Volume volumeCopy(const Volume& volume) {
+  Volume v = withGridOf(volume);
+  v.valueOffset = volume.valueOffset;
+  v.valueScale = volume.valueScale;
+  v.sourceType = volume.sourceType;
+  v.quantizationErrorMax = volume.quantizationErrorMax;
+  v.nonFiniteCount = volume.nonFiniteCount;
+  v.storedMin = volume.storedMin;
+  v.storedMax = volume.storedMax;
+  v.vectors = volume.vectors;
+  v.voxels.reset(static_cast<std::uint16_t*>(std::malloc(volume.voxelCount() * sizeof(std::uint16_t))));
+  if (!v.voxels && volume.voxelCount()) throw std::bad_alloc();
+  std::copy(volume.stored().begin(), volume.stored().end(), v.stored().begin());
+  return v;
+}
 
 }  // namespace tc

@@ -108,6 +108,10 @@ void* allocateConversionBuffer(ElementType type, std::uint64_t count);
 Volume volumeOnGrid(const Volume& grid, std::span<const float> values);
 Volume volumeOnGrid(const Volume& grid, std::span<const std::uint8_t> values);
 
+// A copy of `volume`: its grid, value map and stored values (the voxels are not copyable, on
+// purpose; this is the one explicit copy). Throws std::bad_alloc.
+Volume volumeCopy(const Volume& volume);
+
 // Value percentile (0..1) of the whole volume, from a histogram of the stored values.
 double volumePercentile(const Volume& volume, double fraction);
 

@@ -15,7 +15,6 @@ class DistanceMap {
   float operator[](std::size_t i) const { return static_cast<float>(q_[i] * unitMm_); }
   void set(std::size_t i, double mm) { q_[i] = static_cast<std::uint16_t>(std::min(65535.0, std::round(mm / unitMm_))); }
   std::size_t size() const { return q_.size(); }
-  bool empty() const { return q_.empty(); }
 
  private:
   std::vector<std::uint16_t> q_;

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 #include <sstream>
 
 #include "../input_error.h"
@@ -75,22 +73,11 @@ VoxelMask boneMask(const Volume& volume, const std::vector<std::array<std::int64
 }
 
 Volume cleanedVolume(const Volume& v, const VoxelMask& bone, const std::vector<float>* weight) {
-  Volume out;
-  out.dims = v.dims;
-  out.spacingMm = v.spacingMm;
-  out.originMm = v.originMm;
-  out.direction = v.direction;
-  out.valueOffset = v.valueOffset;
-  out.valueScale = v.valueScale;
-  out.sourceType = v.sourceType;
-  out.quantizationErrorMax = v.quantizationErrorMax;
-  out.voxels.reset(static_cast<std::uint16_t*>(std::malloc(v.voxelCount() * sizeof(std::uint16_t))));
-  if (!out.voxels) throw std::bad_alloc();
+  Volume out = volumeCopy(v);
   const double background = v.toStored(volumePercentile(v, 0.5));
-  const auto in = v.stored();
   const auto to = out.stored();
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    double s = in[i];
+  for (std::size_t i = 0; i < to.size(); ++i) {
+    double s = to[i];
     if (!bone.empty() && bone[i]) s = background;
     else if (weight && s > background) s = background + (s - background) * std::clamp((*weight)[i], 0.0f, 1.0f);
     to[i] = static_cast<std::uint16_t>(std::lround(s));

@@ -15,7 +15,6 @@ namespace {
 
 using ByteImage = itk::Image<std::uint8_t, 3>;
 using LabelImage = itk::Image<std::uint32_t, 3>;
-using FloatImage = itk::Image<float, 3>;
 
 ByteImage::Pointer byteImageOf(const Volume& grid, const VoxelMask& mask) {
   auto image = itkImageLike<ByteImage>(grid);

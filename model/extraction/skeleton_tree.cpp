@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <queue>
 #include <unordered_map>
 
@@ -95,20 +96,16 @@ int nearestNode(const SkeletonGraph& g, const glm::dvec3& p) {
 Spanning spanForest(const SkeletonGraph& g, const std::vector<glm::dvec3>& rootsMm) {
   Spanning s = emptySpanning(g.position.size());
   for (const glm::dvec3& p : rootsMm) spanFrom(g, s, nearestNode(g, p));
-  for (;;) {
-    int best = -1;
-    bool bestIsEnd = false;
-    for (std::size_t k = 0; k < g.position.size(); ++k) {
-      if (s.reached[k]) continue;
-      const bool end = g.neighbours[k].size() <= 1;
-      if (best < 0 || (end && !bestIsEnd) || (end == bestIsEnd && g.radius[k] > g.radius[static_cast<std::size_t>(best)])) {
-        best = static_cast<int>(k);
-        bestIsEnd = end;
-      }
-    }
-    if (best < 0) return s;
-    spanFrom(g, s, best);
-  }
+  // Ends before other nodes, thicker first: the first node of a part met in this order roots it.
+  std::vector<int> order(g.position.size());
+  std::iota(order.begin(), order.end(), 0);
+  const auto isEnd = [&](int k) { return g.neighbours[static_cast<std::size_t>(k)].size() <= 1; };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    if (isEnd(a) != isEnd(b)) return isEnd(a);
+    return g.radius[static_cast<std::size_t>(a)] > g.radius[static_cast<std::size_t>(b)];
+  });
+  for (int k : order) spanFrom(g, s, k);  // skips nodes already reached
+  return s;
 }
 
 double stepMm(const SkeletonGraph& g, int a, int b) {

@@ -9,10 +9,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "distance_map.h"
-
 #include "../vessel_tree.h"
 #include "../volume.h"
+#include "distance_map.h"
 
 namespace tc {
 

@@ -100,8 +100,7 @@ void thinDirection(Grid& g, int dir, const std::vector<std::size_t>& active, con
     const auto x = static_cast<std::int64_t>(i) % g.nx, y = static_cast<std::int64_t>(i) / g.nx % g.ny, z = static_cast<std::int64_t>(i) / (g.nx * g.ny);
     if (g.m[i] && !g.at(x + kDir[dir][0], y + kDir[dir][1], z + kDir[dir][2])) border.push_back(i);
   }
-  if (!distance.empty())
-    std::stable_sort(border.begin(), border.end(), [&](std::size_t a, std::size_t b) { return distance[a] < distance[b]; });
+  std::stable_sort(border.begin(), border.end(), [&](std::size_t a, std::size_t b) { return distance[a] < distance[b]; });
   for (std::size_t i : border) {
     const auto x = static_cast<std::int64_t>(i) % g.nx, y = static_cast<std::int64_t>(i) / g.nx % g.ny, z = static_cast<std::int64_t>(i) / (g.nx * g.ny);
     const auto nb = g.neighbourhood(x, y, z);

@@ -9,13 +9,12 @@
 #include <vector>
 
 #include "distance_map.h"
-
 #include "extraction_control.h"
 
 namespace tc {
 
 // `mask` (1 inside, x fastest, dims n) is thinned in place. `distanceMm` gives the removal order
-// (the same size as the mask); may be empty (then index order).
+// (the same size as the mask).
 void thin3d(std::vector<std::uint8_t>& mask, const std::array<std::int64_t, 3>& n, const DistanceMap& distanceMm,
             const ExtractionControl& control = {});
 

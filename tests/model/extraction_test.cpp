@@ -221,7 +221,7 @@ TEST(Extract, PhantomEndToEnd) {
 // The default phantom against the targets of docs/extraction.md for vessels of at least a voxel:
 // overlap >= 90 %, mean centreline distance <= 0.5 voxel, radius error <= 20 % (the branch-point
 // target is not met yet).
-TEST(Extract, DefaultPhantomMeetsTheTargets) {
+TEST(Extract, DefaultPhantomMeetsTheOverlapDistanceAndRadiusTargets) {
   const Scene s = makePhantom();
   ExtractSettings settings;
   settings.seedsMm = {s.tree.pointsOf(s.tree.roots().front())[2].positionMm};

@@ -56,6 +56,7 @@ TEST(MraMask, HeadPhantomKeepsTheArteriesAndDropsSkinAndSpecks) {
   settings.focusMm = s.tree.points()[s.tree.pointCount() / 2].positionMm;
   const MraMask m = cerebralMraMask(s.volume, settings);
   EXPECT_GE(m.components, 9u) << "the arteries and eight skin patches survive the noise filter";
+  EXPECT_LT(m.components, 20u) << "the 40 specks fall under 0.01 % of the volume and are dropped";
   EXPECT_LT(m.arteryComponents, m.components);
   std::size_t thick = 0, inside = 0;
   for (const TubePoint& p : s.tree.points())

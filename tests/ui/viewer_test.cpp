@@ -80,6 +80,29 @@ std::size_t pixelsDiffering(const Image& a, const Image& b, int tolerance) {
   return n;
 }
 
+// A pixel deep inside the vessel covering most of the image: its (2 margin + 1)^2 neighbourhood
+// has that one id; id -1 when there is none.
+struct VesselPixel {
+  int x = -1, y = -1, id = -1;
+};
+VesselPixel deepVesselPixel(const Image& ids, int margin) {
+  VesselPixel best;
+  int bestCount = 0;
+  std::map<int, int> count;
+  for (int id : ids.ids) ++count[id];
+  const auto at = [&](int x, int y) { return ids.ids[static_cast<std::size_t>(y) * static_cast<std::size_t>(ids.w) + static_cast<std::size_t>(x)]; };
+  for (int y = margin; y < ids.h - margin; ++y)
+    for (int x = margin; x < ids.w - margin; ++x) {
+      const int id = at(x, y);
+      if (id < 0 || count[id] <= bestCount) continue;
+      bool uniform = true;
+      for (int dy = -margin; dy <= margin && uniform; ++dy)
+        for (int dx = -margin; dx <= margin && uniform; ++dx) uniform = at(x + dx, y + dy) == id;
+      if (uniform) best = {x, y, id}, bestCount = count[id];
+    }
+  return best;
+}
+
 std::string sh(const std::string& cmd) {
   std::string out;
   std::FILE* p = popen((cmd + " 2>&1").c_str(), "r");
@@ -181,20 +204,8 @@ TEST(Viewer, DrivenByXdotool) {
   const Image ids = readIds(dir / "ids.tif");
   ASSERT_EQ(ids.w, 400);
   // A pixel deep inside one vessel: its 7x7 neighbourhood has one id.
-  int px = -1, py = -1, vessel = -1, best = 0;
-  std::map<int, int> count;
-  for (int id : ids.ids) ++count[id];
-  for (int y = 3; y < 397; ++y)
-    for (int x = 3; x < 397; ++x) {
-      const int id = ids.ids[static_cast<std::size_t>(y) * 400 + x];
-      if (id < 0 || count[id] <= best) continue;
-      bool uniform = true;
-      for (int dy = -3; dy <= 3 && uniform; ++dy)
-        for (int dx = -3; dx <= 3 && uniform; ++dx) uniform = ids.ids[static_cast<std::size_t>(y + dy) * 400 + x + dx] == id;
-      if (uniform) {
-        px = x, py = y, vessel = id, best = count[id];
-      }
-    }
+  const VesselPixel deep = deepVesselPixel(ids, 3);
+  const int px = deep.x, py = deep.y, vessel = deep.id;
   ASSERT_GE(vessel, 0) << "no vessel pixel found";
 
   Window w("--size 400x400 --camera " + (dir / "cam.json").string() + " --log-events --screenshots " + (dir / "shots").string(), dir);
@@ -313,19 +324,9 @@ TEST(Viewer, ExtractsATreeFromClicks) {
   ASSERT_EQ(r.status, 0) << r.output;
   const Image ids = readIds(dir / "ids.tif");
   ASSERT_EQ(ids.w, 400);
-  int px = -1, py = -1, best = 0;
-  std::map<int, int> count;
-  for (int id : ids.ids) ++count[id];
-  for (int y = 4; y < 396; ++y)
-    for (int x = 4; x < 396; ++x) {
-      const int id = ids.ids[static_cast<std::size_t>(y) * 400 + x];
-      if (id < 0 || count[id] <= best) continue;
-      bool uniform = true;
-      for (int dy = -4; dy <= 4 && uniform; ++dy)
-        for (int dx = -4; dx <= 4 && uniform; ++dx) uniform = ids.ids[static_cast<std::size_t>(y + dy) * 400 + x + dx] == id;
-      if (uniform) px = x, py = y, best = count[id];
-    }
-  ASSERT_GE(px, 0);
+  const VesselPixel deep = deepVesselPixel(ids, 4);
+  const int px = deep.x, py = deep.y;
+  ASSERT_GE(deep.id, 0) << "no vessel pixel found";
 
   Window w("view " + volume + " --size 400x400 --camera " + cam + " --log-events --screenshots " + (dir / "shots").string(), dir);
   std::size_t at = 0;
