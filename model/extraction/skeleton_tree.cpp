@@ -47,8 +47,9 @@ SkeletonGraph graphOf(const Volume& grid, const std::vector<std::uint8_t>& skele
   return g;
 }
 
-// A spanning forest by breadth-first search from each root in turn (shortest hop paths; cycles
-// broken); a root already reached from an earlier one is skipped.
+// A spanning forest grown from each root in turn, widest way first (Prim's algorithm on the
+// radius): where two vessels touch, the skeleton's cycle is broken at the thin neck between them,
+// not wherever a breadth-first search happens to meet itself. A root already reached is skipped.
 struct Spanning {
   std::vector<int> parent;                 // -1 for the roots and for nodes not reached
   std::vector<std::vector<int>> children;  // in discovery order
@@ -67,19 +68,25 @@ Spanning emptySpanning(std::size_t nodes) {
 void spanFrom(const SkeletonGraph& g, Spanning& s, int root) {
   if (s.reached[static_cast<std::size_t>(root)]) return;
   s.roots.push_back(root);
-  std::queue<int> q;
-  q.push(root);
-  s.reached[static_cast<std::size_t>(root)] = 1;
+  struct Edge {
+    double width;  // the thinner end's radius
+    int from, to;
+    bool operator<(const Edge& o) const { return width < o.width || (width == o.width && to > o.to); }
+  };
+  std::priority_queue<Edge> q;
+  const auto reach = [&](int a) {
+    s.reached[static_cast<std::size_t>(a)] = 1;
+    for (int b : g.neighbours[static_cast<std::size_t>(a)])
+      if (!s.reached[static_cast<std::size_t>(b)]) q.push({std::min(g.radius[static_cast<std::size_t>(a)], g.radius[static_cast<std::size_t>(b)]), a, b});
+  };
+  reach(root);
   while (!q.empty()) {
-    const int a = q.front();
+    const Edge e = q.top();
     q.pop();
-    for (int b : g.neighbours[static_cast<std::size_t>(a)]) {
-      if (s.reached[static_cast<std::size_t>(b)]) continue;
-      s.reached[static_cast<std::size_t>(b)] = 1;
-      s.parent[static_cast<std::size_t>(b)] = a;
-      s.children[static_cast<std::size_t>(a)].push_back(b);
-      q.push(b);
-    }
+    if (s.reached[static_cast<std::size_t>(e.to)]) continue;
+    s.parent[static_cast<std::size_t>(e.to)] = e.from;
+    s.children[static_cast<std::size_t>(e.from)].push_back(e.to);
+    reach(e.to);
   }
 }
 

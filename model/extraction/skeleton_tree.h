@@ -1,6 +1,7 @@
 #pragma once
 // A one-voxel skeleton made into a vessel tree: its voxels joined by 26-adjacency, a spanning
-// tree grown from the voxel nearest each root point (cycles broken), and from the thickest end
+// tree grown widest way first from the voxel nearest each root point (cycles broken at their
+// thinnest edge), and from the thickest end
 // of every part no root point reaches (one root vessel each), spurs shorter than the
 // radius where they leave pruned, then vessels: from the root the longest path continues a
 // vessel and every other branch starts a child vessel at its branch point. The radius at each
