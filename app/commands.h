@@ -14,6 +14,8 @@ Command addPhantomCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addExtractCommand(CLI::App& app);
+Command addReformatCommand(CLI::App& app);
+Command addMeasureCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);  // registers `view` and the same options on the top level
 
 }  // namespace tc

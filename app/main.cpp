@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
     commands["render"] = tc::addRenderCommand(app);
     commands["bench"] = tc::addBenchCommand(app);
     commands["extract"] = tc::addExtractCommand(app);
+    commands["reformat"] = tc::addReformatCommand(app);
+    commands["measure"] = tc::addMeasureCommand(app);
     view = tc::addViewCommand(app);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tubecast: %s\n", e.what());

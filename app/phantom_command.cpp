@@ -8,6 +8,7 @@
 #include "model/io/tree_io.h"
 #include "model/io/volume_io.h"
 #include "model/phantom.h"
+#include "model/stenosis_phantom.h"
 
 namespace tc {
 
@@ -20,6 +21,7 @@ Command addPhantomCommand(CLI::App& app) {
     double spacingMm = 0.5;
     std::uint64_t seed = 20011;
     PhantomOptions harder;
+    bool stenosis = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("-o,--output", o->outDir, "Output folder")->required();
@@ -32,6 +34,7 @@ Command addPhantomCommand(CLI::App& app) {
   cmd->add_flag("--touching", o->harder.touching, "Add a vessel touching the first root's wall (it is in the tree)");
   cmd->add_flag("--bone", o->harder.bone, "Add a bone-like blob touching the first root (bright shell, marrow like blood)");
   cmd->add_flag("--head", o->harder.head, "Add skin patches and noise specks about the vessels (for --method mra-mask)");
+  cmd->add_flag("--stenosis", o->stenosis, "A straight vessel (radius 3 mm) with stenoses of 30, 50 and 70 % at 20, 40 and 60 mm, for measuring");
   return [o] {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -40,7 +43,12 @@ Command addPhantomCommand(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     Scene scene;
     std::string stem = "phantom";
-    if (o->fromTree.empty()) {
+    if (o->stenosis) {
+      StenosisPhantomOptions so;
+      so.noiseScale = o->harder.noiseScale;
+      scene = makeStenosisPhantom(so);
+      stem = "stenosis";
+    } else if (o->fromTree.empty()) {
       PhantomOptions po = o->harder;
       po.size = o->size;
       po.seed = o->seed;

@@ -30,6 +30,8 @@ add_library(tubecast_model STATIC
   tubes_frame.cpp
   phantom.cpp
   tree_rasterizer.cpp
+  lumen_section.cpp
+  stenosis_phantom.cpp
   io/file_access.cpp
   io/encoded_data.cpp
   io/metaimage_io.cpp

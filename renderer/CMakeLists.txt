@@ -22,5 +22,11 @@ add_library(tubecast_renderer STATIC
   frame_renderer.cpp
   view_defaults.cpp
   frame_compare.cpp
-  display.cpp)
+  display.cpp
+  glyphs.cpp
+  reformat/vessel_path.cpp
+  reformat/reformat_layout.cpp
+  reformat/reformat_render.cpp
+  reformat/reformat_picture.cpp
+  reformat/lumen_profile.cpp)
 target_link_libraries(tubecast_renderer PUBLIC tubecast_model Threads::Threads PRIVATE nlohmann_json::nlohmann_json tubecast_warnings)

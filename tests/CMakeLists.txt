@@ -31,6 +31,7 @@ add_executable(tubecast_tests
   renderer/classification_test.cpp
   renderer/composite_cast_test.cpp
   renderer/rendering_modes_test.cpp
+  renderer/vessel_path_test.cpp
   ui/display_test.cpp
   ui/render_worker_test.cpp
   ui/input_actions_test.cpp

@@ -4,27 +4,11 @@
 #include <cmath>
 #include <vector>
 
+#include "../lumen_section.h"
+
 namespace tc {
 
 namespace {
-
-double valueAt(const Volume& v, const glm::dvec3& mm) { return v.sampleValue(v.indexFromWorld(mm)); }
-
-// Where along the ray from `centre` in direction `dir` the value first falls to `wall`, linearly
-// between the two samples about it; false if it does not within `reach`.
-bool wallHit(const Volume& v, const glm::dvec3& centre, const glm::dvec3& dir, double wall, double reach, double step, glm::dvec3& hit) {
-  double previous = valueAt(v, centre);
-  for (double t = step; t <= reach; t += step) {
-    const double value = valueAt(v, centre + t * dir);
-    if (value <= wall) {
-      const double f = previous > value ? (previous - wall) / (previous - value) : 1.0;
-      hit = centre + (t - step + f * step) * dir;
-      return true;
-    }
-    previous = value;
-  }
-  return false;
-}
 
 struct Correction {
   glm::dvec3 centre;
@@ -32,52 +16,35 @@ struct Correction {
   bool ok;
 };
 
-// Hits much farther than the median ray ran down a branch or into a touching vessel, not to
-// this vessel's wall: they would pull the centre towards the junction.
-void dropFarHits(std::vector<glm::dvec3>& hits, const glm::dvec3& centre) {
-  std::vector<double> d;
-  for (const glm::dvec3& h : hits) d.push_back(glm::distance(h, centre));
-  std::vector<double> sorted = d;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-  const double limit = 1.5 * sorted[sorted.size() / 2];
-  std::vector<glm::dvec3> kept;
-  for (std::size_t i = 0; i < hits.size(); ++i)
-    if (d[i] <= limit) kept.push_back(hits[i]);
-  hits = std::move(kept);
-}
-
 // Equation 1 for one point, with tangent `t`.
 Correction correctPoint(const Volume& v, const TubePoint& p, const glm::dvec3& t, double background, const CorrectionSettings& s) {
   const double voxel = std::min({v.spacingMm.x, v.spacingMm.y, v.spacingMm.z});
   const glm::dvec3 helper = std::abs(t.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   const glm::dvec3 u = glm::normalize(glm::cross(t, helper)), w = glm::cross(t, u);
-  const double centreValue = valueAt(v, p.positionMm);
+  const double centreValue = v.sampleValue(v.indexFromWorld(p.positionMm));
   if (!(centreValue > background)) return {p.positionMm, p.radiusMm, false};
-  const double wall = 0.5 * (centreValue + background);
-  std::vector<glm::dvec3> hits;
-  for (int i = 0; i < s.rays; ++i) {
-    const double a = 2.0 * M_PI * i / s.rays;
-    glm::dvec3 h;
-    if (wallHit(v, p.positionMm, std::cos(a) * u + std::sin(a) * w, wall, s.reachRadii * p.radiusMm + 2 * voxel, 0.125 * voxel, h)) hits.push_back(h);
-  }
-  if (static_cast<int>(hits.size()) < (3 * s.rays) / 4) return {p.positionMm, p.radiusMm, false};
+  const WallSearch search{s.rays, 0.5 * (centreValue + background), s.reachRadii * p.radiusMm + 2 * voxel, 0.125 * voxel};
+  std::vector<std::optional<glm::dvec3>> hits = wallHits(v, p.positionMm, u, w, search);
+  const auto present = [&] { return static_cast<int>(std::count_if(hits.begin(), hits.end(), [](const auto& h) { return h.has_value(); })); };
+  if (present() < (3 * s.rays) / 4) return {p.positionMm, p.radiusMm, false};
   dropFarHits(hits, p.positionMm);
-  if (static_cast<int>(hits.size()) < s.rays / 2) return {p.positionMm, p.radiusMm, false};
-  const std::size_t n = hits.size();
+  if (present() < s.rays / 2) return {p.positionMm, p.radiusMm, false};
+  std::vector<glm::dvec3> kept;
+  for (const auto& h : hits)
+    if (h) kept.push_back(*h);
+  const std::size_t n = kept.size();
   std::vector<double> d(n);
-  for (std::size_t i = 0; i < n; ++i) d[i] = glm::distance(hits[i], hits[(i + 1) % n]);
+  for (std::size_t i = 0; i < n; ++i) d[i] = glm::distance(kept[i], kept[(i + 1) % n]);
   glm::dvec3 sum(0.0);
   double total = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    sum += hits[i] * (d[(i + n - 1) % n] + d[i]);
+    sum += kept[i] * (d[(i + n - 1) % n] + d[i]);
     total += d[i];
   }
   if (!(total > 0)) return {p.positionMm, p.radiusMm, false};
   const glm::dvec3 centre = sum / (2.0 * total);
-  // The hitpoint polygon's area about the new centre (triangle fan), as a circle's radius.
-  double area = 0;
-  for (std::size_t i = 0; i < n; ++i) area += 0.5 * glm::length(glm::cross(hits[i] - centre, hits[(i + 1) % n] - centre));
-  return {centre, std::sqrt(area / M_PI), true};
+  // The hitpoint polygon's area about the new centre, as a circle's radius.
+  return {centre, std::sqrt(hitPolygonArea(hits, centre) / M_PI), true};
 }
 
 std::vector<TubePoint> smoothed(std::vector<TubePoint> pts) {

@@ -24,6 +24,15 @@ void writeTre(const std::string& path, const VesselTree& tree);
 VesselTree readVtp(const std::string& path, const LoadLimits& limits);
 VesselTree readSwc(const std::string& path, const LoadLimits& limits);
 
+// One point array of a .vtp file with its points, as stored (e.g. VMTK's FrenetTangent or
+// ParallelTransportNormals, for checking against VMTK's own geometry).
+struct VtpPointArray {
+  std::vector<glm::dvec3> points;
+  std::size_t components = 1;
+  std::vector<double> values;  // components per point
+};
+VtpPointArray readVtpPointArray(const std::string& path, const std::string& name, const LoadLimits& limits = {});
+
 // Legacy VTK holds either kind of data.
 struct LegacyVtkContent {
   bool isVolume = false;

@@ -212,13 +212,29 @@ const XmlArray* findArray(const XmlDoc& doc, const std::string& section, const s
   return nullptr;
 }
 
-}  // namespace
 
-VesselTree parseVtp(const std::string& bytes, const std::string& file, const LoadLimits& limits) {
+
+// The file's XML parsed (up to any raw appended data), with how its arrays are encoded.
+struct ParsedVtp {
+  XmlDoc doc;
+  Layout layout;
+  std::string appended;
+  bool appendedBase64 = false;
+  Decoded decode(const XmlArray& a, const std::string& file, const LoadLimits& limits) const {
+    return decodeArray(a, layout, file, appended, appendedBase64, limits);
+  }
+};
+
+ParsedVtp openVtp(const std::string& bytes, const std::string& file) {
+  ParsedVtp parsed;
+  XmlDoc& doc = parsed.doc;
+  Layout& layout = parsed.layout;
+  std::string& appended = parsed.appended;
+  bool& appendedBase64 = parsed.appendedBase64;
+
   // Raw appended data is binary and not XML: parse only the XML before it.
   const std::size_t appendedTag = bytes.find("<AppendedData");
   const std::size_t xmlEnd = appendedTag == std::string::npos ? bytes.size() : appendedTag;
-  XmlDoc doc;
   XML_Parser parser = XML_ParserCreate(nullptr);
   XML_SetUserData(parser, &doc);
   XML_SetElementHandler(parser, onStart, onEnd);
@@ -237,7 +253,6 @@ VesselTree parseVtp(const std::string& bytes, const std::string& file, const Loa
   if (attr(doc.fileAttrs, "type") != "PolyData" || !doc.sawPolyData)
     throw InputError(file + ": VTKFile type '" + attr(doc.fileAttrs, "type").substr(0, 30) + "', expected PolyData");
 
-  Layout layout;
   const std::string headerType = attr(doc.fileAttrs, "header_type", "UInt32");
   if (headerType == "UInt64") layout.headerBytes = 8;
   else if (headerType != "UInt32") throw InputError(file + ": header_type '" + headerType.substr(0, 20) + "', expected UInt32 or UInt64");
@@ -247,8 +262,6 @@ VesselTree parseVtp(const std::string& bytes, const std::string& file, const Loa
   layout.compressed = !compressor.empty();
   layout.bigEndian = attr(doc.fileAttrs, "byte_order", "LittleEndian") == "BigEndian";
 
-  std::string appended;
-  bool appendedBase64 = false;
   if (appendedTag != std::string::npos) {
     const std::size_t close = bytes.find('>', appendedTag);
     const std::size_t underscore = close == std::string::npos ? close : bytes.find('_', close);
@@ -258,6 +271,17 @@ VesselTree parseVtp(const std::string& bytes, const std::string& file, const Loa
     appended = bytes.substr(underscore + 1);
   }
 
+  return parsed;
+}
+
+}  // namespace
+
+VesselTree parseVtp(const std::string& bytes, const std::string& file, const LoadLimits& limits) {
+  const ParsedVtp parsed = openVtp(bytes, file);
+  const XmlDoc& doc = parsed.doc;
+  const Layout& layout = parsed.layout;
+  const std::string& appended = parsed.appended;
+  const bool appendedBase64 = parsed.appendedBase64;
   const std::int64_t nPoints = parseInteger(attr(doc.pieceAttrs, "NumberOfPoints", "0"), file + ": NumberOfPoints");
   if (nPoints <= 0) throw InputError(file + ": NumberOfPoints: " + std::to_string(nPoints) + ", expected > 0");
   const XmlArray* pointsArray = findArray(doc, "Points", "");
@@ -346,6 +370,23 @@ VesselTree parseVtp(const std::string& bytes, const std::string& file, const Loa
     if (std::string(e.what()).starts_with(file)) throw;
     throw withContext(file, e);
   }
+}
+
+VtpPointArray readVtpPointArray(const std::string& path, const std::string& name, const LoadLimits& limits) {
+  const std::string bytes = readWholeFile(path, limits);
+  const ParsedVtp parsed = openVtp(bytes, path);
+  const XmlArray* pointsArray = findArray(parsed.doc, "Points", "");
+  const XmlArray* array = findArray(parsed.doc, "PointData", name);
+  if (!pointsArray) throw InputError(path + ": no Points array");
+  if (!array) throw InputError(path + ": no PointData array " + name);
+  const Decoded pts = parsed.decode(*pointsArray, path, limits), values = parsed.decode(*array, path, limits);
+  VtpPointArray out;
+  for (std::size_t i = 0; i + 2 < pts.values.size(); i += 3) out.points.push_back({pts.values[i], pts.values[i + 1], pts.values[i + 2]});
+  out.components = values.components;
+  out.values = values.values;
+  if (out.values.size() != out.points.size() * out.components)
+    throw InputError(path + ": PointData array " + name + ": " + std::to_string(out.values.size()) + " values for " + std::to_string(out.points.size()) + " points");
+  return out;
 }
 
 VesselTree readVtp(const std::string& path, const LoadLimits& limits) {

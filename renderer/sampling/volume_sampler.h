@@ -33,6 +33,8 @@ class VolumeSampler {
   explicit VolumeSampler(const Volume& v);
 
   IndexRay toIndex(const Ray& r) const { return {indexFromWorld_ * (r.origin - originMm_), indexFromWorld_ * r.direction}; }
+  glm::dvec3 indexOf(const glm::dvec3& pointMm) const { return indexFromWorld_ * (pointMm - originMm_); }
+  glm::dvec3 indexStep(const glm::dvec3& stepMm) const { return indexFromWorld_ * stepMm; }
 
   // Clips t to where the ray is inside the box [lo, hi] (index space); false if it misses.
   static bool clipToBox(const IndexRay& r, const glm::dvec3& lo, const glm::dvec3& hi, double& t0, double& t1);
