@@ -37,6 +37,9 @@ void writeProfileCsv(const std::string& file, const VesselPath& path, const Lume
 int runMeasure(const MeasureOptions& o) {
   const LoadedPath lp = loadPath(o.path);
   const LumenProfile profile = measureLumen(lp.loaded.scene.volume, lp.path, o.lumen);
+  if (!profile.inLumen)
+    throw InputError("the path to vessel " + std::to_string(o.path.vessel) + " does not run in a lumen: its median value " +
+                     std::to_string(profile.bloodValue) + " is not above the volume's 90th percentile (check --tubes-frame)");
   if (!o.csv.empty()) writeProfileCsv(o.csv, lp.path, profile);
   std::size_t measured = 0;
   double dMin = 1e300, dMax = 0;

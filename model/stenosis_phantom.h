@@ -16,8 +16,10 @@ struct StenosisSite {
 };
 
 struct StenosisPhantomOptions {
-  double radiusMm = 3.0, lengthMm = 80.0, spacingMm = 0.4;
-  glm::dvec3 direction{0, 0, 1};  // the vessel's axis (normalised)
+  double radiusMm = 3.0, lengthMm = 80.0;
+  glm::dvec3 axis{0, 0, 1};           // the vessel's direction (normalised)
+  glm::dvec3 spacingMm{0.4};          // the volume's voxels (anisotropic on request)
+  glm::dmat3 gridDirection{1.0};      // the volume's axes in the world (flipped on request)
   std::vector<StenosisSite> stenoses{{20, 0.3, 8}, {40, 0.5, 8}, {60, 0.7, 8}};
   double noiseScale = 1.0;
 };

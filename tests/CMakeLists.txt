@@ -32,12 +32,15 @@ add_executable(tubecast_tests
   renderer/composite_cast_test.cpp
   renderer/rendering_modes_test.cpp
   renderer/vessel_path_test.cpp
+  renderer/lumen_profile_test.cpp
+  renderer/reformat_test.cpp
   ui/display_test.cpp
   ui/render_worker_test.cpp
   ui/input_actions_test.cpp
   app/render_command_test.cpp
   app/malformed_input_test.cpp
   app/extract_command_test.cpp
+  app/reformat_command_test.cpp
   scenarios/golden_test.cpp
   scenarios/hard_cases_test.cpp
   scenarios/renderer_stress_test.cpp)

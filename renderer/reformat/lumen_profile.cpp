@@ -20,6 +20,7 @@ double median(std::vector<double> v) {
 }
 
 LumenSample measureAt(const Volume& volume, const PathSample& p, const WallSearch& search) {
+  if (!(volume.sampleValue(volume.indexFromWorld(p.positionMm)) > search.wallValue)) return {kNaN, kNaN, kNaN, 0};  // not in a lumen
   std::vector<std::optional<glm::dvec3>> hits = wallHits(volume, p.positionMm, p.normal, p.binormal, search);
   dropFarHits(hits, p.positionMm, 2.0);
   LumenSample s;
@@ -105,6 +106,11 @@ LumenProfile measureLumen(const Volume& volume, const VesselPath& path, const Lu
   profile.bloodValue = median(centre);
   profile.backgroundValue = volumePercentile(volume, 0.5);
   profile.wallValue = 0.5 * (profile.bloodValue + profile.backgroundValue);
+  profile.inLumen = profile.bloodValue > volumePercentile(volume, 0.9);
+  if (!profile.inLumen) {  // the path runs in tissue: no wall to find
+    profile.samples.assign(path.samples.size(), {kNaN, kNaN, kNaN, 0});
+    return profile;
+  }
   const double voxel = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
   for (const PathSample& p : path.samples) {
     const WallSearch search{settings.rays, profile.wallValue, settings.reachRadii * p.radiusMm + 2 * voxel, 0.125 * voxel};

@@ -35,6 +35,7 @@ struct LumenSettings {
 struct LumenProfile {
   std::vector<LumenSample> samples;  // one per path sample
   double bloodValue = 0, backgroundValue = 0, wallValue = 0;
+  bool inLumen = true;  // false when the path's median value is not above the volume's 90th percentile (nothing measured)
   std::vector<Stenosis> stenoses;    // most severe first
 };
 
