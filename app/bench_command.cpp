@@ -15,6 +15,7 @@
 
 #include "bench_config.h"
 #include "bench_plots.h"
+#include "bench_reformat.h"
 #include "bench_scaling.h"
 #include "bench_scenes.h"
 #include "commands.h"
@@ -206,7 +207,7 @@ struct BenchOptions {
   std::string scenes = "aorta,brava,brain", sizes = "250,500,1000,2000", steps = "0.25,0.5,1,2", margins = "1,2,2.5",
               threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame = "lps", data = TUBECAST_SHARED_DATA,
               renderModes = "cvp,dvr,dvr-pre,dvr-shaded,mida,peel,loopback-mip,loopback-dvr", modeSteps = "0.5,1,2";
-  int frames = 36, modeFrames = 12;
+  int frames = 36, modeFrames = 12, reformatSize = 512;
   double simplify = kDefaultSimplifyTolerance;
   bool quick = false, noRefine = false;
 };
@@ -233,6 +234,7 @@ void addBenchOptions(CLI::App& cmd, BenchOptions& o) {
   cmd.add_option("--render-modes", o.renderModes, "Rendering modes to time against their step-1/16 reference (none: skip)")->capture_default_str();
   cmd.add_option("--mode-steps", o.modeSteps, "Steps for the rendering modes")->capture_default_str();
   cmd.add_option("--mode-frames", o.modeFrames, "Frames per turn for the rendering modes")->check(CLI::Range(1, 3600))->capture_default_str();
+  cmd.add_option("--reformat-size", o.reformatSize, "Size of the vessel views timed on each scene (0: skip)")->check(CLI::Range(0, 4096))->capture_default_str();
   cmd.add_flag("--quick", o.quick, "A small subset in under a minute: phantom and aorta, 250 px, 6 frames");
 }
 
@@ -342,9 +344,9 @@ void writeCsv(const std::string& path, const nlohmann::ordered_json& results) {
   std::printf("wrote %s\n", path.c_str());
 }
 
-void writeOutputs(const BenchOptions& o, const nlohmann::ordered_json& results, const nlohmann::ordered_json& scaling) {
+void writeOutputs(const BenchOptions& o, const nlohmann::ordered_json& results, const nlohmann::ordered_json& scaling, const nlohmann::ordered_json& views) {
   const nlohmann::ordered_json top = {
-      {"machine", machineDescription()}, {"commit", sourceCommit()}, {"results", results}, {"scaling", scaling}};
+      {"machine", machineDescription()}, {"commit", sourceCommit()}, {"results", results}, {"scaling", scaling}, {"vessel_views", views}};
   if (!o.plot.empty())
     for (const std::string& f : writePlots(results, scaling, o.plot)) std::printf("wrote %s\n", f.c_str());
   if (!o.json.empty()) {
@@ -364,9 +366,15 @@ int runBench(BenchOptions o) {
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
   std::printf("%-8s %-26s %5s %5s %6s %3s %9s %9s %9s %8s %9s %9s %9s %9s %8s\n", "scene", "mode", "size", "step", "margin", "thr",
               "median_ms", "project", "cast", "rays_k", "err_mean%", "err_p99%", "err_max%", "cover_mm%", "depth_mm");
-  for (const std::string& name : splitNames(o.scenes)) runScene(makeBenchScene(name, o.data), configs, o, results);
-  if (!o.volume.empty()) runScene(loadBenchScene(o.volume, o.tubes, o.frame), configs, o, results);
-  writeOutputs(o, results, runScalingPart(o, defaultSize, defaultThreads));
+  nlohmann::ordered_json views = nlohmann::ordered_json::array();
+  const auto bench = [&](const BenchScene& scene) {
+    runScene(scene, configs, o, results);
+    if (o.reformatSize > 0)
+      for (auto& row : runReformatBench(scene, o.reformatSize, 2, o.quick ? 6 : 30)) views.push_back(row);
+  };
+  for (const std::string& name : splitNames(o.scenes)) bench(makeBenchScene(name, o.data));
+  if (!o.volume.empty()) bench(loadBenchScene(o.volume, o.tubes, o.frame));
+  writeOutputs(o, results, runScalingPart(o, defaultSize, defaultThreads), views);
   return 0;
 }
 

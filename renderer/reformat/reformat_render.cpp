@@ -36,7 +36,7 @@ float slabValue(const VolumeSampler& sampler, const glm::dvec3& p, const SlabWal
 
 void renderTile(const VolumeSampler& sampler, const Volume& volume, const ReformatLayout& layout, const SlabSettings& slab, const Tile& tile,
                 ReformatImage& out) {
-  const double stepMm = 0.5 * sampler.minSpacingMm();
+  const double stepMm = slab.stepVoxels * sampler.minSpacingMm();
   // An odd count, so the middle sample lies on the plane itself.
   const int count = slab.thicknessMm > 0 ? 2 * static_cast<int>(std::ceil(0.5 * slab.thicknessMm / stepMm)) + 1 : 1;
   for (int y = tile.y0; y < tile.y1; ++y) {

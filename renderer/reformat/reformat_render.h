@@ -17,6 +17,7 @@ struct ReformatImage {
 struct SlabSettings {
   double thicknessMm = 0;  // 0: one sample on the plane
   SlabMode mode = SlabMode::Mip;
+  double stepVoxels = 0.5;  // between the slab's samples, in units of the smallest voxel spacing
 };
 
 // Fills `out` (resized; its buffer reused when the size stays). Each tile is one thread's, so

@@ -14,6 +14,9 @@
 #include "model/transfer_presets.h"
 #include "renderer/view_defaults.h"
 #include "model/visibility.h"
+#include "model/lumen_section.h"
+#include "renderer/reformat/lumen_profile.h"
+#include "renderer/reformat/reformat_picture.h"
 #include "test_paths.h"
 
 namespace tc {
@@ -80,20 +83,19 @@ std::vector<std::uint8_t> render(const GoldenCase& g) {
 
 class Golden : public ::testing::TestWithParam<GoldenCase> {};
 
-TEST_P(Golden, MatchesWithinTolerance) {
-  const GoldenCase& g = GetParam();
-  const auto rgb = render(g);
-  const std::string path = kGoldenDir + g.name + ".png";
+void expectMatchesGolden(const std::string& name, const std::vector<std::uint8_t>& rgb, int width, int height) {
+  const std::string path = kGoldenDir + name + ".png";
   if (std::getenv("TUBECAST_UPDATE_GOLDEN")) {
     auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out && out->open(path, OIIO::ImageSpec(160, 160, 3, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out && out->open(path, OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8)));
     ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, rgb.data()));
     out->close();
     std::printf("wrote %s\n", path.c_str());  // and compare it below, as always
   }
   auto in = OIIO::ImageInput::open(path);
   ASSERT_TRUE(in) << "missing golden " << path << " (run with TUBECAST_UPDATE_GOLDEN=1)";
-  ASSERT_EQ(in->spec().width, 160);
+  ASSERT_EQ(in->spec().width, width);
+  ASSERT_EQ(in->spec().height, height);
   std::vector<std::uint8_t> golden(rgb.size());
   ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, golden.data()));
   std::size_t off = 0;
@@ -104,6 +106,11 @@ TEST_P(Golden, MatchesWithinTolerance) {
     worst = std::max(worst, d);
   }
   EXPECT_LE(off * 200, rgb.size()) << off << " channel values differ by more than 2 (worst " << worst << ") from " << path;
+}
+
+TEST_P(Golden, MatchesWithinTolerance) {
+  const GoldenCase& g = GetParam();
+  expectMatchesGolden(g.name, render(g), 160, 160);
 }
 
 INSTANTIATE_TEST_SUITE_P(Images, Golden,
@@ -138,6 +145,54 @@ INSTANTIATE_TEST_SUITE_P(Images, Golden,
                                            GoldenCase{"aorta_loopback_dvr", aorta, RenderPath::Selective, false, false, 80, Compositing::Dvr, true},
                                            GoldenCase{"aorta_block_dvr", aorta, RenderPath::Block, false, false, 80, Compositing::Dvr, false, true}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// The vessel views: each view of the scene's longest root-to-leaf path, the cursor half way,
+// with its overlays (path, cursor, lumen outline, orientation letters, scale bar).
+struct ViewCase {
+  const char* name;
+  const Scene& (*scene)();
+  ReformatView view;
+};
+
+std::vector<std::uint8_t> renderView(const ViewCase& c) {
+  const Scene& s = c.scene();
+  VesselPath path;
+  for (int v = 0; v < static_cast<int>(s.tree.vesselCount()); ++v) {
+    if (!s.tree.children(v).empty()) continue;
+    VesselPath p = pathAlongTree(s.tree, {s.tree.vessels()[static_cast<std::size_t>(v)].id, -1}, nullptr, {0.25, 0});
+    if (p.lengthMm() > path.lengthMm()) path = std::move(p);
+  }
+  ReformatSettings settings;
+  settings.view = c.view, settings.width = settings.height = 160, settings.cursorArcMm = 0.5 * path.lengthMm();
+  const ReformatLayout layout = layoutReformat(path, s.volume, settings);
+  TilePool pool(2);
+  ReformatImage image;
+  renderReformat(s.volume, layout, {}, pool, image);
+  ReformatOverlays overlays;
+  const LumenProfile profile = measureLumen(s.volume, path);
+  if (c.view == ReformatView::Cross) {
+    const PathSample p = path.at(layout.cursorArcMm);
+    overlays.lumenHits = wallHits(s.volume, p.positionMm, layout.rightWorld, layout.downWorld, {32, profile.wallValue, 3 * p.radiusMm + 1, 0.05});
+  }
+  Picture picture;
+  drawReformat(image, layout, defaultWindow(s.volume, path), overlays, picture);
+  return picture.rgb;
+}
+
+class ViewGolden : public ::testing::TestWithParam<ViewCase> {};
+
+TEST_P(ViewGolden, MatchesWithinTolerance) { expectMatchesGolden(GetParam().name, renderView(GetParam()), 160, 160); }
+
+INSTANTIATE_TEST_SUITE_P(
+    Views, ViewGolden,
+    ::testing::Values(ViewCase{"phantom_view_cross", phantom, ReformatView::Cross}, ViewCase{"phantom_view_straightened", phantom, ReformatView::Straightened},
+                      ViewCase{"phantom_view_stretched", phantom, ReformatView::Stretched}, ViewCase{"phantom_view_projected", phantom, ReformatView::Projected},
+                      ViewCase{"phantom_view_axial", phantom, ReformatView::Axial}, ViewCase{"phantom_view_coronal", phantom, ReformatView::Coronal},
+                      ViewCase{"phantom_view_sagittal", phantom, ReformatView::Sagittal}, ViewCase{"aorta_view_cross", aorta, ReformatView::Cross},
+                      ViewCase{"aorta_view_straightened", aorta, ReformatView::Straightened}, ViewCase{"aorta_view_stretched", aorta, ReformatView::Stretched},
+                      ViewCase{"aorta_view_projected", aorta, ReformatView::Projected}, ViewCase{"aorta_view_axial", aorta, ReformatView::Axial},
+                      ViewCase{"aorta_view_coronal", aorta, ReformatView::Coronal}, ViewCase{"aorta_view_sagittal", aorta, ReformatView::Sagittal}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace tc
