@@ -2,6 +2,7 @@
 // A pinhole (perspective) or orthographic camera in world millimetres, with VTK's fields so a
 // view can be reproduced in VTK or ParaView: position, focal point, view up, vertical view
 // angle in degrees, parallel projection and parallel scale (half the view height in mm).
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -68,6 +69,15 @@ class RayGenerator {
     const double sy = (1.0 - 2.0 * v / height_) * halfHeight_;
     if (parallel_) return {eye_ + sx * right_ + sy * up_, forward_};
     return {eye_, glm::normalize(forward_ + sx * right_ + sy * up_)};
+  }
+  // Where a world point appears: continuous pixel coordinates (as rayAt takes them) and its
+  // distance t along that pixel's ray. Empty behind the near plane.
+  std::optional<glm::dvec3> pixelOf(const glm::dvec3& p) const {
+    const glm::dvec3 d = p - eye_;
+    const double z = glm::dot(d, forward_);
+    if (z <= near_) return std::nullopt;
+    const double sx = glm::dot(d, right_) / (parallel_ ? halfWidth_ : z * halfWidth_), sy = glm::dot(d, up_) / (parallel_ ? halfHeight_ : z * halfHeight_);
+    return glm::dvec3(0.5 * (sx + 1.0) * width_, 0.5 * (1.0 - sy) * height_, parallel_ ? z : glm::length(d));
   }
   // t along the ray where it meets the near plane.
   double nearT(const Ray& r) const { return near_ / glm::dot(r.direction, forward_); }

@@ -37,6 +37,7 @@ add_executable(tubecast_tests
   ui/display_test.cpp
   ui/render_worker_test.cpp
   ui/input_actions_test.cpp
+  ui/vessel_view_state_test.cpp
   app/render_command_test.cpp
   app/malformed_input_test.cpp
   app/extract_command_test.cpp
@@ -64,7 +65,7 @@ if(TARGET tubecast_viewer)
     TUBECAST_SHARED_DATA="${TUBECAST_SHARED_DATA}"
     TUBECAST_BINARY="$<TARGET_FILE:tubecast>")
   add_dependencies(tubecast_viewer_tests tubecast)
-  foreach(name DrivenByXdotool KeepsGoingThroughFaults RenderingModes ExtractsATreeFromClicks)
+  foreach(name DrivenByXdotool KeepsGoingThroughFaults RenderingModes ExtractsATreeFromClicks VesselViewsFollowTheCursor)
     add_test(NAME Viewer.${name}
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tubecast_viewer_tests> --gtest_filter=Viewer.${name})
     set_tests_properties(Viewer.${name} PROPERTIES TIMEOUT 300)

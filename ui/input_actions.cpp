@@ -32,6 +32,7 @@ ViewerAction actionForKey(const KeyChord& k) {
     case 'M': return ViewerAction::NextMode;
     case 'L': return ViewerAction::ToggleLoopback;
     case 'E': return ViewerAction::Extract;
+    case 'V': return ViewerAction::ToggleVesselViews;
     case '1': return ViewerAction::ViewSelective;
     case '2': return ViewerAction::ViewBlock;
     case '3': return ViewerAction::ViewSideBySide;

@@ -32,6 +32,7 @@ enum class ViewerAction {
   FocusOpen,         // Ctrl+O: the file field
   Extract,           // E: extract a tree from the seeds clicked (again: cancel)
   SaveTree,          // Ctrl+S: write the tree to the Extract panel's path
+  ToggleVesselViews, // V: the vessel views (CPR, cross-section, slice) of the picked path
 };
 
 // A key press: the key by GLFW's codes (letters and digits are their upper-case ASCII, Escape

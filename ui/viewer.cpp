@@ -165,6 +165,7 @@ void Viewer::adoptScene(AsyncSceneLoader::Result& result) {
   loadTransferFunction();
   initialLoad_ = false;
   resetExtraction();
+  views_.state.clear();
   dirty_ = true;
   glfwSetWindowTitle(window_, ("tubecast: " + sceneName_).c_str());
   log("loaded " + result.what);
@@ -415,7 +416,12 @@ int Viewer::run() {
       handleKeys();
     }
     panel();
-    if (haveScene_) updateFrame();
+    if (haveScene_) {
+      log(views_.state.followVisibility(st_.visibility));
+      vesselViewsWindow();
+      updateFrame();
+      drawOverlay3D();
+    }
     drawImage();
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -63,6 +63,7 @@ void Viewer::pollExtraction() {
   scene_ = std::make_shared<Scene>(sceneFromExtraction(*o->source, *o->result));
   st_.reset(*scene_, renderWidth(), renderHeight(), &keep);
   pick_ = {};
+  views_.state.clear();
   tf_.localValid = false;
   extract_.clickSeeds = false;
   dirty_ = true;

@@ -64,6 +64,7 @@ void Viewer::handleClick(double mx, double my) {
     dirty_ = true;
   } else if (pick_.hit) {
     select(pick_.vesselIndex);
+    if (views_.state.open) pickPath();
     const double ms = std::chrono::duration<double, std::milli>(ViewerClock::now() - t0).count();
     log("picked vessel " + std::to_string(pick_.vesselId) + " point " + std::to_string(pick_.pointIndex) + " (" +
         std::to_string(ms).substr(0, 5) + " ms)");
@@ -89,6 +90,11 @@ void Viewer::apply(ViewerAction action) {
     case ViewerAction::WindowScreenshot: shots_.windowPending = true; return;
     case ViewerAction::Extract: startOrCancelExtraction(); return;
     case ViewerAction::SaveTree: saveTree(); return;
+    case ViewerAction::ToggleVesselViews:
+      views_.state.open = !views_.state.open;
+      views_.state.changed = true;
+      log(views_.state.open ? "vessel views shown" : "vessel views hidden");
+      return;
     case ViewerAction::ClearSelection:
       select(-1);
       pick_ = {};

@@ -28,6 +28,7 @@ void Viewer::panel() {
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) renderingSection();
     if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) selectionSection();
     if (ImGui::CollapsingHeader("Vessels")) vesselsSection();
+    if (!scene_->tree.empty() && ImGui::CollapsingHeader("Vessel views (V)")) vesselViewsSection();
     if (ImGui::CollapsingHeader("Extract", scene_->tree.empty() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) extractSection();
     if (ImGui::CollapsingHeader("Screenshot")) screenshotSection();
     statusSection();

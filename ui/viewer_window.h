@@ -4,7 +4,10 @@
 // function per section) and viewer_input.cpp (GLFW and ImGui events turned into the actions of
 // input_actions.h). Internal to ui/.
 #include <chrono>
+#include <cstdint>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,6 +20,8 @@
 #include "render_worker.h"
 #include "viewer.h"
 #include "viewer_state.h"
+#include "vessel_view_state.h"
+#include "views/view_texture.h"
 
 struct GLFWwindow;
 
@@ -61,6 +66,15 @@ struct ExtractPanelState {
   ExtractionJob job;
   std::string lastResult;
   char savePath[2048] = {};
+};
+
+// The vessel views' pictures (their textures and layouts) and the 3D marker's last place.
+struct VesselViewsWindow {
+  VesselViewState state;
+  ViewTexture cpr, cross, slice;
+  ReformatLayout cprLayout, crossLayout, sliceLayout;
+  std::unique_ptr<TilePool> pool;  // the views are drawn on the window's thread
+  glm::dvec2 markerWindow{-1.0};
 };
 
 class Viewer {
@@ -124,6 +138,19 @@ class Viewer {
   void pollExtraction();
   void saveTree();
 
+  // views/vessel_views.cpp: the linked vessel views and the 3D overlays.
+  void vesselViewsSection();
+  void vesselViewsWindow();
+  void redrawVesselViews();
+  void cprInput();
+  void exportProfile();
+  void pickPath();
+  std::optional<glm::dvec3> windowPointOf(const glm::dvec3& p) const;
+  float mainAreaWidth() const { return st_.mode == ViewMode::SideBySide ? areaWidth() / 2 : areaWidth(); }
+  void drawCentreline(std::span<const TubePoint> points, std::uint32_t bright, std::uint32_t dim, float thickness);
+  void drawOverlay3D();
+  void drawOrientation3D();
+
   // viewer_input.cpp: events to actions.
   void handleInput();
   void handleDrag(double mx, double my);
@@ -160,6 +187,7 @@ class Viewer {
   ScreenshotState shots_;
   TransferState tf_;
   ExtractPanelState extract_;
+  VesselViewsWindow views_;
   PointerState pointer_;
   int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;
   bool hidden_ = false;  // minimised or zero-sized

@@ -54,6 +54,23 @@ TEST(Camera, ZoomAndPan) {
   EXPECT_NEAR(o.parallelScale, s / 4, 1e-12);
 }
 
+TEST(Camera, PixelOfIsTheRayThroughThePixel) {
+  for (bool parallel : {false, true}) {
+    Camera c;
+    c.position = {10, -80, 20}, c.focalPoint = {2, 3, -1}, c.viewUp = {0, 0.2, 1}, c.parallel = parallel, c.width = 320, c.height = 200;
+    const RayGenerator rays(c);
+    for (const glm::dvec2 uv : {glm::dvec2(0.5, 0.5), glm::dvec2(17.25, 150.5), glm::dvec2(319, 3)}) {
+      const Ray r = rays.rayAt(uv.x, uv.y);
+      const auto px = rays.pixelOf(r.origin + 55.0 * r.direction);
+      ASSERT_TRUE(px.has_value());
+      EXPECT_NEAR(px->x, uv.x, 1e-9);
+      EXPECT_NEAR(px->y, uv.y, 1e-9);
+      EXPECT_NEAR(px->z, parallel ? 55.0 * glm::dot(r.direction, rays.forward()) : 55.0, 1e-9);
+    }
+    EXPECT_FALSE(rays.pixelOf(c.position - 5.0 * rays.forward()).has_value()) << "behind the eye";
+  }
+}
+
 TEST(CameraJson, RoundTripsVtkFields) {
   Camera c = Camera::fitted(box(), 33, -12, 1.7, 35, 320, 240, true);
   const Camera back = cameraFromJson(cameraToJson(c), "cam.json", Camera{});

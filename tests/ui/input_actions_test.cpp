@@ -27,6 +27,7 @@ TEST(InputActions, KeysMapToTheirActions) {
   EXPECT_EQ(actionForKey({kKeyEscape}), ViewerAction::ClearSelection);
   EXPECT_EQ(actionForKey({'X'}), ViewerAction::None);
   EXPECT_EQ(actionForKey({'E'}), ViewerAction::Extract);
+  EXPECT_EQ(actionForKey({'V'}), ViewerAction::ToggleVesselViews);
   EXPECT_EQ(actionForKey({'S', true}), ViewerAction::SaveTree);
 }
 

@@ -358,6 +358,47 @@ TEST(Viewer, ExtractsATreeFromClicks) {
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }
 
+// The vessel views linked to the 3D view: V shows them, a click on a vessel makes the path from
+// its root (the cursor and the 3D marker at the picked point), dragging in the CPR moves the
+// cursor and the marker, and hiding the vessel's subtree clears the path.
+TEST(Viewer, VesselViewsFollowTheCursor) {
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
+  const fs::path dir = test::scratchDir("viewer-views");
+  const std::string cam = (dir / "cam.json").string();
+  auto r = runTubecast("render --size 700x600 -o " + (dir / "ref.png").string() + " --ids-out " + (dir / "ids.tif").string() + " --camera-out " + cam);
+  ASSERT_EQ(r.status, 0) << r.output;
+  Image ids = readIds(dir / "ids.tif");
+  // A vessel right of the views' window (which opens at the left of the image area).
+  for (int y = 0; y < ids.h; ++y)
+    for (int x = 0; x < 460; ++x) ids.ids[static_cast<std::size_t>(y) * static_cast<std::size_t>(ids.w) + static_cast<std::size_t>(x)] = -1;
+  const VesselPixel deep = deepVesselPixel(ids, 3);
+  ASSERT_GE(deep.id, 0) << "no vessel pixel found";
+
+  Window w("view --size 700x600 --camera " + cam + " --log-events --screenshots " + (dir / "shots").string(), dir);
+  std::size_t at = 0;
+  const std::string win = w.ready(at);
+  ASSERT_FALSE(win.empty()) << w.log();
+  ASSERT_EQ(w.screenshot(win, at).w, 700) << w.log();
+  sh("xdotool key --window " + win + " v");
+  EXPECT_FALSE(w.waitFor("vessel views shown", at).empty()) << w.log();
+  const std::string click = "xdotool mousemove --window " + win + " " + std::to_string(deep.x) + " " + std::to_string(deep.y);
+  sh(click + " click 1");
+  EXPECT_FALSE(w.waitFor("path to vessel " + std::to_string(deep.id), at).empty()) << w.log();
+  const std::string first = w.waitFor("3D marker at ", at);
+  ASSERT_FALSE(first.empty()) << w.log();
+  // Drag up the CPR (the views' window opens at (8, winH - 560): its CPR spans x 16..216).
+  sh("xdotool mousemove --window " + win + " 110 330 mousedown 1 sleep 0.2 mousemove --window " + win + " 110 250 sleep 0.2 mousemove --window " + win +
+     " 110 180 sleep 0.3 mouseup 1");
+  EXPECT_FALSE(w.waitFor("cursor at ", at).empty()) << w.log();
+  const std::string moved = w.waitFor("3D marker at ", at);
+  ASSERT_FALSE(moved.empty()) << w.log();
+  EXPECT_NE(moved, first) << w.log();
+  sh(click + " keydown alt sleep 0.1 click 1 sleep 0.1 keyup alt");
+  EXPECT_FALSE(w.waitFor("path cleared: its vessel is hidden", at).empty()) << w.log();
+  if (!HasFailure()) fs::remove_all(dir);
+  else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
+}
+
 // A window manager (openbox) for the session, so that minimising a window means what it means
 // on a desktop (without one, Xvfb ignores the request).
 class WindowManager {
