@@ -16,6 +16,7 @@ Command addBenchCommand(CLI::App& app);
 Command addExtractCommand(CLI::App& app);
 Command addReformatCommand(CLI::App& app);
 Command addMeasureCommand(CLI::App& app);
+Command addPlaqueTfCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);  // registers `view` and the same options on the top level
 
 }  // namespace tc

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     commands["extract"] = tc::addExtractCommand(app);
     commands["reformat"] = tc::addReformatCommand(app);
     commands["measure"] = tc::addMeasureCommand(app);
+    commands["plaque-tf"] = tc::addPlaqueTfCommand(app);
     view = tc::addViewCommand(app);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tubecast: %s\n", e.what());

@@ -9,6 +9,7 @@
 #include "model/io/volume_io.h"
 #include "model/phantom.h"
 #include "model/stenosis_phantom.h"
+#include "model/coronary_phantom.h"
 
 namespace tc {
 
@@ -21,7 +22,7 @@ Command addPhantomCommand(CLI::App& app) {
     double spacingMm = 0.5;
     std::uint64_t seed = 20011;
     PhantomOptions harder;
-    bool stenosis = false;
+    bool stenosis = false, coronary = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("-o,--output", o->outDir, "Output folder")->required();
@@ -35,6 +36,7 @@ Command addPhantomCommand(CLI::App& app) {
   cmd->add_flag("--bone", o->harder.bone, "Add a bone-like blob touching the first root (bright shell, marrow like blood)");
   cmd->add_flag("--head", o->harder.head, "Add skin patches and noise specks about the vessels (for --method mra-mask)");
   cmd->add_flag("--stenosis", o->stenosis, "A straight vessel (radius 3 mm) with stenoses of 30, 50 and 70 % at 20, 40 and 60 mm, for measuring");
+  cmd->add_flag("--coronary", o->coronary, "With --from-tree (a coronary tree): a CTA in HU with wall, fat, a 50 % soft and a 70 % calcified stenosis and a calcified spot");
   return [o] {
     namespace fs = std::filesystem;
     std::error_code ec;
@@ -48,6 +50,14 @@ Command addPhantomCommand(CLI::App& app) {
       so.noiseScale = o->harder.noiseScale;
       scene = makeStenosisPhantom(so);
       stem = "stenosis";
+    } else if (o->coronary) {
+      if (o->fromTree.empty()) throw InputError("--coronary needs --from-tree TREE (e.g. ../shared/data/coronary-centrelines-vtk/721A_Centreline.vtk)");
+      CoronaryPhantom ph = makeCoronaryPhantom(readTree(o->fromTree), o->spacingMm == 0.5 ? 0.4 : o->spacingMm);
+      for (const PlaqueSite& p : ph.plaques)
+        std::printf("plaque: vessel %d at %.2f mm (%.2f, %.2f, %.2f): %s, stenosis %.0f %%\n", ph.scene.tree.vessels()[static_cast<std::size_t>(p.vesselIndex)].id, p.arcMm,
+                    p.centreMm.x, p.centreMm.y, p.centreMm.z, p.kind == PlaqueKind::Soft ? "soft" : "calcified", 100 * p.degree);
+      scene = std::move(ph.scene);
+      stem = "coronary";
     } else if (o->fromTree.empty()) {
       PhantomOptions po = o->harder;
       po.size = o->size;

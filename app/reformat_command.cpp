@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "model/input_error.h"
 #include "model/lumen_section.h"
+#include "model/transfer_presets.h"
 #include "path_options.h"
 #include "renderer/reformat/lumen_profile.h"
 #include "renderer/reformat/reformat_picture.h"
@@ -20,7 +21,7 @@ namespace {
 struct ReformatOptions {
   PathOptions path;
   ReformatSettings settings;
-  std::string size = "512x512", output, valueOut, window;
+  std::string size = "512x512", output, valueOut, window, tf;
   double cursorMm = -1;
   int threads = 0;
 };
@@ -41,6 +42,7 @@ void addReformatOptions(CLI::App& cmd, ReformatOptions& o) {
   cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
   cmd.add_option("--window", o.window, "Values shown black and white, LO,HI (default: the background to 1.25 x the blood)");
   cmd.add_option("-o,--output", o.output, "The picture to write (.png), with the path, cursor, orientation letters and scale bar")->required();
+  cmd.add_option("--tf", o.tf, "Colour the view by a transfer function (a JSON file, e.g. plaque-tf's TF_2D, or a preset), over the grey");
   cmd.add_option("--value-out", o.valueOut, "Also write the sampled values (float .tif; NaN outside the volume)");
   cmd.add_option("--threads", o.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 256));
 }
@@ -75,8 +77,10 @@ int runReformat(ReformatOptions o) {
     const double voxel = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
     const double angle = o.settings.angleDeg * M_PI / 180;
     overlays.lumenHits = wallHits(volume, c.positionMm, std::cos(angle) * c.normal + std::sin(angle) * c.binormal, layout.downWorld,
-                                  {32, profile.wallValue, 3 * c.radiusMm + 2 * voxel, 0.125 * voxel});
+                                  {32, profile.wallValue, 3 * c.radiusMm + 2 * voxel, 0.125 * voxel, profile.calciumValue});
   }
+  TransferFunction colours;
+  if (!o.tf.empty()) colours = resolveTransferFunction(o.tf, volume, lp.loaded.scene.tree), overlays.colours = &colours;
   Picture picture;
   drawReformat(image, layout, window, overlays, picture);
   writeImage(o.output, picture.width, picture.height, 3, PixelType::UInt8, picture.rgb.data());

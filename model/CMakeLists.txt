@@ -32,6 +32,7 @@ add_library(tubecast_model STATIC
   tree_rasterizer.cpp
   lumen_section.cpp
   stenosis_phantom.cpp
+  coronary_phantom.cpp
   io/file_access.cpp
   io/encoded_data.cpp
   io/metaimage_io.cpp

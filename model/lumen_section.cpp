@@ -19,6 +19,10 @@ std::optional<glm::dvec3> wallHit(const Volume& v, const glm::dvec3& centre, con
       const double f = previous > value ? (previous - s.wallValue) / (previous - value) : 1.0;
       return centre + (t - s.stepMm + f * s.stepMm) * dir;
     }
+    if (value >= s.ceilingValue) {
+      const double f = value > previous ? (s.ceilingValue - previous) / (value - previous) : 1.0;
+      return centre + (t - s.stepMm + std::clamp(f, 0.0, 1.0) * s.stepMm) * dir;
+    }
     previous = value;
   }
   return std::nullopt;

@@ -3,6 +3,7 @@
 // wall, where the value first falls to a threshold (linearly between the two samples about
 // it). Centerline correction (equation 1 of the vessel-visualization paper) moves points to the
 // centre of these hitpoints; the vessel views measure diameters and areas from them.
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -15,6 +16,8 @@ struct WallSearch {
   double wallValue = 0;  // in the volume's units
   double reachMm = 10;
   double stepMm = 0.1;
+  // A value this high bounds the lumen too (calcified plaque, brighter than blood); inf: none.
+  double ceilingValue = std::numeric_limits<double>::infinity();
 };
 
 // One hitpoint per ray (ray i at angle 2 pi i / rays from `u` towards `w`), none where the ray

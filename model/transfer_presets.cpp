@@ -1,5 +1,6 @@
 #include "transfer_presets.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "embedded_presets.h"
@@ -42,6 +43,25 @@ TransferFunction automaticTransferFunction(const GaussianFit& blood) {
   point(mu + 2 * s, 0.8f, 0.2f, 0.15f, 0.03f);
   point(t, 1.0f, 0.95f, 0.85f, 0.9f);             // calcification threshold and above: opaque
   point(t + 6 * s, 1.0f, 1.0f, 1.0f, 1.0f);
+  return tf;
+}
+
+TransferFunction coronaryTransferFunction(const GaussianFit& blood, double wallMu, double wallSigma, bool forSlices) {
+  const double k = forSlices ? 2.0 : 1.0, s = std::max(wallSigma, 1e-6), sb = std::max(blood.sigma, 1e-6), t = blood.mu + 3 * sb;
+  const float a = forSlices ? 0.8f : 0.15f;
+  const double lo = wallMu - k * s, hi = std::min(wallMu + k * s, t - sb), edge = 0.25 * s;
+  TransferFunction tf;
+  const auto point = [&](double value, float r, float g, float b, float alpha) { tf.points.push_back({value, {r, g, b}, alpha}); };
+  point(lo - edge, 0.2f, 0.3f, 1.0f, 0.0f);  // fat and tissue: transparent
+  point(lo, 0.2f, 0.3f, 1.0f, a);                          // the wall's low end: blue
+  point(std::min(wallMu - 0.5 * k * s, hi), 1.0f, 0.35f, 0.6f, a);  // soft plaque: pink to red
+  point(std::min(wallMu, hi), 0.3f, 0.9f, 0.35f, a);       // the fibrous wall: green
+  point(hi, 0.3f, 0.9f, 0.35f, a);
+  point(hi + edge, 0.3f, 0.9f, 0.35f, 0.0f);  // blood: transparent up to the calcium threshold
+  point(std::max(hi + 2 * edge, t - 0.5 * sb), 0.95f, 0.9f, 0.75f, 0.0f);
+  point(t, 0.95f, 0.9f, 0.75f, 0.9f);         // hard plaque: beige ...
+  point(t + 6 * sb, 1.0f, 1.0f, 1.0f, 1.0f);  // ... to white
+  std::stable_sort(tf.points.begin(), tf.points.end(), [](const ControlPoint& x, const ControlPoint& y) { return x.value < y.value; });
   return tf;
 }
 

@@ -18,6 +18,13 @@ TransferFunction transferPreset(const std::string& name);
 
 TransferFunction automaticTransferFunction(const GaussianFit& blood);
 
+// Case study 6.2's coronary functions, from the blood's Gaussian and the wall's densities
+// (mu_wall, sigma_wall): the wall over mu_wall +- k sigma_wall coloured blue (lowest) over pink
+// (soft plaque, below the wall's mean) to green (the fibrous wall, from its mean up), blood and tissue transparent, hard plaque above
+// t = mu_blood + 3 sigma_blood beige to white and opaque. TF_2D (reformatted views): k = 2,
+// wall opacity 0.8; TF_3D: k = 1 and a fainter wall (0.15), so it does not hide what lies within.
+TransferFunction coronaryTransferFunction(const GaussianFit& blood, double wallMu, double wallSigma, bool forSlices);
+
 // The function a scene opens with: automatic from its vessels when it has any that cover
 // voxels, else a ramp from the volume's median to its 99.9th percentile.
 TransferFunction defaultTransferFunction(const Volume& volume, const VesselTree& tree);

@@ -28,5 +28,6 @@ add_library(tubecast_renderer STATIC
   reformat/reformat_layout.cpp
   reformat/reformat_render.cpp
   reformat/reformat_picture.cpp
-  reformat/lumen_profile.cpp)
+  reformat/lumen_profile.cpp
+  reformat/wall_profile.cpp)
 target_link_libraries(tubecast_renderer PUBLIC tubecast_model Threads::Threads PRIVATE nlohmann_json::nlohmann_json tubecast_warnings)

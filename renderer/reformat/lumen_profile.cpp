@@ -106,6 +106,9 @@ LumenProfile measureLumen(const Volume& volume, const VesselPath& path, const Lu
   profile.bloodValue = median(centre);
   profile.backgroundValue = volumePercentile(volume, 0.5);
   profile.wallValue = 0.5 * (profile.bloodValue + profile.backgroundValue);
+  // Calcified plaque is brighter than blood: a value half the contrast above the blood bounds
+  // the lumen as the wall does (else a calcified stenosis would measure as open lumen).
+  profile.calciumValue = profile.bloodValue + 0.5 * (profile.bloodValue - profile.backgroundValue);
   profile.inLumen = profile.bloodValue > volumePercentile(volume, 0.9);
   if (!profile.inLumen) {  // the path runs in tissue: no wall to find
     profile.samples.assign(path.samples.size(), {kNaN, kNaN, kNaN, 0});
@@ -113,7 +116,7 @@ LumenProfile measureLumen(const Volume& volume, const VesselPath& path, const Lu
   }
   const double voxel = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
   for (const PathSample& p : path.samples) {
-    const WallSearch search{settings.rays, profile.wallValue, settings.reachRadii * p.radiusMm + 2 * voxel, 0.125 * voxel};
+    const WallSearch search{settings.rays, profile.wallValue, settings.reachRadii * p.radiusMm + 2 * voxel, 0.125 * voxel, profile.calciumValue};
     profile.samples.push_back(measureAt(volume, p, search));
   }
   profile.stenoses = findStenoses(path, profile.samples, settings);

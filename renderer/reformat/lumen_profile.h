@@ -2,7 +2,8 @@
 // The lumen measured along a path: at every path sample, rays in the plane normal to the path
 // find the wall (model/lumen_section, the search of centerline correction) at half the height
 // from the background to the blood (both taken from the volume and the path once, so a narrow
-// lumen is not measured against its own dimmer centre). From the hitpoints: the minimum and
+// lumen is not measured against its own dimmer centre); a value half the contrast above the
+// blood (calcified plaque) bounds the lumen too. From the hitpoints: the minimum and
 // maximum diameter (opposite rays) and the area (the hit polygon).
 //
 // Stenosis % = 1 - d_min / d_reference, where a lesion is a run of samples narrower than the
@@ -34,7 +35,7 @@ struct LumenSettings {
 
 struct LumenProfile {
   std::vector<LumenSample> samples;  // one per path sample
-  double bloodValue = 0, backgroundValue = 0, wallValue = 0;
+  double bloodValue = 0, backgroundValue = 0, wallValue = 0, calciumValue = 0;
   bool inLumen = true;  // false when the path's median value is not above the volume's 90th percentile (nothing measured)
   std::vector<Stenosis> stenoses;    // most severe first
 };

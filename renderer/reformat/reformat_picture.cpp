@@ -120,6 +120,11 @@ void drawReformat(const ReformatImage& image, const ReformatLayout& layout, cons
     const float v = image.values[i];
     const auto g = std::isnan(v) ? std::uint8_t{0} : static_cast<std::uint8_t>(std::clamp((v - window.lo) * scale, 0.0, 255.0) + 0.5);
     out.rgb[3 * i] = out.rgb[3 * i + 1] = out.rgb[3 * i + 2] = g;
+    if (overlays.colours && !std::isnan(v)) {
+      const Rgba c = overlays.colours->classify(v);
+      const auto mix = [&](float channel) { return static_cast<std::uint8_t>(std::lround(g + c.a * (255.0f * channel - g))); };
+      out.rgb[3 * i] = mix(c.r), out.rgb[3 * i + 1] = mix(c.g), out.rgb[3 * i + 2] = mix(c.b);
+    }
   }
   Canvas c(out);
   if (overlays.path && !isPlane(layout.view)) drawPath(c, layout);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "model/transfer_function.h"
 #include "reformat_render.h"
 
 namespace tc {
@@ -15,6 +16,7 @@ struct WindowLevel {
 };
 
 struct ReformatOverlays {
+  const TransferFunction* colours = nullptr;  // e.g. TF_2D: the windowed grey blended with its colour by its opacity
   bool path = true, cursor = true, labels = true, scaleBar = true;
   std::vector<std::optional<glm::dvec3>> lumenHits;  // cross-section: the wall's hitpoints
 };

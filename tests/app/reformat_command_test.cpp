@@ -64,6 +64,21 @@ TEST(MeasureCommand, ProfileOfTheStenosisPhantomAsCsv) {
   EXPECT_GT(checked, 100);
 }
 
+TEST(PlaqueTfCommand, CoronaryPhantomToBothFunctionsAndAColouredView) {
+  const auto dir = test::scratchDir("plaque-tf");
+  const test::RunResult p = runTubecast("phantom --coronary --from-tree " + test::dataPath("coronary-centrelines-vtk/721A_Centreline.vtk") + " -o " + dir.string());
+  ASSERT_EQ(p.status, 0) << p.output;
+  EXPECT_NE(p.output.find("calcified, stenosis 70 %"), std::string::npos) << p.output;
+  const std::string scene = (dir / "coronary.mha").string() + " --tubes " + (dir / "coronary.tre").string();
+  const std::string tf2 = (dir / "tf2d.json").string(), tf3 = (dir / "tf3d.json").string();
+  const test::RunResult r = runTubecast("plaque-tf " + scene + " --tf2d-out " + tf2 + " --tf3d-out " + tf3);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("wall mu 1"), std::string::npos) << r.output;
+  ASSERT_EQ(runTubecast("reformat " + scene + " --vessel 1 --view cross --cursor 77 --tf " + tf2 + " --size 64x64 -o " + (dir / "x.png").string()).status, 0);
+  ASSERT_EQ(runTubecast("render " + scene + " --mode dvr --tf " + tf3 + " --size 64x64 -o " + (dir / "d.png").string()).status, 0);
+  EXPECT_EQ(runTubecast("phantom --coronary -o " + dir.string()).status, 2) << "needs a tree";
+}
+
 TEST(ReformatCommand, BadRequestsGetOneLineAndStatus2) {
   const auto dir = test::scratchDir("reformat-bad");
   const std::string out = " -o " + (dir / "x.png").string();

@@ -107,7 +107,7 @@ void Viewer::redrawVesselViews() {
     if (view == ReformatView::Cross) {
       const PathSample c = v.path.at(v.cursorMm);
       const double voxel = std::min({scene_->volume.spacingMm.x, scene_->volume.spacingMm.y, scene_->volume.spacingMm.z});
-      overlays.lumenHits = wallHits(scene_->volume, c.positionMm, layout.rightWorld, layout.downWorld, {32, v.profile.wallValue, 3 * c.radiusMm + 2 * voxel, 0.125 * voxel});
+      overlays.lumenHits = wallHits(scene_->volume, c.positionMm, layout.rightWorld, layout.downWorld, {32, v.profile.wallValue, 3 * c.radiusMm + 2 * voxel, 0.125 * voxel, v.profile.calciumValue});
     }
     Picture picture;
     drawReformat(image, layout, window, overlays, picture);
