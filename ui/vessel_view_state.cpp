@@ -21,6 +21,7 @@ void VesselViewState::clear() {
   path = {};
   profile = {};
   cursorMm = 0;
+  markMm = -1;
   changed = true;
 }
 
@@ -35,6 +36,7 @@ std::string VesselViewState::pick(const Scene& scene, int vesselIndex, int point
   profile = measureLumen(v, path);
   havePath = true, targetIndex = vesselIndex, targetPoint = point;
   cursorMm = path.lengthMm();
+  markMm = -1;
   changed = true;
   std::string line = "path to vessel " + std::to_string(scene.tree.vessels()[static_cast<std::size_t>(vesselIndex)].id) + " point " + std::to_string(point) +
                      ": " + mm(path.lengthMm()) + " mm";
@@ -48,6 +50,12 @@ std::string VesselViewState::setCursor(double arcMm) {
   changed = true;
   const glm::dvec3 p = path.at(cursorMm).positionMm;
   return "cursor at " + mm(cursorMm) + " mm (" + mm(p.x) + "," + mm(p.y) + "," + mm(p.z) + ")";
+}
+
+std::string VesselViewState::markCursor() {
+  if (!havePath) return "";
+  markMm = cursorMm;
+  return "mark at " + mm(markMm) + " mm";
 }
 
 std::string VesselViewState::followVisibility(const Visibility& visibility) {

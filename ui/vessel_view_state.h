@@ -19,6 +19,7 @@ struct VesselViewState {
   VesselPath path;
   LumenProfile profile;
   double cursorMm = 0;
+  double markMm = -1;  // a second cursor for lengths along the path; < 0: none
   ReformatView cpr = ReformatView::Straightened, slice = ReformatView::Axial;
   double angleDeg = 0, slabMm = 0;
   SlabMode slabMode = SlabMode::Mip;
@@ -30,6 +31,9 @@ struct VesselViewState {
   // there), else makes the path from the root to the picked point, cursor at its end.
   std::string pick(const Scene& scene, int vesselIndex, int point, const glm::dvec3& atMm);
   std::string setCursor(double arcMm);
+  // The mark at the cursor; the length from it to the cursor, along the path.
+  std::string markCursor();
+  double markedLengthMm() const { return markMm < 0 ? 0.0 : std::abs(cursorMm - markMm); }
   // After a visibility change: a path whose picked vessel is hidden goes.
   std::string followVisibility(const Visibility& visibility);
 };

@@ -75,6 +75,7 @@ struct VesselViewsWindow {
   ReformatLayout cprLayout, crossLayout, sliceLayout;
   std::unique_ptr<TilePool> pool;  // the views are drawn on the window's thread
   glm::dvec2 markerWindow{-1.0};
+  double drawMs = 0;  // the last redraw of the three views
 };
 
 class Viewer {

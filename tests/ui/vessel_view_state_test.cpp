@@ -36,6 +36,9 @@ TEST(VesselViewState, APickMakesThePathAndAPickOnItMovesTheCursor) {
   const std::string moved = v.pick(s, mid.vesselIndex, mid.point, mid.positionMm);
   EXPECT_NE(moved.find("cursor at"), std::string::npos) << moved;
   EXPECT_NEAR(v.cursorMm, 0.5 * v.path.lengthMm(), v.path.stepMm);
+  v.markCursor();
+  v.setCursor(v.cursorMm - 2.5);
+  EXPECT_NEAR(v.markedLengthMm(), 2.5, 1e-9);
   v.setCursor(-5);
   EXPECT_EQ(v.cursorMm, 0);
   v.setCursor(1e9);

@@ -56,6 +56,10 @@ void Viewer::vesselViewsSection() {
   v.changed |= enumCombo("slab mode", v.slabMode, {{"mip", SlabMode::Mip}, {"mean", SlabMode::Mean}, {"min", SlabMode::Min}});
   ImGui::SliderFloat("centrelines", &v.overlayOpacity, 0.0f, 1.0f, "%.2f");
   for (const Stenosis& s : v.profile.stenoses) ImGui::Text("stenosis %.0f %% at %.1f mm (d_min %.2f of %.2f mm)", s.percent, s.arcMm, s.dMinMm, s.referenceMm);
+  if (ImGui::Button("Mark")) log(v.markCursor());
+  ImGui::SameLine();
+  if (v.markMm >= 0) ImGui::Text("mark %.1f mm: %.2f mm to the cursor along the path", v.markMm, v.markedLengthMm());
+  else ImGui::TextDisabled("mark the cursor to measure a length along the path");
   if (ImGui::Button("Export CSV")) exportProfile();
   ImGui::SameLine();
   if (ImGui::Button("Clear path")) v.clear(), log("path cleared");
@@ -95,6 +99,7 @@ void Viewer::redrawVesselViews() {
   VesselViewState& v = views_.state;
   v.changed = false;
   if (!v.havePath) return;
+  const auto t0 = ViewerClock::now();
   if (!views_.pool) views_.pool = std::make_unique<TilePool>(2);
   const WindowLevel window = defaultWindow(scene_->volume, v.path);
   const auto draw = [&](ReformatView view, int w, int h, ReformatLayout& layout, ViewTexture& texture) {
@@ -116,6 +121,7 @@ void Viewer::redrawVesselViews() {
   draw(v.cpr, kCprWidth, kCprHeight, views_.cprLayout, views_.cpr);
   draw(ReformatView::Cross, kSquare, kSquare, views_.crossLayout, views_.cross);
   draw(v.slice, kSquare, kSquare, views_.sliceLayout, views_.slice);
+  views_.drawMs = std::chrono::duration<double, std::milli>(ViewerClock::now() - t0).count();
 }
 
 // Dragging in the CPR moves the cursor to the row's arc length.
@@ -150,6 +156,7 @@ void Viewer::vesselViewsWindow() {
   ImGui::PlotLines("##dmin", dMin.data(), static_cast<int>(dMin.size()), 0, "d_min mm", 0.0f, top * 1.1f, ImVec2(width, 50));
   const LumenSample& here = v.profile.samples[std::min(v.profile.samples.size() - 1, static_cast<std::size_t>(std::lround(v.cursorMm / v.path.stepMm)))];
   ImGui::Text("at %.1f mm: d_min %.2f, d_max %.2f mm, area %.1f mm2", v.cursorMm, here.dMinMm, here.dMaxMm, here.areaMm2);
+  ImGui::TextDisabled("three views drawn in %.1f ms", views_.drawMs);
   ImGui::End();
 }
 
