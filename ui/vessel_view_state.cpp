@@ -37,7 +37,7 @@ std::string VesselViewState::pick(const Scene& scene, int vesselIndex, int point
   havePath = true, targetIndex = vesselIndex, targetPoint = point;
   cursorMm = path.lengthMm();
   markMm = -1;
-  changed = true;
+  changed = announce = true;
   std::string line = "path to vessel " + std::to_string(scene.tree.vessels()[static_cast<std::size_t>(vesselIndex)].id) + " point " + std::to_string(point) +
                      ": " + mm(path.lengthMm()) + " mm";
   for (const Stenosis& s : profile.stenoses) line += ", stenosis " + mm(s.percent) + " % at " + mm(s.arcMm) + " mm";

@@ -25,6 +25,7 @@ struct VesselViewState {
   SlabMode slabMode = SlabMode::Mip;
   float overlayOpacity = 0.6f;  // the centrelines over the 3D view
   bool changed = true;          // the pictures must be redrawn
+  bool announce = false;        // log the first redraw of a new path (a point to wait for)
 
   void clear();
   // A pick in 3D: moves the cursor when it lies on the current path (within the path's radius

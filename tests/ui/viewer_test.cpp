@@ -384,8 +384,14 @@ TEST(Viewer, VesselViewsFollowTheCursor) {
   const std::string click = "xdotool mousemove --window " + win + " " + std::to_string(deep.x) + " " + std::to_string(deep.y);
   sh(click + " click 1");
   EXPECT_FALSE(w.waitFor("path to vessel " + std::to_string(deep.id), at).empty()) << w.log();
-  const std::string first = w.waitFor("3D marker at ", at);
+  // The views' window appears once they are drawn (slowly under the sanitizers), a frame later;
+  // the marker is drawn in the same frame.
+  std::size_t markerAt = at;
+  ASSERT_FALSE(w.waitFor("vessel views drawn in ", at, 60).empty()) << w.log();
+  const std::string first = w.waitFor("3D marker at ", markerAt);
   ASSERT_FALSE(first.empty()) << w.log();
+  at = std::max(at, markerAt);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   // Drag up the CPR (the views' window opens at (8, winH - 560): its CPR spans x 16..216).
   sh("xdotool mousemove --window " + win + " 110 330 mousedown 1 sleep 0.2 mousemove --window " + win + " 110 250 sleep 0.2 mousemove --window " + win +
      " 110 180 sleep 0.3 mouseup 1");

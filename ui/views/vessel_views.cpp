@@ -122,6 +122,8 @@ void Viewer::redrawVesselViews() {
   draw(ReformatView::Cross, kSquare, kSquare, views_.crossLayout, views_.cross);
   draw(v.slice, kSquare, kSquare, views_.sliceLayout, views_.slice);
   views_.drawMs = std::chrono::duration<double, std::milli>(ViewerClock::now() - t0).count();
+  if (v.announce) log("vessel views drawn in " + std::to_string(views_.drawMs).substr(0, 5) + " ms");
+  v.announce = false;
 }
 
 // Dragging in the CPR moves the cursor to the row's arc length.
