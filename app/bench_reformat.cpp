@@ -11,16 +11,6 @@ namespace tc {
 
 namespace {
 
-VesselPath longestPath(const VesselTree& tree, double stepMm) {
-  VesselPath best;
-  for (int v = 0; v < static_cast<int>(tree.vesselCount()); ++v) {
-    if (!tree.children(v).empty()) continue;
-    VesselPath p = pathAlongTree(tree, {tree.vessels()[static_cast<std::size_t>(v)].id, -1}, nullptr, {stepMm, 0});
-    if (p.lengthMm() > best.lengthMm()) best = std::move(p);
-  }
-  return best;
-}
-
 // The slab sampled at a sixteenth of a voxel, with the same layout.
 ReformatImage fineSlab(const Volume& volume, const ReformatLayout& l, const SlabSettings& slab, TilePool& pool) {
   ReformatImage out;
@@ -49,7 +39,7 @@ SlabError compare(const ReformatImage& a, const ReformatImage& b, double range) 
 nlohmann::ordered_json runReformatBench(const BenchScene& scene, int size, int threads, int repeats) {
   const Volume& volume = scene.scene.volume;
   const double voxel = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
-  const VesselPath path = longestPath(scene.scene.tree, 0.25 * voxel);
+  const VesselPath path = longestLeafPath(scene.scene.tree, {0.25 * voxel, 0});
   TilePool pool(threads);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   std::printf("\nvessel views (%s, path %.1f mm, %dx%d, %d threads): view, slab, median_ms, p90_ms, err_mean%%, err_max%% (against a 1/16-voxel slab step)\n",

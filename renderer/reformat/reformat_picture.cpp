@@ -107,8 +107,13 @@ WindowLevel defaultWindow(const Volume& volume, const VesselPath& path) {
   std::vector<double> blood;
   for (const PathSample& p : path.samples) blood.push_back(volume.sampleValue(volume.indexFromWorld(p.positionMm)));
   std::nth_element(blood.begin(), blood.begin() + static_cast<std::ptrdiff_t>(blood.size() / 2), blood.end());
-  const double lo = volumePercentile(volume, 0.5), hi = blood.empty() ? volume.valueMax() : 1.25 * blood[blood.size() / 2];
-  return {lo, hi > lo ? hi : lo + 1};
+  const double lo = volumePercentile(volume, 0.5);
+  return blood.empty() ? WindowLevel{lo, volume.valueMax() > lo ? volume.valueMax() : lo + 1} : defaultWindow(lo, blood[blood.size() / 2]);
+}
+
+WindowLevel defaultWindow(double backgroundValue, double bloodValue) {
+  const double hi = 1.25 * bloodValue;
+  return {backgroundValue, hi > backgroundValue ? hi : backgroundValue + 1};
 }
 
 void drawReformat(const ReformatImage& image, const ReformatLayout& layout, const WindowLevel& window, const ReformatOverlays& overlays,

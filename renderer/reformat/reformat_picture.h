@@ -28,6 +28,8 @@ struct Picture {
 
 // The background (the volume's median) black, 1.25 x the blood on the path white.
 WindowLevel defaultWindow(const Volume& volume, const VesselPath& path);
+// The same from values already known (a lumen profile holds both).
+WindowLevel defaultWindow(double backgroundValue, double bloodValue);
 
 void drawReformat(const ReformatImage& image, const ReformatLayout& layout, const WindowLevel& window, const ReformatOverlays& overlays,
                   Picture& out);

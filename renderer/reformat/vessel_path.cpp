@@ -187,6 +187,16 @@ VesselPath pathAlongTree(const VesselTree& tree, const TreePlace& to, const Tree
   return resampledPath(polylineOf(points, steps), settings);
 }
 
+VesselPath longestLeafPath(const VesselTree& tree, const PathSettings& settings) {
+  VesselPath best;
+  for (int v = 0; v < static_cast<int>(tree.vesselCount()); ++v) {
+    if (!tree.children(v).empty()) continue;
+    VesselPath p = pathAlongTree(tree, {tree.vessels()[static_cast<std::size_t>(v)].id, -1}, nullptr, settings);
+    if (p.lengthMm() > best.lengthMm()) best = std::move(p);
+  }
+  return best;
+}
+
 VesselPath pathThrough(const std::vector<TubePoint>& points, const PathSettings& settings) {
   return resampledPath(polylineOf(points, {}), settings);
 }

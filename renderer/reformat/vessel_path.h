@@ -48,6 +48,9 @@ struct PathSettings {
 // the two places lie in different trees.
 VesselPath pathAlongTree(const VesselTree& tree, const TreePlace& to, const TreePlace* from = nullptr, const PathSettings& settings = {});
 
+// The longest of the tree's root-to-leaf paths (a scene's showcase path: benchmark, goldens).
+VesselPath longestLeafPath(const VesselTree& tree, const PathSettings& settings = {});
+
 // The path along given points (already ordered), resampled and framed the same way.
 VesselPath pathThrough(const std::vector<TubePoint>& points, const PathSettings& settings = {});
 

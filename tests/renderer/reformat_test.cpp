@@ -29,16 +29,7 @@ const Scene& phantom() {
 
 // The phantom's longest root-to-leaf path: curved, through branch points.
 const VesselPath& curvedPath() {
-  static const VesselPath p = [] {
-    const VesselTree& t = phantom().tree;
-    VesselPath best;
-    for (int v = 0; v < static_cast<int>(t.vesselCount()); ++v) {
-      if (!t.children(v).empty()) continue;
-      VesselPath path = pathAlongTree(t, {t.vessels()[static_cast<std::size_t>(v)].id, -1}, nullptr, {0.1, 0});
-      if (path.lengthMm() > best.lengthMm()) best = std::move(path);
-    }
-    return best;
-  }();
+  static const VesselPath p = longestLeafPath(phantom().tree, {0.1, 0});
   return p;
 }
 

@@ -156,12 +156,7 @@ struct ViewCase {
 
 std::vector<std::uint8_t> renderView(const ViewCase& c) {
   const Scene& s = c.scene();
-  VesselPath path;
-  for (int v = 0; v < static_cast<int>(s.tree.vesselCount()); ++v) {
-    if (!s.tree.children(v).empty()) continue;
-    VesselPath p = pathAlongTree(s.tree, {s.tree.vessels()[static_cast<std::size_t>(v)].id, -1}, nullptr, {0.25, 0});
-    if (p.lengthMm() > path.lengthMm()) path = std::move(p);
-  }
+  const VesselPath path = longestLeafPath(s.tree, {0.25, 0});
   ReformatSettings settings;
   settings.view = c.view, settings.width = settings.height = 160, settings.cursorArcMm = 0.5 * path.lengthMm();
   const ReformatLayout layout = layoutReformat(path, s.volume, settings);

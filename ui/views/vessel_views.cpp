@@ -101,7 +101,7 @@ void Viewer::redrawVesselViews() {
   if (!v.havePath) return;
   const auto t0 = ViewerClock::now();
   if (!views_.pool) views_.pool = std::make_unique<TilePool>(2);
-  const WindowLevel window = defaultWindow(scene_->volume, v.path);
+  const WindowLevel window = defaultWindow(v.profile.backgroundValue, v.profile.bloodValue);  // no volume histogram per drag step
   const auto draw = [&](ReformatView view, int w, int h, ReformatLayout& layout, ViewTexture& texture) {
     ReformatSettings s;
     s.view = view, s.width = w, s.height = h, s.angleDeg = v.angleDeg, s.cursorArcMm = v.cursorMm, s.slabMm = v.slabMm, s.slabMode = v.slabMode;
