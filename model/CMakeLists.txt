@@ -53,6 +53,7 @@ add_library(tubecast_model STATIC
   extraction/extract.cpp
   extraction/mra_mask.cpp
   extraction/centerline_correction.cpp
+  extraction/branch_junctions.cpp
   extraction/tree_evaluation.cpp
   "${PRESETS_HEADER}")
 target_include_directories(tubecast_model PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")

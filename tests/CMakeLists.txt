@@ -18,6 +18,7 @@ add_executable(tubecast_tests
   model/resource_limits_test.cpp
   model/extraction_test.cpp
   model/mra_mask_test.cpp
+  model/branch_junctions_test.cpp
   renderer/camera_test.cpp
   renderer/tile_pool_test.cpp
   renderer/round_cone_test.cpp

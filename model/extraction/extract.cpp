@@ -151,6 +151,7 @@ ExtractResult extractTree(const Volume& volume, const ExtractSettings& s, const 
     control.report("centerline correction", 0.0);
     r.tree = correctCenterlines(r.tree, volume, s.correctionSettings, &r.correction);
   }
+  if (s.junctions) r.tree = relocateJunctions(r.tree, s.junctionSettings, &r.junctions);
   control.report("tree", 1.0);
   return r;
 }

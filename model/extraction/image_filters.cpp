@@ -153,28 +153,40 @@ VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int
 
 namespace {
 
-// Maurer's signed distance (mm, spacing honoured) on slices [z0, z1) of the grid, for the voxels
-// with value `object` (negative inside it, positive outside), each given to visit(j, d) with j
-// the voxel's index in the slab.
+// A half-open box of voxels.
+struct VoxelBox {
+  std::int64_t lo[3], hi[3];
+  std::size_t count() const { return static_cast<std::size_t>((hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2])); }
+};
+
+// Maurer's signed distance (mm, spacing honoured) on the voxels of `box`, for the voxels with
+// value `object` (negative inside it, positive outside), each given to visit(i, d) with i the
+// voxel's index in the grid.
 template <class Visit>
-void slabDistance(const Volume& grid, const VoxelMask& mask, std::uint8_t object, std::int64_t z0, std::int64_t z1, Visit&& visit) {
+void boxDistance(const Volume& grid, const VoxelMask& mask, std::uint8_t object, const VoxelBox& box, Visit&& visit) {
   using Distance = itk::SignedMaurerDistanceMapImageFilter<ByteImage, FloatImage>;
   auto image = ByteImage::New();
   ByteImage::RegionType region;
   ByteImage::SizeType size;
   ByteImage::SpacingType spacing;
   for (unsigned a = 0; a < 3; ++a) {
-    size[a] = static_cast<itk::SizeValueType>(a == 2 ? z1 - z0 : grid.dims[a]);
+    size[a] = static_cast<itk::SizeValueType>(box.hi[a] - box.lo[a]);
     spacing[a] = grid.spacingMm[static_cast<int>(a)];
   }
   region.SetSize(size);
   image->SetRegions(region);
   image->SetSpacing(spacing);
   image->Allocate();
-  const std::size_t count = static_cast<std::size_t>(z1 - z0) * static_cast<std::size_t>(grid.dims[0] * grid.dims[1]);
-  const std::size_t first = static_cast<std::size_t>(z0) * static_cast<std::size_t>(grid.dims[0] * grid.dims[1]);
+  const auto forEachVoxel = [&](auto&& f) {  // f(index in the box, index in the grid), in the box's order
+    std::size_t j = 0;
+    for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
+      for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y) {
+        std::size_t i = static_cast<std::size_t>((z * grid.dims[1] + y) * grid.dims[0] + box.lo[0]);
+        for (std::int64_t x = box.lo[0]; x < box.hi[0]; ++x) f(j++, i++);
+      }
+  };
   std::uint8_t* p = image->GetBufferPointer();
-  for (std::size_t j = 0; j < count; ++j) p[j] = mask[first + j] == object ? 1 : 0;
+  forEachVoxel([&](std::size_t j, std::size_t i) { p[j] = mask[i] == object ? 1 : 0; });
   auto distance = Distance::New();
   distance->SetInput(image);
   distance->SetUseImageSpacing(true);
@@ -183,19 +195,40 @@ void slabDistance(const Volume& grid, const VoxelMask& mask, std::uint8_t object
   distance->SetBackgroundValue(0);
   distance->Update();
   const float* d = distance->GetOutput()->GetBufferPointer();
-  for (std::size_t j = 0; j < count; ++j) visit(j, d[j]);
+  forEachVoxel([&](std::size_t j, std::size_t i) { visit(i, d[j]); });
+}
+
+// The slices [z0, z1) cropped to the mask's voxels there and one outside voxel about them: every
+// outside voxel beyond the crop is farther from an inside voxel than the crop's rim, so the
+// crop leaves the distances unchanged. Empty (count 0) where the slab holds no inside voxel.
+VoxelBox maskBoxOfSlab(const Volume& grid, const VoxelMask& mask, std::int64_t z0, std::int64_t z1) {
+  VoxelBox b{{grid.dims[0], grid.dims[1], z0}, {0, 0, z1}};
+  for (std::int64_t z = z0; z < z1; ++z)
+    for (std::int64_t y = 0; y < grid.dims[1]; ++y) {
+      const std::uint8_t* row = &mask[static_cast<std::size_t>((z * grid.dims[1] + y) * grid.dims[0])];
+      for (std::int64_t x = 0; x < grid.dims[0]; ++x)
+        if (row[x]) {
+          b.lo[0] = std::min(b.lo[0], x), b.hi[0] = std::max(b.hi[0], x + 1);
+          b.lo[1] = std::min(b.lo[1], y), b.hi[1] = std::max(b.hi[1], y + 1);
+        }
+    }
+  if (b.hi[0] <= b.lo[0]) return VoxelBox{{0, 0, z0}, {0, 0, z0}};
+  for (int a = 0; a < 2; ++a) b.lo[a] = std::max<std::int64_t>(0, b.lo[a] - 1), b.hi[a] = std::min(grid.dims[a], b.hi[a] + 1);
+  return b;
 }
 
 // The inside distances of slices [c0, c1) from a slab padded by `pad` slices each side; false
 // where a distance could reach past the slab (the nearest wall may then lie outside it).
 bool slabInsideDistance(const Volume& grid, const VoxelMask& mask, std::int64_t c0, std::int64_t c1, std::int64_t pad, DistanceMap& out) {
   const std::int64_t nz = grid.dims[2], z0 = std::max<std::int64_t>(0, c0 - pad), z1 = std::min(nz, c1 + pad);
-  const std::size_t slice = static_cast<std::size_t>(grid.dims[0] * grid.dims[1]), core0 = static_cast<std::size_t>(c0 - z0) * slice,
-                    core1 = static_cast<std::size_t>(c1 - z0) * slice, first = static_cast<std::size_t>(z0) * slice;
+  const VoxelBox box = maskBoxOfSlab(grid, mask, z0, z1);
+  if (box.count() == 0) return true;
+  const std::size_t slice = static_cast<std::size_t>(grid.dims[0] * grid.dims[1]), core0 = static_cast<std::size_t>(c0) * slice,
+                    core1 = static_cast<std::size_t>(c1) * slice;
   // A distance is exact when no voxel beyond the slab could be nearer (one slice spare, for a
   // contour the slab's own edge may have made).
-  const auto reach = [&](std::size_t j) {
-    const auto z = z0 + static_cast<std::int64_t>(j / slice);
+  const auto reach = [&](std::size_t i) {
+    const auto z = static_cast<std::int64_t>(i / slice);
     const double below = z0 > 0 ? static_cast<double>(z - z0 - 1) : 1e300, above = z1 < nz ? static_cast<double>(z1 - z - 2) : 1e300;
     return std::min(below, above) * grid.spacingMm.z;
   };
@@ -204,16 +237,16 @@ bool slabInsideDistance(const Volume& grid, const VoxelMask& mask, std::int64_t 
   // half-voxel correction would depend on that axis's spacing). The first half goes into `out`
   // until the second is known.
   bool exact = true;
-  slabDistance(grid, mask, 0, z0, z1, [&](std::size_t j, float d) {  // to the outside's contour: the first outside voxels
-    if (j < core0 || j >= core1 || !mask[first + j]) return;
-    exact = exact && d <= reach(j);
-    out.set(first + j, 0.5 * std::max(0.0f, d));
+  boxDistance(grid, mask, 0, box, [&](std::size_t i, float d) {  // to the outside's contour: the first outside voxels
+    if (i < core0 || i >= core1 || !mask[i]) return;
+    exact = exact && d <= reach(i);
+    out.set(i, 0.5 * std::max(0.0f, d));
   });
   if (!exact) return false;
-  slabDistance(grid, mask, 1, z0, z1, [&](std::size_t j, float d) {  // to the mask's own contour: negative inside
-    if (j < core0 || j >= core1 || !mask[first + j]) return;
-    exact = exact && -d <= reach(j);
-    out.set(first + j, out[first + j] + 0.5 * std::max(0.0f, -d));
+  boxDistance(grid, mask, 1, box, [&](std::size_t i, float d) {  // to the mask's own contour: negative inside
+    if (i < core0 || i >= core1 || !mask[i]) return;
+    exact = exact && -d <= reach(i);
+    out.set(i, out[i] + 0.5 * std::max(0.0f, -d));
   });
   return exact;
 }
@@ -221,13 +254,18 @@ bool slabInsideDistance(const Volume& grid, const VoxelMask& mask, std::int64_t 
 }  // namespace
 
 DistanceMap insideDistanceMm(const Volume& grid, const VoxelMask& mask, std::int64_t slabSlices) {
-  // Slab by slab (each padded until its distances are exact), so that ITK's images hold a few
-  // dozen slices rather than the whole volume.
+  // Slab by slab, so that ITK's images hold a few dozen slices rather than the whole volume. The
+  // padding grows until the slab's distances are exact and the slab's own slices shrink to keep
+  // it within `slabSlices`: thin vessels need little padding, a thick trunk more. The next slab
+  // starts from the padding that sufficed (a trunk runs through many slabs).
   DistanceMap out(mask.size(), std::min({grid.spacingMm.x, grid.spacingMm.y, grid.spacingMm.z}));
-  for (std::int64_t c0 = 0; c0 < grid.dims[2]; c0 += slabSlices) {
-    const std::int64_t c1 = std::min(grid.dims[2], c0 + slabSlices);
-    for (std::int64_t pad = 16; !slabInsideDistance(grid, mask, c0, c1, pad, out); pad *= 2) {}
-  }
+  constexpr std::int64_t kPadStep = 4;
+  std::int64_t pad = kPadStep;
+  for (std::int64_t c0 = 0, c1 = 0; c0 < grid.dims[2]; c0 = c1)
+    for (;; pad += kPadStep) {
+      c1 = std::min(grid.dims[2], c0 + std::max<std::int64_t>(1, slabSlices - 2 * pad));
+      if (slabInsideDistance(grid, mask, c0, c1, pad, out)) break;
+    }
   return out;
 }
 

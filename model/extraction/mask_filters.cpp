@@ -5,7 +5,6 @@
 #include <itkConnectedComponentImageFilter.h>
 #include <itkFlatStructuringElement.h>
 #include <itkImage.h>
-#include <itkRelabelComponentImageFilter.h>
 
 #include "itk_grid.h"
 
@@ -24,19 +23,41 @@ ByteImage::Pointer byteImageOf(const Volume& grid, const VoxelMask& mask) {
 
 }  // namespace
 
-Components labelComponents(const Volume& grid, const VoxelMask& mask, std::uint64_t minVoxels) {
+ChosenComponents chooseComponents(const Volume& grid, const VoxelMask& mask, std::uint64_t minVoxels,
+                                  const std::function<std::vector<char>(const std::vector<ComponentBox>&)>& choose) {
   auto connected = itk::ConnectedComponentImageFilter<ByteImage, LabelImage>::New();
   connected->SetInput(byteImageOf(grid, mask));
   connected->SetFullyConnected(true);
-  auto relabel = itk::RelabelComponentImageFilter<LabelImage, LabelImage>::New();
-  relabel->SetInput(connected->GetOutput());
-  relabel->SetMinimumObjectSize(minVoxels);
-  relabel->Update();
-  const std::uint32_t* l = relabel->GetOutput()->GetBufferPointer();
-  Components c;
-  c.labels.assign(l, l + mask.size());
-  c.count = static_cast<std::uint32_t>(relabel->GetNumberOfObjects());
-  return c;
+  connected->Update();
+  const std::uint32_t* labels = connected->GetOutput()->GetBufferPointer();
+  const std::size_t labelCount = static_cast<std::size_t>(connected->GetObjectCount()) + 1;  // 0: background
+  std::vector<std::uint64_t> voxels(labelCount, 0);
+  std::vector<ComponentBox> box(labelCount, ComponentBox{glm::dvec3(1e300), glm::dvec3(-1e300)});
+  std::size_t i = 0;
+  for (std::int64_t z = 0; z < grid.dims[2]; ++z)
+    for (std::int64_t y = 0; y < grid.dims[1]; ++y)
+      for (std::int64_t x = 0; x < grid.dims[0]; ++x, ++i) {
+        const std::uint32_t l = labels[i];
+        if (!l) continue;
+        ++voxels[l];
+        box[l].lo = glm::min(box[l].lo, glm::dvec3(x, y, z));
+        box[l].hi = glm::max(box[l].hi, glm::dvec3(x, y, z));
+      }
+  std::vector<std::uint32_t> kept(labelCount, 0);  // label -> index among the kept, + 1
+  std::vector<ComponentBox> keptBoxes;
+  for (std::size_t l = 1; l < labelCount; ++l)
+    if (voxels[l] >= minVoxels) keptBoxes.push_back(box[l]), kept[l] = static_cast<std::uint32_t>(keptBoxes.size());
+  ChosenComponents out;
+  out.components = static_cast<std::uint32_t>(keptBoxes.size());
+  if (keptBoxes.empty()) {
+    out.mask.assign(mask.size(), 0);
+    return out;
+  }
+  const std::vector<char> flags = choose(keptBoxes);
+  out.chosen = static_cast<std::uint32_t>(std::count(flags.begin(), flags.end(), char{1}));
+  out.mask.resize(mask.size());
+  for (std::size_t v = 0; v < mask.size(); ++v) out.mask[v] = kept[labels[v]] && flags[kept[labels[v]] - 1];
+  return out;
 }
 
 VoxelMask fillHoles(const Volume& grid, const VoxelMask& mask) {

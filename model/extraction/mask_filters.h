@@ -2,6 +2,7 @@
 // The ITK filters on masks that the MRA mask and bone removal use, behind plain types (ITK stays
 // in mask_filters.cpp). Masks are one byte per voxel on a volume's grid (x fastest), 1 inside.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "../volume.h"
@@ -9,13 +10,19 @@
 
 namespace tc {
 
-// Connected components of a mask (26-connected), relabelled by size: 1 is the largest, 0 the
-// background; components of fewer than `minVoxels` voxels are dropped (labelled 0).
-struct Components {
-  std::vector<std::uint32_t> labels;  // per voxel
-  std::uint32_t count = 0;            // labels 1..count
+// The connected components of a mask (26-connected) of at least `minVoxels` voxels, each as its
+// index bounding box; `choose` gets them all and returns a flag per component. Returns the mask
+// of the chosen ones and how many there were before choosing. The labels stay inside (four bytes
+// a voxel, once): a brain-sized mask has no room for a second copy.
+struct ComponentBox {
+  glm::dvec3 lo{0.0}, hi{0.0};  // voxel indices, inclusive
 };
-Components labelComponents(const Volume& grid, const VoxelMask& mask, std::uint64_t minVoxels);
+struct ChosenComponents {
+  VoxelMask mask;
+  std::uint32_t components = 0, chosen = 0;
+};
+ChosenComponents chooseComponents(const Volume& grid, const VoxelMask& mask, std::uint64_t minVoxels,
+                                  const std::function<std::vector<char>(const std::vector<ComponentBox>&)>& choose);
 
 // The mask with its holes filled: background not connected to the volume's border (face
 // connectivity), such as a bone's marrow inside its cortex.

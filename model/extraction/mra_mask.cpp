@@ -72,20 +72,10 @@ std::vector<float> proximityRamp(const Volume& grid, const glm::dvec3& focusMm, 
 namespace {
 
 // The transverse-plane (LPS x, y) centre of each component's index bounding box.
-std::vector<glm::dvec2> componentCentres(const Volume& grid, const Components& c) {
-  std::vector<glm::dvec3> lo(c.count, glm::dvec3(1e300)), hi(c.count, glm::dvec3(-1e300));
-  std::size_t i = 0;
-  for (std::int64_t z = 0; z < grid.dims[2]; ++z)
-    for (std::int64_t y = 0; y < grid.dims[1]; ++y)
-      for (std::int64_t x = 0; x < grid.dims[0]; ++x, ++i) {
-        const std::uint32_t l = c.labels[i];
-        if (!l) continue;
-        lo[l - 1] = glm::min(lo[l - 1], glm::dvec3(x, y, z));
-        hi[l - 1] = glm::max(hi[l - 1], glm::dvec3(x, y, z));
-      }
+std::vector<glm::dvec2> componentCentres(const Volume& grid, const std::vector<ComponentBox>& boxes) {
   std::vector<glm::dvec2> centres;
-  for (std::uint32_t k = 0; k < c.count; ++k) {
-    const glm::dvec3 mm = grid.worldFromIndex(0.5 * (lo[k] + hi[k]));
+  for (const ComponentBox& b : boxes) {
+    const glm::dvec3 mm = grid.worldFromIndex(0.5 * (b.lo + b.hi));
     centres.emplace_back(mm.x, mm.y);
   }
   return centres;
@@ -103,14 +93,15 @@ MraMask cerebralMraMask(const Volume& volume, const MraMaskSettings& s, const Ex
   control.checkCancel();
   control.report("MRA mask: components", 0.0);
   const auto minVoxels = static_cast<std::uint64_t>(std::ceil(s.minComponentShare * static_cast<double>(volume.voxelCount())));
-  const Components components = labelComponents(volume, bright, std::max<std::uint64_t>(1, minVoxels));
-  out.components = components.count;
-  if (!components.count) throw InputError("no vessels found: nothing above the MRA threshold " + std::to_string(out.threshold) + " is large enough");
   const glm::dvec3 middle = volume.worldFromIndex(0.5 * (glm::dvec3(volume.dims[0], volume.dims[1], volume.dims[2]) - 1.0));
-  const std::vector<char> artery = clusteredAboutAxis(componentCentres(volume, components), glm::dvec2(middle.x, middle.y), s.clusterFactor);
-  out.arteryComponents = static_cast<std::uint32_t>(std::count(artery.begin(), artery.end(), char{1}));
-  out.arteries.assign(stored.size(), 0);
-  for (std::size_t i = 0; i < stored.size(); ++i) out.arteries[i] = components.labels[i] && artery[components.labels[i] - 1];
+  ChosenComponents arteries = chooseComponents(volume, bright, std::max<std::uint64_t>(1, minVoxels), [&](const std::vector<ComponentBox>& boxes) {
+    return clusteredAboutAxis(componentCentres(volume, boxes), glm::dvec2(middle.x, middle.y), s.clusterFactor);
+  });
+  out.components = arteries.components;
+  if (!out.components) throw InputError("no vessels found: nothing above the MRA threshold " + std::to_string(out.threshold) + " is large enough");
+  out.arteryComponents = arteries.chosen;
+  out.arteries = std::move(arteries.mask);
+  VoxelMask().swap(bright);
   control.checkCancel();
   control.report("MRA mask: dilation", 0.0);
   const VoxelMask dilated = dilateBox(volume, out.arteries);
