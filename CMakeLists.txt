@@ -72,7 +72,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOMeta ITKIONIFTI ITKIONRRD ITKIOGDCM
-  ITKImageFeature ITKRegionGrowing ITKDistanceMap)
+  ITKImageFeature ITKRegionGrowing ITKDistanceMap ITKLevelSets ITKSmoothing)
 
 add_subdirectory(model)
 add_subdirectory(renderer)

@@ -30,8 +30,11 @@ void addExtractOptions(CLI::App& cmd, ExtractOptions& o) {
   cmd.add_option("-o,--output", o.output, "The vessel tree to write (.tre)");
   cmd.add_option("--seed", o.seeds, "A seed point X,Y,Z in mm in the volume's LPS frame (repeat for more; none: the voxel of largest vesselness)");
   addEnumOption(cmd, "--method", o.settings.method,
-                {{"region", ExtractMethod::Region}, {"vesselness", ExtractMethod::Vesselness}, {"mra-mask", ExtractMethod::MraMask}},
-                "Grow the region on the intensities or on the vesselness, or take the cerebral MRA mask's arteries");
+                {{"region", ExtractMethod::Region}, {"vesselness", ExtractMethod::Vesselness}, {"mra-mask", ExtractMethod::MraMask}, {"level-set", ExtractMethod::LevelSet}},
+                "Grow the region on the intensities or on the vesselness, take the cerebral MRA mask's arteries, or grow it and then move its surface by a level set (where region growing leaks)");
+  cmd.add_option("--curvature", o.settings.levelSet.curvature, "level-set: the curvature term's weight against the propagation's")->capture_default_str()->check(CLI::Range(0.0, 100.0));
+  cmd.add_option("--smoothing", o.settings.levelSet.smoothingMm, "level-set: its speed from the image smoothed by a Gaussian of this sigma in mm (0: none; default: half the smallest voxel spacing)")->check(CLI::Range(0.0, 100.0));
+  cmd.add_option("--iterations", o.settings.levelSet.iterations, "level-set: at most this many iterations")->capture_default_str()->check(CLI::Range(1, 100000));
   cmd.add_option("--bone", o.bones, "A point X,Y,Z (mm, LPS) on a bone to remove from the region and the rendering (repeat for more)");
   cmd.add_option("--focus", o.focus, "mra-mask: the proximity region's centre X,Y,Z (mm, LPS), e.g. the aneurysm");
   cmd.add_option("--focus-radius", o.settings.mra.focusRadiusMm, "mra-mask: the proximity region's radius in mm")->capture_default_str()->check(CLI::Range(0.0, 1e4));

@@ -19,6 +19,7 @@ add_executable(tubecast_tests
   model/extraction_test.cpp
   model/mra_mask_test.cpp
   model/branch_junctions_test.cpp
+  model/level_set_test.cpp
   renderer/camera_test.cpp
   renderer/tile_pool_test.cpp
   renderer/round_cone_test.cpp

@@ -93,7 +93,7 @@ void Viewer::extractSection() {
   ImGui::Checkbox("clicks seed (block view)", &extract_.clickSeeds);
   ImGui::TextDisabled("click: a vessel; Alt+click: a bone to remove");
   int method = static_cast<int>(extract_.settings.method);
-  if (ImGui::Combo("method", &method, "region growing\0vesselness\0cerebral MRA mask\0")) extract_.settings.method = static_cast<ExtractMethod>(method);
+  if (ImGui::Combo("method", &method, "region growing\0vesselness\0cerebral MRA mask\0region growing + level set\0")) extract_.settings.method = static_cast<ExtractMethod>(method);
   ImGui::Checkbox("centerline correction", &extract_.settings.correction);
   ImGui::Text("%zu seeds, %zu bones", extract_.settings.seedsMm.size(), extract_.settings.boneSeedsMm.size());
   ImGui::SameLine();

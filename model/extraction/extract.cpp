@@ -112,7 +112,13 @@ VoxelMask regionFor(const Volume& volume, const ExtractSettings& s, ExtractResul
   r.threshold = s.threshold ? *s.threshold : automaticInterval(grown, r.seeds);
   control.checkCancel();
   control.report("region growing", 0.0);
-  return growRegion(grown, r.seeds, r.threshold.first, r.threshold.second, bone);
+  VoxelMask region = growRegion(grown, r.seeds, r.threshold.first, r.threshold.second, bone);
+  if (s.method != ExtractMethod::LevelSet) return region;
+  region = levelSetRegion(volume, region, r.threshold.first, r.threshold.second, medianOf(seedValues(volume, r.seeds)), s.levelSet, control);
+  if (bone)
+    for (std::size_t i = 0; i < bone->size(); ++i) region[i] = region[i] && !(*bone)[i];
+  // What the surface cut off (a hair's bright tip) is no longer the seeds' region.
+  return growRegion(volumeOnGrid(volume, std::span<const std::uint8_t>(region)), r.seeds, 1.0, 1.0);
 }
 
 void checkRegionSize(const Volume& volume, const ExtractSettings& s, const ExtractResult& r) {
@@ -121,7 +127,7 @@ void checkRegionSize(const Volume& volume, const ExtractSettings& s, const Extra
   if (inside > s.maxMaskFraction * static_cast<double>(volume.voxelCount())) {
     std::ostringstream msg;
     msg << "the region leaked into " << 100.0 * inside / static_cast<double>(volume.voxelCount()) << " % of the volume (interval "
-        << r.threshold.first << " .. " << r.threshold.second << "); give --threshold LO,HI, or --bone on what it leaked into";
+        << r.threshold.first << " .. " << r.threshold.second << "); give --threshold LO,HI, --bone on what it leaked into, or --method level-set";
     throw InputError(msg.str());
   }
 }

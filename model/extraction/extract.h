@@ -11,6 +11,7 @@
 #include "image_filters.h"
 #include "branch_junctions.h"
 #include "centerline_correction.h"
+#include "level_set.h"
 #include "mra_mask.h"
 #include "skeleton_tree.h"
 
@@ -20,6 +21,7 @@ enum class ExtractMethod {
   Region,      // region growing on the intensities
   Vesselness,  // region growing on Frangi's vesselness
   MraMask,     // the cerebral MRA mask of case study 6.1 (the seeds, if any, root the trees)
+  LevelSet,    // region growing, then a level set from that region (where region growing leaks)
 };
 
 struct ExtractSettings {
@@ -30,6 +32,7 @@ struct ExtractSettings {
   std::optional<std::pair<double, double>> threshold;
   VesselnessSettings vesselness{{1.0, 2.0, 4.0}, 0.5, 0.5, 5.0, true};
   MraMaskSettings mra;
+  LevelSetSettings levelSet;
   SkeletonTreeSettings tree;
   bool correction = true;  // centerline correction (equation 1) of the skeleton's points and radii
   CorrectionSettings correctionSettings;
