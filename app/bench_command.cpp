@@ -19,6 +19,7 @@
 #include "bench_scaling.h"
 #include "bench_scenes.h"
 #include "commands.h"
+#include "image_size.h"
 #include "model/input_error.h"
 #include "renderer/display.h"
 #include "renderer/frame_compare.h"
@@ -265,7 +266,7 @@ std::vector<BenchConfig> benchConfigs(const BenchOptions& o, int defaultSize, in
   const auto sizes = parseList(o.sizes, "--sizes"), steps = parseList(o.steps, "--steps"), margins = parseList(o.margins, "--margins"),
              threads = parseList(o.threads, "--threads");
   for (double s : sizes)
-    if (s < 1 || s > 8192) throw InputError("--sizes: " + std::to_string(s) + " is outside 1..8192");
+    checkImageSide(s, "--sizes");
   for (double t : threads)
     if (t < 1 || t > 256) throw InputError("--threads: " + std::to_string(t) + " is outside 1..256");
   defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));

@@ -6,6 +6,7 @@
 
 #include "cli_enum.h"
 #include "commands.h"
+#include "image_size.h"
 #include "model/input_error.h"
 #include "model/lumen_section.h"
 #include "model/transfer_presets.h"
@@ -57,9 +58,9 @@ WindowLevel parseWindow(const std::string& text, const Volume& volume, const Ves
 }
 
 int runReformat(ReformatOptions o) {
-  if (std::sscanf(o.size.c_str(), "%dx%d", &o.settings.width, &o.settings.height) != 2 || o.settings.width < 1 || o.settings.height < 1 ||
-      o.settings.width > 8192 || o.settings.height > 8192)
-    throw InputError("--size: '" + o.size + "', expected WxH with 1..8192 each");
+  const ImageSize size = parseImageSize(o.size, "--size");
+  o.settings.width = size.width;
+  o.settings.height = size.height;
   const LoadedPath lp = loadPath(o.path);
   const Volume& volume = lp.loaded.scene.volume;
   if (o.cursorMm >= 0) o.settings.cursorArcMm = o.cursorMm;

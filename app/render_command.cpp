@@ -8,6 +8,7 @@
 
 #include "cli_enum.h"
 #include "commands.h"
+#include "image_size.h"
 #include "ui/image_output.h"
 #include "model/input_error.h"
 #include "model/load_limits.h"
@@ -155,9 +156,8 @@ void printStats(const RenderStats& stats, const DisplayOptions& d, const Scene& 
 }
 
 int runRender(const RenderOptions& o, bool sizeGiven) {
-  int w = 0, h = 0;
-  if (std::sscanf(o.size.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw InputError("--size: '" + o.size + "', expected WxH with 1..16384 each");
+  const ImageSize size = parseImageSize(o.size, "--size");
+  const int w = size.width, h = size.height;
   // A frame and a footprint hold about 40 bytes per pixel.
   checkAllocation(LoadLimits{}, std::uint64_t{40} * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), "--size " + o.size, "the image");
   const LoadedScene loaded = loadSceneForCommand(o.volume, o.tubes, o.frame);

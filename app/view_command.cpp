@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "commands.h"
+#include "image_size.h"
 #include "model/input_error.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/view_defaults.h"
@@ -76,8 +77,9 @@ int runView(const ViewArgs& a) {
   o.threads = a.threads;
   o.mode = modeSettingsFrom(a.mode);
   o.transferFunction = a.mode.transferFunction;
-  if (std::sscanf(a.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
-    throw InputError("--size: '" + a.size + "', expected WxH with 16..8192 each");
+  const ImageSize size = parseImageSize(a.size, "--size");
+  o.width = size.width;
+  o.height = size.height;
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland)) return renderHeadless(a, "no display");

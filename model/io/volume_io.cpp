@@ -12,6 +12,7 @@ Volume readVolume(const std::string& path, const LoadLimits& limits, const Progr
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return readVolumeWithItk(path, limits);
   const std::string ext = lowercaseExtension(path);
+  if (ext == ".tre" || ext == ".vtp" || ext == ".swc") throw InputError(path + ": a vessel tree, not a volume (pass it with --tubes)");
   if (ext == ".mha" || ext == ".mhd") return readMetaImage(path, limits, progress);
   if (ext == ".vtk") {
     LegacyVtkContent c = readLegacyVtk(path, limits);

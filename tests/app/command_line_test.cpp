@@ -1,0 +1,63 @@
+// The command line's own errors: every usage error exits 1, a mistyped command is named with the
+// nearest one, a tree given as the volume points to --tubes, and --size reads the same everywhere.
+#include <gtest/gtest.h>
+
+#include "run_tubecast.h"
+#include "test_paths.h"
+
+namespace tc {
+namespace {
+
+using test::runTubecast;
+
+TEST(CommandLine, UsageErrorsExitOne) {
+  for (const char* args : {"render --bogus -o x.png", "render", "extract", "phantom --size", "bench --frames many"}) {
+    const auto r = runTubecast(args);
+    EXPECT_EQ(r.status, 1) << args << ": " << r.output;
+  }
+  EXPECT_EQ(runTubecast("--help").status, 0);
+  EXPECT_EQ(runTubecast("render --help").status, 0);
+}
+
+TEST(CommandLine, AMistypedCommandIsNamed) {
+  auto r = runTubecast("rendr x.mha");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("unknown command 'rendr'; did you mean 'render'?"), std::string::npos) << r.output;
+  r = runTubecast("frobnicate");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("unknown command 'frobnicate'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("extract"), std::string::npos) << "the commands are listed: " << r.output;
+}
+
+TEST(CommandLine, ATreeGivenAsTheVolumePointsToTubes) {
+  const auto dir = test::scratchDir("cli-tree-as-volume");
+  ASSERT_EQ(runTubecast("phantom -o " + dir.string()).status, 0);
+  for (const std::string& tree : {(dir / "phantom.tre").string(), test::dataPath("vmtk-aorta-cta/aorta-centerline.vtp"),
+                                 test::dataPath("coronary-centrelines-vtk/721A_Centreline.vtk")}) {
+    const auto r = runTubecast("render " + tree + " -o " + (dir / "x.png").string());
+    EXPECT_EQ(r.status, 2) << tree;
+    EXPECT_NE(r.output.find("--tubes"), std::string::npos) << r.output;
+  }
+}
+
+TEST(CommandLine, SizeHasOneRangeEverywhere) {
+  const auto dir = test::scratchDir("cli-size");
+  ASSERT_EQ(runTubecast("phantom -o " + dir.string()).status, 0);
+  const std::string volume = (dir / "phantom.mha").string(), tree = (dir / "phantom.tre").string();
+  const std::string commands[] = {"render " + volume + " --tubes " + tree + " -o " + (dir / "x.png").string() + " --size ",
+                                  "reformat " + volume + " --tubes " + tree + " --vessel 1 --view cross -o " + (dir / "y.png").string() + " --size ",
+                                  "view " + volume + " --size "};
+  for (const std::string& c : commands)
+    for (const char* bad : {"0x10", "10x", "10x10x3", "16385x10", "-5x10", "x", "12 x 12"}) {
+      const auto r = runTubecast(c + "'" + bad + "'");
+      EXPECT_EQ(r.status, 2) << c << bad << ": " << r.output;
+      EXPECT_NE(r.output.find("expected WxH with 1..16384 each"), std::string::npos) << c << bad << ": " << r.output;
+    }
+  EXPECT_EQ(runTubecast(commands[0] + "3x2").status, 0);
+  const auto r = runTubecast("bench --sizes 16385 --frames 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("1..16384"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace tc
