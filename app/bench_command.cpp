@@ -19,6 +19,7 @@
 #include "bench_scaling.h"
 #include "bench_scenes.h"
 #include "commands.h"
+#include "scene_setup.h"
 #include "image_size.h"
 #include "model/input_error.h"
 #include "renderer/display.h"
@@ -206,7 +207,7 @@ nlohmann::ordered_json toJson(const std::string& scene, const Result& r) {
 
 struct BenchOptions {
   std::string scenes = "aorta,brava,brain", sizes = "250,500,1000,2000", steps = "0.25,0.5,1,2", margins = "1,2,2.5",
-              threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame = "lps", data = TUBECAST_SHARED_DATA,
+              threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame, data = TUBECAST_SHARED_DATA,
               renderModes = "cvp,dvr,dvr-pre,dvr-shaded,mida,peel,loopback-mip,loopback-dvr", modeSteps = "0.5,1,2";
   int frames = 36, modeFrames = 12, reformatSize = 512;
   double simplify = kDefaultSimplifyTolerance;
@@ -216,7 +217,7 @@ struct BenchOptions {
 void addBenchOptions(CLI::App& cmd, BenchOptions& o) {
   cmd.add_option("volume", o.volume, "Also bench this volume (with --tubes)");
   cmd.add_option("--tubes", o.tubes, "Vessel tree for the volume");
-  cmd.add_option("--tubes-frame", o.frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
+  cmd.add_option("--tubes-frame", o.frame, kTubesFrameHelp);
   cmd.add_option("--scenes", o.scenes, "Built-in scenes: aorta (real CTA + VMTK tree), brava (angiogram around the BraVa tree), brain (512x512x256 phantom), phantom")
       ->capture_default_str();
   cmd.add_option("--sizes", o.sizes, "Square image sizes")->capture_default_str();

@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 
 #include "commands.h"
+#include "scene_setup.h"
 #include "model/input_error.h"
 #include "model/io/file_access.h"
 #include "model/io/tree_io.h"
@@ -87,9 +88,9 @@ void printTree(const std::string& path, const VesselTree& t) {
 Command addInfoCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("info", "Describe volumes and trees; given both, check that they share one frame");
   auto files = std::make_shared<std::vector<std::string>>();
-  auto frame = std::make_shared<std::string>("lps");
+  auto frame = std::make_shared<std::string>();
   cmd->add_option("files", *files, "Volume and tree files (.mha .mhd .nii .nii.gz .nrrd .vtk, DICOM folder; .tre .vtp .swc .vtk)")->required();
-  cmd->add_option("--tubes-frame", *frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
+  cmd->add_option("--tubes-frame", *frame, kTubesFrameHelp);
   return [files, frame] {
     std::optional<Volume> volume;
     std::optional<VesselTree> tree;
@@ -113,10 +114,10 @@ Command addInfoCommand(CLI::App& app) {
                     a.medianAtCenterline);
       }
       TubesFrame chosen;
-      if (*frame == "auto") {
+      if (*frame == "auto" || (frame->empty() && lowercaseExtension(treePath) != ".tre")) {
         chosen = bestFrame(*tree, *volume);
       } else {
-        const auto parsed = parseTubesFrame(*frame);
+        const auto parsed = parseTubesFrame(frame->empty() ? "lps" : *frame);
         if (!parsed) throw InputError("--tubes-frame: '" + *frame + "', expected lps, ras, vtk, index or auto");
         chosen = *parsed;
       }

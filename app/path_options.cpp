@@ -12,7 +12,7 @@ namespace tc {
 void addPathOptions(CLI::App& cmd, PathOptions& o) {
   cmd.add_option("volume", o.volume, "The angiogram (a volume file or DICOM folder)")->required();
   cmd.add_option("--tubes", o.tubes, "Vessel tree (.tre .vtp .swc .vtk)")->required();
-  cmd.add_option("--tubes-frame", o.frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
+  cmd.add_option("--tubes-frame", o.frame, kTubesFrameHelp);
   cmd.add_option("--vessel", o.vessel, "The picked vessel's id (the path runs from its tree's root, or from --to-vessel, to it)")->required();
   cmd.add_option("--point", o.point, "The picked point of that vessel (default: its last point)");
   cmd.add_option("--to-vessel", o.toVessel, "A second pick: the path runs between the two");

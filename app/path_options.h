@@ -11,7 +11,7 @@
 namespace tc {
 
 struct PathOptions {
-  std::string volume, tubes, frame = "lps";
+  std::string volume, tubes, frame;
   int vessel = 0, point = -1, toVessel = -1, toPoint = -1;
   double stepMm = 0;  // 0: a quarter of the smallest voxel spacing
 };

@@ -14,7 +14,7 @@ namespace tc {
 namespace {
 
 struct PlaqueTfOptions {
-  std::string volume, tubes, frame = "lps", tf2d, tf3d;
+  std::string volume, tubes, frame, tf2d, tf3d;
 };
 
 int runPlaqueTf(const PlaqueTfOptions& o) {
@@ -38,7 +38,7 @@ Command addPlaqueTfCommand(CLI::App& app) {
   auto o = std::make_shared<PlaqueTfOptions>();
   cmd->add_option("volume", o->volume, "The coronary CTA")->required();
   cmd->add_option("--tubes", o->tubes, "Its vessel tree")->required();
-  cmd->add_option("--tubes-frame", o->frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
+  cmd->add_option("--tubes-frame", o->frame, kTubesFrameHelp);
   cmd->add_option("--tf2d-out", o->tf2d, "Write TF_2D (for reformat --tf)");
   cmd->add_option("--tf3d-out", o->tf3d, "Write TF_3D (for render --mode dvr --tf)");
   return [o] { return runPlaqueTf(*o); };

@@ -27,7 +27,7 @@ namespace tc {
 namespace {
 
 struct RenderOptions {
-  std::string volume, tubes, output, frame = "lps", size = "500x500";
+  std::string volume, tubes, output, frame, size = "500x500";
   std::string valueOut, depthOut, idsOut, cameraIn, cameraOut, gl = "osmesa";
   double fov = 20, azimuth = 0, elevation = 0, zoom = 1;
   double window = std::nan(""), level = std::nan("");
@@ -43,7 +43,7 @@ struct RenderOptions {
 CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("volume", o.volume, "Volume file or DICOM folder");
   cmd.add_option("--tubes", o.tubes, "Vessel tree (.tre .vtp .swc .vtk)");
-  cmd.add_option("--tubes-frame", o.frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
+  cmd.add_option("--tubes-frame", o.frame, kTubesFrameHelp);
   cmd.add_option("-o,--output", o.output, "Output image (.png, .tif, .exr, ...)")->required();
   addEnumOption(cmd, "--path", o.view.path, {{"selective", RenderPath::Selective}, {"block", RenderPath::Block}},
                 "selective (through the vessels' footprints) or block (the whole box)");

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include "model/input_error.h"
-#include "model/io/tree_io.h"
 
 namespace tc {
 
@@ -19,16 +18,14 @@ LoadedScene loadSceneForCommand(const std::string& volumePath, const std::string
       if (pct / 10 != last / 10) std::fprintf(stderr, "\rloading %d%%%s", pct, pct >= 100 ? "\n" : "");
       last = pct;
     };
-  if (frame != "auto") {
+  if (frame == "auto") req.chooseFrame = true;
+  else if (!frame.empty()) {
     const auto f = parseTubesFrame(frame);
     if (!f) throw InputError("--tubes-frame: '" + frame + "', expected lps, ras, vtk, index or auto");
     req.frame = f;
   }
   LoadedScene loaded = loadScene(req);
-  if (frame == "auto" && !treePath.empty() && !volumePath.empty()) {
-    req.frame = bestFrame(readTree(treePath), loaded.scene.volume);
-    loaded = loadScene(req);
-  }
+  if (!loaded.frameNote.empty()) std::fprintf(stderr, "tubecast: %s\n", loaded.frameNote.c_str());
   for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "tubecast: warning: %s\n", warning.c_str());
   return loaded;
 }

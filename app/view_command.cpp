@@ -23,7 +23,7 @@ namespace tc {
 namespace {
 
 struct ViewArgs {
-  std::string volume, tubes, frame = "lps", size = "500x500", camera, screenshots = "out";
+  std::string volume, tubes, frame, size = "500x500", camera, screenshots = "out";
   bool logEvents = false;
   int threads = 0;
   ModeOptions mode;
@@ -32,7 +32,7 @@ struct ViewArgs {
 void addViewOptions(CLI::App& app, ViewArgs& a) {
   app.add_option("volume", a.volume, "Volume file or DICOM folder (none: the built-in phantom)");
   app.add_option("--tubes", a.tubes, "Vessel tree (.tre .vtp .swc .vtk)");
-  app.add_option("--tubes-frame", a.frame, "Frame of the tree's points: lps, ras, vtk, index or auto")->capture_default_str();
+  app.add_option("--tubes-frame", a.frame, kTubesFrameHelp);
   app.add_option("--size", a.size, "Image area WxH in window pixels")->capture_default_str();
   app.add_option("--camera", a.camera, "Start from this camera (JSON with VTK's fields)");
   app.add_option("--screenshots", a.screenshots, "Folder for screenshots (S)")->capture_default_str();

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "io/file_access.h"
 #include "io/tree_io.h"
 
 namespace tc {
@@ -37,6 +38,14 @@ LoadedScene loadScene(const SceneRequest& r) {
   const VesselTree raw = readTree(r.treePath, r.limits);
   out.warnings = raw.warnings();
   out.frameUsed = r.frame.value_or(TubesFrame::Lps);
+  if (r.chooseFrame || (!r.frame && lowercaseExtension(r.treePath) != ".tre")) {
+    double fraction = 0.0;
+    out.frameUsed = bestFrame(raw, out.scene.volume, &fraction);
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%s: frame %s chosen (it puts %.0f%% of the points inside the volume; --tubes-frame to choose one)",
+                  r.treePath.c_str(), tubesFrameName(out.frameUsed), 100 * fraction);
+    out.frameNote = buf;
+  }
   out.scene.tree = placeTree(raw, out.frameUsed, out.scene.volume);
   const Alignment a = checkAlignment(out.scene.tree, out.scene.volume);
   if (a.fractionInside < 0.5) {

@@ -14,7 +14,10 @@ namespace tc {
 struct SceneRequest {
   std::string volumePath;              // empty: the built-in phantom
   std::string treePath;                // empty: no tree (or the phantom's)
-  std::optional<TubesFrame> frame;     // empty: as the file says, else lps
+  // Empty: lps for .tre (ITK's frame); for .vtp, .swc and .vtk, which declare none, the frame
+  // that puts the most points inside the volume (chooseFrame does so for any format).
+  std::optional<TubesFrame> frame;
+  bool chooseFrame = false;
   LoadLimits limits;
   ProgressFn progress;
 };
@@ -24,6 +27,7 @@ struct LoadedScene {
   std::string name;                    // for titles and logs
   TubesFrame frameUsed = TubesFrame::Lps;
   std::vector<std::string> warnings;   // e.g. the tree does not line up, with a suggestion
+  std::string frameNote;               // which frame was chosen and why, when one was chosen
 };
 
 LoadedScene loadScene(const SceneRequest& request);

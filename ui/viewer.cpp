@@ -114,7 +114,8 @@ void Viewer::requestLoad(const std::string& volume, const std::string& tubes) {
   SceneRequest r;
   r.volumePath = volume;
   r.treePath = tubes;
-  if (const auto f = parseTubesFrame(options_.frame)) r.frame = f;
+  if (options_.frame == "auto") r.chooseFrame = true;
+  else if (const auto f = parseTubesFrame(options_.frame)) r.frame = f;
   const std::string what = volume.empty() ? std::string("built-in phantom") : volume + (tubes.empty() ? "" : " + " + tubes);
   if (!loader_.start(std::move(r), what)) error_ = "still loading; try again when it is done";
 }
@@ -141,6 +142,10 @@ void Viewer::adoptScene(AsyncSceneLoader::Result& result) {
     std::fprintf(stderr, "tubecast: warning: %s\n", w.c_str());
     log("warning " + w);
     warnings += (warnings.empty() ? "" : "\n") + w;
+  }
+  if (!result.scene->frameNote.empty()) {
+    std::fprintf(stderr, "tubecast: %s\n", result.scene->frameNote.c_str());
+    log(result.scene->frameNote);
   }
   scene_ = std::make_shared<Scene>(std::move(result.scene->scene));
   sceneName_ = result.scene->name;

@@ -9,7 +9,7 @@
 namespace tc {
 
 struct ViewerOptions {
-  std::string volume, tubes, frame = "lps";  // empty volume: the built-in phantom
+  std::string volume, tubes, frame;  // empty volume: the built-in phantom; empty frame: the format's own
   int width = 500, height = 500;             // the image area, in window pixels
   std::string camera;                        // camera JSON (VTK's fields), optional
   bool logEvents = false;                    // one line per completed user action on stdout

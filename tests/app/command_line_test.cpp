@@ -61,3 +61,25 @@ TEST(CommandLine, SizeHasOneRangeEverywhere) {
 
 }  // namespace
 }  // namespace tc
+
+namespace tc {
+namespace {
+
+// A .vtp declares no frame: the one that puts the tree inside the volume is chosen and named;
+// a .tre stays in ITK's LPS frame unasked.
+TEST(CommandLine, TheTreesFrameIsChosenWhereTheFormatDeclaresNone) {
+  const auto dir = test::scratchDir("cli-frame");
+  const std::string aorta = test::dataPath("vmtk-aorta-cta/aorta.mha");
+  auto r = test::runTubecast("render " + aorta + " --tubes " + test::dataPath("vmtk-aorta-cta/aorta-centerline.vtp") + " --size 64x64 -o " + (dir / "a.png").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("frame ras chosen (it puts 100% of the points inside"), std::string::npos) << r.output;
+  r = test::runTubecast("render " + aorta + " --tubes " + test::dataPath("vmtk-aorta-cta/aorta-centerline.vtp") + " --tubes-frame ras --size 64x64 -o " + (dir / "b.png").string());
+  EXPECT_EQ(r.output.find("chosen"), std::string::npos) << "a frame given is not chosen again: " << r.output;
+  ASSERT_EQ(test::runTubecast("phantom --size 32 -o " + dir.string()).status, 0);
+  r = test::runTubecast("render " + (dir / "phantom.mha").string() + " --tubes " + (dir / "phantom.tre").string() + " --size 64x64 -o " + (dir / "c.png").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("chosen"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace tc

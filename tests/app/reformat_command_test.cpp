@@ -89,8 +89,8 @@ TEST(ReformatCommand, BadRequestsGetOneLineAndStatus2) {
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << ": " << r.output;
   }
-  // The tree in the wrong frame: the loader's warning names the right one, then the refusal.
-  const test::RunResult r = runTubecast("reformat " + kAorta + " --vessel 1" + out);
+  // The tree forced into the wrong frame: the loader's warning names the right one, then the refusal.
+  const test::RunResult r = runTubecast("reformat " + kAorta + " --tubes-frame lps --vessel 1" + out);
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("lies outside the volume"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
