@@ -41,6 +41,8 @@ add_executable(tubecast_tests
   ui/render_worker_test.cpp
   ui/input_actions_test.cpp
   ui/vessel_view_state_test.cpp
+  ui/screenshot_names_test.cpp
+  ui/pick_test.cpp
   app/render_command_test.cpp
   app/malformed_input_test.cpp
   app/extract_command_test.cpp

@@ -30,6 +30,18 @@ PickInfo pickAt(const Frame& f, const Scene& s, int x, int y) {
   return p;
 }
 
+PickInfo pickNear(const Frame& f, const Scene& s, int x, int y, int tolerancePx) {
+  if (PickInfo p = pickAt(f, s, x, y); p.hit) return p;
+  int bestX = -1, bestY = -1, bestD2 = tolerancePx * tolerancePx + 1;
+  for (int dy = -tolerancePx; dy <= tolerancePx; ++dy)
+    for (int dx = -tolerancePx; dx <= tolerancePx; ++dx) {
+      const int px = x + dx, py = y + dy, d2 = dx * dx + dy * dy;
+      if (d2 >= bestD2 || px < 0 || py < 0 || px >= f.width || py >= f.height || f.vesselId[f.index(px, py)] < 0) continue;
+      bestD2 = d2, bestX = px, bestY = py;
+    }
+  return bestX < 0 ? PickInfo{} : pickAt(f, s, bestX, bestY);
+}
+
 std::optional<glm::dvec3> pointOfMaximum(const Frame& f, const Camera& camera, int x, int y) {
   if (x < 0 || y < 0 || x >= f.width || y >= f.height) return std::nullopt;
   const double t = f.depthMm[f.index(x, y)];

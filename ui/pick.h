@@ -21,6 +21,11 @@ struct PickInfo {
 // Pixel (x, y) of the frame (row 0 at the top); outside or background: hit = false.
 PickInfo pickAt(const Frame& frame, const Scene& scene, int x, int y);
 
+// The same at the nearest pixel a vessel covers within `tolerancePx` of (x, y) (the pixel itself
+// first), so that a vessel thinner than a pixel or two can be clicked.
+constexpr int kPickTolerancePx = 4;
+PickInfo pickNear(const Frame& frame, const Scene& scene, int x, int y, int tolerancePx = kPickTolerancePx);
+
 // The 3D point (LPS mm) of the maximum a MIP frame found at pixel (x, y): on the pixel's ray of
 // `camera` (the camera the frame was rendered with, at the frame's size) at the depth the frame
 // stores. Empty where the ray met nothing.

@@ -14,6 +14,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "image_output.h"
+#include "screenshot_names.h"
 #include "model/io/file_access.h"
 #include "model/transfer_presets.h"
 #include "renderer/camera_json.h"
@@ -362,10 +363,11 @@ void Viewer::takeScreenshot() {
   shots_.pending = false;
   try {
     std::filesystem::create_directories(options_.screenshotDir);
-    const std::string base = options_.screenshotDir + "/tubecast-" + std::to_string(++shots_.count);
+    const std::string base = nextFreeShotBase(options_.screenshotDir, "tubecast-", shots_.count);
     if (shots_.withDepth) writeImage(base + "-depth.exr", frame_.width, frame_.height, 1, PixelType::Float, frame_.depthMm.data());
     if (shots_.withIds) writeImage(base + "-ids.tif", frame_.width, frame_.height, 1, PixelType::Int32, frame_.vesselId.data());
     saveRegion(areaFramebufferWidth(), fbH_, base + ".png");
+    shots_.lastSaved = base + ".png";
   } catch (const std::exception& e) {
     error_ = std::string("screenshot failed: ") + e.what();
     log(error_);
@@ -378,7 +380,9 @@ void Viewer::takeWindowShot() {
   shots_.windowPending = false;
   try {
     std::filesystem::create_directories(options_.screenshotDir);
-    saveRegion(fbW_, fbH_, options_.screenshotDir + "/tubecast-window-" + std::to_string(++shots_.count) + ".png");
+    const std::string path = nextFreeShotBase(options_.screenshotDir, "tubecast-window-", shots_.windowCount) + ".png";
+    saveRegion(fbW_, fbH_, path);
+    shots_.lastSaved = path;
   } catch (const std::exception& e) {
     error_ = std::string("screenshot failed: ") + e.what();
     log(error_);

@@ -56,7 +56,7 @@ void Viewer::handleClick(double mx, double my) {
   const bool onBlock = f == &blockFrame_ || st_.mode == ViewMode::Block || scene_->tree.empty();
   const ClickAction action = clickActionFor(alt, extract_.clickSeeds && onBlock);
   if (action == ClickAction::SeedVessel || action == ClickAction::SeedBone) return seedAt(*f, x, y, action == ClickAction::SeedBone);
-  pick_ = pickAt(*f, *scene_, x, y);
+  pick_ = pickNear(*f, *scene_, x, y);
   if (pick_.hit && action == ClickAction::HideSubtree) {
     log(st_.hideSubtree(*scene_, pick_.vesselIndex));
     pick_ = {};

@@ -267,6 +267,7 @@ void Viewer::screenshotSection() {
   ImGui::SameLine();
   ImGui::Checkbox("with ids (.tif)", &shots_.withIds);
   if (ImGui::Button("Screenshot (S)")) shots_.pending = true;
+  if (!shots_.lastSaved.empty()) ImGui::TextWrapped("saved %s", shots_.lastSaved.c_str());
 }
 
 void Viewer::statusSection() {

@@ -56,7 +56,8 @@ struct PointerState {
 
 struct ScreenshotState {
   bool pending = false, windowPending = false, withDepth = false, withIds = false;
-  int count = 0;
+  int count = 0, windowCount = 0;  // the last numbers used (names skip files already there)
+  std::string lastSaved;           // confirmed in the panel
 };
 
 // The Extract panel: the clicks gathered, the job in the background, where the tree is saved.
