@@ -60,7 +60,7 @@ VoxelMask levelSetRegion(const Volume& volume, const VoxelMask& initial, double 
   const Box box = boxOf(volume, initial, s.marginVoxels);
   // Speed in about -1..1: the intensity relative to the span from the interval's bottom to the
   // vessels' value, so that the curvature weight means the same on every volume.
-  const double span = std::max(1e-9, vessel - lo);
+  const double span = std::max({1e-9, vessel - lo, 0.25 * (hi - lo)});  // seeds at the interval's bottom: its width instead
   const auto stored = volume.stored();
   FloatImage::Pointer feature = boxImage<FloatImage>(volume, box, [&](std::size_t i) { return static_cast<float>((volume.toValue(stored[i]) - lo) / span); });
   const double sigma = s.smoothingMm < 0 ? 0.5 * std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z}) : s.smoothingMm;
