@@ -114,7 +114,7 @@ Command addInfoCommand(CLI::App& app) {
                     a.medianAtCenterline);
       }
       TubesFrame chosen;
-      if (*frame == "auto" || (frame->empty() && lowercaseExtension(treePath) != ".tre")) {
+      if (*frame == "auto" || (frame->empty() && !treeFormatDeclaresFrame(treePath))) {
         chosen = bestFrame(*tree, *volume);
       } else {
         const auto parsed = parseTubesFrame(frame->empty() ? "lps" : *frame);

@@ -24,6 +24,8 @@ TubesFrame bestFrame(const VesselTree& tree, const Volume& volume, double* fract
   return best;
 }
 
+bool treeFormatDeclaresFrame(const std::string& treePath) { return lowercaseExtension(treePath) == ".tre"; }
+
 LoadedScene loadScene(const SceneRequest& r) {
   LoadedScene out;
   if (r.volumePath.empty()) {
@@ -38,7 +40,7 @@ LoadedScene loadScene(const SceneRequest& r) {
   const VesselTree raw = readTree(r.treePath, r.limits);
   out.warnings = raw.warnings();
   out.frameUsed = r.frame.value_or(TubesFrame::Lps);
-  if (r.chooseFrame || (!r.frame && lowercaseExtension(r.treePath) != ".tre")) {
+  if (r.chooseFrame || (!r.frame && !treeFormatDeclaresFrame(r.treePath))) {
     double fraction = 0.0;
     out.frameUsed = bestFrame(raw, out.scene.volume, &fraction);
     char buf[512];

@@ -32,6 +32,10 @@ struct LoadedScene {
 
 LoadedScene loadScene(const SceneRequest& request);
 
+// Whether a tree file's format says its frame: a .tre is in ITK's lps; .vtp, .swc and .vtk say
+// nothing, so their frame is chosen by how the tree lines up with the volume.
+bool treeFormatDeclaresFrame(const std::string& treePath);
+
 // The frame among lps/ras/vtk/index that puts the most centerline points inside the volume.
 TubesFrame bestFrame(const VesselTree& tree, const Volume& volume, double* fractionInside = nullptr);
 

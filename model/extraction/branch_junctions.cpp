@@ -47,38 +47,33 @@ Relocated relocated(std::span<const TubePoint> parent, std::span<const TubePoint
     ++exit;
   }
   if (exit + 1 >= branch.size()) return r;
-  // Past the bend where the skeleton turned out of the parent: a stretch further along.
-  const auto alongFrom = [&](std::size_t k, double lengthMm) {
-    for (double run = 0; k + 1 < branch.size() && run < lengthMm; ++k) run += glm::distance(branch[k].positionMm, branch[k + 1].positionMm);
-    return k;
-  };
-  const std::size_t near = alongFrom(exit, s.directionStartRadii * branch[exit].radiusMm);
-  const std::size_t far = alongFrom(near, s.directionLengthRadii * branch[exit].radiusMm);
-  if (far <= near) return r;
-  const glm::dvec3 from = branch[near].positionMm, back = from - branch[far].positionMm;
+  // The branch's direction over a few of its radii from there.
+  std::size_t far = exit;
+  for (double run = 0; far + 1 < branch.size() && run < s.directionLengthRadii * branch[exit].radiusMm; ++far)
+    run += glm::distance(branch[far].positionMm, branch[far + 1].positionMm);
+  const glm::dvec3 from = branch[exit].positionMm, back = from - branch[far].positionMm;
   if (!(glm::length(back) > 0)) return r;
   const glm::dvec3 dir = glm::normalize(back);
   // Back along the line, the point nearest the parent's axis; it must lie in the parent's lumen.
-  const Foot atExit = footOn(parent, branch[exit].positionMm);
-  const double step = std::max(1e-3, 0.1 * std::min(branch[exit].radiusMm, atExit.radiusMm));
-  const double reach = s.searchRadii * atExit.radiusMm + glm::distance(from, branch[exit].positionMm);
+  const Foot atExit = footOn(parent, from);
+  const double step = std::max(1e-3, 0.1 * std::min(branch[exit].radiusMm, atExit.radiusMm)), reach = s.searchRadii * atExit.radiusMm;
   Foot best;
   for (double t = 0; t <= reach; t += step) {
     const Foot f = footOn(parent, from + t * dir);
     if (f.distanceMm < best.distanceMm) best = f;
   }
   if (!(best.distanceMm < best.radiusMm)) return r;
-  // The new branch point is the parent's point there; a straight run from it to the line's start.
+  // The new branch point is the parent's point there; a straight run from it to the exit.
   const TubePoint start = parent[best.nearestPoint];
-  const double spacing = glm::distance(branch[near].positionMm, branch[near - 1].positionMm);
+  const double spacing = glm::distance(branch[exit].positionMm, branch[exit - 1].positionMm);
   const int runs = std::max(1, static_cast<int>(std::lround(glm::distance(start.positionMm, from) / std::max(1e-6, spacing))));
   std::vector<TubePoint> pts{start};
-  for (int k = 1; k < runs; ++k) pts.push_back({glm::mix(start.positionMm, from, static_cast<double>(k) / runs), branch[near].radiusMm});
+  for (int k = 1; k < runs; ++k) pts.push_back({glm::mix(start.positionMm, from, static_cast<double>(k) / runs), branch[exit].radiusMm});
   r.prefix = pts.size();
-  pts.insert(pts.end(), branch.begin() + static_cast<std::ptrdiff_t>(near), branch.end());
+  pts.insert(pts.end(), branch.begin() + static_cast<std::ptrdiff_t>(exit), branch.end());
   r.points = std::move(pts);
   r.parentPoint = static_cast<int>(best.nearestPoint);
-  r.exit = near;
+  r.exit = exit;
   r.moved = true;
   return r;
 }

@@ -11,8 +11,7 @@
 namespace tc {
 
 struct JunctionSettings {
-  double directionStartRadii = 0.0;   // the branch's direction from this many of its radii past its exit
-  double directionLengthRadii = 4.0;  // ... over this many
+  double directionLengthRadii = 4.0;  // the branch's direction over this many of its radii from its exit
   double searchRadii = 4.0;           // follow the line back at most this many parent radii
 };
 

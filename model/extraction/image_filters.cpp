@@ -153,40 +153,15 @@ VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int
 
 namespace {
 
-// A half-open box of voxels.
-struct VoxelBox {
-  std::int64_t lo[3], hi[3];
-  std::size_t count() const { return static_cast<std::size_t>((hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2])); }
-};
-
 // Maurer's signed distance (mm, spacing honoured) on the voxels of `box`, for the voxels with
 // value `object` (negative inside it, positive outside), each given to visit(i, d) with i the
 // voxel's index in the grid.
 template <class Visit>
 void boxDistance(const Volume& grid, const VoxelMask& mask, std::uint8_t object, const VoxelBox& box, Visit&& visit) {
   using Distance = itk::SignedMaurerDistanceMapImageFilter<ByteImage, FloatImage>;
-  auto image = ByteImage::New();
-  ByteImage::RegionType region;
-  ByteImage::SizeType size;
-  ByteImage::SpacingType spacing;
-  for (unsigned a = 0; a < 3; ++a) {
-    size[a] = static_cast<itk::SizeValueType>(box.hi[a] - box.lo[a]);
-    spacing[a] = grid.spacingMm[static_cast<int>(a)];
-  }
-  region.SetSize(size);
-  image->SetRegions(region);
-  image->SetSpacing(spacing);
-  image->Allocate();
-  const auto forEachVoxel = [&](auto&& f) {  // f(index in the box, index in the grid), in the box's order
-    std::size_t j = 0;
-    for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
-      for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y) {
-        std::size_t i = static_cast<std::size_t>((z * grid.dims[1] + y) * grid.dims[0] + box.lo[0]);
-        for (std::int64_t x = box.lo[0]; x < box.hi[0]; ++x) f(j++, i++);
-      }
-  };
+  auto image = itkImageOfBox<ByteImage>(grid, box);
   std::uint8_t* p = image->GetBufferPointer();
-  forEachVoxel([&](std::size_t j, std::size_t i) { p[j] = mask[i] == object ? 1 : 0; });
+  forEachBoxVoxel(grid, box, [&](std::size_t j, std::size_t i) { p[j] = mask[i] == object ? 1 : 0; });
   auto distance = Distance::New();
   distance->SetInput(image);
   distance->SetUseImageSpacing(true);
@@ -195,34 +170,18 @@ void boxDistance(const Volume& grid, const VoxelMask& mask, std::uint8_t object,
   distance->SetBackgroundValue(0);
   distance->Update();
   const float* d = distance->GetOutput()->GetBufferPointer();
-  forEachVoxel([&](std::size_t j, std::size_t i) { visit(i, d[j]); });
-}
-
-// The slices [z0, z1) cropped to the mask's voxels there and one outside voxel about them: every
-// outside voxel beyond the crop is farther from an inside voxel than the crop's rim, so the
-// crop leaves the distances unchanged. Empty (count 0) where the slab holds no inside voxel.
-VoxelBox maskBoxOfSlab(const Volume& grid, const VoxelMask& mask, std::int64_t z0, std::int64_t z1) {
-  VoxelBox b{{grid.dims[0], grid.dims[1], z0}, {0, 0, z1}};
-  for (std::int64_t z = z0; z < z1; ++z)
-    for (std::int64_t y = 0; y < grid.dims[1]; ++y) {
-      const std::uint8_t* row = &mask[static_cast<std::size_t>((z * grid.dims[1] + y) * grid.dims[0])];
-      for (std::int64_t x = 0; x < grid.dims[0]; ++x)
-        if (row[x]) {
-          b.lo[0] = std::min(b.lo[0], x), b.hi[0] = std::max(b.hi[0], x + 1);
-          b.lo[1] = std::min(b.lo[1], y), b.hi[1] = std::max(b.hi[1], y + 1);
-        }
-    }
-  if (b.hi[0] <= b.lo[0]) return VoxelBox{{0, 0, z0}, {0, 0, z0}};
-  for (int a = 0; a < 2; ++a) b.lo[a] = std::max<std::int64_t>(0, b.lo[a] - 1), b.hi[a] = std::min(grid.dims[a], b.hi[a] + 1);
-  return b;
+  forEachBoxVoxel(grid, box, [&](std::size_t j, std::size_t i) { visit(i, d[j]); });
 }
 
 // The inside distances of slices [c0, c1) from a slab padded by `pad` slices each side; false
 // where a distance could reach past the slab (the nearest wall may then lie outside it).
 bool slabInsideDistance(const Volume& grid, const VoxelMask& mask, std::int64_t c0, std::int64_t c1, std::int64_t pad, DistanceMap& out) {
   const std::int64_t nz = grid.dims[2], z0 = std::max<std::int64_t>(0, c0 - pad), z1 = std::min(nz, c1 + pad);
-  const VoxelBox box = maskBoxOfSlab(grid, mask, z0, z1);
+  // Cropped in x and y to the mask's voxels and one outside voxel about them: every outside voxel
+  // beyond the crop is farther from an inside voxel than the crop's rim, so the distances stay.
+  VoxelBox box = maskBox(grid, mask, z0, z1, 1);
   if (box.count() == 0) return true;
+  box.lo[2] = z0, box.hi[2] = z1;  // the whole slab in z: `reach` below counts from its ends
   const std::size_t slice = static_cast<std::size_t>(grid.dims[0] * grid.dims[1]), core0 = static_cast<std::size_t>(c0) * slice,
                     core1 = static_cast<std::size_t>(c1) * slice;
   // A distance is exact when no voxel beyond the slab could be nearer (one slice spare, for a
