@@ -38,7 +38,7 @@ struct Result {
   BenchConfig config;
   int frames = 0;
   double medianMs = 0, p10Ms = 0, p90Ms = 0, projectMs = 0, castMs = 0, displayMs = 0;
-  double coveredPx = 0, rays = 0, samples = 0, nsPerSampleCore = 0;
+  double coveredPx = 0, rays = 0, samples = 0, nsPerSampleCore = 0, testsPerCoveredPx = 0;
   FrameError error;
   double peakRssMb = 0;
 };
@@ -65,9 +65,19 @@ std::vector<double> parseList(const std::string& s, const char* what) {
   return out;
 }
 
-// The sweeps: each parameter varied about the default (500 px, step 0.5, margin 1, all cores).
-std::vector<BenchConfig> configurations(const std::vector<double>& sizes, const std::vector<double>& steps, const std::vector<double>& margins,
-                                   const std::vector<double>& threads, int defaultThreads, int defaultSize) {
+std::vector<ImageSize> parseSizes(const std::string& list) {
+  std::vector<ImageSize> out;
+  std::stringstream in(list);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(parseImageSizeOrSide(item, "--sizes"));
+  if (out.empty()) throw InputError("--sizes: empty list");
+  return out;
+}
+
+// The sweeps: each parameter varied about the default (500 px, step 0.5, margin 1, all cores),
+// and the selective path from the default view at every size.
+std::vector<BenchConfig> configurations(const std::vector<ImageSize>& sizes, const std::vector<double>& steps, const std::vector<double>& margins,
+                                        const std::vector<double>& threads, int defaultThreads, ImageSize defaultSize) {
   std::vector<BenchConfig> out;
   std::map<std::string, bool> seen;
   const auto add = [&](BenchConfig c) {
@@ -78,15 +88,22 @@ std::vector<BenchConfig> configurations(const std::vector<double>& sizes, const 
   };
   for (BenchPath mode : {BenchPath::Selective, BenchPath::BlockVessels, BenchPath::BlockVolume}) {
     for (double s : steps) add(BenchConfig::make(mode, defaultSize, s, 1.0, defaultThreads));
-    for (double px : sizes) add(BenchConfig::make(mode, static_cast<int>(px), 0.5, 1.0, defaultThreads));
+    for (ImageSize px : sizes) add(BenchConfig::make(mode, px, 0.5, 1.0, defaultThreads));
     for (double t : threads) add(BenchConfig::make(mode, defaultSize, 0.5, 1.0, static_cast<int>(t)));
   }
   for (double m : margins) add(BenchConfig::make(BenchPath::Selective, defaultSize, 0.5, m, defaultThreads));
+  for (ImageSize px : sizes) {
+    BenchConfig c = BenchConfig::make(BenchPath::Selective, px, 0.5, 1.0, defaultThreads);
+    c.view = BenchView::Default;
+    add(c);
+  }
   return out;
 }
 
-Camera turnCamera(const Scene& s, int frame, int frames, int size) {
-  return defaultCamera(s, 360.0 * frame / frames, 20.0, 1.0, 20.0, size, size);
+// Frame `frame` of `frames`: a step of the turn, or the default view (render's camera) held still.
+Camera benchCamera(const Scene& s, const BenchConfig& c, int frame, int frames) {
+  if (c.view == BenchView::Default) return defaultCamera(s, 0.0, 0.0, 1.0, 20.0, c.width, c.height);
+  return defaultCamera(s, 360.0 * frame / frames, 20.0, 1.0, 20.0, c.width, c.height);
 }
 
 // The reference frame of the first camera, brute force at step 1/16, strided so that it stays
@@ -100,8 +117,8 @@ struct Reference {
 Reference makeReference(const BenchScene& scene, const BenchConfig& c, const std::shared_ptr<const TransferFunction>& tf, TilePool& pool) {
   const auto t0 = std::chrono::steady_clock::now();
   Reference ref;
-  const Camera camera = turnCamera(scene.scene, 0, 1, c.size);
-  const double pixels = static_cast<double>(c.size) * c.size;
+  const Camera camera = benchCamera(scene.scene, c, 0, 1);
+  const double pixels = static_cast<double>(c.width) * c.height;
   if (c.rendering != BenchMode::Mip) {
     // The rendering modes: the same definition with exact solids (no simplification) at step
     // 1/16, every pixel (the projector's exact footprint equals the brute-force one, tested).
@@ -142,11 +159,11 @@ Result runConfig(const BenchScene& scene, const BenchConfig& c, int frames, cons
   const ViewSettings view = benchView(c, tf);
   Frame frame;
   std::vector<double> total, project, cast, display;
-  double covered = 0, rays = 0, samples = 0;
+  double covered = 0, rays = 0, samples = 0, tests = 0;
   DisplayOptions d;
-  renderer.render(scene.scene, {}, turnCamera(scene.scene, 0, frames, c.size), view, frame);  // warm-up: buffers, caches
+  renderer.render(scene.scene, {}, benchCamera(scene.scene, c, 0, frames), view, frame);  // warm-up: buffers, caches
   for (int k = 0; k < frames; ++k) {
-    const Camera camera = turnCamera(scene.scene, k, frames, c.size);
+    const Camera camera = benchCamera(scene.scene, c, k, frames);
     const auto t0 = std::chrono::steady_clock::now();
     const RenderStats st = renderer.render(scene.scene, {}, camera, view, frame);
     const auto t1 = std::chrono::steady_clock::now();
@@ -161,6 +178,7 @@ Result runConfig(const BenchScene& scene, const BenchConfig& c, int frames, cons
     display.push_back(displayMs);
     covered += static_cast<double>(view.path == RenderPath::Selective ? st.project.covered : st.cast.raysCast);
     rays += static_cast<double>(st.cast.raysCast);
+    tests += static_cast<double>(st.project.pixelTests);
     samples += static_cast<double>(st.cast.samples);
     if (k == 0) r.error = compareFrames(frame, ref.frame, scene.scene.volume.storedMax - scene.scene.volume.storedMin, ref.stride);
   }
@@ -173,6 +191,7 @@ Result runConfig(const BenchScene& scene, const BenchConfig& c, int frames, cons
   r.coveredPx = covered / frames;
   r.rays = rays / frames;
   r.samples = samples / frames;
+  r.testsPerCoveredPx = covered > 0 && view.path == RenderPath::Selective ? tests / covered : 0;
   r.nsPerSampleCore = r.samples > 0 ? r.castMs * 1e6 * pool.threads() / r.samples : 0;
   r.peakRssMb = peakResidentMb();
   return r;
@@ -181,8 +200,9 @@ Result runConfig(const BenchScene& scene, const BenchConfig& c, int frames, cons
 nlohmann::ordered_json toJson(const std::string& scene, const Result& r) {
   return {{"scene", scene},
           {"mode", r.config.label()},
-          {"width", r.config.size},
-          {"height", r.config.size},
+          {"view", r.config.view == BenchView::Default ? "default" : "turn"},
+          {"width", r.config.width},
+          {"height", r.config.height},
           {"step_vox", r.config.sampling.stepVoxels},
           {"margin", r.config.tubes.margin},
           {"threads", r.config.threads},
@@ -196,6 +216,7 @@ nlohmann::ordered_json toJson(const std::string& scene, const Result& r) {
           {"covered_px", r.coveredPx},
           {"rays", r.rays},
           {"samples", r.samples},
+          {"tests_per_covered_px", r.testsPerCoveredPx},
           {"ns_per_sample_core", r.nsPerSampleCore},
           {"err_mean_pct", r.error.meanPct},
           {"err_p99_pct", r.error.p99Pct},
@@ -264,14 +285,13 @@ std::vector<std::string> splitNames(const std::string& list) {
 
 // Every configuration of the run: the MIP sweeps, then each rendering mode on both paths.
 std::vector<BenchConfig> benchConfigs(const BenchOptions& o, int defaultSize, int& defaultThreads) {
-  const auto sizes = parseList(o.sizes, "--sizes"), steps = parseList(o.steps, "--steps"), margins = parseList(o.margins, "--margins"),
+  const auto sizes = parseSizes(o.sizes);
+  const auto steps = parseList(o.steps, "--steps"), margins = parseList(o.margins, "--margins"),
              threads = parseList(o.threads, "--threads");
-  for (double s : sizes)
-    checkImageSide(s, "--sizes");
   for (double t : threads)
     if (t < 1 || t > 256) throw InputError("--threads: " + std::to_string(t) + " is outside 1..256");
   defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));
-  std::vector<BenchConfig> configs = configurations(sizes, steps, margins, threads, defaultThreads, defaultSize);
+  std::vector<BenchConfig> configs = configurations(sizes, steps, margins, threads, defaultThreads, {defaultSize, defaultSize});
   for (BenchConfig& c : configs) {
     c.tubes.simplifyTolerance = o.simplify;
     c.sampling.refinePeak = !o.noRefine;
@@ -282,7 +302,7 @@ std::vector<BenchConfig> benchConfigs(const BenchOptions& o, int defaultSize, in
     const BenchMode mode = parseBenchMode(name);
     for (BenchPath path : {BenchPath::Selective, BenchPath::BlockVessels})
       for (double st : modeSteps) {
-        BenchConfig c = BenchConfig::make(path, defaultSize, st, 1.0, defaultThreads);
+        BenchConfig c = BenchConfig::make(path, {defaultSize, defaultSize}, st, 1.0, defaultThreads);
         c.rendering = mode;
         c.tubes.simplifyTolerance = o.simplify;
         configs.push_back(c);
@@ -303,15 +323,16 @@ void runScene(const BenchScene& scene, const std::vector<BenchConfig>& configs, 
     BenchConfig refConfig = c;
     if (refConfig.rendering == BenchMode::DvrPre) refConfig.rendering = BenchMode::Dvr;
     std::ostringstream refKey;
-    refKey << benchPathName(c.path) << "/" << benchModeName(refConfig.rendering) << "/" << c.size << "/" << c.tubes.margin;
+    refKey << benchPathName(c.path) << "/" << benchModeName(refConfig.rendering) << "/" << (c.view == BenchView::Default ? "default-view/" : "")
+           << c.sizeName() << "/" << c.tubes.margin;
     auto it = references.find(refKey.str());
     if (it == references.end()) {
       std::fprintf(stderr, "bench: %s: reference for %s...\n", scene.name.c_str(), refKey.str().c_str());
       it = references.emplace(refKey.str(), makeReference(scene, refConfig, tf, sharedPool(defaultThreadCount()))).first;
     }
     const Result r = runConfig(scene, c, c.rendering == BenchMode::Mip ? o.frames : o.modeFrames, it->second, tf, pool);
-    std::printf("%-8s %-26s %5d %5.2f %6.2f %3d %9.2f %9.2f %9.2f %8.1f %9.3f %9.3f %9.3f %9.3f %8.3f\n", scene.name.c_str(), c.label().c_str(),
-                c.size, c.sampling.stepVoxels, c.tubes.margin, c.threads, r.medianMs, r.projectMs, r.castMs, r.rays / 1000, r.error.meanPct, r.error.p99Pct,
+    std::printf("%-8s %-26s %9s %5.2f %6.2f %3d %9.2f %9.2f %9.2f %8.1f %9.3f %9.3f %9.3f %9.3f %8.3f\n", scene.name.c_str(), c.label().c_str(),
+                c.sizeName().c_str(), c.sampling.stepVoxels, c.tubes.margin, c.threads, r.medianMs, r.projectMs, r.castMs, r.rays / 1000, r.error.meanPct, r.error.p99Pct,
                 r.error.maxPct, r.error.coverageMismatchPct(), r.error.depthMeanMm);
     std::fflush(stdout);
     results.push_back(toJson(scene.name, r));

@@ -36,10 +36,11 @@ BenchMode parseBenchMode(const std::string& name) {
   throw InputError("--render-modes: '" + name + "' is not one of cvp, dvr, dvr-pre, dvr-shaded, mida, peel, loopback-mip, loopback-dvr");
 }
 
-BenchConfig BenchConfig::make(BenchPath path, int size, double stepVoxels, double margin, int threads) {
+BenchConfig BenchConfig::make(BenchPath path, ImageSize size, double stepVoxels, double margin, int threads) {
   BenchConfig c;
   c.path = path;
-  c.size = size;
+  c.width = size.width;
+  c.height = size.height;
   c.threads = threads;
   c.sampling.stepVoxels = stepVoxels;
   c.tubes.margin = margin;
@@ -48,13 +49,18 @@ BenchConfig BenchConfig::make(BenchPath path, int size, double stepVoxels, doubl
 
 std::string BenchConfig::key() const {
   std::ostringstream o;
-  o << benchPathName(path) << "/" << benchModeName(rendering) << "/" << size << "/" << sampling.stepVoxels << "/" << tubes.margin << "/"
+  o << benchPathName(path) << "/" << benchModeName(rendering) << "/" << (view == BenchView::Default ? "default-view/" : "") << sizeName() << "/" << sampling.stepVoxels << "/" << tubes.margin << "/"
     << threads;
   return o.str();
 }
 
 std::string BenchConfig::label() const {
-  return rendering == BenchMode::Mip ? benchPathName(path) : std::string(benchPathName(path)) + "-" + benchModeName(rendering);
+  std::string l = rendering == BenchMode::Mip ? benchPathName(path) : std::string(benchPathName(path)) + "-" + benchModeName(rendering);
+  return view == BenchView::Default ? l + "-default-view" : l;
+}
+
+std::string BenchConfig::sizeName() const {
+  return width == height ? std::to_string(width) : std::to_string(width) + "x" + std::to_string(height);
 }
 
 ModeSettings benchModeSettings(BenchMode mode, std::shared_ptr<const TransferFunction> tf) {

@@ -5,12 +5,18 @@
 #include <memory>
 #include <string>
 
+#include "image_size.h"
 #include "model/transfer_function.h"
 #include "renderer/view_settings.h"
 
 namespace tc {
 
 enum class BenchPath { Selective, BlockVessels, BlockVolume };
+
+// Which cameras a configuration times: a full turn at 20 degrees elevation about the tree, or
+// the camera `render` and the window open with (the tree from the front, held still), which for
+// a vessel running front to back, like the aorta, looks along it: the worst case of both passes.
+enum class BenchView { Turn, Default };
 
 // The rendering modes the benchmark times against their step-1/16 reference.
 enum class BenchMode { Mip, Cvp, Dvr, DvrPre, DvrShaded, Mida, Peel, LoopbackMip, LoopbackDvr };
@@ -23,15 +29,17 @@ BenchMode parseBenchMode(const std::string& name);
 struct BenchConfig {
   BenchPath path = BenchPath::Selective;
   BenchMode rendering = BenchMode::Mip;
-  int size = 500;  // square images
+  BenchView view = BenchView::Turn;
+  int width = 500, height = 500;
   int threads = 2;
   TubeSettings tubes{1.0, 0.0, kDefaultSimplifyTolerance};
   SampleSettings sampling;
 
-  static BenchConfig make(BenchPath path, int size, double stepVoxels, double margin, int threads);
+  static BenchConfig make(BenchPath path, ImageSize size, double stepVoxels, double margin, int threads);
 
   std::string key() const;    // unique per configuration
   std::string label() const;  // "<path>" for MIP, "<path>-<mode>" otherwise
+  std::string sizeName() const;  // "500" for a square, "1920x1080" otherwise
 };
 
 // The mode's settings (the transfer function is the scene's automatic one, for the colour modes).

@@ -30,9 +30,12 @@ ImageSize parseImageSize(const std::string& text, const std::string& option) {
   return s;
 }
 
-void checkImageSide(double side, const std::string& option) {
-  if (!(side >= 1 && side <= kMaxImageSide) || side != static_cast<int>(side))
-    throw InputError(option + ": " + std::to_string(side) + " is not a whole number in 1.." + std::to_string(kMaxImageSide));
+ImageSize parseImageSizeOrSide(const std::string& text, const std::string& option) {
+  if (text.find('x') != std::string::npos) return parseImageSize(text, option);
+  ImageSize s;
+  if (!wholeInRange(text, s.width)) throw InputError(option + ": '" + text + "', expected N or WxH with 1.." + std::to_string(kMaxImageSide) + " each");
+  s.height = s.width;
+  return s;
 }
 
 }  // namespace tc

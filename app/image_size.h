@@ -14,7 +14,7 @@ struct ImageSize {
 // Throws InputError naming `option` for anything but two whole numbers in range around an 'x'.
 ImageSize parseImageSize(const std::string& text, const std::string& option);
 
-// One side alone (bench's square sizes), in the same range.
-void checkImageSide(double side, const std::string& option);
+// The same, or one side alone for a square (bench's --sizes: 500,1920x1080).
+ImageSize parseImageSizeOrSide(const std::string& text, const std::string& option);
 
 }  // namespace tc

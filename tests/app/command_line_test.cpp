@@ -1,5 +1,8 @@
 // The command line's own errors: every usage error exits 1, a mistyped command is named with the
 // nearest one, a tree given as the volume points to --tubes, and --size reads the same everywhere.
+#include <fstream>
+#include <iterator>
+
 #include <gtest/gtest.h>
 
 #include "run_tubecast.h"
@@ -79,6 +82,28 @@ TEST(CommandLine, TheTreesFrameIsChosenWhereTheFormatDeclaresNone) {
   r = test::runTubecast("render " + (dir / "phantom.mha").string() + " --tubes " + (dir / "phantom.tre").string() + " --size 64x64 -o " + (dir / "c.png").string());
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("chosen"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace tc
+
+namespace tc {
+namespace {
+
+// bench takes WxH sizes and times the default view (render's camera, held still) apart from
+// the turn, with the projection's tests per covered pixel in its JSON.
+TEST(CommandLine, BenchTakesWxHAndTimesTheDefaultView) {
+  const auto dir = test::scratchDir("cli-bench");
+  const std::string json = (dir / "b.json").string();
+  const auto r = test::runTubecast("bench --scenes phantom --sizes 48x32 --steps 0.5 --margins 1 --threads 1 --frames 2 --render-modes none "
+                                   "--reformat-size 0 --scaling none --json " + json);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(json);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"mode\": \"selective-default-view\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"view\": \"default\""), std::string::npos);
+  EXPECT_NE(text.find("\"width\": 48,\n      \"height\": 32"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"tests_per_covered_px\""), std::string::npos);
 }
 
 }  // namespace
