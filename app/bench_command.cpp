@@ -168,7 +168,7 @@ Result runConfig(const BenchScene& scene, const BenchConfig& c, int frames, cons
     const RenderStats st = renderer.render(scene.scene, {}, camera, view, frame);
     const auto t1 = std::chrono::steady_clock::now();
     if (k == 0) d = displayForFrame(scene.scene, camera, frame, view.path == RenderPath::Selective, NAN, NAN);
-    const auto rgb = displayFrame(frame, d);
+    const auto rgb = displayFrame(frame, d, &pool);
     const auto t2 = std::chrono::steady_clock::now();
     const double renderMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
     const double displayMs = std::chrono::duration<double, std::milli>(t2 - t1).count();
@@ -229,7 +229,8 @@ nlohmann::ordered_json toJson(const std::string& scene, const Result& r) {
 struct BenchOptions {
   std::string scenes = "aorta,brava,brain", sizes = "250,500,1000,2000", steps = "0.25,0.5,1,2", margins = "1,2,2.5",
               threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame, data = TUBECAST_SHARED_DATA,
-              renderModes = "cvp,dvr,dvr-pre,dvr-shaded,mida,peel,loopback-mip,loopback-dvr", modeSteps = "0.5,1,2";
+              renderModes = "cvp,dvr,dvr-pre,dvr-shaded,mida,peel,loopback-mip,loopback-dvr", modeSteps = "0.5,1,2",
+              paths = "selective,block-vessels,block-volume";
   int frames = 36, modeFrames = 12, reformatSize = 512;
   double simplify = kDefaultSimplifyTolerance;
   bool quick = false, noRefine = false;
@@ -254,6 +255,7 @@ void addBenchOptions(CLI::App& cmd, BenchOptions& o) {
   cmd.add_option("--simplify", o.simplify, "The selective projection's simplification tolerance (fraction of the radius; 0 exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
   cmd.add_flag("--no-refine-peak", o.noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");
+  cmd.add_option("--paths", o.paths, "MIP paths to sweep: selective, block-vessels, block-volume")->capture_default_str();
   cmd.add_option("--render-modes", o.renderModes, "Rendering modes to time against their step-1/16 reference (none: skip)")->capture_default_str();
   cmd.add_option("--mode-steps", o.modeSteps, "Steps for the rendering modes")->capture_default_str();
   cmd.add_option("--mode-frames", o.modeFrames, "Frames per turn for the rendering modes")->check(CLI::Range(1, 3600))->capture_default_str();
@@ -292,6 +294,10 @@ std::vector<BenchConfig> benchConfigs(const BenchOptions& o, int defaultSize, in
     if (t < 1 || t > 256) throw InputError("--threads: " + std::to_string(t) + " is outside 1..256");
   defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));
   std::vector<BenchConfig> configs = configurations(sizes, steps, margins, threads, defaultThreads, {defaultSize, defaultSize});
+  const std::vector<std::string> paths = splitNames(o.paths);
+  for (const std::string& p : paths)
+    if (p != "selective" && p != "block-vessels" && p != "block-volume") throw InputError("--paths: '" + p + "' is not one of selective, block-vessels, block-volume");
+  std::erase_if(configs, [&](const BenchConfig& c) { return std::find(paths.begin(), paths.end(), benchPathName(c.path)) == paths.end(); });
   for (BenchConfig& c : configs) {
     c.tubes.simplifyTolerance = o.simplify;
     c.sampling.refinePeak = !o.noRefine;

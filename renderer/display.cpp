@@ -39,14 +39,28 @@ void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions
   }
 }
 
-std::vector<std::uint8_t> displayFrame(const Frame& f, const DisplayOptions& o) {
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height) * 3);
-  for (std::size_t i = 0; i < f.value.size(); ++i) {
+namespace {
+
+void displayRows(const Frame& f, const DisplayOptions& o, int y0, int y1, std::uint8_t* rgb) {
+  const std::size_t begin = static_cast<std::size_t>(y0) * static_cast<std::size_t>(f.width), end = static_cast<std::size_t>(y1) * static_cast<std::size_t>(f.width);
+  for (std::size_t i = begin; i < end; ++i) {
     float c[3] = {0.0f, 0.0f, 0.0f};
     displayPixel(f.value[i], f.depthMm[i], f.vesselId[i], o, c, f.hasColour() ? &f.rgba[4 * i] : nullptr);
     // Round half up by hand (the same as std::lround on [0, 255], without a libm call per channel).
     for (int k = 0; k < 3; ++k) rgb[3 * i + k] = static_cast<std::uint8_t>(255.0f * std::clamp(c[k], 0.0f, 1.0f) + 0.5f);
   }
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> displayFrame(const Frame& f, const DisplayOptions& o, TilePool* pool) {
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height) * 3);
+  constexpr int kRows = 16;  // per task: pixels are independent, so any split gives the same bytes
+  if (!pool) {
+    displayRows(f, o, 0, f.height, rgb.data());
+    return rgb;
+  }
+  pool->run((f.height + kRows - 1) / kRows, [&](int chunk, int) { displayRows(f, o, chunk * kRows, std::min(f.height, (chunk + 1) * kRows), rgb.data()); });
   return rgb;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "renderer/frame.h"
+#include "renderer/tile_pool.h"
 
 namespace tc {
 
@@ -22,7 +23,8 @@ struct DisplayOptions {
 // is shown over the background instead of the window/level grey.
 void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3], const float* rgba = nullptr);
 
-// RGB, 3 bytes per pixel, row-major from the top.
-std::vector<std::uint8_t> displayFrame(const Frame& frame, const DisplayOptions& options);
+// RGB, 3 bytes per pixel, row-major from the top; rows in parallel on `pool` when given (the
+// same bytes).
+std::vector<std::uint8_t> displayFrame(const Frame& frame, const DisplayOptions& options, TilePool* pool = nullptr);
 
 }  // namespace tc

@@ -91,11 +91,11 @@ namespace tc {
 namespace {
 
 // bench takes WxH sizes and times the default view (render's camera, held still) apart from
-// the turn, with the projection's tests per covered pixel in its JSON.
+// the turn, with the projection's tests per covered pixel in its JSON; --paths limits the sweep.
 TEST(CommandLine, BenchTakesWxHAndTimesTheDefaultView) {
   const auto dir = test::scratchDir("cli-bench");
   const std::string json = (dir / "b.json").string();
-  const auto r = test::runTubecast("bench --scenes phantom --sizes 48x32 --steps 0.5 --margins 1 --threads 1 --frames 2 --render-modes none "
+  const auto r = test::runTubecast("bench --scenes phantom --paths selective --sizes 48x32 --steps 0.5 --margins 1 --threads 1 --frames 2 --render-modes none "
                                    "--reformat-size 0 --scaling none --json " + json);
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(json);
@@ -104,6 +104,8 @@ TEST(CommandLine, BenchTakesWxHAndTimesTheDefaultView) {
   EXPECT_NE(text.find("\"view\": \"default\""), std::string::npos);
   EXPECT_NE(text.find("\"width\": 48,\n      \"height\": 32"), std::string::npos) << text;
   EXPECT_NE(text.find("\"tests_per_covered_px\""), std::string::npos);
+  EXPECT_EQ(text.find("block-"), std::string::npos) << "only the selective path was asked for";
+  EXPECT_EQ(test::runTubecast("bench --paths slow --frames 1").status, 2);
 }
 
 }  // namespace

@@ -403,6 +403,8 @@ TEST(HardCases, TreePartlyAndWhollyOutsideTheVolume) {
   DisplayOptions d;
   const auto rgb = displayFrame(f, d);
   EXPECT_EQ(rgb.size(), f.value.size() * 3);
+  TilePool two(2);
+  EXPECT_EQ(displayFrame(f, d, &two), rgb) << "rows in parallel give the same bytes";
 }
 
 }  // namespace
