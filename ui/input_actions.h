@@ -65,8 +65,9 @@ DragAction dragActionFor(int button, bool shift, bool ctrl);
 // (one half when side by side): the camera or the window/level moved. True if the camera moved.
 bool applyDrag(DragAction action, double x, double y, double dx, double dy, double width, double height, ViewerState& state);
 
-// A click without a drag: a plain click picks, Alt+click hides the picked vessel's subtree; while
-// clicks seed an extraction (on the block view), a click seeds a vessel and Alt+click a bone.
+// A click without a drag: a plain click picks, Alt+click (or Ctrl+click: `alt` is either)
+// hides the picked vessel's subtree; while clicks seed an extraction (on the block view), a
+// click seeds a vessel and Alt+click a bone.
 enum class ClickAction { Pick, HideSubtree, SeedVessel, SeedBone };
 inline ClickAction clickActionFor(bool alt, bool seeding = false) {
   if (seeding) return alt ? ClickAction::SeedBone : ClickAction::SeedVessel;

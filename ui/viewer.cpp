@@ -425,6 +425,7 @@ int Viewer::run() {
       handleKeys();
     }
     panel();
+    if (haveScene_) contextMenu();
     if (haveScene_) {
       log(views_.state.followVisibility(st_.visibility));
       vesselViewsWindow();

@@ -43,7 +43,7 @@ void Viewer::startOrCancelExtraction() {
     return;
   }
   if (extract_.settings.method != ExtractMethod::MraMask && extract_.settings.seedsMm.empty()) {
-    error_ = "Extract: click on a vessel in the block view first (Alt+click on a bone removes it)";
+    error_ = "Extract: click on a vessel in the block view first (Alt+ or Ctrl+click on a bone removes it)";
     return;
   }
   extract_.job.start(scene_, extract_.settings);
@@ -91,7 +91,7 @@ void Viewer::saveTree() {
 
 void Viewer::extractSection() {
   ImGui::Checkbox("clicks seed (block view)", &extract_.clickSeeds);
-  ImGui::TextDisabled("click: a vessel; Alt+click: a bone to remove");
+  ImGui::TextDisabled("click: a vessel; Alt+ or Ctrl+click: a bone to remove; right-click: menu");
   int method = static_cast<int>(extract_.settings.method);
   if (ImGui::Combo("method", &method, "region growing\0vesselness\0cerebral MRA mask\0region growing + level set\0")) extract_.settings.method = static_cast<ExtractMethod>(method);
   ImGui::Checkbox("centerline correction", &extract_.settings.correction);

@@ -25,6 +25,7 @@ void Viewer::handleInput() {
   if (pointer_.dragging && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) handleDrag(mx, my);
   if (pointer_.dragging && (ImGui::IsMouseReleased(0) || ImGui::IsMouseReleased(1) || ImGui::IsMouseReleased(2))) {
     if (!pointer_.moved && ImGui::IsMouseReleased(0)) handleClick(mx, my);
+    if (!pointer_.moved && ImGui::IsMouseReleased(1)) openContextMenu(mx, my);
     pointer_.dragging = false;
   }
   if (free && io.MouseWheel != 0) {
@@ -52,7 +53,9 @@ void Viewer::handleClick(double mx, double my) {
   int x, y;
   if (!frameAt(mx, my, f, x, y)) return;
   const auto t0 = ViewerClock::now();
-  const bool alt = ImGui::GetIO().KeyAlt || (pointer_.releaseMods & GLFW_MOD_ALT);
+  // Ctrl+click does what Alt+click does: most window managers take Alt+click to move windows.
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool alt = io.KeyAlt || io.KeyCtrl || (pointer_.releaseMods & (GLFW_MOD_ALT | GLFW_MOD_CONTROL));
   const bool onBlock = f == &blockFrame_ || st_.mode == ViewMode::Block || scene_->tree.empty();
   const ClickAction action = clickActionFor(alt, extract_.clickSeeds && onBlock);
   if (action == ClickAction::SeedVessel || action == ClickAction::SeedBone) return seedAt(*f, x, y, action == ClickAction::SeedBone);
@@ -72,6 +75,68 @@ void Viewer::handleClick(double mx, double my) {
     if (st_.selected >= 0) log("cleared selection");
     select(-1);
   }
+}
+
+// A right-click without a drag: the menu of what is under the pointer (the same actions as the
+// keys and Alt/Ctrl+click, for window managers that take Alt+click).
+void Viewer::openContextMenu(double mx, double my) {
+  const Frame* f;
+  int x, y;
+  if (!frameAt(mx, my, f, x, y)) return;
+  const bool onBlock = f == &blockFrame_ || st_.mode == ViewMode::Block || scene_->tree.empty();
+  menu_ = {true, false, pickNear(*f, *scene_, x, y), f, x, y, extract_.clickSeeds && onBlock};
+  log(menu_.pick.hit ? "menu on vessel " + std::to_string(menu_.pick.vesselId) : std::string("menu"));
+}
+
+// Moves the eye with the focal point, so that the view turns about `pointMm` from now on.
+void Viewer::centreOn(const glm::dvec3& pointMm) {
+  const glm::dvec3 shift = pointMm - st_.camera.focalPoint;
+  st_.camera.position += shift;
+  st_.camera.focalPoint += shift;
+  cameraChanged();
+  log("centred on " + std::to_string(pointMm.x) + "," + std::to_string(pointMm.y) + "," + std::to_string(pointMm.z));
+}
+
+void Viewer::contextMenu() {
+  if (menu_.opening) ImGui::OpenPopup("##vessel-menu");
+  menu_.opening = false;
+  if (!ImGui::BeginPopup("##vessel-menu")) return;
+  // Each item's centre, once, for --log-events (the window tests click them).
+  const auto placed = [&](const char* label) {
+    if (menu_.loggedItems) return;
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    log(std::string("menu item '") + label + "' at " + std::to_string(static_cast<int>(0.5f * (a.x + b.x))) + "," + std::to_string(static_cast<int>(0.5f * (a.y + b.y))));
+  };
+  const auto item = [&](const char* label, bool enabled = true) {
+    const bool chosen = ImGui::MenuItem(label, nullptr, false, enabled);
+    placed(label);
+    return chosen;
+  };
+  const PickInfo& p = menu_.pick;
+  if (menu_.seeding) {
+    ImGui::TextDisabled("extraction seeds");
+    if (item("Seed a vessel here")) seedAt(*menu_.frame, menu_.x, menu_.y, false);
+    if (item("Remove the bone here")) seedAt(*menu_.frame, menu_.x, menu_.y, true);
+  } else {
+    if (p.hit) ImGui::TextDisabled("vessel %d (parent %d, %d points)", p.vesselId, p.parentId, p.pointCount);
+    else ImGui::TextDisabled("no vessel here");
+    if (item("Hide subtree", p.hit)) {
+      log(st_.hideSubtree(*scene_, p.vesselIndex));
+      select(-1);
+      dirty_ = true;
+    }
+    if (item("Isolate subtree", p.hit)) {
+      log(st_.isolateSubtree(*scene_, p.vesselIndex));
+      dirty_ = true;
+    }
+    if (item("Centre here", p.hit)) centreOn(p.positionMm);
+  }
+  if (item("Show all")) {
+    log(st_.showAll());
+    dirty_ = true;
+  }
+  menu_.loggedItems = true;
+  ImGui::EndPopup();
 }
 
 void Viewer::handleKeys() {

@@ -225,7 +225,7 @@ void Viewer::selectionSection() {
     ImGui::SameLine();
     if (ImGui::Button("Isolate (I)")) log(st_.isolateSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
   } else {
-    ImGui::TextDisabled("click a vessel; Alt+click hides its subtree");
+    ImGui::TextDisabled("click a vessel; Alt+ or Ctrl+click hides its subtree; right-click: menu");
   }
   if (ImGui::Button("Show all (A)")) apply(ViewerAction::ShowAll);
   ImGui::SameLine();

@@ -54,6 +54,16 @@ struct PointerState {
   int releaseMods = 0;  // the modifiers GLFW reported with the last left-button release
 };
 
+// The right-click menu: what was under the pointer when it opened.
+struct ContextMenuState {
+  bool opening = false;     // open it this frame
+  bool loggedItems = false; // its items' places logged once (--log-events), for tests to click
+  PickInfo pick;
+  const Frame* frame = nullptr;
+  int x = 0, y = 0;         // the frame pixel
+  bool seeding = false;     // on the block view while clicks seed an extraction
+};
+
 struct ScreenshotState {
   bool pending = false, windowPending = false, withDepth = false, withIds = false;
   int count = 0, windowCount = 0;  // the last numbers used (names skip files already there)
@@ -157,6 +167,9 @@ class Viewer {
   void handleInput();
   void handleDrag(double mx, double my);
   void handleClick(double mx, double my);
+  void openContextMenu(double mx, double my);
+  void contextMenu();
+  void centreOn(const glm::dvec3& pointMm);
   void handleKeys();
   void apply(ViewerAction action);
 
@@ -191,6 +204,7 @@ class Viewer {
   ExtractPanelState extract_;
   VesselViewsWindow views_;
   PointerState pointer_;
+  ContextMenuState menu_;
   int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;
   bool hidden_ = false;  // minimised or zero-sized
   std::vector<std::string> dropped_;

@@ -271,6 +271,51 @@ TEST(Viewer, DrivenByXdotool) {
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }
 
+// Ctrl+click hides a subtree as Alt+click does (window managers take Alt+click), and the
+// right-click menu offers hide, isolate, centre and show all on the vessel under the pointer.
+TEST(Viewer, RightClickMenuAndCtrlClick) {
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
+  const fs::path dir = test::scratchDir("viewer-menu");
+  auto r = runTubecast("render --size 400x400 -o " + (dir / "ref.png").string() + " --ids-out " + (dir / "ids.tif").string() +
+                       " --camera-out " + (dir / "cam.json").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const VesselPixel deep = deepVesselPixel(readIds(dir / "ids.tif"), 3);
+  ASSERT_GE(deep.id, 0) << "no vessel pixel found";
+  const std::string at = " " + std::to_string(deep.x) + " " + std::to_string(deep.y);
+  const std::string vessel = std::to_string(deep.id);
+
+  Window w("--size 400x400 --camera " + (dir / "cam.json").string() + " --log-events", dir);
+  std::size_t from = 0;
+  const std::string win = w.ready(from);
+  ASSERT_FALSE(win.empty()) << w.log();
+  sh("xdotool mousemove --window " + win + at + " keydown ctrl sleep 0.1 click 1 sleep 0.1 keyup ctrl");
+  EXPECT_EQ(w.waitFor("hid subtree", from).rfind("hid subtree " + vessel + " (", 0), 0u) << w.log();
+  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " z keyup --window " + win + " ctrl");
+  EXPECT_FALSE(w.waitFor("undo", from).empty()) << w.log();
+
+  // Opens the menu on the vessel and clicks the item, where the window says it drew it.
+  const auto choose = [&](const std::string& label) {
+    sh("xdotool mousemove --window " + win + at + " click 3");
+    EXPECT_EQ(w.waitFor("menu on vessel", from).rfind("menu on vessel " + vessel, 0), 0u) << w.log();
+    const std::string line = w.waitFor("menu item '" + label + "' at ", from);
+    int x = 0, y = 0;
+    ASSERT_EQ(std::sscanf(line.substr(line.rfind(' ') + 1).c_str(), "%d,%d", &x, &y), 2) << line << "\n" << w.log();
+    sh("xdotool mousemove --window " + win + " " + std::to_string(x) + " " + std::to_string(y) + " sleep 0.2 click 1");
+  };
+  choose("Hide subtree");
+  EXPECT_EQ(w.waitFor("hid subtree", from).rfind("hid subtree " + vessel + " (", 0), 0u) << w.log();
+  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " z keyup --window " + win + " ctrl");
+  EXPECT_FALSE(w.waitFor("undo", from).empty()) << w.log();
+  choose("Isolate subtree");
+  EXPECT_EQ(w.waitFor("isolated subtree", from).rfind("isolated subtree " + vessel + " (", 0), 0u) << w.log();
+  choose("Show all");
+  EXPECT_FALSE(w.waitFor("showed all", from).empty()) << w.log();
+  choose("Centre here");  // last: the view then moves away from the pointer
+  EXPECT_FALSE(w.waitFor("centred on", from).empty()) << w.log();
+  if (!HasFailure()) fs::remove_all(dir);
+  else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
+}
+
 TEST(Viewer, RenderingModes) {
   // The window in DVR, then MIDA with loopback culling (keys M and L), each against the
   // headless render of the same camera and settings; then back to MIP.
