@@ -37,11 +37,40 @@ ViewerAction actionForKey(const KeyChord& k) {
     case '2': return ViewerAction::ViewBlock;
     case '3': return ViewerAction::ViewSideBySide;
     case kKeyEscape: return ViewerAction::ClearSelection;
+    case kKeyF1: return ViewerAction::ToggleHelp;
+    case kKeySlash: return k.shift ? ViewerAction::ToggleHelp : ViewerAction::None;
     default: return ViewerAction::None;
   }
 }
 
 namespace {
+
+constexpr Binding kBindings[] = {
+    {"left drag", "turn the view about its centre"},
+    {"Shift + left drag, or middle drag", "move the view"},
+    {"right drag", "zoom (the mouse wheel too)"},
+    {"Ctrl + right drag", "window/level: sideways the width, up and down the centre"},
+    {"click", "pick the vessel under the pointer (within 4 pixels): its id, point, radius and value"},
+    {"Alt + click or Ctrl + click", "hide the vessel and everything downstream of it"},
+    {"right-click", "menu: hide subtree, isolate subtree, centre here, show all"},
+    {"H / I / A", "hide the selected vessel's subtree / show only it / show all"},
+    {"Ctrl + Z", "undo the last hide, isolate or show"},
+    {"Escape", "clear the selection"},
+    {"R", "back to the first view"},
+    {"1 / 2 / 3", "tubes only (selective) / the whole box (block) / both side by side"},
+    {"M", "next rendering: MIP, closest vessel (CVP), DVR, MIDA, opacity peeling"},
+    {"L", "loopback: see through the near wall into the lumen"},
+    {"D", "colour by the depth of the brightest point: near warm, far cool"},
+    {"P", "perspective or parallel projection"},
+    {"[ / ]", "narrower / wider margin about the segmentation (more of the image around it)"},
+    {"V", "vessel views of the picked vessel: straightened (CPR), cross-section, slice"},
+    {"E", "extract a tree from the seeds clicked on the block view (again: cancel)"},
+    {"S / Shift + S", "save the image / the whole window as a numbered PNG"},
+    {"Ctrl + S", "save the extracted tree"},
+    {"Ctrl + O", "open a file (or drop one on the window)"},
+    {"F1 or ?", "show or hide this help"},
+    {"Ctrl + Q", "quit"},
+};
 
 ActionResult changeMargin(ViewerState& st, double by) {
   st.settings.tubes.margin = std::clamp(st.settings.tubes.margin + by, 1.0, 3.0);
@@ -64,6 +93,8 @@ ActionResult nextMode(ViewerState& st) {
 }
 
 }  // namespace
+
+std::span<const Binding> viewerBindings() { return kBindings; }
 
 ActionResult applyAction(ViewerAction action, const Scene& scene, ViewerState& st) {
   switch (action) {

@@ -2,6 +2,7 @@
 // What the user's keys and mouse mean, without a window: a key chord or a drag maps to an
 // action, and an action changes the ViewerState. The window (viewer_input.cpp) only turns GLFW's
 // and ImGui's events into these calls, so the mapping is tested without a display.
+#include <span>
 #include <string>
 
 #include "model/scene.h"
@@ -33,6 +34,7 @@ enum class ViewerAction {
   Extract,           // E: extract a tree from the seeds clicked (again: cancel)
   SaveTree,          // Ctrl+S: write the tree to the Extract panel's path
   ToggleVesselViews, // V: the vessel views (CPR, cross-section, slice) of the picked path
+  ToggleHelp,        // F1 or ?: every key and mouse action
 };
 
 // A key press: the key by GLFW's codes (letters and digits are their upper-case ASCII, Escape
@@ -42,6 +44,16 @@ struct KeyChord {
   bool ctrl = false, alt = false, shift = false;
 };
 inline constexpr int kKeyEscape = 256;
+inline constexpr int kKeyF1 = 290;
+inline constexpr int kKeySlash = '/';  // with Shift: '?' on most layouts
+
+// Every key and mouse action of the window, in clinical words, for the help overlay (and
+// README's table).
+struct Binding {
+  const char* input;
+  const char* action;
+};
+std::span<const Binding> viewerBindings();
 
 ViewerAction actionForKey(const KeyChord& chord);
 

@@ -1,4 +1,5 @@
 #include "mode_panel.h"
+#include "panel_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -191,7 +192,7 @@ bool editPointsWithMouse(const Canvas& cv, bool hovered, TransferFunction& tf, T
 // The selected point's fields, and its deletion.
 bool selectedPointControls(const Canvas& cv, TransferFunction& tf, TransferEditorState& st, std::string& event) {
   if (st.selected < 0 || static_cast<std::size_t>(st.selected) >= tf.points.size()) {
-    ImGui::TextDisabled("click a point to edit it; double-click to add one");
+    hintText("click a point to edit it; double-click to add one");
     return false;
   }
   bool changed = false;
@@ -229,7 +230,7 @@ bool transferFunctionEditor(TransferFunction& tf, const Histogram& global, const
   drawHistogram(cv, local, st.logScale, IM_COL32(230, 140, 60, 150));
   drawCurve(cv, tf, st.selected);
   bool changed = editPointsWithMouse(cv, hovered, tf, st, event);
-  ImGui::TextDisabled("grey: all voxels; orange: inside the visible vessels");
+  hintText("grey: all voxels; orange: inside the visible vessels");
   ImGui::Checkbox("log scale", &st.logScale);
   changed |= selectedPointControls(cv, tf, st, event);
   return changed;

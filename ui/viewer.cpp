@@ -426,6 +426,7 @@ int Viewer::run() {
     }
     panel();
     if (haveScene_) contextMenu();
+    helpOverlay();
     if (haveScene_) {
       log(views_.state.followVisibility(st_.visibility));
       vesselViewsWindow();

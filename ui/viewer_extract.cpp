@@ -2,6 +2,7 @@
 // extracted on a worker thread with a progress bar and a cancel, then replaces the scene's tree
 // (and, where bone was removed, its volume); Save tree writes it.
 #include "viewer_window.h"
+#include "panel_text.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -91,7 +92,7 @@ void Viewer::saveTree() {
 
 void Viewer::extractSection() {
   ImGui::Checkbox("clicks seed (block view)", &extract_.clickSeeds);
-  ImGui::TextDisabled("click: a vessel; Alt+ or Ctrl+click: a bone to remove; right-click: menu");
+  hintText("click: a vessel; Alt+ or Ctrl+click: a bone to remove; right-click: menu");
   int method = static_cast<int>(extract_.settings.method);
   if (ImGui::Combo("method", &method, "region growing\0vesselness\0cerebral MRA mask\0region growing + level set\0")) extract_.settings.method = static_cast<ExtractMethod>(method);
   ImGui::Checkbox("centerline correction", &extract_.settings.correction);

@@ -11,7 +11,7 @@
 namespace tc {
 
 static_assert(GLFW_KEY_A == 'A' && GLFW_KEY_1 == '1' && GLFW_KEY_LEFT_BRACKET == '[' && GLFW_KEY_RIGHT_BRACKET == ']' &&
-                  GLFW_KEY_ESCAPE == kKeyEscape,
+                  GLFW_KEY_ESCAPE == kKeyEscape && GLFW_KEY_F1 == kKeyF1 && GLFW_KEY_SLASH == kKeySlash,
               "KeyChord uses GLFW's key codes");
 
 void Viewer::handleInput() {
@@ -139,6 +139,27 @@ void Viewer::contextMenu() {
   ImGui::EndPopup();
 }
 
+// Every key and mouse action, over the image until F1, ? or its close button.
+void Viewer::helpOverlay() {
+  if (!helpOpen_) return;
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 0.5f * static_cast<float>(areaWidth()), vp->Pos.y + 0.5f * vp->Size.y), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  if (ImGui::Begin("Keys and mouse (F1 or ? to close)", &helpOpen_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    if (ImGui::BeginTable("##bindings", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+      for (const Binding& b : viewerBindings()) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(b.input);
+        ImGui::TableSetColumnIndex(1);
+        ImGui::TextUnformatted(b.action);
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+}
+
 void Viewer::handleKeys() {
   std::vector<KeyChord> keys;
   keys.swap(keys_);
@@ -163,6 +184,10 @@ void Viewer::apply(ViewerAction action) {
     case ViewerAction::ClearSelection:
       select(-1);
       pick_ = {};
+      return;
+    case ViewerAction::ToggleHelp:
+      helpOpen_ = !helpOpen_;
+      log(helpOpen_ ? "help shown" : "help hidden");
       return;
     default: break;
   }

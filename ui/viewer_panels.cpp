@@ -2,6 +2,7 @@
 // Dear ImGui's demo does. Each section edits the view state and marks the frame dirty when the
 // picture must change.
 #include "viewer_window.h"
+#include "panel_text.h"
 
 #include <cmath>
 #include <cstdio>
@@ -172,7 +173,7 @@ void Viewer::useTransferFunction(const std::string& spec) {
 }
 
 void Viewer::transferFunctionSection() {
-  ImGui::TextDisabled("DVR, MIDA and peeling; now: %s", tf_.spec.c_str());
+  hintText("DVR, MIDA and peeling; now: " + tf_.spec);
   if (ImGui::Button("auto")) useTransferFunction("auto");
   for (const std::string& name : transferPresetNames()) {
     ImGui::SameLine();
@@ -225,7 +226,7 @@ void Viewer::selectionSection() {
     ImGui::SameLine();
     if (ImGui::Button("Isolate (I)")) log(st_.isolateSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
   } else {
-    ImGui::TextDisabled("click a vessel; Alt+ or Ctrl+click hides its subtree; right-click: menu");
+    hintText("click a vessel; Alt+ or Ctrl+click hides its subtree; right-click: menu; F1: every key");
   }
   if (ImGui::Button("Show all (A)")) apply(ViewerAction::ShowAll);
   ImGui::SameLine();

@@ -169,6 +169,7 @@ class Viewer {
   void handleClick(double mx, double my);
   void openContextMenu(double mx, double my);
   void contextMenu();
+  void helpOverlay();
   void centreOn(const glm::dvec3& pointMm);
   void handleKeys();
   void apply(ViewerAction action);
@@ -205,6 +206,7 @@ class Viewer {
   VesselViewsWindow views_;
   PointerState pointer_;
   ContextMenuState menu_;
+  bool helpOpen_ = false;
   int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;
   bool hidden_ = false;  // minimised or zero-sized
   std::vector<std::string> dropped_;

@@ -1,4 +1,8 @@
 // The window's keys and drags as actions on the view state, without a window.
+#include <set>
+#include <sstream>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "render_fixtures.h"
@@ -29,6 +33,27 @@ TEST(InputActions, KeysMapToTheirActions) {
   EXPECT_EQ(actionForKey({'E'}), ViewerAction::Extract);
   EXPECT_EQ(actionForKey({'V'}), ViewerAction::ToggleVesselViews);
   EXPECT_EQ(actionForKey({'S', true}), ViewerAction::SaveTree);
+}
+
+// F1 or ? opens the help, and the help names every key that does something.
+TEST(InputActions, TheHelpListsEveryKey) {
+  EXPECT_EQ(actionForKey({kKeyF1}), ViewerAction::ToggleHelp);
+  EXPECT_EQ(actionForKey({kKeySlash, false, false, true}), ViewerAction::ToggleHelp);
+  EXPECT_EQ(actionForKey({kKeySlash}), ViewerAction::None);
+  std::set<std::string> tokens;
+  for (const Binding& b : viewerBindings()) {
+    std::istringstream in(b.input);
+    for (std::string t; in >> t;) tokens.insert(t);
+  }
+  for (int key = 32; key < 128; ++key)
+    for (bool ctrl : {false, true})
+      for (bool shift : {false, true}) {
+        if (actionForKey({key, ctrl, false, shift}) == ViewerAction::None) continue;
+        const std::string name(1, static_cast<char>(key == kKeySlash && shift ? '?' : key));
+        EXPECT_TRUE(tokens.count(name)) << "key '" << name << "' (ctrl " << ctrl << ", shift " << shift << ") is not in the help";
+      }
+  EXPECT_TRUE(tokens.count("Escape"));
+  EXPECT_TRUE(tokens.count("F1"));
 }
 
 TEST(InputActions, ClicksSeedWhileExtractingAndPickOtherwise) {

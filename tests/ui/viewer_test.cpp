@@ -271,8 +271,9 @@ TEST(Viewer, DrivenByXdotool) {
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }
 
-// Ctrl+click hides a subtree as Alt+click does (window managers take Alt+click), and the
-// right-click menu offers hide, isolate, centre and show all on the vessel under the pointer.
+// Ctrl+click hides a subtree as Alt+click does (window managers take Alt+click), the right-click
+// menu offers hide, isolate, centre and show all on the vessel under the pointer, and F1 or ?
+// shows the help.
 TEST(Viewer, RightClickMenuAndCtrlClick) {
   ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
   const fs::path dir = test::scratchDir("viewer-menu");
@@ -288,6 +289,10 @@ TEST(Viewer, RightClickMenuAndCtrlClick) {
   std::size_t from = 0;
   const std::string win = w.ready(from);
   ASSERT_FALSE(win.empty()) << w.log();
+  sh("xdotool key --window " + win + " F1");
+  EXPECT_FALSE(w.waitFor("help shown", from).empty()) << w.log();
+  sh("xdotool key --window " + win + " shift+slash");
+  EXPECT_FALSE(w.waitFor("help hidden", from).empty()) << w.log();
   sh("xdotool mousemove --window " + win + at + " keydown ctrl sleep 0.1 click 1 sleep 0.1 keyup ctrl");
   EXPECT_EQ(w.waitFor("hid subtree", from).rfind("hid subtree " + vessel + " (", 0), 0u) << w.log();
   sh("xdotool keydown --window " + win + " ctrl key --window " + win + " z keyup --window " + win + " ctrl");

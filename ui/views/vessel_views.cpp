@@ -4,6 +4,7 @@
 // the centrelines (dimmed where the MIP's maximum lies in front of them), orientation letters
 // and a scale bar.
 #include "../viewer_window.h"
+#include "../panel_text.h"
 
 #include <cmath>
 #include <cstdio>
@@ -42,7 +43,7 @@ void Viewer::vesselViewsSection() {
   VesselViewState& v = views_.state;
   if (ImGui::Checkbox("show the views", &v.open)) v.changed = true;
   if (!v.havePath) {
-    ImGui::TextDisabled("click a vessel: the path runs from its root to the point");
+    hintText("click a vessel: the path runs from its root to the point");
     return;
   }
   ImGui::Text("path to vessel %d point %d: %.1f mm", scene_->tree.vessels()[static_cast<std::size_t>(v.targetIndex)].id, v.targetPoint, v.path.lengthMm());
@@ -59,7 +60,7 @@ void Viewer::vesselViewsSection() {
   if (ImGui::Button("Mark")) log(v.markCursor());
   ImGui::SameLine();
   if (v.markMm >= 0) ImGui::Text("mark %.1f mm: %.2f mm to the cursor along the path", v.markMm, v.markedLengthMm());
-  else ImGui::TextDisabled("mark the cursor to measure a length along the path");
+  else hintText("mark the cursor to measure a length along the path");
   if (ImGui::Button("Export CSV")) exportProfile();
   ImGui::SameLine();
   if (ImGui::Button("Clear path")) v.clear(), log("path cleared");
