@@ -307,6 +307,7 @@ void Viewer::receiveFrames() {
   blockFrame_ = std::move(r->blockFrame);
   displayedId_ = r->id;
   reduced_ = r->reduced;
+  times_.received.push_back(ViewerClock::now());
   if (!reduced_) {
     times_.lastFullMs = r->ms;
     times_.fullFrameMs.push_back(r->ms);
@@ -438,9 +439,6 @@ int Viewer::run() {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     takeWindowShot();
     glfwSwapBuffers(window_);
-    const double loopMs = std::max(msSince(lastLoop_), 1e-3);
-    lastLoop_ = ViewerClock::now();
-    times_.fps = times_.fps == 0 ? 1000.0 / loopMs : 0.9 * times_.fps + 0.1 * 1000.0 / loopMs;
   }
   worker_.reset();
   logExitSummary();

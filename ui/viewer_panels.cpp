@@ -16,7 +16,10 @@ namespace tc {
 void Viewer::panel() {
   ImGui::SetNextWindowPos(ImVec2(areaWidth(), 0));
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, static_cast<float>(winH_)));
-  ImGui::Begin("tubecast", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::Begin("tubecast", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar);
+  // The sections scroll; the status lines below them stay in view.
+  const float statusHeight = haveScene_ ? 3 * ImGui::GetTextLineHeightWithSpacing() + ImGui::GetStyle().ItemSpacing.y + 2 : 0;
+  ImGui::BeginChild("##sections", ImVec2(0, -statusHeight));
   errorSection();
   if (loader_.busy()) {
     ImGui::Text("loading...");
@@ -32,8 +35,9 @@ void Viewer::panel() {
     if (!scene_->tree.empty() && ImGui::CollapsingHeader("Vessel views (V)")) vesselViewsSection();
     if (ImGui::CollapsingHeader("Extract", scene_->tree.empty() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) extractSection();
     if (ImGui::CollapsingHeader("Screenshot")) screenshotSection();
-    statusSection();
   }
+  ImGui::EndChild();
+  if (haveScene_) statusSection();
   ImGui::End();
 }
 
@@ -273,7 +277,9 @@ void Viewer::screenshotSection() {
 
 void Viewer::statusSection() {
   ImGui::Separator();
-  ImGui::Text("%.1f fps, %.1f ms per frame%s", times_.fps, times_.lastFullMs, reduced_ ? " (reduced)" : "");
+  const int rendered = times_.renderedPerSecond(ViewerClock::now());
+  if (rendered > 0) ImGui::Text("%d frames/s rendered, %.1f ms per frame%s", rendered, times_.lastFullMs, reduced_ ? " (reduced)" : "");
+  else ImGui::Text("idle; the last frame took %.1f ms%s", times_.lastFullMs, reduced_ ? " (reduced)" : "");
   ImGui::Text("project %.1f ms, cast %.1f ms, display %.2f ms", times_.projectMs, times_.castMs, times_.displayMs);
   ImGui::Text("%llu rays, %d x %d px, %d threads", static_cast<unsigned long long>(times_.rays), frame_.width, frame_.height, worker_->threads());
 }

@@ -31,9 +31,15 @@ using ViewerClock = std::chrono::steady_clock;
 
 // How long the last frames took, for the status lines and the exit summary.
 struct FrameTimes {
-  double lastFullMs = 0, projectMs = 0, castMs = 0, displayMs = 0, fps = 0;
+  double lastFullMs = 0, projectMs = 0, castMs = 0, displayMs = 0;
   std::uint64_t rays = 0;
   std::vector<double> fullFrameMs;  // every full-resolution frame, for the exit summary
+  std::vector<ViewerClock::time_point> received;  // when the frames of the last second arrived
+  // Frames rendered and shown in the last second (not the UI loop's rate); 0 when idle.
+  int renderedPerSecond(ViewerClock::time_point now) {
+    std::erase_if(received, [&](ViewerClock::time_point t) { return now - t > std::chrono::seconds(1); });
+    return static_cast<int>(received.size());
+  }
 };
 
 // The transfer function being edited, what it was loaded from, and the histograms under it.
@@ -191,7 +197,7 @@ class Viewer {
   bool dirty_ = true, reduced_ = false;
   double reduction_ = 1.0;
   FrameTimes times_;
-  ViewerClock::time_point lastInput_ = ViewerClock::now(), lastLoop_ = ViewerClock::now();
+  ViewerClock::time_point lastInput_ = ViewerClock::now();
 
   PickInfo pick_;
   AsyncSceneLoader loader_;
