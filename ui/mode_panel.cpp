@@ -20,14 +20,14 @@ std::string formatted(const char* fmt, double v) {
 bool modeControls(ModeSettings& m, const Volume& volume, bool blockPath, std::string& event) {
   bool changed = false;
   int mode = static_cast<int>(m.compositing);
-  if (ImGui::Combo("rendering (M)", &mode, "MIP\0closest vessel (CVP)\0DVR\0MIDA\0opacity peeling\0")) {
+  if (tipped(ImGui::Combo("rendering (M)", &mode, "MIP\0closest vessel (CVP)\0DVR\0MIDA\0opacity peeling\0"), "MIP: the brightest value on each ray. CVP: the first value above a threshold (closest vessel). DVR: the transfer function's colours and opacities blended. MIDA: between DVR and MIP, keeps the brightest structures visible through others. Opacity peeling: removes the first layers to see behind them")) {
     m.compositing = static_cast<Compositing>(mode);
     event = std::string("mode ") + compositingName(m.compositing);
     changed = true;
   }
-  const auto slider = [&](const char* label, double& value, float lo, float hi, const char* fmt, const char* logFmt) {
+  const auto slider = [&](const char* label, double& value, float lo, float hi, const char* fmt, const char* logFmt, const char* tip) {
     float f = static_cast<float>(value);
-    if (ImGui::SliderFloat(label, &f, lo, hi, fmt)) {
+    if (tipped(ImGui::SliderFloat(label, &f, lo, hi, fmt), tip)) {
       value = f;
       changed = true;
     }
@@ -35,41 +35,46 @@ bool modeControls(ModeSettings& m, const Volume& volume, bool blockPath, std::st
   };
   switch (m.compositing) {
     case Compositing::Cvp: {
-      slider("threshold", m.cvpFraction, 0.0f, 1.0f, "%.2f of range", "cvp threshold %.2f");
+      slider("threshold", m.cvpFraction, 0.0f, 1.0f, "%.2f of range", "cvp threshold %.2f",
+             "Closest vessel projection shows, on each ray, the first value above this fraction of the range: the nearest contrast-filled vessel, not the brightest");
       m.cvpThreshold = std::nan("");
       ImGui::TextDisabled("= %.1f (data units)", volume.valueMin() + m.cvpFraction * (volume.valueMax() - volume.valueMin()));
       break;
     }
-    case Compositing::Mida: slider("gamma", m.midaGamma, -1.0f, 1.0f, "%.2f (-1 DVR, 0 MIDA, 1 MIP)", "mida gamma %.2f"); break;
+    case Compositing::Mida: slider("gamma", m.midaGamma, -1.0f, 1.0f, "%.2f (-1 DVR, 0 MIDA, 1 MIP)", "mida gamma %.2f",
+                                          "From -1 (DVR: structures occlude what is behind) through 0 (MIDA) to 1 (MIP: only the brightest value counts)"); break;
     case Compositing::Peel: {
-      if (ImGui::SliderInt("layers peeled", &m.peelLayers, 0, 8)) changed = true;
+      if (tipped(ImGui::SliderInt("layers peeled", &m.peelLayers, 0, 8), "Opacity peeling: how many front layers to remove, to see what lies behind them")) changed = true;
       if (ImGui::IsItemDeactivatedAfterEdit()) event = "peel layers " + std::to_string(m.peelLayers);
-      slider("layer rise", m.peelRise, 0.0f, 1.0f, "%.2f opacity", "peel rise %.2f");
-      slider("layer fall", m.peelFall, 0.0f, 1.0f, "%.2f opacity", "peel fall %.2f");
+      slider("layer rise", m.peelRise, 0.0f, 1.0f, "%.2f opacity", "peel rise %.2f", "A layer starts where the accumulated opacity rises past this");
+      slider("layer fall", m.peelFall, 0.0f, 1.0f, "%.2f opacity", "peel fall %.2f", "A layer ends where the opacity of a sample falls below this");
       m.peelFall = std::min(m.peelFall, m.peelRise);
       break;
     }
     default: break;
   }
   if (compositesColour(m.compositing)) {
-    if (ImGui::Checkbox("shading", &m.shading)) changed = true, event = m.shading ? "shading on" : "shading off";
+    if (tipped(ImGui::Checkbox("shading", &m.shading), "Light the surfaces by their gradient, so shape and depth read better")) changed = true, event = m.shading ? "shading on" : "shading off";
     ImGui::SameLine();
     const bool twoD = m.transferFunction && m.transferFunction->kind == TransferFunction::Kind::TwoD;
     ImGui::BeginDisabled(twoD);
-    if (ImGui::Checkbox("pre-integrated", &m.preIntegrated)) changed = true, event = m.preIntegrated ? "pre-integration on" : "pre-integration off";
+    if (tipped(ImGui::Checkbox("pre-integrated", &m.preIntegrated), "Blend between samples exactly: fewer rings and gaps at a larger step")) changed = true, event = m.preIntegrated ? "pre-integration on" : "pre-integration off";
     ImGui::EndDisabled();
     if (twoD) m.preIntegrated = false;
-    slider("early termination", m.earlyTermination, 0.5f, 1.0f, "%.3f", "early termination %.3f");
+    slider("early termination", m.earlyTermination, 0.5f, 1.0f, "%.3f", "early termination %.3f",
+           "A ray stops once this much opacity has gathered: what lies behind is hidden anyway, so stopping saves time");
   }
-  if (ImGui::Checkbox("loopback front-face culling (L)", &m.loopback.enabled)) {
+  if (tipped(ImGui::Checkbox("loopback front-face culling (L)", &m.loopback.enabled), "Cut away the near vessel wall so the inside of the lumen (and the blood flow there) can be seen")) {
     changed = true;
     event = m.loopback.enabled ? "loopback on" : "loopback off";
   }
   if (m.loopback.enabled) {
     const double diagonal = glm::length(volume.spacingMm);
     if (std::isnan(m.loopback.distanceMm)) m.loopback.distanceMm = diagonal;
-    slider("loopback distance", m.loopback.distanceMm, 0.0f, static_cast<float>(10 * diagonal), "%.2f mm", "loopback distance %.2f");
-    slider("min thickness", m.loopback.minThicknessMm, 0.0f, static_cast<float>(4 * diagonal), "%.2f mm", "loopback min thickness %.2f");
+    slider("loopback distance", m.loopback.distanceMm, 0.0f, static_cast<float>(10 * diagonal), "%.2f mm", "loopback distance %.2f",
+           "How much of the vessel before its back wall is kept: larger shows more of the lumen");
+    slider("min thickness", m.loopback.minThicknessMm, 0.0f, static_cast<float>(4 * diagonal), "%.2f mm", "loopback min thickness %.2f",
+           "Structures thinner than this along the ray are passed over, so a thin front vessel does not count as the wall");
     if (blockPath && !m.loopback.mask) {
       if (std::isnan(m.loopback.thresholdValue)) {
         ImGui::TextDisabled("mask: the volume's median");
@@ -77,7 +82,7 @@ bool modeControls(ModeSettings& m, const Volume& volume, bool blockPath, std::st
         if (ImGui::SmallButton("set")) m.loopback.thresholdValue = 0.5 * (volume.valueMin() + volume.valueMax()), changed = true;
       } else {
         slider("mask threshold", m.loopback.thresholdValue, static_cast<float>(volume.valueMin()), static_cast<float>(volume.valueMax()), "%.1f",
-               "loopback threshold %.1f");
+               "loopback threshold %.1f", "Block view: voxels above this value count as the vessel whose near wall is cut away");
         ImGui::SameLine();
         if (ImGui::SmallButton("median")) m.loopback.thresholdValue = std::nan(""), changed = true;
       }
@@ -231,7 +236,7 @@ bool transferFunctionEditor(TransferFunction& tf, const Histogram& global, const
   drawCurve(cv, tf, st.selected);
   bool changed = editPointsWithMouse(cv, hovered, tf, st, event);
   hintText("grey: all voxels; orange: inside the visible vessels");
-  ImGui::Checkbox("log scale", &st.logScale);
+  tipped(ImGui::Checkbox("log scale", &st.logScale), "Histogram counts on a log scale, so rare values (contrast in small vessels) show");
   changed |= selectedPointControls(cv, tf, st, event);
   return changed;
 }

@@ -14,3 +14,14 @@ inline void hintText(const std::string& text) {
 }
 
 }  // namespace tc
+
+namespace tc {
+
+// What a control does, in clinical words, when the pointer rests on it. `tipped(ImGui::X(...),
+// text)` keeps the control's return value (the control is drawn before the tip is asked for).
+inline bool tipped(bool result, const char* text) {
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+  return result;
+}
+
+}  // namespace tc

@@ -91,11 +91,11 @@ void Viewer::saveTree() {
 }
 
 void Viewer::extractSection() {
-  ImGui::Checkbox("clicks seed (block view)", &extract_.clickSeeds);
+  tipped(ImGui::Checkbox("clicks seed (block view)", &extract_.clickSeeds), "A click on the block view marks a vessel to extract (Alt+ or Ctrl+click: a bone to remove) instead of picking");
   hintText("click: a vessel; Alt+ or Ctrl+click: a bone to remove; right-click: menu");
   int method = static_cast<int>(extract_.settings.method);
-  if (ImGui::Combo("method", &method, "region growing\0vesselness\0cerebral MRA mask\0region growing + level set\0")) extract_.settings.method = static_cast<ExtractMethod>(method);
-  ImGui::Checkbox("centerline correction", &extract_.settings.correction);
+  if (tipped(ImGui::Combo("method", &method, "region growing\0vesselness\0cerebral MRA mask\0region growing + level set\0"), "Region growing from the clicks; the vesselness filter (tube-like structures); the cerebral MRA mask (no click needed); region growing smoothed by a level set where it leaks into noise")) extract_.settings.method = static_cast<ExtractMethod>(method);
+  tipped(ImGui::Checkbox("centerline correction", &extract_.settings.correction), "Move each centreline point to the middle of the vessel's cross-section (the radii follow)");
   ImGui::Text("%zu seeds, %zu bones", extract_.settings.seedsMm.size(), extract_.settings.boneSeedsMm.size());
   ImGui::SameLine();
   if (ImGui::SmallButton("clear")) {

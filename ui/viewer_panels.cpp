@@ -65,7 +65,7 @@ void Viewer::openSection() {
 
 void Viewer::viewSection() {
   int mode = static_cast<int>(st_.mode);
-  if (ImGui::Combo("mode", &mode, "selective\0block\0side by side\0")) {
+  if (tipped(ImGui::Combo("mode", &mode, "selective\0block\0side by side\0"), "What is drawn: the image inside the vessels only (selective), the whole box of the volume (block), or both side by side")) {
     st_.mode = static_cast<ViewMode>(mode);
     dirty_ = true;
   }
@@ -75,22 +75,22 @@ void Viewer::viewSection() {
 }
 
 void Viewer::cameraControls() {
-  if (ImGui::Button("Anterior")) setView(0, 0);
+  if (tipped(ImGui::Button("Anterior"), "Look at the patient from the front")) setView(0, 0);
   ImGui::SameLine();
-  if (ImGui::Button("Lateral")) setView(90, 0);
+  if (tipped(ImGui::Button("Lateral"), "Look from the patient's left side")) setView(90, 0);
   ImGui::SameLine();
-  if (ImGui::Button("Superior")) setView(0, 90);
+  if (tipped(ImGui::Button("Superior"), "Look down from above the head")) setView(0, 90);
   ImGui::SameLine();
-  if (ImGui::Button("Reset (R)")) {
+  if (tipped(ImGui::Button("Reset (R)"), "Back to the view the scene opened with")) {
     st_.camera = st_.home;
     cameraChanged();
   }
-  if (ImGui::Checkbox("orthographic (P)", &st_.camera.parallel)) {
+  if (tipped(ImGui::Checkbox("orthographic (P)", &st_.camera.parallel), "Parallel projection: sizes do not shrink with depth, so lengths compare across the image")) {
     st_.camera.parallelScale = st_.camera.distance() * std::tan(0.5 * st_.camera.viewAngleDeg * M_PI / 180.0);
     cameraChanged();
   }
   float fov = static_cast<float>(st_.camera.viewAngleDeg);
-  if (!st_.camera.parallel && ImGui::SliderFloat("field of view", &fov, 1.0f, 120.0f, "%.0f deg")) {
+  if (!st_.camera.parallel && tipped(ImGui::SliderFloat("field of view", &fov, 1.0f, 120.0f, "%.0f deg"), "The camera's opening angle; small is like a telephoto lens")) {
     st_.camera.viewAngleDeg = fov;
     cameraChanged();
   }
@@ -98,7 +98,7 @@ void Viewer::cameraControls() {
 
 void Viewer::samplingControls() {
   float margin = static_cast<float>(st_.settings.tubes.margin);
-  if (ImGui::SliderFloat("fuzzy margin", &margin, 1.0f, 3.0f, "%.2f x r")) {
+  if (tipped(ImGui::SliderFloat("fuzzy margin", &margin, 1.0f, 3.0f, "%.2f x r"), "How far around each segmented vessel the image is shown, in vessel radii: widen it to check the segmentation against the image (a missed aneurysm neck or stenosis shows)")) {
     st_.settings.tubes.margin = margin;
     dirty_ = true;
     lastInput_ = ViewerClock::now();
@@ -109,22 +109,22 @@ void Viewer::samplingControls() {
     log(line);
   }
   float extra = static_cast<float>(st_.settings.tubes.extraMarginMm);
-  if (ImGui::SliderFloat("extra margin", &extra, 0.0f, 5.0f, "%.1f mm")) {
+  if (tipped(ImGui::SliderFloat("extra margin", &extra, 0.0f, 5.0f, "%.1f mm"), "Image shown beyond every vessel's wall, in mm, added to the fuzzy margin")) {
     st_.settings.tubes.extraMarginMm = extra;
     dirty_ = true;
   }
   float step = static_cast<float>(st_.settings.sampling.stepVoxels);
-  if (ImGui::SliderFloat("step", &step, 0.125f, 2.0f, "%.3f voxel")) {
+  if (tipped(ImGui::SliderFloat("step", &step, 0.125f, 2.0f, "%.3f voxel"), "Distance between the samples along each ray, in voxels: smaller is more exact and slower")) {
     st_.settings.sampling.stepVoxels = step;
     dirty_ = true;
   }
   bool vesselsBox = st_.settings.blockBox == BlockBox::Vessels;
-  if (ImGui::Checkbox("block: vessels' box only", &vesselsBox)) {
+  if (tipped(ImGui::Checkbox("block: vessels' box only", &vesselsBox), "The block view renders only the box around the vessels, not the whole volume")) {
     st_.settings.blockBox = vesselsBox ? BlockBox::Vessels : BlockBox::Volume;
     dirty_ = true;
   }
   float scale = static_cast<float>(st_.resolutionScale);
-  if (ImGui::SliderFloat("resolution", &scale, 0.25f, 1.0f, "%.2f")) {
+  if (tipped(ImGui::SliderFloat("resolution", &scale, 0.25f, 1.0f, "%.2f"), "Render at a fraction of the window's pixels: faster, coarser")) {
     st_.resolutionScale = scale;
     dirty_ = true;
   }
@@ -134,8 +134,8 @@ void Viewer::windowLevelControls() {
   const double lo = scene_->volume.valueMin(), hi = scene_->volume.valueMax();
   float window = static_cast<float>(st_.display.window * scene_->volume.valueScale);
   float level = static_cast<float>(scene_->volume.toValue(st_.display.level));
-  bool wl = ImGui::SliderFloat("window", &window, static_cast<float>((hi - lo) * 0.001 + 1e-6), static_cast<float>(hi - lo), "%.1f");
-  wl |= ImGui::SliderFloat("level", &level, static_cast<float>(lo), static_cast<float>(hi), "%.1f");
+  bool wl = tipped(ImGui::SliderFloat("window", &window, static_cast<float>((hi - lo) * 0.001 + 1e-6), static_cast<float>(hi - lo), "%.1f"), "The range of image values spread from black to white (contrast)");
+  wl |= tipped(ImGui::SliderFloat("level", &level, static_cast<float>(lo), static_cast<float>(hi), "%.1f"), "The image value shown as mid grey (brightness)");
   if (wl) {
     st_.display.window = window / scene_->volume.valueScale;
     st_.display.level = scene_->volume.toStored(level);
@@ -143,12 +143,12 @@ void Viewer::windowLevelControls() {
     dirty_ = true;
   }
   ImGui::TextDisabled("Ctrl + right drag: window / level");
-  if (ImGui::Button("Auto window")) {
+  if (tipped(ImGui::Button("Auto window"), "Fit window and level to the values inside the visible vessels")) {
     st_.autoWindowPending = true;
     dirty_ = true;
   }
   ImGui::SameLine();
-  ImGui::Checkbox("depth cue (D)", &st_.display.depthCue);
+  tipped(ImGui::Checkbox("depth cue (D)", &st_.display.depthCue), "Colour each pixel by the depth of its brightest point: near warm, far cool");
 }
 
 void Viewer::renderingSection() {
@@ -226,15 +226,15 @@ void Viewer::selectionSection() {
     ImGui::Text("radius %.2f mm", pick_.radiusMm);
     if (std::isnan(pick_.value)) ImGui::Text("no image data here");
     else ImGui::Text("%s %.1f at depth %.1f mm", st_.settings.mode.compositing == Compositing::Mip ? "MIP" : "value", pick_.value, pick_.depthMm);
-    if (ImGui::Button("Hide subtree (H)")) log(st_.hideSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
+    if (tipped(ImGui::Button("Hide subtree (H)"), "Hide this vessel and everything it feeds")) log(st_.hideSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
     ImGui::SameLine();
-    if (ImGui::Button("Isolate (I)")) log(st_.isolateSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
+    if (tipped(ImGui::Button("Isolate (I)"), "Show only this vessel and everything it feeds")) log(st_.isolateSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
   } else {
     hintText("click a vessel; Alt+ or Ctrl+click hides its subtree; right-click: menu; F1: every key");
   }
-  if (ImGui::Button("Show all (A)")) apply(ViewerAction::ShowAll);
+  if (tipped(ImGui::Button("Show all (A)"), "Show every vessel again")) apply(ViewerAction::ShowAll);
   ImGui::SameLine();
-  if (ImGui::Button("Undo (Ctrl+Z)")) apply(ViewerAction::Undo);
+  if (tipped(ImGui::Button("Undo (Ctrl+Z)"), "Undo the last hide, isolate or show")) apply(ViewerAction::Undo);
 }
 
 void Viewer::vesselsSection() {
@@ -268,9 +268,9 @@ void Viewer::vesselsSection() {
 }
 
 void Viewer::screenshotSection() {
-  ImGui::Checkbox("with depth (.exr)", &shots_.withDepth);
+  tipped(ImGui::Checkbox("with depth (.exr)", &shots_.withDepth), "Also save the depth of every pixel's brightest point, in mm, as OpenEXR");
   ImGui::SameLine();
-  ImGui::Checkbox("with ids (.tif)", &shots_.withIds);
+  tipped(ImGui::Checkbox("with ids (.tif)", &shots_.withIds), "Also save which vessel covers each pixel, as a TIFF of ids");
   if (ImGui::Button("Screenshot (S)")) shots_.pending = true;
   if (!shots_.lastSaved.empty()) ImGui::TextWrapped("saved %s", shots_.lastSaved.c_str());
 }

@@ -48,20 +48,20 @@ void Viewer::vesselViewsSection() {
   }
   ImGui::Text("path to vessel %d point %d: %.1f mm", scene_->tree.vessels()[static_cast<std::size_t>(v.targetIndex)].id, v.targetPoint, v.path.lengthMm());
   float cursor = static_cast<float>(v.cursorMm);
-  if (ImGui::SliderFloat("cursor mm", &cursor, 0.0f, static_cast<float>(v.path.lengthMm()), "%.1f")) log(v.setCursor(cursor));
+  if (tipped(ImGui::SliderFloat("cursor mm", &cursor, 0.0f, static_cast<float>(v.path.lengthMm()), "%.1f"), "The cursor's place along the path from the vessel's root, in mm: the cross-section and the slice are taken there")) log(v.setCursor(cursor));
   v.changed |= enumCombo("CPR", v.cpr, {{"straightened", ReformatView::Straightened}, {"stretched", ReformatView::Stretched}, {"projected", ReformatView::Projected}});
   v.changed |= enumCombo("slice", v.slice, {{"axial", ReformatView::Axial}, {"coronal", ReformatView::Coronal}, {"sagittal", ReformatView::Sagittal}});
   float angle = static_cast<float>(v.angleDeg), slab = static_cast<float>(v.slabMm);
-  if (ImGui::SliderFloat("angle", &angle, -180.0f, 180.0f, "%.0f deg")) v.angleDeg = angle, v.changed = true;
-  if (ImGui::SliderFloat("slab mm", &slab, 0.0f, 20.0f, "%.1f")) v.slabMm = slab, v.changed = true;
+  if (tipped(ImGui::SliderFloat("angle", &angle, -180.0f, 180.0f, "%.0f deg"), "Turn the straightened view (CPR) about the vessel's axis")) v.angleDeg = angle, v.changed = true;
+  if (tipped(ImGui::SliderFloat("slab mm", &slab, 0.0f, 20.0f, "%.1f"), "Thickness of the slab averaged (or maximised) across the cut: thicker shows more of a tortuous vessel, thinner is sharper")) v.slabMm = slab, v.changed = true;
   v.changed |= enumCombo("slab mode", v.slabMode, {{"mip", SlabMode::Mip}, {"mean", SlabMode::Mean}, {"min", SlabMode::Min}});
-  ImGui::SliderFloat("centrelines", &v.overlayOpacity, 0.0f, 1.0f, "%.2f");
+  tipped(ImGui::SliderFloat("centrelines", &v.overlayOpacity, 0.0f, 1.0f, "%.2f"), "How strongly the centrelines are drawn over the views");
   for (const Stenosis& s : v.profile.stenoses) ImGui::Text("stenosis %.0f %% at %.1f mm (d_min %.2f of %.2f mm)", s.percent, s.arcMm, s.dMinMm, s.referenceMm);
-  if (ImGui::Button("Mark")) log(v.markCursor());
+  if (tipped(ImGui::Button("Mark"), "Keep the cursor's place, to measure the length along the path to it")) log(v.markCursor());
   ImGui::SameLine();
   if (v.markMm >= 0) ImGui::Text("mark %.1f mm: %.2f mm to the cursor along the path", v.markMm, v.markedLengthMm());
   else hintText("mark the cursor to measure a length along the path");
-  if (ImGui::Button("Export CSV")) exportProfile();
+  if (tipped(ImGui::Button("Export CSV"), "Save the diameters along the path as a table")) exportProfile();
   ImGui::SameLine();
   if (ImGui::Button("Clear path")) v.clear(), log("path cleared");
 }
