@@ -1,9 +1,12 @@
 #include "scene_loader.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "io/file_access.h"
 #include "io/tree_io.h"
+#include "tree_rasterizer.h"
 
 namespace tc {
 
@@ -26,12 +29,44 @@ TubesFrame bestFrame(const VesselTree& tree, const Volume& volume, double* fract
 
 bool treeFormatDeclaresFrame(const std::string& treePath) { return lowercaseExtension(treePath) == ".tre"; }
 
+namespace {
+
+// A tree with no image: its tubes drawn from an image made of them alone (the vessels' radii
+// with a partial-volume edge, no tissue, no noise, nothing the tree does not hold), at the
+// smallest radius's resolution within a budget of voxels. Only lps and ras can be placed
+// without a volume; .vtp, .swc and .vtk are taken as lps unless a frame is given.
+LoadedScene treeAlone(const SceneRequest& r) {
+  LoadedScene out;
+  const VesselTree raw = readTree(r.treePath, r.limits);
+  out.warnings = raw.warnings();
+  out.frameUsed = r.frame.value_or(TubesFrame::Lps);
+  if (out.frameUsed != TubesFrame::Lps && out.frameUsed != TubesFrame::Ras) out.frameUsed = TubesFrame::Lps;
+  out.scene.tree = placeTree(raw, out.frameUsed, Volume{});
+  double thinnest = 1e300;
+  for (const TubePoint& p : out.scene.tree.points())
+    if (p.radiusMm > 0) thinnest = std::min(thinnest, p.radiusMm);
+  const glm::dvec3 size = out.scene.tree.bounds(true).size() + glm::dvec3(8.0);
+  constexpr double kMaxVoxels = 16.0e6;
+  const double budget = std::cbrt(size.x * size.y * size.z / kMaxVoxels);
+  const double spacing = std::max({thinnest < 1e300 ? 0.5 * thinnest : 0.5, budget, 1e-3});
+  out.scene.volume = volumeAround(out.scene.tree, spacing, 4.0);
+  AngiogramStyle plain;
+  plain.tissue = 0;
+  plain.noiseSigma = 0;
+  plain.biasAmplitude = 0;
+  rasterizeAngiogram(out.scene.volume, out.scene.tree, plain);
+  out.name = r.treePath + " (tubes only: no image; drawn from the tree's radii)";
+  return out;
+}
+
+}  // namespace
+
 LoadedScene loadScene(const SceneRequest& r) {
   LoadedScene out;
+  if (r.volumePath.empty() && !r.treePath.empty()) return treeAlone(r);
   if (r.volumePath.empty()) {
     out.scene = makePhantom();
     out.name = "built-in phantom";
-    if (!r.treePath.empty()) out.scene.tree = readTree(r.treePath, r.limits);
     return out;
   }
   out.scene.volume = readVolume(r.volumePath, r.limits, r.progress);

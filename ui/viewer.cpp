@@ -117,7 +117,7 @@ void Viewer::requestLoad(const std::string& volume, const std::string& tubes) {
   r.treePath = tubes;
   if (options_.frame == "auto") r.chooseFrame = true;
   else if (const auto f = parseTubesFrame(options_.frame)) r.frame = f;
-  const std::string what = volume.empty() ? std::string("built-in phantom") : volume + (tubes.empty() ? "" : " + " + tubes);
+  const std::string what = volume.empty() ? (tubes.empty() ? std::string("built-in phantom") : tubes) : volume + (tubes.empty() ? "" : " + " + tubes);
   if (!loader_.start(std::move(r), what)) error_ = "still loading; try again when it is done";
 }
 

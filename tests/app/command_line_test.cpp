@@ -110,3 +110,20 @@ TEST(CommandLine, BenchTakesWxHAndTimesTheDefaultView) {
 
 }  // namespace
 }  // namespace tc
+
+namespace tc {
+namespace {
+
+// A tree given without a volume is drawn from its own radii and says so: not through the
+// built-in phantom's image, which belongs to another tree.
+TEST(CommandLine, ATreeWithoutAVolumeIsLabelledTubesOnly) {
+  const auto dir = test::scratchDir("cli-tree-alone");
+  const std::string swc = test::dataPath("brava-cerebral-arteries-swc/BG0003_ColorCoded.CNG.swc");
+  const auto r = runTubecast("render --tubes " + swc + " --size 64x64 -o " + (dir / "t.png").string() + " --stats");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("(tubes only: no image; drawn from the tree's radii)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("built-in phantom"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace tc
