@@ -37,6 +37,7 @@ struct RenderOptions {
   int threads = 0, rotation = 0;
   ViewSettings view;  // the options bind straight into it (the mode's: through `mode`)
   ModeOptions mode;
+  bool pathGiven = false;  // --path on the command line
 };
 
 // Registers the options; returns --size's, whose count says whether the size was given.
@@ -163,9 +164,13 @@ int runRender(const RenderOptions& o, bool sizeGiven) {
   const LoadedScene loaded = loadSceneForCommand(o.volume, o.tubes, o.frame);
   const Scene& s = loaded.scene;
   ViewSettings view = o.view;
+  if (view.path == RenderPath::Selective && s.tree.empty()) {
+    if (o.pathGiven) throw InputError("--path selective needs a vessel tree (--tubes TREE); use --path block for the volume alone");
+    // A volume alone: the block view of all of it, said so, with the way to a tree.
+    std::fprintf(stderr, "tubecast: %s: no vessel tree: the block MIP of the whole volume (`tubecast extract` makes a tree)\n", o.volume.c_str());
+    view.path = RenderPath::Block;
+  }
   const RenderPath path = view.path;
-  if (path == RenderPath::Selective && s.tree.empty())
-    throw InputError("--path selective needs a vessel tree (--tubes TREE); use --path block for the volume alone");
   const Camera camera = cameraFor(o, s, w, h, sizeGiven);
   const Visibility visibility = visibilityFor(o, s);
   view.mode = resolveModeOptions(o.mode, s);
@@ -196,7 +201,10 @@ Command addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render one frame headless to an image (no inputs: the built-in phantom)");
   auto o = std::make_shared<RenderOptions>();
   CLI::Option* sizeOpt = addRenderOptions(*cmd, *o);
-  return [o, sizeOpt] { return runRender(*o, sizeOpt->count() > 0); };
+  return [o, sizeOpt, cmd] {
+    o->pathGiven = cmd->get_option("--path")->count() > 0;
+    return runRender(*o, sizeOpt->count() > 0);
+  };
 }
 
 }  // namespace tc

@@ -103,7 +103,7 @@ TEST(RenderCommand, BadRequestsGetOneClearLineAndStatus2) {
       {"render --hide 99999" + out, "--hide: no vessel with id 99999"},
       {"render --isolate 424242" + out, "--isolate: no vessel with id 424242"},
       {"render --size 0x10" + out, "--size"},
-      {"render " + test::dataPath("vmtk-aorta-cta/aorta.mha") + out, "--path selective needs a vessel tree"},
+      {"render " + test::dataPath("vmtk-aorta-cta/aorta.mha") + " --path selective" + out, "--path selective needs a vessel tree"},
       {"render --camera " + (dir / "missing.json").string() + out, "missing.json"},
       {"render -o " + (dir / "x.unknownformat").string(), "x.unknownformat"},
   };
@@ -117,6 +117,11 @@ TEST(RenderCommand, BadRequestsGetOneClearLineAndStatus2) {
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
   }
+  // A volume alone, no path asked for: the block view, said so, with the way to a tree.
+  const auto r = runTubecast("render " + test::dataPath("vmtk-aorta-cta/aorta.mha") + " --size 64x64" + out);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("no vessel tree: the block MIP of the whole volume (`tubecast extract` makes a tree)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("block mip of"), std::string::npos) << r.output;
   std::filesystem::remove_all(dir);
 }
 
