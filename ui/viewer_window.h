@@ -68,6 +68,7 @@ struct ContextMenuState {
   const Frame* frame = nullptr;
   int x = 0, y = 0;         // the frame pixel
   bool seeding = false;     // on the block view while clicks seed an extraction
+  const Scene* scene = nullptr;  // the scene it was opened on
 };
 
 struct ScreenshotState {
