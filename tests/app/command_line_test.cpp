@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "model/io/tree_io.h"
+#include "model/io/volume_io.h"
+#include "render_fixtures.h"
 #include "run_tubecast.h"
 #include "test_paths.h"
 
@@ -95,7 +98,14 @@ namespace {
 TEST(CommandLine, BenchTakesWxHAndTimesTheDefaultView) {
   const auto dir = test::scratchDir("cli-bench");
   const std::string json = (dir / "b.json").string();
-  const auto r = test::runTubecast("bench --scenes phantom --paths selective --sizes 48x32 --steps 0.5 --margins 1 --threads 1 --frames 2 --render-modes none "
+  // A small volume and one straight vessel through it: the brute-force references stay cheap
+  // (under the sanitizers too).
+  ASSERT_EQ(runTubecast("phantom --size 32 -o " + dir.string()).status, 0);
+  const Volume v = readVolume((dir / "phantom.mha").string());
+  const glm::dvec3 n(v.dims[0] - 1, v.dims[1] - 1, v.dims[2] - 1);
+  writeTree((dir / "line.tre").string(), test::treeOf({test::straight(1, v.worldFromIndex(n * 0.2), v.worldFromIndex(n * 0.8), 12, 1.0)}));
+  const auto r = test::runTubecast("bench " + (dir / "phantom.mha").string() + " --tubes " + (dir / "line.tre").string() +
+                                   " --scenes '' --paths selective --sizes 48x32 --steps 0.5 --margins 1 --threads 1 --frames 2 --render-modes none "
                                    "--reformat-size 0 --scaling none --json " + json);
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(json);
