@@ -285,7 +285,7 @@ TEST(Viewer, RightClickMenuAndCtrlClick) {
   const std::string at = " " + std::to_string(deep.x) + " " + std::to_string(deep.y);
   const std::string vessel = std::to_string(deep.id);
 
-  Window w("--size 400x400 --camera " + (dir / "cam.json").string() + " --log-events", dir);
+  Window w("--size 400x400 --camera " + (dir / "cam.json").string() + " --log-events --screenshots " + (dir / "shots").string(), dir);
   std::size_t from = 0;
   const std::string win = w.ready(from);
   ASSERT_FALSE(win.empty()) << w.log();
@@ -298,8 +298,10 @@ TEST(Viewer, RightClickMenuAndCtrlClick) {
   sh("xdotool keydown --window " + win + " ctrl key --window " + win + " z keyup --window " + win + " ctrl");
   EXPECT_FALSE(w.waitFor("undo", from).empty()) << w.log();
 
-  // Opens the menu on the vessel and clicks the item, where the window says it drew it.
+  // Opens the menu on the vessel and clicks the item, where the window says it drew it. (A
+  // screenshot first waits for the frame of the current visibility: slow under the sanitizers.)
   const auto choose = [&](const std::string& label) {
+    ASSERT_GT(w.screenshot(win, from).w, 0) << w.log();
     sh("xdotool mousemove --window " + win + at + " click 3");
     EXPECT_EQ(w.waitFor("menu on vessel", from).rfind("menu on vessel " + vessel, 0), 0u) << w.log();
     const std::string line = w.waitFor("menu item '" + label + "' at ", from);
