@@ -294,10 +294,9 @@ std::vector<BenchConfig> benchConfigs(const BenchOptions& o, int defaultSize, in
     if (t < 1 || t > 256) throw InputError("--threads: " + std::to_string(t) + " is outside 1..256");
   defaultThreads = static_cast<int>(*std::max_element(threads.begin(), threads.end()));
   std::vector<BenchConfig> configs = configurations(sizes, steps, margins, threads, defaultThreads, {defaultSize, defaultSize});
-  const std::vector<std::string> paths = splitNames(o.paths);
-  for (const std::string& p : paths)
-    if (p != "selective" && p != "block-vessels" && p != "block-volume") throw InputError("--paths: '" + p + "' is not one of selective, block-vessels, block-volume");
-  std::erase_if(configs, [&](const BenchConfig& c) { return std::find(paths.begin(), paths.end(), benchPathName(c.path)) == paths.end(); });
+  std::vector<BenchPath> paths;
+  for (const std::string& name : splitNames(o.paths)) paths.push_back(parseBenchPath(name));
+  std::erase_if(configs, [&](const BenchConfig& c) { return std::find(paths.begin(), paths.end(), c.path) == paths.end(); });
   for (BenchConfig& c : configs) {
     c.tubes.simplifyTolerance = o.simplify;
     c.sampling.refinePeak = !o.noRefine;

@@ -24,6 +24,12 @@ const char* benchPathName(BenchPath path) {
   return "?";
 }
 
+BenchPath parseBenchPath(const std::string& name) {
+  for (BenchPath p : {BenchPath::Selective, BenchPath::BlockVessels, BenchPath::BlockVolume})
+    if (name == benchPathName(p)) return p;
+  throw InputError("--paths: '" + name + "' is not one of selective, block-vessels, block-volume");
+}
+
 const char* benchModeName(BenchMode mode) {
   for (const auto& m : kModes)
     if (m.mode == mode) return m.name;

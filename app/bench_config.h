@@ -22,6 +22,8 @@ enum class BenchView { Turn, Default };
 enum class BenchMode { Mip, Cvp, Dvr, DvrPre, DvrShaded, Mida, Peel, LoopbackMip, LoopbackDvr };
 
 const char* benchPathName(BenchPath path);  // selective, block-vessels, block-volume
+// The path of a name, or InputError naming --paths.
+BenchPath parseBenchPath(const std::string& name);
 const char* benchModeName(BenchMode mode);  // mip, cvp, dvr, dvr-pre, ...
 // The mode of a name, or InputError naming --render-modes.
 BenchMode parseBenchMode(const std::string& name);

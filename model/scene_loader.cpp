@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "input_error.h"
 #include "io/file_access.h"
 #include "io/tree_io.h"
 #include "tree_rasterizer.h"
@@ -34,13 +35,17 @@ namespace {
 // A tree with no image: its tubes drawn from an image made of them alone (the vessels' radii
 // with a partial-volume edge, no tissue, no noise, nothing the tree does not hold), at the
 // smallest radius's resolution within a budget of voxels. Only lps and ras can be placed
-// without a volume; .vtp, .swc and .vtk are taken as lps unless a frame is given.
+// without a volume (vtk and index frames are refused); .vtp, .swc and .vtk are taken as lps,
+// with a note, unless a frame is given.
 LoadedScene treeAlone(const SceneRequest& r) {
   LoadedScene out;
   const VesselTree raw = readTree(r.treePath, r.limits);
   out.warnings = raw.warnings();
   out.frameUsed = r.frame.value_or(TubesFrame::Lps);
-  if (out.frameUsed != TubesFrame::Lps && out.frameUsed != TubesFrame::Ras) out.frameUsed = TubesFrame::Lps;
+  if (out.frameUsed != TubesFrame::Lps && out.frameUsed != TubesFrame::Ras)
+    throw InputError(r.treePath + ": --tubes-frame " + tubesFrameName(out.frameUsed) + " places the tree by a volume's grid; give the volume, or lps or ras");
+  if (!r.frame && !treeFormatDeclaresFrame(r.treePath))
+    out.frameNote = r.treePath + ": no volume to choose a frame against: taken as lps (--tubes-frame ras for VMTK or Slicer centerlines)";
   out.scene.tree = placeTree(raw, out.frameUsed, Volume{});
   double thinnest = 1e300;
   for (const TubePoint& p : out.scene.tree.points())

@@ -65,11 +65,6 @@ TEST(CommandLine, SizeHasOneRangeEverywhere) {
   EXPECT_NE(r.output.find("1..16384"), std::string::npos) << r.output;
 }
 
-}  // namespace
-}  // namespace tc
-
-namespace tc {
-namespace {
 
 // A .vtp declares no frame: the one that puts the tree inside the volume is chosen and named;
 // a .tre stays in ITK's LPS frame unasked.
@@ -87,11 +82,6 @@ TEST(CommandLine, TheTreesFrameIsChosenWhereTheFormatDeclaresNone) {
   EXPECT_EQ(r.output.find("chosen"), std::string::npos) << r.output;
 }
 
-}  // namespace
-}  // namespace tc
-
-namespace tc {
-namespace {
 
 // bench takes WxH sizes and times the default view (render's camera, held still) apart from
 // the turn, with the projection's tests per covered pixel in its JSON; --paths limits the sweep.
@@ -118,14 +108,10 @@ TEST(CommandLine, BenchTakesWxHAndTimesTheDefaultView) {
   EXPECT_EQ(test::runTubecast("bench --paths slow --frames 1").status, 2);
 }
 
-}  // namespace
-}  // namespace tc
-
-namespace tc {
-namespace {
 
 // A tree given without a volume is drawn from its own radii and says so: not through the
-// built-in phantom's image, which belongs to another tree.
+// built-in phantom's image, which belongs to another tree. Its frame is lps unless told (said),
+// and a frame that needs a volume's grid is refused.
 TEST(CommandLine, ATreeWithoutAVolumeIsLabelledTubesOnly) {
   const auto dir = test::scratchDir("cli-tree-alone");
   const std::string swc = test::dataPath("brava-cerebral-arteries-swc/BG0003_ColorCoded.CNG.swc");
@@ -133,6 +119,10 @@ TEST(CommandLine, ATreeWithoutAVolumeIsLabelledTubesOnly) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("(tubes only: no image; drawn from the tree's radii)"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("built-in phantom"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no volume to choose a frame against: taken as lps"), std::string::npos) << r.output;
+  const auto grid = runTubecast("render --tubes " + swc + " --tubes-frame vtk --size 64x64 -o " + (dir / "v.png").string());
+  EXPECT_EQ(grid.status, 2) << grid.output;
+  EXPECT_NE(grid.output.find("places the tree by a volume's grid"), std::string::npos) << grid.output;
 }
 
 }  // namespace
