@@ -75,7 +75,8 @@ std::vector<ImageSize> parseSizes(const std::string& list) {
 }
 
 // The sweeps: each parameter varied about the default (500 px, step 0.5, margin 1, all cores),
-// and the selective path from the default view at every size.
+// the paper's nearest-vessel rule at every size, and the selective path from the default view at
+// every size.
 std::vector<BenchConfig> configurations(const std::vector<ImageSize>& sizes, const std::vector<double>& steps, const std::vector<double>& margins,
                                         const std::vector<double>& threads, int defaultThreads, ImageSize defaultSize) {
   std::vector<BenchConfig> out;
@@ -94,6 +95,9 @@ std::vector<BenchConfig> configurations(const std::vector<ImageSize>& sizes, con
   for (double m : margins) add(BenchConfig::make(BenchPath::Selective, defaultSize, 0.5, m, defaultThreads));
   for (ImageSize px : sizes) {
     BenchConfig c = BenchConfig::make(BenchPath::Selective, px, 0.5, 1.0, defaultThreads);
+    c.sampling.vessels = RayVessels::Nearest;  // the paper's rule beside the default
+    add(c);
+    c.sampling.vessels = RayVessels::Every;
     c.view = BenchView::Default;
     add(c);
   }
@@ -133,6 +137,7 @@ Reference makeReference(const BenchScene& scene, const BenchConfig& c, const std
     ref.stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(prims) * pixels / 2e9))));
     ReferenceOptions o;
     o.tubes.margin = c.tubes.margin;
+    o.sampling.vessels = c.sampling.vessels;
     o.stride = ref.stride;
     Footprint fp;
     renderReferenceSelective(scene.scene.volume, scene.scene.tree, {}, camera, o, pool, fp, ref.frame);
@@ -222,6 +227,8 @@ nlohmann::ordered_json toJson(const std::string& scene, const Result& r) {
           {"err_p99_pct", r.error.p99Pct},
           {"err_max_pct", r.error.maxPct},
           {"coverage_mismatch_pct", r.error.coverageMismatchPct()},
+          {"name_mismatch_pct", r.error.nameMismatchPct()},
+          {"ray_vessels", rayVesselsName(r.config.sampling.vessels)},
           {"depth_err_mm", r.error.depthMeanMm},
           {"peak_rss_mb", r.peakRssMb}};
 }
@@ -329,6 +336,7 @@ void runScene(const BenchScene& scene, const std::vector<BenchConfig>& configs, 
     if (refConfig.rendering == BenchMode::DvrPre) refConfig.rendering = BenchMode::Dvr;
     std::ostringstream refKey;
     refKey << benchPathName(c.path) << "/" << benchModeName(refConfig.rendering) << "/" << (c.view == BenchView::Default ? "default-view/" : "")
+           << rayVesselsName(c.sampling.vessels) << "/"
            << c.sizeName() << "/" << c.tubes.margin;
     auto it = references.find(refKey.str());
     if (it == references.end()) {
@@ -336,9 +344,9 @@ void runScene(const BenchScene& scene, const std::vector<BenchConfig>& configs, 
       it = references.emplace(refKey.str(), makeReference(scene, refConfig, tf, sharedPool(defaultThreadCount()))).first;
     }
     const Result r = runConfig(scene, c, c.rendering == BenchMode::Mip ? o.frames : o.modeFrames, it->second, tf, pool);
-    std::printf("%-8s %-26s %9s %5.2f %6.2f %3d %9.2f %9.2f %9.2f %8.1f %9.3f %9.3f %9.3f %9.3f %8.3f\n", scene.name.c_str(), c.label().c_str(),
+    std::printf("%-8s %-26s %9s %5.2f %6.2f %3d %9.2f %9.2f %9.2f %8.1f %9.3f %9.3f %9.3f %9.3f %9.3f %8.3f\n", scene.name.c_str(), c.label().c_str(),
                 c.sizeName().c_str(), c.sampling.stepVoxels, c.tubes.margin, c.threads, r.medianMs, r.projectMs, r.castMs, r.rays / 1000, r.error.meanPct, r.error.p99Pct,
-                r.error.maxPct, r.error.coverageMismatchPct(), r.error.depthMeanMm);
+                r.error.maxPct, r.error.coverageMismatchPct(), r.error.nameMismatchPct(), r.error.depthMeanMm);
     std::fflush(stdout);
     results.push_back(toJson(scene.name, r));
   }
@@ -392,8 +400,8 @@ int runBench(BenchOptions o) {
   int defaultThreads = 1;
   const std::vector<BenchConfig> configs = benchConfigs(o, defaultSize, defaultThreads);
   nlohmann::ordered_json results = nlohmann::ordered_json::array();
-  std::printf("%-8s %-26s %5s %5s %6s %3s %9s %9s %9s %8s %9s %9s %9s %9s %8s\n", "scene", "mode", "size", "step", "margin", "thr",
-              "median_ms", "project", "cast", "rays_k", "err_mean%", "err_p99%", "err_max%", "cover_mm%", "depth_mm");
+  std::printf("%-8s %-26s %5s %5s %6s %3s %9s %9s %9s %8s %9s %9s %9s %9s %9s %8s\n", "scene", "mode", "size", "step", "margin", "thr",
+              "median_ms", "project", "cast", "rays_k", "err_mean%", "err_p99%", "err_max%", "cover_mm%", "names_mm%", "depth_mm");
   nlohmann::ordered_json views = nlohmann::ordered_json::array();
   const auto bench = [&](const BenchScene& scene) {
     runScene(scene, configs, o, results);

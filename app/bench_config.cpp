@@ -55,13 +55,15 @@ BenchConfig BenchConfig::make(BenchPath path, ImageSize size, double stepVoxels,
 
 std::string BenchConfig::key() const {
   std::ostringstream o;
-  o << benchPathName(path) << "/" << benchModeName(rendering) << "/" << (view == BenchView::Default ? "default-view/" : "") << sizeName() << "/" << sampling.stepVoxels << "/" << tubes.margin << "/"
+  o << benchPathName(path) << "/" << benchModeName(rendering) << "/" << (view == BenchView::Default ? "default-view/" : "")
+    << (sampling.vessels == RayVessels::Nearest ? "nearest/" : "") << sizeName() << "/" << sampling.stepVoxels << "/" << tubes.margin << "/"
     << threads;
   return o.str();
 }
 
 std::string BenchConfig::label() const {
   std::string l = rendering == BenchMode::Mip ? benchPathName(path) : std::string(benchPathName(path)) + "-" + benchModeName(rendering);
+  if (path == BenchPath::Selective && sampling.vessels == RayVessels::Nearest) l += "-nearest";
   return view == BenchView::Default ? l + "-default-view" : l;
 }
 

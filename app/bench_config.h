@@ -40,7 +40,7 @@ struct BenchConfig {
   static BenchConfig make(BenchPath path, ImageSize size, double stepVoxels, double margin, int threads);
 
   std::string key() const;    // unique per configuration
-  std::string label() const;  // "<path>" for MIP, "<path>-<mode>" otherwise
+  std::string label() const;  // "<path>" for MIP, "<path>-<mode>" otherwise; "-nearest" for the paper's rule
   std::string sizeName() const;  // "500" for a square, "1920x1080" otherwise
 };
 

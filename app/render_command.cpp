@@ -63,6 +63,8 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--extra-margin", o.view.tubes.extraMarginMm, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
   cmd.add_option("--simplify", o.view.tubes.simplifyTolerance, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
+  addEnumOption(cmd, "--vessels", o.view.sampling.vessels, {{"every", RayVessels::Every}, {"nearest", RayVessels::Nearest}},
+                "Selective path: sample every vessel on a ray (no dark seams where vessels cross) or only the nearest one (the paper's rule)");
   cmd.add_flag_callback("--no-refine-peak", [&o] { o.view.sampling.refinePeak = false; },
                         "MIP: keep the maximum of the samples at the step (no refinement about it)");
   cmd.add_option("--step", o.view.sampling.stepVoxels, "Sample step in units of the smallest voxel spacing")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
@@ -145,9 +147,9 @@ void writeExtras(const RenderOptions& o, const Scene& s, const Frame& frame, con
 
 void printStats(const RenderStats& stats, const DisplayOptions& d, const Scene& s, double displayMs, int threads) {
   std::printf("window %.9g level %.9g (data units)\n", d.window * s.volume.valueScale, s.volume.toValue(d.level));
-  // Compositing modes cast through at most Footprint::kMaxLayers intervals per pixel.
-  const std::string dropped = stats.project.layersDropped ? ", intervals beyond " + std::to_string(Footprint::kMaxLayers) +
-                                                                " per pixel dropped: " + std::to_string(stats.project.layersDropped)
+  // Every-vessel MIP and the compositing modes cast through at most Footprint::kMaxIntervals intervals per pixel.
+  const std::string dropped = stats.project.intervalsDropped ? ", intervals beyond " + std::to_string(Footprint::kMaxIntervals) +
+                                                                " per pixel dropped: " + std::to_string(stats.project.intervalsDropped)
                                                           : "";
   std::printf("primitives %llu, pixel tests %llu (%llu hits), pixels covered %llu, rays cast %llu, samples %llu; project %.2f ms, cast %.2f ms, display %.2f ms; threads %d%s\n",
               static_cast<unsigned long long>(stats.project.primitives), static_cast<unsigned long long>(stats.project.pixelTests),

@@ -28,7 +28,8 @@ FrameError compareFrames(const Frame& f, const Frame& r, double range, int strid
       const bool refCovered = hasIds ? r.vesselId[i] >= 0 : !std::isnan(r.value[i]);
       const bool covered = hasIds ? f.vesselId[i] >= 0 : !std::isnan(f.value[i]);
       e.referenceCovered += refCovered;
-      if (hasIds ? f.vesselId[i] != r.vesselId[i] : covered != refCovered) ++e.coverageMismatch;
+      if (covered != refCovered) ++e.coverageMismatch;
+      else if (hasIds && f.vesselId[i] != r.vesselId[i]) ++e.nameMismatch;
       double err = 0;
       if (colour) {
         if (!(refCovered || covered || r.rgba[4 * i + 3] > 0 || f.rgba[4 * i + 3] > 0)) continue;

@@ -54,13 +54,14 @@ RenderStats FrameRenderer::renderSelective(const Scene& scene, std::span<const s
                                            const ViewSettings& view, Frame& frame) {
   RenderStats stats;
   const bool mip = plainMip(view.mode);
-  stats.project = projector_.project(scene.tree, visible, camera, view.tubes, !mip, *pool_, footprint_);
+  const bool intervals = !mip || view.sampling.vessels == RayVessels::Every;
+  stats.project = projector_.project(scene.tree, visible, camera, view.tubes, intervals, *pool_, footprint_);
   if (mip) {
     frame.setColour(false);
     stats.cast = castSelectiveMip(scene.volume, scene.tree, footprint_, camera, view.sampling, *pool_, frame);
     return stats;
   }
-  const CompositeSetup setup{view.mode, modeConstantsFor(scene, view.mode), classifierFor(scene, view)};
+  const CompositeSetup setup{view.mode, modeConstantsFor(scene, view.mode), classifierFor(scene, view), view.sampling.vessels};
   stats.cast = castSelectiveComposite(scene.volume, scene.tree, footprint_, camera, setup, view.sampling.stepVoxels, *pool_, frame);
   return stats;
 }

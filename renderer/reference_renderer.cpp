@@ -11,9 +11,10 @@
 namespace tc {
 
 void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
-                        const TubeSettings& o, bool layers, int stride, TilePool& pool, Footprint& fp) {
+                        const TubeSettings& o, bool intervals, int stride, TilePool& pool, Footprint& fp) {
   fp.resize(camera.width, camera.height);
-  fp.setLayers(layers);
+  fp.setIntervals(intervals);
+  if (intervals) fp.beginIntervals(pool.threads());
   const RayGenerator rays(camera);
   const TubeSolids solids = buildTubeSolids(tree, visible, o);
   std::vector<ScreenPrimitive> prims;
@@ -29,7 +30,7 @@ void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> vi
   }
   stride = std::max(1, stride);
   const int rows = (camera.height + stride - 1) / stride;
-  pool.run(rows, [&](int row, int) {
+  pool.run(rows, [&](int row, int thread) {
     const int y = row * stride;
     std::vector<VesselHit> hits;
     for (int x = 0; x < camera.width; x += stride) {
@@ -40,25 +41,27 @@ void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> vi
         PixelHit h;
         if (testPixel(p, r, tNear, x, y, true, h)) hits.push_back({p.vessel, h});
       }
+      const std::size_t i = fp.index(x, y);
+      if (hits.empty()) continue;
+      if (intervals) {
+        std::uint64_t dropped = 0;
+        const std::size_t first = fp.store(thread).size();
+        fp.setIntervalsOf(i, thread, first, resolveIntervals(hits, fp.store(thread), dropped));
+      }
       std::int32_t v;
       PixelHit res;
-      const std::size_t i = fp.index(x, y);
-      if (resolvePixel(hits, v, res)) {
-        fp.vessel[i] = v;
-        fp.point[i] = res.point;
-        fp.tIn[i] = static_cast<float>(res.tIn);
-        fp.tOut[i] = static_cast<float>(res.tOut);
-        std::uint64_t dropped = 0;
-        if (layers)
-          fp.layerCount[i] = static_cast<std::uint8_t>(resolveLayers(hits, &fp.layerIn[i * Footprint::kMaxLayers], &fp.layerOut[i * Footprint::kMaxLayers], dropped));
-      }
+      resolvePixel(hits, v, res);
+      fp.vessel[i] = v;
+      fp.point[i] = res.point;
+      fp.tIn[i] = static_cast<float>(res.tIn);
+      fp.tOut[i] = static_cast<float>(res.tOut);
     }
   });
 }
 
 void renderReferenceSelective(const Volume& volume, const VesselTree& tree, std::span<const std::uint8_t> visible,
                               const Camera& camera, const ReferenceOptions& o, TilePool& pool, Footprint& fp, Frame& frame) {
-  referenceFootprint(tree, visible, camera, o.tubes, false, o.stride, pool, fp);
+  referenceFootprint(tree, visible, camera, o.tubes, o.sampling.vessels == RayVessels::Every, o.stride, pool, fp);
   castSelectiveMip(volume, tree, fp, camera, o.sampling, pool, frame);
 }
 

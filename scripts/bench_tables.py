@@ -26,7 +26,7 @@ common = [("tests/covered px", lambda r: f"{r.get('tests_per_covered_px', 0):.1f
           ("project ms", f1("project_ms")), ("cast ms", f1("cast_ms")),
           ("rays", lambda r: f"{r['rays'] / 1000:.1f} k"), ("samples", lambda r: f"{r['samples'] / 1e6:.2f} M"),
           ("err mean %", f3("err_mean_pct")), ("err p99 %", f2("err_p99_pct")), ("err max %", f2("err_max_pct")),
-          ("cover %", f3("coverage_mismatch_pct")), ("depth mm", f2("depth_err_mm"))]
+          ("cover %", f3("coverage_mismatch_pct")), ("names %", f3("name_mismatch_pct")), ("depth mm", f2("depth_err_mm"))]
 maxthreads = max(r["threads"] for r in rows)
 base = dict(width=500, step_vox=0.5, margin=1.0, threads=maxthreads)
 order = {"selective": 0, "selective-default-view": 1, "block-vessels": 2, "block-volume": 3}

@@ -113,6 +113,14 @@ void Viewer::samplingControls() {
     st_.settings.tubes.extraMarginMm = extra;
     dirty_ = true;
   }
+  bool nearest = st_.settings.sampling.vessels == RayVessels::Nearest;
+  if (tipped(ImGui::Checkbox("nearest vessel only", &nearest),
+             "Each ray samples only the vessel nearest the eye (the original method). Off: every vessel the ray meets, so a vessel "
+             "passing in front of another leaves no dark seam on it, and a click names the vessel that shows")) {
+    st_.settings.sampling.vessels = nearest ? RayVessels::Nearest : RayVessels::Every;
+    dirty_ = true;
+    log(nearest ? "rays: nearest vessel only" : "rays: every vessel");
+  }
   float step = static_cast<float>(st_.settings.sampling.stepVoxels);
   if (tipped(ImGui::SliderFloat("step", &step, 0.125f, 2.0f, "%.3f voxel"), "Distance between the samples along each ray, in voxels: smaller is more exact and slower")) {
     st_.settings.sampling.stepVoxels = step;

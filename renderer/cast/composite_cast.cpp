@@ -154,12 +154,13 @@ void checkClassifier(const CompositeSetup& c) {
 CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, const Footprint& fp, const Camera& camera,
                                  const CompositeSetup& c, double stepVoxels, TilePool& pool, Frame& frame) {
   checkClassifier(c);
-  if (!fp.hasLayers()) throw std::invalid_argument("castSelectiveComposite: the footprint has no layers");
+  if (!fp.hasIntervals()) throw std::invalid_argument("castSelectiveComposite: the footprint has no intervals");
   CastPass pass(volume, camera, stepVoxels, pool, frame);
   frame.setColour(compositesColour(c.mode.compositing));
   CastSetup setup{c, colourContext(volume, c, pass.stepMm)};
   const auto vessels = tree.vessels();
   const bool loop = c.mode.loopback.enabled;
+  const bool every = c.naming == RayVessels::Every;
   const double minThick = c.mode.loopback.minThicknessMm, back = c.constants.loopbackDistanceMm;
   withAccumulator(setup, [&](auto make) {
     pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
@@ -179,18 +180,25 @@ CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, c
       if constexpr (requires { acc.c; }) acc.c = &local;
       if constexpr (requires { acc.dvr; }) acc.dvr.c = &local;
       bool started = !loop;
-      const std::size_t base = i * Footprint::kMaxLayers;
-      for (int l = 0; l < fp.layerCount[i]; ++l) {
-        double a = fp.layerIn[base + static_cast<std::size_t>(l)], b = fp.layerOut[base + static_cast<std::size_t>(l)];
+      // Through the union of the vessels (a stretch where two overlap is sampled once).
+      const auto intervals = fp.intervals(i);
+      forEachUnionStretch(intervals, [&](double a, double b) {
         if (!started) {
-          if (b - a < minThick) continue;  // thinner than the minimum structure: culled
+          if (b - a < minThick) return true;  // thinner than the minimum structure: culled
           a = std::max(a, b - back);
           started = true;
         }
-        if (!walkInterval(pass.sampler, r, a, b, pass.stepMm, b0, b1, true, acc, st.samples)) break;
+        if (!walkInterval(pass.sampler, r, a, b, pass.stepMm, b0, b1, true, acc, st.samples)) return false;
         acc.gap();
-      }
+        return true;
+      });
       acc.store(frame, i);
+      // Named after the vessel that holds the sample kept.
+      if (every && !std::isnan(frame.depthMm[i]))
+        if (const RayInterval* at = intervalHolding(intervals, frame.depthMm[i])) {
+          frame.vesselId[i] = vessels[static_cast<std::size_t>(at->vessel)].id;
+          frame.pointId[i] = at->point;
+        }
     });
   });
   return pass.finish();

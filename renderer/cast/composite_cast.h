@@ -17,6 +17,7 @@
 #include "model/vessel_tree.h"
 #include "model/volume.h"
 #include "renderer/modes/render_mode.h"
+#include "renderer/sampling/volume_sampler.h"
 #include "renderer/tile_pool.h"
 
 namespace tc {
@@ -27,6 +28,9 @@ struct CompositeSetup {
   const ModeSettings& mode;
   ModeConstants constants;
   const Classifier* classifier = nullptr;
+  // Selective path: whose ids a pixel takes. Every: the vessel that holds the sample kept (the
+  // frame's depth); Nearest: the nearest vessel. The colour is the union's either way.
+  RayVessels naming = RayVessels::Every;
 };
 
 CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, const Footprint& footprint, const Camera& camera,

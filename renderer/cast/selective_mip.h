@@ -1,7 +1,9 @@
 #pragma once
-// The cast pass of the selective path: only pixels with a footprint cast a ray, and only
-// through their vessel's interval [tIn, tOut]; MIP value and the depth of the maximum, plus
-// the footprint's vessel id and point id. Samples outside the volume are skipped: a vessel
+// The cast pass of the selective path: only pixels with a footprint cast a ray, and only through
+// vessels: every vessel on the ray (sampling.vessels, the default; needs the footprint's
+// intervals) or the nearest one's interval [tIn, tOut] (the paper). MIP value and the depth of
+// the maximum, plus the vessel id and point id of the vessel that holds it (the nearest rule:
+// the footprint's). Samples outside the volume are skipped: a vessel
 // outside the image keeps its ids (it can be picked) but has no value (NaN).
 #include "renderer/camera.h"
 #include "renderer/projection/footprint.h"

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace tc {
 
@@ -18,20 +19,34 @@ void Footprint::resize(int w, int h) {
   tOut.assign(n, std::numeric_limits<float>::quiet_NaN());
   vessel.assign(n, -1);
   point.assign(n, -1);
-  if (hasLayers()) setLayers(true);
+  if (intervalsOn_) setIntervals(true);
 }
 
-void Footprint::setLayers(bool on) {
-  const auto n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+void Footprint::setIntervals(bool on) {
+  intervalsOn_ = on;
+  const auto n = on ? static_cast<std::size_t>(width) * static_cast<std::size_t>(height) : 0;
   if (!on) {
-    std::vector<std::uint8_t>().swap(layerCount);
-    std::vector<float>().swap(layerIn);
-    std::vector<float>().swap(layerOut);
+    std::vector<std::uint32_t>().swap(intervalFirst_);
+    std::vector<std::uint8_t>().swap(intervalCount_);
+    std::vector<std::uint8_t>().swap(intervalStore_);
+    std::vector<std::vector<RayInterval>>().swap(stores_);
     return;
   }
-  layerCount.assign(n, 0);
-  layerIn.resize(n * kMaxLayers);
-  layerOut.resize(n * kMaxLayers);
+  intervalFirst_.assign(n, 0);
+  intervalCount_.assign(n, 0);
+  intervalStore_.assign(n, 0);
+}
+
+void Footprint::beginIntervals(int threads) {
+  if (threads > 256) throw std::invalid_argument("Footprint: at most 256 threads fill the intervals");
+  stores_.resize(static_cast<std::size_t>(threads));
+  for (auto& s : stores_) s.clear();
+}
+
+const RayInterval* intervalHolding(std::span<const RayInterval> iv, double t) {
+  for (const RayInterval& r : iv)
+    if (r.tIn <= t && t <= r.tOut) return &r;
+  return nullptr;
 }
 
 std::uint64_t Footprint::coveredCount() const {
@@ -99,41 +114,53 @@ bool resolvePixel(std::span<VesselHit> hits, std::int32_t& vessel, PixelHit& res
   return found;
 }
 
-int resolveLayers(std::span<VesselHit> hits, float* in, float* out, std::uint64_t& dropped) {
-  std::sort(hits.begin(), hits.end(), [](const VesselHit& a, const VesselHit& b) { return a.hit.tIn < b.hit.tIn; });
-  int n = 0;
-  double a = 0, b = 0;
-  bool open = false;
-  const auto close = [&] {
-    if (n < Footprint::kMaxLayers) {
-      in[n] = static_cast<float>(a);
-      out[n] = static_cast<float>(b);
-      ++n;
-    } else {
-      ++dropped;
+std::size_t resolveIntervals(std::span<VesselHit> hits, std::vector<RayInterval>& out, std::uint64_t& dropped) {
+  std::sort(hits.begin(), hits.end(), [](const VesselHit& a, const VesselHit& b) {
+    if (a.vessel != b.vessel) return a.vessel < b.vessel;
+    return startsBefore(a.hit, b.hit);
+  });
+  const std::size_t first = out.size();
+  for (std::size_t i = 0; i < hits.size();) {
+    // Within a vessel, by entry: a hit that starts before the current interval ends joins it.
+    RayInterval cur{static_cast<float>(hits[i].hit.tIn), static_cast<float>(hits[i].hit.tOut), hits[i].vessel, hits[i].hit.point};
+    double curOut = hits[i].hit.tOut;
+    std::size_t j = i + 1;
+    for (; j < hits.size() && hits[j].vessel == hits[i].vessel; ++j) {
+      if (hits[j].hit.tIn <= curOut) {
+        curOut = std::max(curOut, hits[j].hit.tOut);
+        continue;
+      }
+      cur.tOut = static_cast<float>(curOut);
+      out.push_back(cur);
+      cur = {static_cast<float>(hits[j].hit.tIn), 0.0f, hits[j].vessel, hits[j].hit.point};
+      curOut = hits[j].hit.tOut;
     }
-  };
-  for (const VesselHit& h : hits) {
-    if (open && h.hit.tIn <= b) {
-      b = std::max(b, h.hit.tOut);
-      continue;
-    }
-    if (open) close();
-    a = h.hit.tIn;
-    b = h.hit.tOut;
-    open = true;
+    cur.tOut = static_cast<float>(curOut);
+    out.push_back(cur);
+    i = j;
   }
-  if (open) close();
+  const auto begin = out.begin() + static_cast<std::ptrdiff_t>(first);
+  std::sort(begin, out.end(), [](const RayInterval& a, const RayInterval& b) {
+    if (a.tIn != b.tIn) return a.tIn < b.tIn;
+    return a.vessel < b.vessel;
+  });
+  const std::size_t n = out.size() - first;
+  if (n > static_cast<std::size_t>(Footprint::kMaxIntervals)) {
+    dropped += n - Footprint::kMaxIntervals;
+    out.resize(first + Footprint::kMaxIntervals);
+    return Footprint::kMaxIntervals;
+  }
   return n;
 }
 
 ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
-                                    const TubeSettings& tubes, bool layers, TilePool& pool, Footprint& out) {
+                                    const TubeSettings& tubes, bool intervals, TilePool& pool, Footprint& out) {
   const auto start = std::chrono::steady_clock::now();
   ProjectStats stats;
   const int W = camera.width, H = camera.height;
   if (out.width != W || out.height != H) out.resize(W, H);
-  if (out.hasLayers() != layers) out.setLayers(layers);
+  if (out.hasIntervals() != intervals) out.setIntervals(intervals);
+  if (intervals) out.beginIntervals(pool.threads());
   const RayGenerator rays(camera);
   updateSolids(tree, visible, tubes);
   projectPrimitives(rays, pool);
@@ -142,19 +169,23 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
   stats.primitives = binPrimitives(tilesX, tilesY, ts);
 
   scratch_.resize(static_cast<std::size_t>(pool.threads()));
-  for (Scratch& s : scratch_) s.tests = s.hitCount = s.dropped = 0;
+  for (std::size_t t = 0; t < scratch_.size(); ++t) {
+    Scratch& s = scratch_[t];
+    s.tests = s.hitCount = s.dropped = 0;
+    s.thread = static_cast<int>(t);
+  }
   pool.forEachTile(W, H, [&](const Tile& tile, int thread) {
     const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
     if (binStart_[bin] == binStart_[bin + 1]) {  // nothing projects here
-      clearTile(tile, layers, out);
+      clearTile(tile, intervals, out);
       return;
     }
-    resolveTile({tile, tile.x1 - tile.x0}, binStart_[bin], binStart_[bin + 1], rays, layers, scratch_[static_cast<std::size_t>(thread)], out);
+    resolveTile({tile, tile.x1 - tile.x0}, binStart_[bin], binStart_[bin + 1], rays, intervals, scratch_[static_cast<std::size_t>(thread)], out);
   });
   for (const Scratch& s : scratch_) {
     stats.pixelTests += s.tests;
     stats.pixelHits += s.hitCount;
-    stats.layersDropped += s.dropped;
+    stats.intervalsDropped += s.dropped;
   }
   stats.covered = out.coveredCount();
   stats.projectMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -212,7 +243,7 @@ std::uint64_t TubeProjector::binPrimitives(int tilesX, int tilesY, int ts) {
   return binned;
 }
 
-void TubeProjector::clearTile(const Tile& tile, bool layers, Footprint& out) {
+void TubeProjector::clearTile(const Tile& tile, bool intervals, Footprint& out) {
   const int tw = tile.x1 - tile.x0;
   for (int y = tile.y0; y < tile.y1; ++y) {
     const auto i = static_cast<std::ptrdiff_t>(out.index(tile.x0, y));
@@ -220,7 +251,8 @@ void TubeProjector::clearTile(const Tile& tile, bool layers, Footprint& out) {
     std::fill_n(out.point.begin() + i, tw, -1);
     std::fill_n(out.tIn.begin() + i, tw, std::numeric_limits<float>::quiet_NaN());
     std::fill_n(out.tOut.begin() + i, tw, std::numeric_limits<float>::quiet_NaN());
-    if (layers) std::fill_n(out.layerCount.begin() + i, tw, std::uint8_t{0});
+    if (intervals)
+      for (int k = 0; k < tw; ++k) out.clearIntervalsOf(static_cast<std::size_t>(i + k));
   }
 }
 
@@ -248,7 +280,7 @@ void TubeProjector::setUpRays(const TileView& t, const RayGenerator& rays, Scrat
 }
 
 void TubeProjector::resolveTile(const TileView& t, std::uint32_t binBegin, std::uint32_t binEnd, const RayGenerator& rays,
-                                bool layers, Scratch& s, Footprint& out) {
+                                bool intervals, Scratch& s, Footprint& out) {
   setUpRays(t, rays, s);
   std::uint64_t tests = 0, met = 0;  // counted locally: the scratch of another thread may share a cache line
   const bool wide = haveWideConeTest();
@@ -256,7 +288,7 @@ void TubeProjector::resolveTile(const TileView& t, std::uint32_t binBegin, std::
   for (std::size_t li = 0; li < s.hits.size(); ++li) nameEntryPoint(s, li, s.pixelOf[li]);
   s.tests += tests;
   s.hitCount += met;
-  writeTile(t, layers, s, out);
+  writeTile(t, intervals, s, out);
 }
 
 // Tests one primitive on every pixel of its bound within the tile, a row at a time.
@@ -347,7 +379,7 @@ void TubeProjector::nameEntryPoint(Scratch& s, std::size_t piece, std::size_t pi
 }
 
 // Groups the tile's hits by pixel (counting sort), then resolves each pixel into the footprint.
-void TubeProjector::writeTile(const TileView& t, bool layers, Scratch& s, Footprint& out) {
+void TubeProjector::writeTile(const TileView& t, bool intervals, Scratch& s, Footprint& out) {
   const std::size_t tilePixels = s.last.size();
   s.start.assign(tilePixels + 1, 0);
   for (std::uint32_t k : s.pixelOf) ++s.start[k + 1];
@@ -360,23 +392,32 @@ void TubeProjector::writeTile(const TileView& t, bool layers, Scratch& s, Footpr
     for (int x = t.tile.x0; x < t.tile.x1; ++x) {
       const std::size_t k = t.pixel(x, y);
       const std::size_t i = out.index(x, y);
-      std::int32_t v;
-      PixelHit r;
       const std::span<VesselHit> pixelHits(sorted.data() + s.start[k], s.start[k + 1] - s.start[k]);
-      if (resolvePixel(pixelHits, v, r)) {
-        out.vessel[i] = v;
-        out.point[i] = r.point;
-        out.tIn[i] = static_cast<float>(r.tIn);
-        out.tOut[i] = static_cast<float>(r.tOut);
-        if (layers)
-          out.layerCount[i] = static_cast<std::uint8_t>(resolveLayers(pixelHits, &out.layerIn[i * Footprint::kMaxLayers],
-                                                                      &out.layerOut[i * Footprint::kMaxLayers], s.dropped));
-      } else {
-        if (layers) out.layerCount[i] = 0;
+      if (pixelHits.empty()) {
+        if (intervals) out.clearIntervalsOf(i);
         out.vessel[i] = -1;
         out.point[i] = -1;
         out.tIn[i] = out.tOut[i] = std::numeric_limits<float>::quiet_NaN();
+        continue;
       }
+      if (intervals) {
+        std::vector<RayInterval>& store = out.store(s.thread);
+        const std::size_t first = store.size();
+        out.setIntervalsOf(i, s.thread, first, resolveIntervals(pixelHits, store, s.dropped));
+        const RayInterval& nearest = store[first];
+        out.vessel[i] = nearest.vessel;
+        out.point[i] = nearest.point;
+        out.tIn[i] = nearest.tIn;
+        out.tOut[i] = nearest.tOut;
+        continue;
+      }
+      std::int32_t v;
+      PixelHit r;
+      resolvePixel(pixelHits, v, r);
+      out.vessel[i] = v;
+      out.point[i] = r.point;
+      out.tIn[i] = static_cast<float>(r.tIn);
+      out.tOut[i] = static_cast<float>(r.tOut);
     }
 }
 

@@ -9,6 +9,7 @@
 //  - the vessel with the nearest entry wins; on a tie, the smaller vessel index. The point is
 //    that of the hit that starts the interval (on a tie, the smaller point index).
 // The result depends only on a pixel's hits, so it is the same for any tiling and thread count.
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -20,24 +21,73 @@
 
 namespace tc {
 
+// One vessel's stretch of a pixel's ray: where the ray is inside that vessel's solid (its
+// overlapping hits merged), and the vessel's point nearest the entry.
+struct RayInterval {
+  float tIn, tOut;  // mm along the ray from the eye
+  std::int32_t vessel, point;
+};
+
 struct Footprint {
   int width = 0, height = 0;
   std::vector<float> tIn, tOut;      // mm along the ray from the eye; NaN where not covered
   std::vector<std::int32_t> vessel;  // vessel index, -1 where not covered
   std::vector<std::int32_t> point;   // point index within that vessel, -1 where not covered
-  // With FootprintOptions::layers: every interval where the ray is inside any visible solid (all
-  // vessels' hits merged where they overlap), nearest first, at most kMaxLayers per pixel
-  // (further ones are dropped and counted). Compositing modes cast through all of them.
-  static constexpr int kMaxLayers = 8;
-  std::vector<std::uint8_t> layerCount;
-  std::vector<float> layerIn, layerOut;  // kMaxLayers per pixel
-  bool hasLayers() const { return !layerCount.empty(); }
-  void setLayers(bool on);
+
+  // With intervals on (FootprintOptions::intervals): every vessel's intervals along each ray (a
+  // vessel the ray meets twice has two), by entry (on a tie, the smaller vessel index), at most
+  // kMaxIntervals per pixel (further ones are dropped and counted). The first is the nearest
+  // interval above. MIP through every vessel and the compositing modes cast through them. They
+  // are kept per thread of the pass that resolved them, so a frame's tiles write without sharing
+  // and memory follows the covered pixels, not the window.
+  static constexpr int kMaxIntervals = 32;
+  bool hasIntervals() const { return intervalsOn_; }
+  void setIntervals(bool on);
+  std::span<const RayInterval> intervals(std::size_t i) const {
+    if (intervalCount_[i] == 0) return {};
+    return {stores_[intervalStore_[i]].data() + intervalFirst_[i], intervalCount_[i]};
+  }
+  // Filling: beginIntervals once per frame, then per pixel its intervals from one thread's store.
+  void beginIntervals(int threads);
+  std::vector<RayInterval>& store(int thread) { return stores_[static_cast<std::size_t>(thread)]; }
+  void setIntervalsOf(std::size_t i, int thread, std::size_t first, std::size_t count) {
+    intervalStore_[i] = static_cast<std::uint8_t>(thread);
+    intervalFirst_[i] = static_cast<std::uint32_t>(first);
+    intervalCount_[i] = static_cast<std::uint8_t>(count);
+  }
+  void clearIntervalsOf(std::size_t i) { intervalCount_[i] = 0; }
 
   void resize(int w, int h);
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
   std::uint64_t coveredCount() const;
+
+ private:
+  bool intervalsOn_ = false;
+  std::vector<std::uint32_t> intervalFirst_;
+  std::vector<std::uint8_t> intervalCount_, intervalStore_;
+  std::vector<std::vector<RayInterval>> stores_;
 };
+
+// Calls f(a, b) for each stretch of the union of a pixel's intervals (where the ray is inside any
+// of the vessels), nearest first, until f returns false; returns false if it was stopped.
+template <class F>
+bool forEachUnionStretch(std::span<const RayInterval> iv, F&& f) {
+  if (iv.empty()) return true;
+  double a = iv[0].tIn, b = iv[0].tOut;
+  for (std::size_t k = 1; k < iv.size(); ++k) {
+    if (iv[k].tIn <= b) {
+      b = std::max<double>(b, iv[k].tOut);
+      continue;
+    }
+    if (!f(a, b)) return false;
+    a = iv[k].tIn;
+    b = iv[k].tOut;
+  }
+  return f(a, b);
+}
+
+// The first (nearest) interval that holds depth t, else nullptr: whose vessel a sample belongs to.
+const RayInterval* intervalHolding(std::span<const RayInterval> iv, double t);
 
 // How the vessels' solids are made from the tree: the projection's part of the view settings.
 struct TubeSettings {
@@ -53,7 +103,7 @@ struct ProjectStats {
   std::uint64_t pixelTests = 0;    // pixel x primitive tests
   std::uint64_t pixelHits = 0;     // tests that met the primitive
   std::uint64_t covered = 0;       // pixels with a footprint
-  std::uint64_t layersDropped = 0; // intervals beyond Footprint::kMaxLayers (layers only)
+  std::uint64_t intervalsDropped = 0;  // beyond Footprint::kMaxIntervals (with intervals only)
   double projectMs = 0.0;
 };
 
@@ -73,20 +123,21 @@ struct VesselHit {
   PixelHit hit;
 };
 bool resolvePixel(std::span<VesselHit> hits, std::int32_t& vessel, PixelHit& result);
-// The union of a pixel's hits (any vessel) as disjoint intervals, nearest first, into
-// in/out[0, kMaxLayers); returns how many, and adds the ones that did not fit to `dropped`.
-// Reorders `hits`.
-int resolveLayers(std::span<VesselHit> hits, float* in, float* out, std::uint64_t& dropped);
+// Every vessel's intervals of a pixel's hits (per vessel, its hits merged where they overlap),
+// by entry (on a tie, the smaller vessel index), appended to `out`: at most
+// Footprint::kMaxIntervals, the ones that did not fit added to `dropped`. The first is
+// resolvePixel's answer. Returns how many were appended; reorders `hits`.
+std::size_t resolveIntervals(std::span<VesselHit> hits, std::vector<RayInterval>& out, std::uint64_t& dropped);
 
 // Holds its buffers between frames, so that a frame allocates nothing once sizes settle.
 // A frame: the solids (kept while the tree, visibility and margins stay), their screen
 // primitives, the primitives binned to the pool's tiles, then each tile resolved on its own.
 class TubeProjector {
  public:
-  // `visible` is one flag per vessel index (empty: all visible). `layers` also fills the
-  // footprint's layer lists (the compositing modes need them).
+  // `visible` is one flag per vessel index (empty: all visible). `intervals` also fills the
+  // footprint's interval lists (MIP through every vessel and the compositing modes need them).
   ProjectStats project(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
-                       const TubeSettings& tubes, bool layers, TilePool& pool, Footprint& out);
+                       const TubeSettings& tubes, bool intervals, TilePool& pool, Footprint& out);
 
  private:
   // One thread's buffers for the tile in work.
@@ -100,6 +151,7 @@ class TubeProjector {
     std::vector<std::uint32_t> order, start;
     std::vector<std::int32_t> last;  // per tile pixel: its latest piece in hits, -1 none
     std::uint64_t tests = 0, hitCount = 0, dropped = 0;
+    int thread = 0;
   };
   struct TileView {
     Tile tile;
@@ -110,14 +162,14 @@ class TubeProjector {
   void updateSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const TubeSettings& tubes);
   void projectPrimitives(const RayGenerator& rays, TilePool& pool);
   std::uint64_t binPrimitives(int tilesX, int tilesY, int tileSize);
-  void resolveTile(const TileView& t, std::uint32_t binBegin, std::uint32_t binEnd, const RayGenerator& rays, bool layers,
+  void resolveTile(const TileView& t, std::uint32_t binBegin, std::uint32_t binEnd, const RayGenerator& rays, bool intervals,
                    Scratch& s, Footprint& out);
-  static void clearTile(const Tile& tile, bool layers, Footprint& out);
+  static void clearTile(const Tile& tile, bool intervals, Footprint& out);
   static void setUpRays(const TileView& t, const RayGenerator& rays, Scratch& s);
   void testPrimitive(const TileView& t, std::uint32_t primIndex, bool wide, Scratch& s, std::uint64_t& tests, std::uint64_t& met);
   void addHit(const ScreenPrimitive& p, std::uint32_t primIndex, std::size_t k, PixelHit h, bool solid, Scratch& s);
   void nameEntryPoint(Scratch& s, std::size_t piece, std::size_t pixel) const;
-  static void writeTile(const TileView& t, bool layers, Scratch& s, Footprint& out);
+  static void writeTile(const TileView& t, bool intervals, Scratch& s, Footprint& out);
 
   TubeSolids solids_;
   // What solids_ was built from.

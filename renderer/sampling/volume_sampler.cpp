@@ -4,6 +4,15 @@
 
 namespace tc {
 
+const char* rayVesselsName(RayVessels v) { return v == RayVessels::Every ? "every" : "nearest"; }
+
+bool parseRayVessels(const std::string& name, RayVessels& out) {
+  if (name == "every") out = RayVessels::Every;
+  else if (name == "nearest") out = RayVessels::Nearest;
+  else return false;
+  return true;
+}
+
 bool haveWideMip() {
   static const bool have = __builtin_cpu_supports("avx2") && !std::getenv("TC_SCALAR");  // TC_SCALAR: the scalar kernels, for comparisons
   return have;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 #include "model/trilinear.h"
 #include "model/vessel_tree.h"
@@ -14,10 +15,23 @@
 
 namespace tc {
 
+// Which vessels a selective ray samples. The paper's rule casts through the nearest vessel's
+// interval only; where a vessel's silhouette grazes another in front of it, the ray then sees
+// only the front wall's partial volume and the back vessel shows a dark seam. Through every
+// vessel, the ray samples all the vessels it meets (never the gaps between them), and the pixel
+// is named after the vessel that holds the sample kept.
+enum class RayVessels {
+  Every,    // all vessel intervals on the ray (the default)
+  Nearest,  // the nearest vessel's interval only (the paper)
+};
+const char* rayVesselsName(RayVessels v);                  // "every", "nearest"
+bool parseRayVessels(const std::string& name, RayVessels& out);  // false if unknown
+
 // How rays are sampled: the casts' part of the view settings.
 struct SampleSettings {
   double stepVoxels = 0.5;  // sample step, in units of the smallest voxel spacing
   bool refinePeak = true;   // MIP: sharpen each ray's maximum between samples (refinePeak)
+  RayVessels vessels = RayVessels::Every;  // selective path
 };
 
 // Whether the CPU runs the eight-wide AVX2 kernels (renderer/cast/mip_run_x8.cpp); TC_SCALAR=1

@@ -88,6 +88,9 @@ TEST(PeakRefinement, RaisesTheMaximumTowardsTheFineStep) {
     ViewSettings view;
     view.path = path;
     view.tubes.simplifyTolerance = 0;
+    // Through every vessel a pixel is named after the vessel holding its maximum, which the
+    // refinement may move across a junction; the nearest rule keeps the names fixed.
+    view.sampling.vessels = RayVessels::Nearest;
     Frame refined, plain, fine;
     renderer.render(s, {}, camera, view, refined);
     view.sampling.refinePeak = false;

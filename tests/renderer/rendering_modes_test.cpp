@@ -312,8 +312,8 @@ TEST(Loopback, SelectiveCastsOnlyTheBackOfTheFirstVessel) {
   const Footprint& fp = r.footprint();
   int checked = 0;
   for (std::size_t i = 0; i < f.value.size(); ++i) {
-    if (fp.vessel[i] < 0 || std::isnan(f.depthMm[i]) || fp.layerCount[i] != 1) continue;
-    const float out = fp.layerOut[i * Footprint::kMaxLayers];
+    if (fp.vessel[i] < 0 || std::isnan(f.depthMm[i]) || fp.intervals(i).size() != 1) continue;
+    const float out = fp.intervals(i)[0].tOut;
     EXPECT_GE(f.depthMm[i], out - 0.5f - 1e-3f) << i;
     EXPECT_LE(f.depthMm[i], out + 1e-3f) << i;
     ++checked;

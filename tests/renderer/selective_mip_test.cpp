@@ -25,41 +25,57 @@ bool sameBytes(const std::vector<float>& a, const std::vector<float>& b) {
 }
 
 
+// Whether the vessel with id `id` holds depth t on pixel i of a footprint with intervals.
+bool holds(const VesselTree& tree, const Footprint& fp, std::size_t i, std::int32_t id, float t) {
+  for (const RayInterval& r : fp.intervals(i))
+    if (tree.vessels()[static_cast<std::size_t>(r.vessel)].id == id && r.tIn <= t && t <= r.tOut) return true;
+  return false;
+}
+
 TEST(SelectiveMip, CloseToTheFineStepReference) {
   const Scene& s = test::smallPhantom();
   const Camera camera = Camera::fitted(s.tree.bounds(true), 40, 15, 1.2, 20, 96, 96);
   TilePool pool(2);
-  FrameRenderer renderer(pool);
-  ViewSettings view;
-  Frame fast, ref;
-  renderer.render(s, {}, camera, view, fast);
-  ReferenceOptions ro;
-  Footprint refFp;
-  renderReferenceSelective(s.volume, s.tree, {}, camera, ro, pool, refFp, ref);
-  const double range = s.volume.storedMax - s.volume.storedMin;
-  double sum = 0, worst = 0;
-  int n = 0;
-  std::size_t idMismatch = 0, refCovered = 0;
-  for (std::size_t i = 0; i < fast.value.size(); ++i) {
-    refCovered += ref.vesselId[i] >= 0;
-    if (fast.vesselId[i] != ref.vesselId[i]) {  // the default projection simplifies the tubes a little
-      ++idMismatch;
-      continue;
+  for (RayVessels rule : {RayVessels::Every, RayVessels::Nearest}) {
+    SCOPED_TRACE(rayVesselsName(rule));
+    FrameRenderer renderer(pool);
+    ViewSettings view;
+    view.sampling.vessels = rule;
+    Frame fast, ref;
+    renderer.render(s, {}, camera, view, fast);
+    ReferenceOptions ro;
+    ro.sampling.vessels = rule;
+    Footprint refFp;
+    renderReferenceSelective(s.volume, s.tree, {}, camera, ro, pool, refFp, ref);
+    const double range = s.volume.storedMax - s.volume.storedMin;
+    double sum = 0, worst = 0;
+    int n = 0;
+    std::size_t idMismatch = 0, refCovered = 0;
+    for (std::size_t i = 0; i < fast.value.size(); ++i) {
+      refCovered += ref.vesselId[i] >= 0;
+      if ((fast.vesselId[i] < 0) != (ref.vesselId[i] < 0)) {  // the default projection simplifies the tubes a little
+        ++idMismatch;
+        continue;
+      }
+      // Through every vessel, two vessels on a ray may hold nearly the same maximum (a junction,
+      // or a vessel behind another), and the step decides which: a different name is right when
+      // that vessel holds the fast maximum and the value is within the error target (2 %).
+      const bool swapped = rule == RayVessels::Every && holds(s.tree, refFp, i, fast.vesselId[i], fast.depthMm[i]) &&
+                           std::abs(fast.value[i] - ref.value[i]) <= 0.02 * range;
+      if (fast.vesselId[i] != ref.vesselId[i] && !swapped) ++idMismatch;
+      if (std::isnan(ref.value[i])) continue;
+      ASSERT_FALSE(std::isnan(fast.value[i]));
+      const double e = std::abs(fast.value[i] - ref.value[i]) / range;
+      sum += e;
+      worst = std::max(worst, e);
+      ++n;
     }
-    if (std::isnan(ref.value[i])) continue;
-    ASSERT_FALSE(std::isnan(fast.value[i]));
-    const double e = std::abs(fast.value[i] - ref.value[i]) / range;
-    sum += e;
-    worst = std::max(worst, e);
-    ++n;
+    ASSERT_GT(n, 500);
+    EXPECT_LE(idMismatch * 200, refCovered) << idMismatch << " of " << refCovered << " covered pixels differ in vessel id";
+    // Step 0.5 voxel against 1/16: a MIP can only miss a little of a peak.
+    EXPECT_LT(sum / n, 0.01) << "mean error " << 100 * sum / n << "% of the range";
+    EXPECT_LT(worst, 0.10) << "max error " << 100 * worst << "%";
   }
-  ASSERT_GT(n, 500);
-  EXPECT_LE(idMismatch * 200, refCovered) << idMismatch << " of " << refCovered << " covered pixels differ in vessel id";
-  // Step 0.5 voxel against 1/16: a MIP can only miss a little of a peak.
-  EXPECT_LT(sum / n, 0.01) << "mean error " << 100 * sum / n << "% of the range";
-  EXPECT_LT(worst, 0.10) << "max error " << 100 * worst << "%";
-  // Fast values never exceed the reference's maximum along the same interval by more than noise:
-  // the finer sampling sees every peak the coarse one sees.
 }
 
 TEST(SelectiveMip, NoNaNWhereCoveredInsideTheVolume) {

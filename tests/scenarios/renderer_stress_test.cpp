@@ -211,7 +211,7 @@ TEST(RendererStress, RandomScenesAndCamerasAgreeWithBruteForce) {
 
 // Every rendering mode on a fortieth as many random scenes, random paths and parameters: colour
 // finite, premultiplied (0 <= c <= a <= 1), values in the stored range, depths finite where a
-// value is; the footprint's layers sorted, disjoint, starting at the nearest entry.
+// value is; the footprint's intervals sorted by entry, starting at the nearest.
 TEST(RendererStress, EveryModeStaysSane) {
   TilePool pool(2);
   FrameRenderer renderer(pool);
@@ -274,17 +274,17 @@ TEST(RendererStress, EveryModeStaysSane) {
     }
     if (view.path != RenderPath::Selective) continue;
     const Footprint& fp = renderer.footprint();
-    ASSERT_TRUE(fp.hasLayers());
+    ASSERT_TRUE(fp.hasIntervals());
     for (std::size_t i = 0; i < fp.vessel.size(); ++i) {
-      ASSERT_EQ(fp.layerCount[i] > 0, fp.vessel[i] >= 0) << what;
+      const auto iv = fp.intervals(i);
+      ASSERT_EQ(!iv.empty(), fp.vessel[i] >= 0) << what;
       if (fp.vessel[i] < 0) continue;
-      const float* in = &fp.layerIn[i * Footprint::kMaxLayers];
-      const float* out = &fp.layerOut[i * Footprint::kMaxLayers];
-      ASSERT_EQ(in[0], fp.tIn[i]) << what << ": the first layer starts at the nearest entry";
-      for (int l = 0; l < fp.layerCount[i]; ++l) {
-        ASSERT_LE(in[l], out[l]) << what;
+      ASSERT_EQ(iv[0].tIn, fp.tIn[i]) << what << ": the first interval is the nearest";
+      ASSERT_EQ(iv[0].vessel, fp.vessel[i]) << what;
+      for (std::size_t l = 0; l < iv.size(); ++l) {
+        ASSERT_LE(iv[l].tIn, iv[l].tOut) << what;
         if (l > 0) {
-          ASSERT_GE(in[l], out[l - 1]) << what << ": layers disjoint and sorted (equal only by float rounding)";
+          ASSERT_GE(iv[l].tIn, iv[l - 1].tIn) << what << ": intervals sorted by entry";
         }
       }
     }
