@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <set>
 #include <unistd.h>
 
 
@@ -21,6 +23,8 @@
 #include "mode_options.h"
 #include "scene_setup.h"
 #include "ui/display_pass.h"
+#include "ui/session.h"
+#include "model/transfer_presets.h"
 
 namespace tc {
 
@@ -38,6 +42,7 @@ struct RenderOptions {
   ViewSettings view;  // the options bind straight into it (the mode's: through `mode`)
   ModeOptions mode;
   bool pathGiven = false;  // --path on the command line
+  std::string session;     // a session JSON: its files, camera, hidden vessels, settings, window/level
 };
 
 // Registers the options; returns --size's, whose count says whether the size was given.
@@ -68,6 +73,7 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_flag_callback("--no-refine-peak", [&o] { o.view.sampling.refinePeak = false; },
                         "MIP: keep the maximum of the samples at the step (no refinement about it)");
   cmd.add_option("--step", o.view.sampling.stepVoxels, "Sample step in units of the smallest voxel spacing")->check(CLI::Range(1e-3, 100.0))->capture_default_str();
+  cmd.add_option("--session", o.session, "Render what this session (saved with Ctrl+S in the window) shows");
   cmd.add_option("--window", o.window, "Display window (value units; default: the frame's 1st (selective) or 50th (block) to 99.8th percentile)");
   cmd.add_option("--level", o.level, "Display level (value units)");
   cmd.add_flag("--depth-cue", o.depthCue, "Colour each pixel by the depth of its maximum");
@@ -158,14 +164,47 @@ void printStats(const RenderStats& stats, const DisplayOptions& d, const Scene& 
               stats.cast.castMs, displayMs, threads, dropped.c_str());
 }
 
-int runRender(const RenderOptions& o, bool sizeGiven) {
+// A session sets the scene and everything about the view; only what the output is stays with the
+// command line (a second source for the same setting would leave one silently ignored).
+void excludeWhatTheSessionSets(CLI::App& cmd) {
+  static const std::set<std::string> kWithSession = {"--session", "--output", "--size", "--value-out", "--depth-out", "--ids-out",
+                                                     "--camera-out", "--gl", "--stats", "--threads", "--rotation", "--help", "--memory-limit"};
+  CLI::Option* session = cmd.get_option("--session");
+  for (CLI::Option* opt : cmd.get_options()) {
+    const std::string name = opt->get_name();
+    if (opt != session && !kWithSession.count(name)) session->excludes(opt);
+  }
+}
+
+// The session's view, as the window would restore it, on the loaded scene.
+struct SessionView {
+  ViewerState state;
+  Session session;
+};
+SessionView sessionView(const std::string& path, const Scene& s, int w, int h) {
+  SessionView v;
+  v.session = readSession(path);
+  v.state.reset(s, w, h);
+  applySession(v.session, s, path, v.state);
+  return v;
+}
+
+int runRender(RenderOptions o, bool sizeGiven) {
+  std::optional<SessionView> fromSession;
+  if (!o.session.empty()) {
+    const Session s = readSession(o.session);
+    o.volume = s.volume;
+    o.tubes = s.tubes;
+    o.frame = s.tubesFrame;
+  }
   const ImageSize size = parseImageSize(o.size, "--size");
   const int w = size.width, h = size.height;
   // A frame and a footprint hold about 40 bytes per pixel.
   checkAllocation(LoadLimits{}, std::uint64_t{40} * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), "--size " + o.size, "the image");
   const LoadedScene loaded = loadSceneForCommand(o.volume, o.tubes, o.frame);
   const Scene& s = loaded.scene;
-  ViewSettings view = o.view;
+  if (!o.session.empty()) fromSession = sessionView(o.session, s, w, h);
+  ViewSettings view = fromSession ? fromSession->state.settings : o.view;
   if (view.path == RenderPath::Selective && s.tree.empty()) {
     if (o.pathGiven) throw InputError("--path selective needs a vessel tree (--tubes TREE); use --path block for the volume alone");
     // A volume alone: the block view of all of it, said so, with the way to a tree.
@@ -173,16 +212,20 @@ int runRender(const RenderOptions& o, bool sizeGiven) {
     view.path = RenderPath::Block;
   }
   const RenderPath path = view.path;
-  const Camera camera = cameraFor(o, s, w, h, sizeGiven);
-  const Visibility visibility = visibilityFor(o, s);
-  view.mode = resolveModeOptions(o.mode, s);
+  const Camera camera = fromSession ? fromSession->state.camera : cameraFor(o, s, w, h, sizeGiven);
+  const Visibility visibility = fromSession ? fromSession->state.visibility : visibilityFor(o, s);
+  if (!fromSession) view.mode = resolveModeOptions(o.mode, s);
+  else if (compositesColour(view.mode.compositing) && !view.mode.transferFunction)
+    view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
   TilePool& pool = sharedPool(o.threads);
   FrameRenderer renderer(pool);
   Frame frame;
   const RenderStats stats = renderer.render(s, visibility.mask(), camera, view, frame);
 
-  DisplayOptions d = displayForFrame(s, camera, frame, path == RenderPath::Selective, o.window, o.level);
-  d.depthCue = o.depthCue;
+  const double window = fromSession ? fromSession->session.windowValue : o.window;
+  const double level = fromSession ? fromSession->session.levelValue : o.level;
+  DisplayOptions d = displayForFrame(s, camera, frame, path == RenderPath::Selective, window, level);
+  d.depthCue = fromSession ? fromSession->session.depthCue : o.depthCue;
   d.highlightVesselId = o.highlight;
   const auto displayStart = std::chrono::steady_clock::now();
   std::string backend;
@@ -203,6 +246,7 @@ Command addRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render one frame headless to an image (no inputs: the built-in phantom)");
   auto o = std::make_shared<RenderOptions>();
   CLI::Option* sizeOpt = addRenderOptions(*cmd, *o);
+  excludeWhatTheSessionSets(*cmd);
   return [o, sizeOpt, cmd] {
     o->pathGiven = cmd->get_option("--path")->count() > 0;
     return runRender(*o, sizeOpt->count() > 0);

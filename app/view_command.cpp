@@ -14,6 +14,8 @@
 #include "scene_setup.h"
 #include "ui/display_pass.h"
 #include "ui/image_output.h"
+#include "ui/session.h"
+#include "ui/viewer_state.h"
 #ifdef TUBECAST_HAVE_VIEWER
 #include "ui/viewer.h"
 #endif
@@ -23,7 +25,7 @@ namespace tc {
 namespace {
 
 struct ViewArgs {
-  std::string volume, tubes, frame, size = "500x500", camera, screenshots = "out";
+  std::string volume, tubes, frame, size = "500x500", camera, screenshots = "out", session;
   bool logEvents = false;
   int threads = 0;
   ModeOptions mode;
@@ -35,6 +37,9 @@ void addViewOptions(CLI::App& app, ViewArgs& a) {
   app.add_option("--tubes-frame", a.frame, kTubesFrameHelp);
   app.add_option("--size", a.size, "Image area WxH in window pixels")->capture_default_str();
   app.add_option("--camera", a.camera, "Start from this camera (JSON with VTK's fields)");
+  app.add_option("--session", a.session, "Open this session (saved with Ctrl+S): its files, view, hidden vessels and settings")
+      ->excludes(app.get_option("volume"))->excludes(app.get_option("--tubes"))->excludes(app.get_option("--tubes-frame"))
+      ->excludes(app.get_option("--camera"));
   app.add_option("--screenshots", a.screenshots, "Folder for screenshots (S)")->capture_default_str();
   app.add_flag("--log-events", a.logEvents, "Print one line per completed user action");
   app.add_option("--threads", a.threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256));
@@ -49,14 +54,22 @@ int renderHeadless(const ViewArgs& a, const std::string& why) {
   std::sscanf(a.size.c_str(), "%dx%d", &w, &h);
   w = std::clamp(w, 1, 16384);
   h = std::clamp(h, 1, 16384);
-  const Camera camera = defaultCamera(s, 0, 0, 1.0, 20.0, w, h);
+  // The state the window would open with (and restore from a session).
+  ViewerState st;
+  st.reset(s, w, h);
+  st.settings.path = s.tree.empty() ? RenderPath::Block : RenderPath::Selective;
+  st.settings.mode = resolveModeOptions(a.mode, s);
+  Session session;
+  if (!a.session.empty()) {
+    session = readSession(a.session);
+    applySession(session, s, a.session, st);
+    if (s.tree.empty()) st.settings.path = RenderPath::Block;
+  }
   FrameRenderer renderer(sharedPool(a.threads));
-  ViewSettings view;
-  view.path = s.tree.empty() ? RenderPath::Block : RenderPath::Selective;
-  view.mode = resolveModeOptions(a.mode, s);
   Frame frame;
-  renderer.render(s, {}, camera, view, frame);
-  const DisplayOptions d = displayForFrame(s, camera, frame, view.path == RenderPath::Selective, NAN, NAN);
+  renderer.render(s, st.visibility.mask(), st.camera, st.settings, frame);
+  DisplayOptions d = displayForFrame(s, st.camera, frame, st.settings.path == RenderPath::Selective, session.windowValue, session.levelValue);
+  d.depthCue = session.depthCue;
   const auto rgb = runDisplayPass(frame, d, DisplayBackend::OsMesa);
   std::filesystem::create_directories(a.screenshots);
   const std::string path = (std::filesystem::path(a.screenshots) / "tubecast-headless.png").string();
@@ -65,13 +78,20 @@ int renderHeadless(const ViewArgs& a, const std::string& why) {
   return 0;
 }
 
-int runView(const ViewArgs& a) {
+int runView(ViewArgs a) {
+  if (!a.session.empty()) {  // the files first (read again by the window, for the rest)
+    const Session s = readSession(a.session);
+    a.volume = s.volume;
+    a.tubes = s.tubes;
+    a.frame = s.tubesFrame;
+  }
 #ifdef TUBECAST_HAVE_VIEWER
   ViewerOptions o;
   o.volume = a.volume;
   o.tubes = a.tubes;
   o.frame = a.frame;
   o.camera = a.camera;
+  o.session = a.session;
   o.logEvents = a.logEvents;
   o.screenshotDir = a.screenshots;
   o.threads = a.threads;

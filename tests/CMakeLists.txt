@@ -41,6 +41,7 @@ add_executable(tubecast_tests
   ui/display_test.cpp
   ui/render_worker_test.cpp
   ui/input_actions_test.cpp
+  ui/session_test.cpp
   ui/vessel_view_state_test.cpp
   ui/screenshot_names_test.cpp
   ui/pick_test.cpp

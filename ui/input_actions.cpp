@@ -14,7 +14,7 @@ ViewerAction actionForKey(const KeyChord& k) {
       case 'Z': return ViewerAction::Undo;
       case 'Q': return ViewerAction::Quit;
       case 'O': return ViewerAction::FocusOpen;
-      case 'S': return ViewerAction::SaveTree;
+      case 'S': return k.shift ? ViewerAction::SaveTree : ViewerAction::SaveSession;
       default: return ViewerAction::None;
     }
   }
@@ -66,7 +66,8 @@ constexpr Binding kBindings[] = {
     {"V", "vessel views of the picked vessel: straightened (CPR), cross-section, slice"},
     {"E", "extract a tree from the seeds clicked on the block view (again: cancel)"},
     {"S / Shift + S", "save the image / the whole window as a numbered PNG"},
-    {"Ctrl + S", "save the extracted tree"},
+    {"Ctrl + S", "save the session (files, view, hidden vessels, settings) as a numbered JSON"},
+    {"Ctrl + Shift + S", "save the extracted tree"},
     {"Ctrl + O", "open a file (or drop one on the window)"},
     {"F1 or ?", "show or hide this help"},
     {"Ctrl + Q", "quit"},

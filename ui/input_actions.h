@@ -32,7 +32,8 @@ enum class ViewerAction {
   Quit,              // Ctrl+Q
   FocusOpen,         // Ctrl+O: the file field
   Extract,           // E: extract a tree from the seeds clicked (again: cancel)
-  SaveTree,          // Ctrl+S: write the tree to the Extract panel's path
+  SaveTree,          // Ctrl+Shift+S: write the tree to the Extract panel's path
+  SaveSession,       // Ctrl+S: the files, camera, hidden vessels and settings as a numbered JSON
   ToggleVesselViews, // V: the vessel views (CPR, cross-section, slice) of the picked path
   ToggleHelp,        // F1 or ?: every key and mouse action
 };

@@ -115,6 +115,8 @@ void Viewer::requestLoad(const std::string& volume, const std::string& tubes) {
   SceneRequest r;
   r.volumePath = volume;
   r.treePath = tubes;
+  pendingVolume_ = volume;
+  pendingTubes_ = tubes;
   if (options_.frame == "auto") r.chooseFrame = true;
   else if (const auto f = parseTubesFrame(options_.frame)) r.frame = f;
   const std::string what = volume.empty() ? (tubes.empty() ? std::string("built-in phantom") : tubes) : volume + (tubes.empty() ? "" : " + " + tubes);
@@ -150,6 +152,9 @@ void Viewer::adoptScene(AsyncSceneLoader::Result& result) {
   }
   scene_ = std::make_shared<Scene>(std::move(result.scene->scene));
   sceneName_ = result.scene->name;
+  sceneVolume_ = pendingVolume_;
+  sceneTubes_ = pendingTubes_;
+  sceneFrame_ = sceneTubes_.empty() ? "" : tubesFrameName(result.scene->frameUsed);
   haveScene_ = true;
   Camera given;
   bool useGiven = false;
@@ -169,6 +174,7 @@ void Viewer::adoptScene(AsyncSceneLoader::Result& result) {
   tf_.global = globalHistogram(scene_->volume, 256);
   tf_.localValid = false;
   loadTransferFunction();
+  if (initialLoad_ && !options_.session.empty()) restoreSession();
   initialLoad_ = false;
   resetExtraction();
   views_.state.clear();

@@ -17,6 +17,7 @@ struct ViewerOptions {
   int threads = 0;
   ModeSettings mode;                         // the rendering mode to start in (its transfer function: below)
   std::string transferFunction = "auto";     // "auto", a preset name or a JSON file, resolved per scene
+  std::string session;                       // a session JSON to restore on the first scene (its files: above)
 };
 
 // Thrown when no window can be opened (no display): the caller renders headless instead.

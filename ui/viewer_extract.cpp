@@ -83,6 +83,9 @@ void Viewer::saveTree() {
     const std::filesystem::path p(extract_.savePath);
     if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
     writeTree(extract_.savePath, scene_->tree);
+    // The scene's tree is now this file: a session saved from here names it.
+    sceneTubes_ = std::filesystem::absolute(p).string();
+    sceneFrame_ = "lps";
     log(std::string("saved tree ") + extract_.savePath);
   } catch (const std::exception& e) {
     error_ = std::string("Save tree: ") + e.what();

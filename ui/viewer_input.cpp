@@ -104,6 +104,7 @@ void Viewer::apply(ViewerAction action) {
     case ViewerAction::WindowScreenshot: shots_.windowPending = true; return;
     case ViewerAction::Extract: startOrCancelExtraction(); return;
     case ViewerAction::SaveTree: saveTree(); return;
+    case ViewerAction::SaveSession: saveSession(); return;
     case ViewerAction::ToggleVesselViews:
       views_.state.open = !views_.state.open;
       views_.state.changed = true;

@@ -281,6 +281,9 @@ void Viewer::screenshotSection() {
   tipped(ImGui::Checkbox("with ids (.tif)", &shots_.withIds), "Also save which vessel covers each pixel, as a TIFF of ids");
   if (ImGui::Button("Screenshot (S)")) shots_.pending = true;
   if (!shots_.lastSaved.empty()) ImGui::TextWrapped("saved %s", shots_.lastSaved.c_str());
+  if (tipped(ImGui::Button("Save session (Ctrl+S)"), "Keep the files, view, hidden vessels, margins, rendering and window/level in a numbered JSON beside the screenshots; open it again with tubecast --session FILE"))
+    saveSession();
+  if (!lastSession_.empty()) ImGui::TextWrapped("session saved %s", lastSession_.c_str());
 }
 
 void Viewer::statusSection() {

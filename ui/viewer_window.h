@@ -156,6 +156,8 @@ class Viewer {
   void startOrCancelExtraction();
   void pollExtraction();
   void saveTree();
+  void saveSession();
+  void restoreSession();
 
   // views/vessel_views.cpp: the linked vessel views and the 3D overlays.
   void vesselViewsSection();
@@ -206,6 +208,8 @@ class Viewer {
   bool initialLoad_ = true;
   int exitStatus_ = 0;
   char volumeField_[2048] = {}, tubesField_[2048] = {};
+  // The files and tree frame of the scene shown (for sessions), and the last session saved.
+  std::string sceneVolume_, sceneTubes_, sceneFrame_, pendingVolume_, pendingTubes_, lastSession_;
   bool focusFileField_ = false;
   ScreenshotState shots_;
   TransferState tf_;

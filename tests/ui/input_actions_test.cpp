@@ -32,7 +32,8 @@ TEST(InputActions, KeysMapToTheirActions) {
   EXPECT_EQ(actionForKey({'X'}), ViewerAction::None);
   EXPECT_EQ(actionForKey({'E'}), ViewerAction::Extract);
   EXPECT_EQ(actionForKey({'V'}), ViewerAction::ToggleVesselViews);
-  EXPECT_EQ(actionForKey({'S', true}), ViewerAction::SaveTree);
+  EXPECT_EQ(actionForKey({'S', true}), ViewerAction::SaveSession);
+  EXPECT_EQ(actionForKey({'S', true, false, true}), ViewerAction::SaveTree);
 }
 
 // F1 or ? opens the help, and the help names every key that does something.

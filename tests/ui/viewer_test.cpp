@@ -363,7 +363,8 @@ TEST(Viewer, RenderingModes) {
 
 // A volume opened without a tree: the block view and the Extract panel. A click on a vessel
 // seeds at the depth of the maximum; E extracts in the background (a second E cancels); the tree
-// then appears, a click picks a vessel of it, and Ctrl+S saves it.
+// then appears, a click picks a vessel of it, and Ctrl+Shift+S saves it; Ctrl+S then saves a
+// session that names that tree, and `render --session` renders it.
 TEST(Viewer, ExtractsATreeFromClicks) {
   ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
   const fs::path dir = test::scratchDir("viewer-extract");
@@ -400,12 +401,20 @@ TEST(Viewer, ExtractsATreeFromClicks) {
   ASSERT_EQ(w.screenshot(win, at).w, 400) << "the tree's first frame: " << w.log();
   sh(click);
   EXPECT_FALSE(w.waitFor("picked vessel ", at).empty()) << "the tree is there and picks: " << w.log();
-  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " s keyup --window " + win + " ctrl");
+  sh("xdotool keydown --window " + win + " ctrl keydown --window " + win + " shift key --window " + win + " s keyup --window " + win +
+     " shift keyup --window " + win + " ctrl");
   const std::string saved = w.waitFor("saved tree ", at);
   ASSERT_FALSE(saved.empty()) << w.log();
   r = runTubecast("info " + saved.substr(std::string("saved tree ").size()));
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("vessel tree"), std::string::npos) << r.output;
+  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " s keyup --window " + win + " ctrl");
+  const std::string session = w.waitFor("saved session ", at);
+  ASSERT_FALSE(session.empty()) << w.log();
+  const std::string sessionPath = session.substr(std::string("saved session ").size());
+  r = runTubecast("render --session " + sessionPath + " --size 64x64 -o " + (fs::path(dir) / "session.png").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("selective mip"), std::string::npos) << "the session names the saved tree: " << r.output;
   if (!HasFailure()) fs::remove_all(dir);
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }
