@@ -24,6 +24,7 @@
 #include "scene_setup.h"
 #include "ui/display_pass.h"
 #include "ui/session.h"
+#include "renderer/annotations.h"
 #include "model/transfer_presets.h"
 
 namespace tc {
@@ -37,7 +38,7 @@ struct RenderOptions {
   double window = std::nan(""), level = std::nan("");
   std::vector<int> hide;
   int isolate = -1, highlight = -1;
-  bool depthCue = false, stats = false, parallel = false;
+  bool depthCue = false, stats = false, parallel = false, annotate = false;
   int threads = 0, rotation = 0;
   ViewSettings view;  // the options bind straight into it (the mode's: through `mode`)
   ModeOptions mode;
@@ -77,6 +78,7 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--window", o.window, "Display window (value units; default: the frame's 1st (selective) or 50th (block) to 99.8th percentile)");
   cmd.add_option("--level", o.level, "Display level (value units)");
   cmd.add_flag("--depth-cue", o.depthCue, "Colour each pixel by the depth of its maximum");
+  cmd.add_flag("--annotate", o.annotate, "Burn in the orientation letters, marker, scale bar (at the focal plane), the depth legend, the file and window/level");
   cmd.add_option("--hide", o.hide, "Hide these vessels and their subtrees (ids, comma separated)")->delimiter(',');
   cmd.add_option("--isolate", o.isolate, "Show only this vessel's subtree");
   cmd.add_option("--highlight", o.highlight, "Highlight this vessel");
@@ -168,7 +170,8 @@ void printStats(const RenderStats& stats, const DisplayOptions& d, const Scene& 
 // command line (a second source for the same setting would leave one silently ignored).
 void excludeWhatTheSessionSets(CLI::App& cmd) {
   static const std::set<std::string> kWithSession = {"--session", "--output", "--size", "--value-out", "--depth-out", "--ids-out",
-                                                     "--camera-out", "--gl", "--stats", "--threads", "--rotation", "--help", "--memory-limit"};
+                                                     "--camera-out", "--gl", "--stats", "--threads", "--rotation", "--help", "--memory-limit",
+                                                     "--annotate"};
   CLI::Option* session = cmd.get_option("--session");
   for (CLI::Option* opt : cmd.get_options()) {
     const std::string name = opt->get_name();
@@ -229,7 +232,12 @@ int runRender(RenderOptions o, bool sizeGiven) {
   d.highlightVesselId = o.highlight;
   const auto displayStart = std::chrono::steady_clock::now();
   std::string backend;
-  const auto rgb = runDisplayPass(frame, d, parseDisplayBackend(o.gl), &backend);
+  auto rgb = runDisplayPass(frame, d, parseDisplayBackend(o.gl), &backend);
+  if (o.annotate) {
+    char wl[96];
+    std::snprintf(wl, sizeof wl, "W %.0f L %.0f  %s", d.window * s.volume.valueScale, s.volume.toValue(d.level), compositingName(view.mode.compositing));
+    burnAnnotations(rgb, camera, d, {loaded.name, wl});
+  }
   const double displayMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - displayStart).count();
   if (o.rotation > 0) timeRotation(renderer, s, visibility, camera, view, o.rotation);
   writeImage(o.output, w, h, 3, PixelType::UInt8, rgb.data());

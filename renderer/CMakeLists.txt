@@ -24,6 +24,7 @@ add_library(tubecast_renderer STATIC
   frame_compare.cpp
   display.cpp
   glyphs.cpp
+  annotations.cpp
   reformat/vessel_path.cpp
   reformat/reformat_layout.cpp
   reformat/reformat_render.cpp

@@ -1,6 +1,7 @@
 #pragma once
-// A 5x7 pixel font for the few labels drawn into pictures without a GL context: digits, '.',
-// '-', ' ', 'm' and the orientation letters L R A P S I. Characters it lacks are left blank.
+// A 5x7 pixel font for the labels drawn into pictures without a GL context: digits, capitals
+// (other lower-case letters are drawn as capitals; 'm' and 'x' have their own), ' ' and
+// . - / _ : , ( ) + = %. Characters it lacks are left blank.
 #include <cstdint>
 #include <string_view>
 

@@ -30,6 +30,7 @@ add_executable(tubecast_tests
   renderer/mip_kernels_test.cpp
   renderer/selective_mip_test.cpp
   renderer/seams_test.cpp
+  renderer/annotations_test.cpp
   renderer/block_mip_test.cpp
   renderer/classification_test.cpp
   renderer/composite_cast_test.cpp

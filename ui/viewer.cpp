@@ -15,6 +15,7 @@
 
 #include "image_output.h"
 #include "screenshot_names.h"
+#include "renderer/annotations.h"
 #include "model/io/file_access.h"
 #include "model/transfer_presets.h"
 #include "renderer/camera_json.h"
@@ -353,7 +354,7 @@ void Viewer::drawImage() {
   if (shots_.pending && !reduced_ && !dirty_ && displayedId_ == submittedId_ && worker_->idle()) takeScreenshot();
 }
 
-void Viewer::saveRegion(int width, int height, const std::string& path) {
+void Viewer::saveRegion(int width, int height, const std::string& path, bool annotate) {
   std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4), rgb(static_cast<std::size_t>(width) * height * 3);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl_.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
@@ -361,6 +362,12 @@ void Viewer::saveRegion(int width, int height, const std::string& path) {
     for (int x = 0; x < width; ++x)
       for (int c = 0; c < 3; ++c)
         rgb[(static_cast<std::size_t>(y) * width + x) * 3 + c] = rgba[(static_cast<std::size_t>(height - 1 - y) * width + x) * 4 + c];
+  if (annotate) {
+    Camera c = st_.camera;
+    c.width = width;
+    c.height = height;
+    burnAnnotations(rgb, c, st_.display, annotationLines());
+  }
   writeImage(path, width, height, 3, PixelType::UInt8, rgb.data());
   std::printf("screenshot %s\n", path.c_str());
   std::fflush(stdout);
@@ -373,7 +380,7 @@ void Viewer::takeScreenshot() {
     const std::string base = nextFreeShotBase(options_.screenshotDir, "tubecast-", shots_.count);
     if (shots_.withDepth) writeImage(base + "-depth.exr", frame_.width, frame_.height, 1, PixelType::Float, frame_.depthMm.data());
     if (shots_.withIds) writeImage(base + "-ids.tif", frame_.width, frame_.height, 1, PixelType::Int32, frame_.vesselId.data());
-    saveRegion(areaFramebufferWidth(), fbH_, base + ".png");
+    saveRegion(areaFramebufferWidth(), fbH_, base + ".png", shots_.withLabels);
     shots_.lastSaved = base + ".png";
   } catch (const std::exception& e) {
     error_ = std::string("screenshot failed: ") + e.what();
@@ -434,6 +441,7 @@ int Viewer::run() {
     panel();
     if (haveScene_) contextMenu();
     helpOverlay();
+    annotationsOverlay();
     if (haveScene_) {
       log(views_.state.followVisibility(st_.visibility));
       vesselViewsWindow();

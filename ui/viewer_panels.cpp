@@ -69,6 +69,9 @@ void Viewer::viewSection() {
     st_.mode = static_cast<ViewMode>(mode);
     dirty_ = true;
   }
+  tipped(ImGui::Checkbox("orientation and scale", &annotate_), "Patient directions at the image edges (R/L, A/P, S/I), the orientation marker, a scale bar valid at the focal plane, and the depth legend when depth colouring is on");
+  ImGui::SameLine();
+  tipped(ImGui::Checkbox("RAS", &rasCoordinates_), "Show positions in RAS (3D Slicer's convention) instead of LPS (ITK's and DICOM's, the frame the files are read in)");
   cameraControls();
   samplingControls();
   windowLevelControls();
@@ -228,12 +231,13 @@ void Viewer::transferFunctionSection() {
 
 void Viewer::selectionSection() {
   if (pick_.hit) {
-    ImGui::Text("vessel %d  (parent %d, depth %d)", pick_.vesselId, pick_.parentId, pick_.depthInTree);
+    ImGui::Text("vessel %d  (parent %d, generation %d)", pick_.vesselId, pick_.parentId, pick_.depthInTree);
     ImGui::Text("points %d, point %d", pick_.pointCount, pick_.pointIndex);
-    ImGui::Text("at %.1f, %.1f, %.1f mm", pick_.positionMm.x, pick_.positionMm.y, pick_.positionMm.z);
+    const double flip = rasCoordinates_ ? -1.0 : 1.0;  // RAS: x and y point the other way
+    ImGui::Text("at %.1f, %.1f, %.1f mm %s", flip * pick_.positionMm.x, flip * pick_.positionMm.y, pick_.positionMm.z, rasCoordinates_ ? "RAS" : "LPS");
     ImGui::Text("radius %.2f mm", pick_.radiusMm);
     if (std::isnan(pick_.value)) ImGui::Text("no image data here");
-    else ImGui::Text("%s %.1f at depth %.1f mm", st_.settings.mode.compositing == Compositing::Mip ? "MIP" : "value", pick_.value, pick_.depthMm);
+    else ImGui::Text("%s %.1f, %.1f mm from the eye", st_.settings.mode.compositing == Compositing::Mip ? "MIP" : "value", pick_.value, pick_.depthMm);
     if (tipped(ImGui::Button("Hide subtree (H)"), "Hide this vessel and everything it feeds")) log(st_.hideSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
     ImGui::SameLine();
     if (tipped(ImGui::Button("Isolate (I)"), "Show only this vessel and everything it feeds")) log(st_.isolateSubtree(*scene_, pick_.vesselIndex)), dirty_ = true;
@@ -279,6 +283,7 @@ void Viewer::screenshotSection() {
   tipped(ImGui::Checkbox("with depth (.exr)", &shots_.withDepth), "Also save the depth of every pixel's brightest point, in mm, as OpenEXR");
   ImGui::SameLine();
   tipped(ImGui::Checkbox("with ids (.tif)", &shots_.withIds), "Also save which vessel covers each pixel, as a TIFF of ids");
+  tipped(ImGui::Checkbox("burn in labels", &shots_.withLabels), "Write the orientation letters, marker, scale bar, file name and window/level into the picture");
   if (ImGui::Button("Screenshot (S)")) shots_.pending = true;
   if (!shots_.lastSaved.empty()) ImGui::TextWrapped("saved %s", shots_.lastSaved.c_str());
   if (tipped(ImGui::Button("Save session (Ctrl+S)"), "Keep the files, view, hidden vessels, margins, rendering and window/level in a numbered JSON beside the screenshots; open it again with tubecast --session FILE"))

@@ -1,8 +1,10 @@
 #pragma once
-// The window's own state, shared by its three files: viewer.cpp (the window and the frame loop:
-// load, render in the background, display, screenshots), viewer_panels.cpp (the ImGui panel, one
-// function per section) and viewer_input.cpp (GLFW and ImGui events turned into the actions of
-// input_actions.h). Internal to ui/.
+// The window's own state, shared by its files: viewer.cpp (the window and the frame loop: load,
+// render in the background, display, screenshots), viewer_panels.cpp (the ImGui panel, one
+// function per section), viewer_input.cpp (GLFW and ImGui events turned into the actions of
+// input_actions.h), viewer_menus.cpp (right-click menu, help), viewer_extract.cpp (the Extract
+// panel), viewer_session.cpp (sessions) and viewer_annotations.cpp (orientation and scale over
+// the image). Internal to ui/.
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -24,6 +26,7 @@
 #include "views/view_texture.h"
 
 struct GLFWwindow;
+struct ImDrawList;
 
 namespace tc {
 
@@ -72,7 +75,7 @@ struct ContextMenuState {
 };
 
 struct ScreenshotState {
-  bool pending = false, windowPending = false, withDepth = false, withIds = false;
+  bool pending = false, windowPending = false, withDepth = false, withIds = false, withLabels = false;
   int count = 0, windowCount = 0;  // the last numbers used (names skip files already there)
   std::string lastSaved;           // confirmed in the panel
 };
@@ -122,7 +125,8 @@ class Viewer {
   void drawImage();
   void takeScreenshot();
   void takeWindowShot();
-  void saveRegion(int width, int height, const std::string& path);
+  // `annotate`: burn the orientation labels, marker, scale bar and annotationLines() in.
+  void saveRegion(int width, int height, const std::string& path, bool annotate = false);
   void logExitSummary() const;
   void cameraChanged();
   void setView(double azimuth, double elevation);
@@ -170,7 +174,6 @@ class Viewer {
   float mainAreaWidth() const { return st_.mode == ViewMode::SideBySide ? areaWidth() / 2 : areaWidth(); }
   void drawCentreline(std::span<const TubePoint> points, std::uint32_t bright, std::uint32_t dim, float thickness);
   void drawOverlay3D();
-  void drawOrientation3D();
 
   // viewer_input.cpp: events to actions.
   void handleInput();
@@ -179,6 +182,9 @@ class Viewer {
   void openContextMenu(double mx, double my);
   void contextMenu();
   void helpOverlay();
+  void annotationsOverlay();
+  void depthLegend(ImDrawList* dl, float w, float h);
+  std::vector<std::string> annotationLines() const;
   void centreOn(const glm::dvec3& pointMm);
   void handleKeys();
   void apply(ViewerAction action);
@@ -209,6 +215,8 @@ class Viewer {
   int exitStatus_ = 0;
   char volumeField_[2048] = {}, tubesField_[2048] = {};
   // The files and tree frame of the scene shown (for sessions), and the last session saved.
+  bool annotate_ = true;         // orientation labels, marker, scale bar over the 3D view
+  bool rasCoordinates_ = false;  // show positions in RAS (Slicer's) instead of LPS (ITK's, the files')
   std::string sceneVolume_, sceneTubes_, sceneFrame_, pendingVolume_, pendingTubes_, lastSession_;
   bool focusFileField_ = false;
   ScreenshotState shots_;

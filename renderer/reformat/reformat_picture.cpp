@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "renderer/annotations.h"
 #include "renderer/glyphs.h"
 
 namespace tc {
@@ -97,10 +98,8 @@ void drawScaleBar(Canvas& c, const ReformatLayout& l) {
 }  // namespace
 
 char orientationLetter(const glm::dvec3& d) {
-  const glm::dvec3 a = glm::abs(d);
-  if (a.x >= a.y && a.x >= a.z) return d.x > 0 ? 'L' : 'R';
-  if (a.y >= a.z) return d.y > 0 ? 'P' : 'A';
-  return d.z > 0 ? 'S' : 'I';
+  const std::string letters = directionLetters(d);
+  return letters.empty() ? 'S' : letters[0];
 }
 
 WindowLevel defaultWindow(const Volume& volume, const VesselPath& path) {

@@ -209,30 +209,6 @@ void Viewer::drawOverlay3D() {
       }
     }
   }
-  drawOrientation3D();
-}
-
-// The patient directions at the 3D view's edges and a scale bar at the focal distance.
-void Viewer::drawOrientation3D() {
-  ImDrawList* dl = ImGui::GetBackgroundDrawList();
-  const RayGenerator rays(st_.camera);
-  const float w = mainAreaWidth(), h = static_cast<float>(winH_);
-  const auto letter = [&](const glm::dvec3& d, float x, float y) {
-    const char s[2] = {orientationLetter(d), 0};
-    dl->AddText(ImVec2(x, y), IM_COL32(255, 255, 255, 220), s);
-  };
-  letter(rays.right(), w - 16, 0.5f * h - 7), letter(-rays.right(), 6, 0.5f * h - 7);
-  letter(rays.up(), 0.5f * w - 4, 4), letter(-rays.up(), 0.5f * w - 4, h - 18);
-  const double mmPerPixel = st_.camera.pixelSizeAtFocalMm() * st_.camera.height / std::max(1.0f, h);
-  double bar = 1;
-  for (double decade = 0.1; decade < 1e5; decade *= 10)
-    for (double m : {1.0, 2.0, 5.0})
-      if (m * decade / mmPerPixel <= 0.25 * w) bar = m * decade;
-  const float px = static_cast<float>(bar / mmPerPixel);
-  dl->AddRectFilled(ImVec2(12, h - 14), ImVec2(12 + px, h - 11), IM_COL32(255, 255, 255, 220));
-  char label[48];
-  std::snprintf(label, sizeof label, st_.camera.parallel ? "%g mm" : "%g mm at the focus", bar);
-  dl->AddText(ImVec2(12, h - 32), IM_COL32(255, 255, 255, 220), label);
 }
 
 }  // namespace tc
