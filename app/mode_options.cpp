@@ -1,5 +1,7 @@
 #include "mode_options.h"
 
+#include <cstdio>
+
 #include "cli_enum.h"
 
 #include "model/input_error.h"
@@ -43,6 +45,7 @@ ModeSettings resolveModeOptions(const ModeOptions& o, const Scene& scene) {
   ModeSettings m = modeSettingsFrom(o);
   if (compositesColour(m.compositing) || !o.transferFunctionOut.empty()) {
     TransferFunction tf = resolveTransferFunction(o.transferFunction, scene.volume, scene.tree);
+    if (const std::string w = presetUnitsWarning(o.transferFunction, scene.volume); !w.empty()) std::fprintf(stderr, "tubecast: warning: %s\n", w.c_str());
     if (m.preIntegrated && tf.kind == TransferFunction::Kind::TwoD)
       throw InputError("--pre-integrated: " + o.transferFunction + " is a 2D transfer function; pre-integration takes 1D ones");
     if (!o.transferFunctionOut.empty()) writeTransferFunction(o.transferFunctionOut, tf);

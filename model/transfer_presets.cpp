@@ -1,6 +1,7 @@
 #include "transfer_presets.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "embedded_presets.h"
@@ -84,6 +85,18 @@ TransferFunction defaultTransferFunction(const Volume& volume, const VesselTree&
 }  // namespace tc
 
 namespace tc {
+
+std::string presetUnitsWarning(const std::string& spec, const Volume& volume) {
+  if (spec != "cta" && spec != "bone") return "";
+  const double lo = volume.valueMin(), hi = volume.valueMax();
+  if (lo <= -500.0) return "";
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "the %s preset is in Hounsfield units, but this volume's values run from %.0f to %.0f (a CT in HU has air near -1000): "
+                "its opaque range may show soft tissue or nothing; 'auto' fits the function to the vessels",
+                spec.c_str(), lo, hi);
+  return text;
+}
 
 TransferFunction resolveTransferFunction(const std::string& spec, const Volume& volume, const VesselTree& tree) {
   if (spec == "auto") return defaultTransferFunction(volume, tree);

@@ -29,6 +29,11 @@ TransferFunction coronaryTransferFunction(const GaussianFit& blood, double wallM
 // voxels, else a ramp from the volume's median to its 99.9th percentile.
 TransferFunction defaultTransferFunction(const Volume& volume, const VesselTree& tree);
 
+// The presets in Hounsfield units (cta, bone) on a volume whose values are not (a CT in HU has
+// air near -1000): a warning saying so, else empty. Their opaque ranges would fall on soft
+// tissue or nothing.
+std::string presetUnitsWarning(const std::string& spec, const Volume& volume);
+
 // "auto" (defaultTransferFunction), a JSON file, or a preset name. Throws InputError.
 TransferFunction resolveTransferFunction(const std::string& spec, const Volume& volume, const VesselTree& tree);
 

@@ -202,6 +202,10 @@ void Viewer::openDropped() {
 void Viewer::loadTransferFunction() {
   try {
     tf_.function = resolveTransferFunction(tf_.spec, scene_->volume, scene_->tree);
+    if (const std::string w = presetUnitsWarning(tf_.spec, scene_->volume); !w.empty()) {
+      error_ += (error_.empty() ? "warning: " : "\nwarning: ") + w;
+      log("warning " + w);
+    }
   } catch (const std::exception& e) {
     error_ += (error_.empty() ? "" : "\n") + std::string(e.what());
     log(std::string("transfer function failed: ") + e.what());

@@ -57,6 +57,15 @@ void Viewer::openSection() {
   }
   bool go = ImGui::InputText("volume", volumeField_, sizeof volumeField_, ImGuiInputTextFlags_EnterReturnsTrue);
   go |= ImGui::InputText("tubes", tubesField_, sizeof tubesField_, ImGuiInputTextFlags_EnterReturnsTrue);
+  // The tree's frame: the format's own (lps for .tre, chosen from the points for the others), or one named.
+  static constexpr const char* kFrames[] = {"", "auto", "lps", "ras", "vtk", "index"};
+  int frame = 0;
+  for (int k = 0; k < 6; ++k)
+    if (options_.frame == kFrames[k]) frame = k;
+  if (tipped(ImGui::Combo("tree frame", &frame, "format's own\0auto (most points inside)\0LPS (ITK, .tre)\0RAS (Slicer, VMTK)\0VTK (the volume's own axes)\0index (voxels)\0"),
+             "How the tree's coordinates are read: .tre files are LPS; .vtp, .swc and .vtk declare nothing, so by default the frame that puts the most points inside the volume is chosen. Applies at the next Open"))
+    options_.frame = kFrames[frame];
+  if (haveScene_ && !sceneFrame_.empty()) ImGui::TextDisabled("tree placed in %s", sceneFrame_.c_str());
   if (ImGui::Button("Open") || go) requestLoad(volumeField_, tubesField_);
   ImGui::SameLine();
   if (ImGui::Button("Phantom")) requestLoad("", "");
@@ -181,6 +190,10 @@ void Viewer::useTransferFunction(const std::string& spec) {
     return;
   }
   tf_.spec = spec;
+  if (const std::string w = presetUnitsWarning(spec, scene_->volume); !w.empty()) {
+    error_ = "warning: " + w;
+    log("warning " + w);
+  }
   if (tf_.function.kind == TransferFunction::Kind::TwoD) st_.settings.mode.preIntegrated = false;
   tf_.editor = {};
   transferFunctionChanged();

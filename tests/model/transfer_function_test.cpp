@@ -7,6 +7,8 @@
 
 #include "model/input_error.h"
 #include "model/transfer_function.h"
+#include "model/transfer_presets.h"
+#include "model/volume.h"
 #include "test_paths.h"
 
 namespace tc {
@@ -73,6 +75,18 @@ TEST(TransferFunction, MalformedFieldsAreNamed) {
                 .find("widgets[0].top: expected inside .value"),
             std::string::npos);
   EXPECT_NE(message("{\"kind\": \"1d\", \"points\": [{\"value\": 1e999}]}").find("not JSON"), std::string::npos);
+}
+
+TEST(TransferFunction, HounsfieldPresetsWarnOnDataThatIsNotInHounsfield) {
+  Volume v;  // only its value range matters
+  v.storedMin = 0;
+  v.storedMax = 2570;
+  EXPECT_NE(presetUnitsWarning("cta", v).find("Hounsfield"), std::string::npos);
+  EXPECT_NE(presetUnitsWarning("bone", v).find("0 to 2570"), std::string::npos);
+  EXPECT_EQ(presetUnitsWarning("tof-mra", v), "");
+  EXPECT_EQ(presetUnitsWarning("auto", v), "");
+  v.valueOffset = -1024;  // a CT stored with its usual offset: air at -1024
+  EXPECT_EQ(presetUnitsWarning("cta", v), "");
 }
 
 }  // namespace
