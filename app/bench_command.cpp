@@ -104,7 +104,7 @@ std::vector<BenchConfig> configurations(const std::vector<ImageSize>& sizes, con
   return out;
 }
 
-// Frame `frame` of `frames`: a step of the turn, or the default view (render's camera) held still.
+// Frame `frame` of `frames`: a step of the turn, or the anterior view held still.
 Camera benchCamera(const Scene& s, const BenchConfig& c, int frame, int frames) {
   if (c.view == BenchView::Default) return defaultCamera(s, 0.0, 0.0, 1.0, 20.0, c.width, c.height);
   return defaultCamera(s, 360.0 * frame / frames, 20.0, 1.0, 20.0, c.width, c.height);

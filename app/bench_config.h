@@ -14,8 +14,9 @@ namespace tc {
 enum class BenchPath { Selective, BlockVessels, BlockVolume };
 
 // Which cameras a configuration times: a full turn at 20 degrees elevation about the tree, or
-// the camera `render` and the window open with (the tree from the front, held still), which for
-// a vessel running front to back, like the aorta, looks along it: the worst case of both passes.
+// the anterior view held still (the view `render` and the window opened with before they chose
+// the widest standard view), which for a vessel running front to back, like the aorta, looks
+// along it: the worst case of both passes.
 enum class BenchView { Turn, Default };
 
 // The rendering modes the benchmark times against their step-1/16 reference.

@@ -43,6 +43,7 @@ struct RenderOptions {
   ViewSettings view;  // the options bind straight into it (the mode's: through `mode`)
   ModeOptions mode;
   bool pathGiven = false;  // --path on the command line
+  bool viewGiven = false;  // --azimuth or --elevation on the command line
   std::string session;     // a session JSON: its files, camera, hidden vessels, settings, window/level
 };
 
@@ -60,7 +61,7 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   CLI::Option* sizeOpt = cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
   cmd.add_option("--fov", o.fov, "Vertical field of view in degrees")->check(CLI::Range(0.1, 179.0))->capture_default_str();
   cmd.add_flag("--parallel", o.parallel, "Orthographic projection");
-  cmd.add_option("--azimuth", o.azimuth, "Degrees about the superior axis (0: anterior view)")->capture_default_str();
+  cmd.add_option("--azimuth", o.azimuth, "Degrees about the superior axis (0: anterior view; default: the standard view the tree spreads widest across)")->capture_default_str();
   cmd.add_option("--elevation", o.elevation, "Degrees towards superior")->check(CLI::Range(-90.0, 90.0))->capture_default_str();
   cmd.add_option("--zoom", o.zoom, "Zoom factor (1 fits the tree, or the volume)")->check(CLI::Range(1e-3, 1e3))->capture_default_str();
   cmd.add_option("--camera", o.cameraIn, "Camera JSON with VTK's fields (overrides azimuth/elevation/zoom/fov)");
@@ -96,8 +97,16 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
 
 // Fitted to the tree's bounding sphere (or the volume's), or read from JSON (then resized only
 // if --size was given, and clipped to the scene if the file has no clipping range).
-Camera cameraFor(const RenderOptions& o, const Scene& s, int w, int h, bool sizeGiven) {
-  Camera camera = defaultCamera(s, o.azimuth, o.elevation, o.zoom, o.fov, w, h, o.parallel);
+// `viewName`: the standard view chosen when none was given (said in the "wrote" line).
+Camera cameraFor(const RenderOptions& o, const Scene& s, int w, int h, bool sizeGiven, std::string& viewName) {
+  double azimuth = o.azimuth, elevation = o.elevation;
+  if (!o.viewGiven && o.cameraIn.empty()) {  // the window's opening view: the tree's widest spread
+    const StandardView v = widestStandardView(s);
+    azimuth = v.azimuthDeg;
+    elevation = v.elevationDeg;
+    viewName = v.name;
+  }
+  Camera camera = defaultCamera(s, azimuth, elevation, o.zoom, o.fov, w, h, o.parallel);
   if (o.cameraIn.empty()) return camera;
   bool hasClip = false;
   camera = readCamera(o.cameraIn, camera, &hasClip);
@@ -215,7 +224,8 @@ int runRender(RenderOptions o, bool sizeGiven) {
     view.path = RenderPath::Block;
   }
   const RenderPath path = view.path;
-  const Camera camera = fromSession ? fromSession->state.camera : cameraFor(o, s, w, h, sizeGiven);
+  std::string viewName;
+  const Camera camera = fromSession ? fromSession->state.camera : cameraFor(o, s, w, h, sizeGiven, viewName);
   const Visibility visibility = fromSession ? fromSession->state.visibility : visibilityFor(o, s);
   if (!fromSession) view.mode = resolveModeOptions(o.mode, s);
   else if (compositesColour(view.mode.compositing) && !view.mode.transferFunction)
@@ -242,8 +252,9 @@ int runRender(RenderOptions o, bool sizeGiven) {
   if (o.rotation > 0) timeRotation(renderer, s, visibility, camera, view, o.rotation);
   writeImage(o.output, w, h, 3, PixelType::UInt8, rgb.data());
   writeExtras(o, s, frame, camera);
-  std::printf("wrote %s (%dx%d, %s %s of %s, display %s)\n", o.output.c_str(), w, h, path == RenderPath::Block ? "block" : "selective",
-              compositingName(view.mode.compositing), loaded.name.c_str(), backend.c_str());
+  const std::string seen = viewName.empty() ? "" : ", " + viewName + " view (the widest; --azimuth/--elevation for another)";
+  std::printf("wrote %s (%dx%d, %s %s of %s%s, display %s)\n", o.output.c_str(), w, h, path == RenderPath::Block ? "block" : "selective",
+              compositingName(view.mode.compositing), loaded.name.c_str(), seen.c_str(), backend.c_str());
   if (o.stats) printStats(stats, d, s, displayMs, pool.threads());
   return 0;
 }
@@ -257,6 +268,7 @@ Command addRenderCommand(CLI::App& app) {
   excludeWhatTheSessionSets(*cmd);
   return [o, sizeOpt, cmd] {
     o->pathGiven = cmd->get_option("--path")->count() > 0;
+    o->viewGiven = cmd->get_option("--azimuth")->count() > 0 || cmd->get_option("--elevation")->count() > 0;
     return runRender(*o, sizeOpt->count() > 0);
   };
 }

@@ -40,6 +40,26 @@ Camera defaultCamera(const Scene& s, double azimuthDeg, double elevationDeg, dou
   return c;
 }
 
+StandardView widestStandardView(const Scene& s) {
+  const StandardView views[3] = {{0, 0, "anterior"}, {90, 0, "left lateral"}, {0, 90, "superior"}};
+  if (s.tree.empty()) return views[0];
+  // The points' variance along x, y and z; a view's spread is the total less its view axis's.
+  glm::dvec3 sum(0), sq(0);
+  double n = 0;
+  for (const TubePoint& p : s.tree.points()) {
+    sum += p.positionMm;
+    sq += p.positionMm * p.positionMm;
+    n += 1;
+  }
+  const glm::dvec3 var = sq / n - (sum / n) * (sum / n);
+  const double total = var.x + var.y + var.z;
+  const double spread[3] = {total - var.y, total - var.x, total - var.z};  // anterior looks along y, lateral along x, superior along z
+  int best = 0;
+  for (int k = 1; k < 3; ++k)
+    if (spread[k] > 1.25 * spread[0] && spread[k] > spread[best]) best = k;
+  return views[best];
+}
+
 DisplayOptions defaultDisplay(const Scene& s, const Camera& camera, double windowValue, double levelValue) {
   DisplayOptions d;
   const double p50 = s.volume.toStored(volumePercentile(s.volume, 0.5)), p999 = s.volume.toStored(volumePercentile(s.volume, 0.999));

@@ -13,6 +13,17 @@ Bounds volumeBounds(const Volume& v);       // the volume's box in world mm
 Bounds fitBounds(const Scene& s);           // the tree (with radii), else the volume
 Bounds sceneBounds(const Scene& s);         // both
 
+// The standard views of the panel's buttons, as azimuth/elevation for defaultCamera.
+struct StandardView {
+  double azimuthDeg = 0, elevationDeg = 0;
+  const char* name = "anterior";
+};
+// Of the anterior, left lateral and superior views, the one across whose screen the tree's
+// points spread widest (the variance of the points off the view axis). The anterior view, the
+// clinical habit, stays unless another is at least 25 % wider; no tree: anterior. A vessel
+// running front to back (the aorta pair) would otherwise open end-on, as a circle.
+StandardView widestStandardView(const Scene& s);
+
 // The default camera: fitted to fitBounds(s) from azimuth/elevation, with near/far enclosing
 // the whole scene (the volume too: a block MIP must not be clipped to the tree's sphere).
 Camera defaultCamera(const Scene& s, double azimuthDeg, double elevationDeg, double zoom, double viewAngleDeg, int width, int height,

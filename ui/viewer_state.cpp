@@ -5,7 +5,8 @@
 namespace tc {
 
 void ViewerState::reset(const Scene& scene, int width, int height, const Camera* given) {
-  home = given ? *given : defaultCamera(scene, 0, 0, 1.0, 20.0, width, height);
+  const StandardView widest = widestStandardView(scene);
+  home = given ? *given : defaultCamera(scene, widest.azimuthDeg, widest.elevationDeg, 1.0, 20.0, width, height);
   home.width = width;
   home.height = height;
   if (!given) home.clipTo(sceneBounds(scene));

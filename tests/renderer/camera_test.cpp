@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "model/input_error.h"
+#include "render_fixtures.h"
 #include "renderer/camera_json.h"
+#include "renderer/view_defaults.h"
 
 namespace tc {
 namespace {
@@ -111,6 +113,20 @@ TEST(CameraJson, ErrorsNameTheFileAndField) {
   EXPECT_NE(message(R"({"view_up": [0, 1, 0]})").find("cam.json: view_up"), std::string::npos);
   EXPECT_NE(message(R"({"clipping_range": [5, 1]})").find("cam.json: clipping_range"), std::string::npos);
   EXPECT_NE(message("[1, 2]").find("cam.json: expected a JSON object"), std::string::npos);
+}
+
+// The opening view: the standard view across which the tree spreads widest; anterior unless
+// another is clearly wider.
+TEST(DefaultView, TheWidestStandardView) {
+  const auto viewOf = [](glm::dvec3 a, glm::dvec3 b) {
+    Scene s;
+    s.tree = test::treeOf({test::straight(1, a, b, 20, 1.0), test::straight(2, a + glm::dvec3(3, 3, 3), b + glm::dvec3(3, 3, 3), 20, 1.0)});
+    return std::string(widestStandardView(s).name);
+  };
+  EXPECT_EQ(viewOf({0, 0, -50}, {0, 0, 50}), "anterior");  // head to foot: seen from the front
+  EXPECT_EQ(viewOf({-50, 0, 0}, {50, 0, 0}), "anterior");  // left to right: also from the front
+  EXPECT_NE(viewOf({0, -50, 0}, {0, 50, 0}), "anterior");  // front to back: not end-on
+  EXPECT_EQ(std::string(widestStandardView(Scene{}).name), "anterior");
 }
 
 }  // namespace
