@@ -74,7 +74,7 @@ LoadedScene loadScene(const SceneRequest& r) {
     out.name = "built-in phantom";
     return out;
   }
-  out.scene.volume = readVolume(r.volumePath, r.limits, r.progress);
+  out.scene.volume = r.dicomSeries.empty() ? readVolume(r.volumePath, r.limits, r.progress) : readDicomSeries(r.volumePath, r.dicomSeries, r.limits);
   out.name = r.volumePath;
   if (r.treePath.empty()) return out;
   const VesselTree raw = readTree(r.treePath, r.limits);

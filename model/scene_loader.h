@@ -14,6 +14,7 @@ namespace tc {
 struct SceneRequest {
   std::string volumePath;              // empty: the built-in phantom
   std::string treePath;                // empty: no tree (or the phantom's)
+  std::string dicomSeries;             // volumePath a DICOM folder: this series' UID (empty: the largest)
   // Empty: lps for .tre (ITK's frame); for .vtp, .swc and .vtk, which declare none, the frame
   // that puts the most points inside the volume (chooseFrame does so for any format).
   std::optional<TubesFrame> frame;

@@ -14,6 +14,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "image_output.h"
+#include "file_listing.h"
 #include "screenshot_names.h"
 #include "renderer/annotations.h"
 #include "model/io/file_access.h"
@@ -28,11 +29,6 @@ namespace {
 constexpr double kSmoothFrameMs = 33.0;  // slower than this while dragging: reduce resolution
 
 double msSince(ViewerClock::time_point t) { return std::chrono::duration<double, std::milli>(ViewerClock::now() - t).count(); }
-
-bool isTreeFile(const std::string& path) {
-  const std::string ext = lowercaseExtension(path);
-  return ext == ".tre" || ext == ".vtp" || ext == ".swc";
-}
 
 }  // namespace
 
@@ -118,6 +114,7 @@ void Viewer::requestLoad(const std::string& volume, const std::string& tubes) {
   r.treePath = tubes;
   pendingVolume_ = volume;
   pendingTubes_ = tubes;
+  if (!dicomSeries_.empty() && volume == dicomSeriesDir_) r.dicomSeries = dicomSeries_;
   if (options_.frame == "auto") r.chooseFrame = true;
   else if (const auto f = parseTubesFrame(options_.frame)) r.frame = f;
   const std::string what = volume.empty() ? (tubes.empty() ? std::string("built-in phantom") : tubes) : volume + (tubes.empty() ? "" : " + " + tubes);
@@ -445,6 +442,7 @@ int Viewer::run() {
     panel();
     if (haveScene_) contextMenu();
     helpOverlay();
+    fileBrowser();
     annotationsOverlay();
     if (haveScene_) {
       log(views_.state.followVisibility(st_.visibility));

@@ -5,6 +5,7 @@
 #include "panel_text.h"
 
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 
 #include <imgui.h>
@@ -66,7 +67,12 @@ void Viewer::openSection() {
              "How the tree's coordinates are read: .tre files are LPS; .vtp, .swc and .vtk declare nothing, so by default the frame that puts the most points inside the volume is chosen. Applies at the next Open"))
     options_.frame = kFrames[frame];
   if (haveScene_ && !sceneFrame_.empty()) ImGui::TextDisabled("tree placed in %s", sceneFrame_.c_str());
-  if (ImGui::Button("Open") || go) requestLoad(volumeField_, tubesField_);
+  if (ImGui::Button("Open##load") || go) requestLoad(volumeField_, tubesField_);  // its own id: the section header is "Open" too
+  ImGui::SameLine();
+  if (tipped(ImGui::Button("Browse..."), "Choose a volume, a tree or a DICOM folder (and its series) from the disk")) {
+    browser_.open = true;
+    browseTo(browser_.dir.empty() ? std::filesystem::path(volumeField_).parent_path().string() : browser_.dir);
+  }
   ImGui::SameLine();
   if (ImGui::Button("Phantom")) requestLoad("", "");
   ImGui::TextDisabled("or drop files on the window");

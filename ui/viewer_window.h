@@ -15,6 +15,8 @@
 
 #include "async_loader.h"
 #include "extraction_job.h"
+#include "file_listing.h"
+#include "model/io/volume_io.h"
 #include "gl_display.h"
 #include "input_actions.h"
 #include "mode_panel.h"
@@ -78,6 +80,15 @@ struct ScreenshotState {
   bool pending = false, windowPending = false, withDepth = false, withIds = false, withLabels = false;
   int count = 0, windowCount = 0;  // the last numbers used (names skip files already there)
   std::string lastSaved;           // confirmed in the panel
+};
+
+// The file browser: one folder's entries, and its DICOM series once asked for.
+struct BrowserState {
+  bool open = false;
+  std::string dir, error;
+  std::vector<FolderEntry> entries;
+  std::vector<DicomSeries> series;
+  bool seriesScanned = false;
 };
 
 // The Extract panel: the clicks gathered, the job in the background, where the tree is saved.
@@ -161,6 +172,10 @@ class Viewer {
   void pollExtraction();
   void saveTree();
   void saveSession();
+  void browseTo(const std::string& dir);
+  void fileBrowser();
+  void seriesList();
+  void chooseFile(const std::string& path, const std::string& series);
   void restoreSession();
 
   // views/vessel_views.cpp: the linked vessel views and the 3D overlays.
@@ -215,6 +230,8 @@ class Viewer {
   int exitStatus_ = 0;
   char volumeField_[2048] = {}, tubesField_[2048] = {};
   // The files and tree frame of the scene shown (for sessions), and the last session saved.
+  BrowserState browser_;
+  std::string dicomSeries_, dicomSeriesDir_;  // the series chosen in the browser, for that folder
   bool annotate_ = true;         // orientation labels, marker, scale bar over the 3D view
   bool rasCoordinates_ = false;  // show positions in RAS (Slicer's) instead of LPS (ITK's, the files')
   std::string sceneVolume_, sceneTubes_, sceneFrame_, pendingVolume_, pendingTubes_, lastSession_;

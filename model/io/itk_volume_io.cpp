@@ -155,18 +155,24 @@ Volume readSeriesAs(const std::vector<std::string>& files, const std::string& di
   return v;
 }
 
-Volume readDicomSeries(const std::string& dir, const LoadLimits& limits) {
+itk::GDCMSeriesFileNames::Pointer seriesNames(const std::string& dir) {
   auto names = itk::GDCMSeriesFileNames::New();
   names->SetUseSeriesDetails(true);
   names->SetDirectory(dir);
+  return names;
+}
+
+Volume readDicomSeriesFiles(const std::string& dir, const std::string& uid, const LoadLimits& limits) {
+  auto names = seriesNames(dir);
   const auto& uids = names->GetSeriesUIDs();
   if (uids.empty()) throw InputError(dir + ": is a directory without a DICOM series");
   // The series with the most slices is the one a user means when pointing at a study folder.
   std::vector<std::string> files;
-  for (const auto& uid : uids) {
-    auto f = names->GetFileNames(uid);
-    if (f.size() > files.size()) files = f;
+  for (const auto& u : uids) {
+    auto f = names->GetFileNames(u);
+    if (uid.empty() ? f.size() > files.size() : u == uid) files = f;
   }
+  if (files.empty()) throw InputError(dir + ": no DICOM series " + uid);
   auto probe = itk::GDCMImageIO::New();
   probe->SetFileName(files.front());
   probe->ReadImageInformation();
@@ -221,7 +227,7 @@ void writeAs(const std::string& path, const Volume& v, itk::ImageIOBase* io) {
 Volume readVolumeWithItk(const std::string& path, const LoadLimits& limits) {
   try {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return readDicomSeries(path, limits);
+    if (std::filesystem::is_directory(path, ec)) return readDicomSeriesFiles(path, "", limits);
     regularFileSize(path);
     const std::string ext = lowercaseExtension(path);
     if (ext == ".nii" || ext == ".nii.gz") {
@@ -240,6 +246,39 @@ Volume readVolumeWithItk(const std::string& path, const LoadLimits& limits) {
     throw InputError(path + ": " + firstLine(e));
   }
   throw InputError(path + ": unknown volume format (expected .mha, .mhd, .nii, .nii.gz, .nrrd, .nhdr, .vtk or a DICOM folder)");
+}
+
+std::vector<DicomSeries> listDicomSeries(const std::string& dir) {
+  std::vector<DicomSeries> out;
+  try {
+    auto names = seriesNames(dir);
+    for (const auto& uid : names->GetSeriesUIDs()) {
+      const auto files = names->GetFileNames(uid);
+      if (files.empty()) continue;
+      auto io = itk::GDCMImageIO::New();
+      io->SetFileName(files.front());
+      io->ReadImageInformation();
+      DicomSeries s;
+      s.uid = uid;
+      io->GetValueFromTag("0008|103e", s.description);
+      io->GetValueFromTag("0008|0060", s.modality);
+      s.columns = static_cast<int>(io->GetDimensions(0));
+      s.rows = static_cast<int>(io->GetDimensions(1));
+      s.slices = static_cast<int>(files.size());
+      out.push_back(s);
+    }
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(dir + ": " + firstLine(e));
+  }
+  return out;
+}
+
+Volume readDicomSeries(const std::string& dir, const std::string& uid, const LoadLimits& limits) {
+  try {
+    return readDicomSeriesFiles(dir, uid, limits);
+  } catch (const itk::ExceptionObject& e) {
+    throw InputError(dir + ": " + firstLine(e));
+  }
 }
 
 void writeVolumeWithItk(const std::string& path, const Volume& v) {

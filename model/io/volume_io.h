@@ -8,6 +8,7 @@
 //   .vtk              legacy VTK STRUCTURED_POINTS (scalars, and vectors if present)
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "../load_limits.h"
 #include "../volume.h"
@@ -27,6 +28,16 @@ void writeVolume(const std::string& path, const Volume& volume, bool compress = 
 Volume readMetaImage(const std::string& path, const LoadLimits& limits, const ProgressFn& progress);
 void writeMetaImage(const std::string& path, const Volume& volume, bool compress);
 Volume readVolumeWithItk(const std::string& path, const LoadLimits& limits);
+
+// The DICOM series of a folder, as a user picks one (the window's file browser).
+struct DicomSeries {
+  std::string uid, description, modality;
+  int columns = 0, rows = 0, slices = 0;
+};
+// Empty if the folder holds none. Reads each series' first header only.
+std::vector<DicomSeries> listDicomSeries(const std::string& dir);
+// A folder's series `uid` (empty: the one with the most slices). Throws InputError.
+Volume readDicomSeries(const std::string& dir, const std::string& uid, const LoadLimits& limits);
 void writeVolumeWithItk(const std::string& path, const Volume& volume);
 
 // The element type writers use for a volume, and the value to write for each stored value.

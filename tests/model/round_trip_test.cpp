@@ -10,6 +10,7 @@
 #include <itkMetaImageIO.h>
 #include <itkNumericSeriesFileNames.h>
 
+#include "model/input_error.h"
 #include "model/io/tree_io.h"
 #include "model/io/volume_io.h"
 #include "model/phantom.h"
@@ -157,6 +158,15 @@ TEST(RoundTrip, DicomSeriesFolder) {
   writer->Update();
   const Volume v = readVolume(dir.string());
   ASSERT_EQ(v.dims, (std::array<std::int64_t, 3>{16, 12, 5}));
+  // The folder's series as the file browser lists them, and that one read by its UID.
+  const std::vector<DicomSeries> series = listDicomSeries(dir.string());
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_EQ(series[0].columns, 16);
+  EXPECT_EQ(series[0].rows, 12);
+  EXPECT_EQ(series[0].slices, 5);
+  EXPECT_EQ(readDicomSeries(dir.string(), series[0].uid, {}).dims, v.dims);
+  EXPECT_THROW(readDicomSeries(dir.string(), "1.2.3.nosuch", {}), InputError);
+  EXPECT_TRUE(listDicomSeries(dir.parent_path().string() + "/no-such-folder").empty());
   EXPECT_NEAR(v.spacingMm.x, 0.5, 1e-6);
   for (std::size_t i = 0; i < v.voxelCount(); ++i) ASSERT_EQ(v.toValue(v.stored()[i]), buf[i]) << "voxel " << i;
   std::filesystem::remove_all(dir);
