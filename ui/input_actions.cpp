@@ -14,6 +14,7 @@ ViewerAction actionForKey(const KeyChord& k) {
       case 'Z': return ViewerAction::Undo;
       case 'Q': return ViewerAction::Quit;
       case 'O': return ViewerAction::FocusOpen;
+      case 'B': return ViewerAction::Browse;
       case 'S': return k.shift ? ViewerAction::SaveTree : ViewerAction::SaveSession;
       default: return ViewerAction::None;
     }
@@ -69,6 +70,7 @@ constexpr Binding kBindings[] = {
     {"Ctrl + S", "save the session (files, view, hidden vessels, settings) as a numbered JSON"},
     {"Ctrl + Shift + S", "save the extracted tree"},
     {"Ctrl + O", "open a file (or drop one on the window)"},
+    {"Ctrl + B", "browse the disk for a volume, a tree or a DICOM series"},
     {"F1 or ?", "show or hide this help"},
     {"Ctrl + Q", "quit"},
 };

@@ -31,6 +31,7 @@ enum class ViewerAction {
   Undo,              // Ctrl+Z
   Quit,              // Ctrl+Q
   FocusOpen,         // Ctrl+O: the file field
+  Browse,            // Ctrl+B: the file browser
   Extract,           // E: extract a tree from the seeds clicked (again: cancel)
   SaveTree,          // Ctrl+Shift+S: write the tree to the Extract panel's path
   SaveSession,       // Ctrl+S: the files, camera, hidden vessels and settings as a numbered JSON

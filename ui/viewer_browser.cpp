@@ -10,6 +10,13 @@
 
 namespace tc {
 
+// From the folder of the volume field's file, else the last folder browsed, else here.
+void Viewer::openBrowser() {
+  browser_.open = true;
+  const std::string fromField = std::filesystem::path(volumeField_).parent_path().string();
+  browseTo(!fromField.empty() ? fromField : browser_.dir);
+}
+
 void Viewer::browseTo(const std::string& dir) {
   std::error_code ec;
   browser_.dir = std::filesystem::weakly_canonical(dir.empty() ? "." : dir, ec).string();
@@ -17,6 +24,7 @@ void Viewer::browseTo(const std::string& dir) {
   browser_.entries = listFolder(browser_.dir, browser_.error);
   browser_.series.clear();
   browser_.seriesScanned = false;
+  browser_.logPositions = options_.logEvents ? 2 : 0;
   log("browsing " + browser_.dir);
 }
 
@@ -36,11 +44,17 @@ void Viewer::fileBrowser() {
   if (tipped(ImGui::Button("Open this folder"), "Open the folder as a DICOM volume (its largest series)")) chooseFile(browser_.dir, "");
   if (!browser_.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", browser_.error.c_str());
   if (browser_.seriesScanned) seriesList();
+  const bool logNow = browser_.logPositions == 1;
+  if (browser_.logPositions > 0) --browser_.logPositions;
   ImGui::BeginChild("##entries");
   std::string enter, pick;
   for (const FolderEntry& e : browser_.entries) {
     const std::string label = e.folder ? e.name + "/" : e.name + "  (" + sizeText(e.bytes) + ")";
     if (ImGui::Selectable(label.c_str())) (e.folder ? enter : pick) = (std::filesystem::path(browser_.dir) / e.name).string();
+    if (logNow) {
+      const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+      log("browser entry '" + e.name + "' at " + std::to_string(static_cast<int>(0.5f * (a.x + b.x))) + "," + std::to_string(static_cast<int>(0.5f * (a.y + b.y))));
+    }
   }
   ImGui::EndChild();
   ImGui::End();

@@ -100,6 +100,7 @@ void Viewer::apply(ViewerAction action) {
   switch (action) {
     case ViewerAction::Quit: glfwSetWindowShouldClose(window_, GLFW_TRUE); return;
     case ViewerAction::FocusOpen: focusFileField_ = true; return;
+    case ViewerAction::Browse: openBrowser(); return;
     case ViewerAction::Screenshot: shots_.pending = true; return;
     case ViewerAction::WindowScreenshot: shots_.windowPending = true; return;
     case ViewerAction::Extract: startOrCancelExtraction(); return;

@@ -69,10 +69,7 @@ void Viewer::openSection() {
   if (haveScene_ && !sceneFrame_.empty()) ImGui::TextDisabled("tree placed in %s", sceneFrame_.c_str());
   if (ImGui::Button("Open##load") || go) requestLoad(volumeField_, tubesField_);  // its own id: the section header is "Open" too
   ImGui::SameLine();
-  if (tipped(ImGui::Button("Browse..."), "Choose a volume, a tree or a DICOM folder (and its series) from the disk")) {
-    browser_.open = true;
-    browseTo(browser_.dir.empty() ? std::filesystem::path(volumeField_).parent_path().string() : browser_.dir);
-  }
+  if (tipped(ImGui::Button("Browse..."), "Choose a volume, a tree or a DICOM folder (and its series) from the disk (Ctrl+B)")) openBrowser();
   ImGui::SameLine();
   if (ImGui::Button("Phantom")) requestLoad("", "");
   ImGui::TextDisabled("or drop files on the window");

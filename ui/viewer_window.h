@@ -89,6 +89,9 @@ struct BrowserState {
   std::vector<FolderEntry> entries;
   std::vector<DicomSeries> series;
   bool seriesScanned = false;
+  // --log-events: where each entry is drawn, once per folder, on its second frame (when a new
+  // window has settled); window tests click there.
+  int logPositions = 0;
 };
 
 // The Extract panel: the clicks gathered, the job in the background, where the tree is saved.
@@ -172,6 +175,7 @@ class Viewer {
   void pollExtraction();
   void saveTree();
   void saveSession();
+  void openBrowser();
   void browseTo(const std::string& dir);
   void fileBrowser();
   void seriesList();

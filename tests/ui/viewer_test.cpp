@@ -274,6 +274,50 @@ TEST(Viewer, DrivenByXdotool) {
 // Ctrl+click hides a subtree as Alt+click does (window managers take Alt+click), the right-click
 // menu offers hide, isolate, centre and show all on the vessel under the pointer, and F1 or ?
 // shows the help.
+// The file browser (Ctrl+B) opens a volume and its tree written by `tubecast phantom`; a
+// session saved then (Ctrl+S) opens the same scene in a new window (--session).
+TEST(Viewer, FileBrowserAndSessions) {
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
+  const fs::path dir = test::scratchDir("viewer-browser");
+  auto r = runTubecast("phantom --size 48 -o " + (dir / "data").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::string sessionPath;
+  {
+    Window w("--size 400x400 --log-events --screenshots " + (dir / "shots").string(), dir);
+    std::size_t from = 0;
+    const std::string win = w.ready(from);
+    ASSERT_FALSE(win.empty()) << w.log();
+    // The volume field names a file of the folder, so the browser opens there.
+    openWithCtrlO(win, dir / "data" / "none");
+    EXPECT_FALSE(w.waitFor("load failed", from).empty()) << w.log();
+    const auto chooseInBrowser = [&](const std::string& name) {
+      sh("xdotool keydown --window " + win + " ctrl key --window " + win + " b keyup --window " + win + " ctrl");
+      const std::string entry = w.waitFor("browser entry '" + name + "' at ", from);
+      ASSERT_FALSE(entry.empty()) << w.log();
+      const std::string xy = entry.substr(entry.rfind(' ') + 1);
+      sh("xdotool mousemove --window " + win + " " + xy.substr(0, xy.find(',')) + " " + xy.substr(xy.find(',') + 1) + " click 1");
+      EXPECT_FALSE(w.waitFor("chose " + (dir / "data" / name).string(), from).empty()) << w.log();
+    };
+    chooseInBrowser("phantom.mha");
+    chooseInBrowser("phantom.tre");
+    sh("xdotool keydown --window " + win + " ctrl key --window " + win + " o keyup --window " + win + " ctrl");
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    sh("xdotool key --window " + win + " Return");
+    EXPECT_FALSE(w.waitFor("loaded " + (dir / "data" / "phantom.mha").string() + " + " + (dir / "data" / "phantom.tre").string(), from).empty()) << w.log();
+    ASSERT_EQ(w.screenshot(win, from).w, 400) << w.log();
+    sh("xdotool keydown --window " + win + " ctrl key --window " + win + " s keyup --window " + win + " ctrl");
+    const std::string saved = w.waitFor("saved session ", from);
+    ASSERT_FALSE(saved.empty()) << w.log();
+    sessionPath = saved.substr(std::string("saved session ").size());
+  }
+  Window w("--size 400x400 --log-events --session " + sessionPath + " --screenshots " + (dir / "shots2").string(), dir);
+  std::size_t from = 0, from2 = 0;  // the session is restored before the load is logged
+  EXPECT_FALSE(w.waitFor("loaded " + (dir / "data" / "phantom.mha").string(), from).empty()) << w.log();
+  EXPECT_FALSE(w.waitFor("restored session " + sessionPath, from2).empty()) << w.log();
+  if (!HasFailure()) fs::remove_all(dir);
+  else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
+}
+
 TEST(Viewer, RightClickMenuAndCtrlClick) {
   ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
   const fs::path dir = test::scratchDir("viewer-menu");
