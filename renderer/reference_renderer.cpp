@@ -41,20 +41,8 @@ void referenceFootprint(const VesselTree& tree, std::span<const std::uint8_t> vi
         PixelHit h;
         if (testPixel(p, r, tNear, x, y, true, h)) hits.push_back({p.vessel, h});
       }
-      const std::size_t i = fp.index(x, y);
-      if (hits.empty()) continue;
-      if (intervals) {
-        std::uint64_t dropped = 0;
-        const std::size_t first = fp.store(thread).size();
-        fp.setIntervalsOf(i, thread, first, resolveIntervals(hits, fp.store(thread), dropped));
-      }
-      std::int32_t v;
-      PixelHit res;
-      resolvePixel(hits, v, res);
-      fp.vessel[i] = v;
-      fp.point[i] = res.point;
-      fp.tIn[i] = static_cast<float>(res.tIn);
-      fp.tOut[i] = static_cast<float>(res.tOut);
+      std::uint64_t dropped = 0;
+      writePixel(hits, fp.index(x, y), intervals, thread, fp, dropped);
     }
   });
 }

@@ -393,32 +393,30 @@ void TubeProjector::writeTile(const TileView& t, bool intervals, Scratch& s, Foo
       const std::size_t k = t.pixel(x, y);
       const std::size_t i = out.index(x, y);
       const std::span<VesselHit> pixelHits(sorted.data() + s.start[k], s.start[k + 1] - s.start[k]);
-      if (pixelHits.empty()) {
-        if (intervals) out.clearIntervalsOf(i);
-        out.vessel[i] = -1;
-        out.point[i] = -1;
-        out.tIn[i] = out.tOut[i] = std::numeric_limits<float>::quiet_NaN();
-        continue;
-      }
-      if (intervals) {
-        std::vector<RayInterval>& store = out.store(s.thread);
-        const std::size_t first = store.size();
-        out.setIntervalsOf(i, s.thread, first, resolveIntervals(pixelHits, store, s.dropped));
-        const RayInterval& nearest = store[first];
-        out.vessel[i] = nearest.vessel;
-        out.point[i] = nearest.point;
-        out.tIn[i] = nearest.tIn;
-        out.tOut[i] = nearest.tOut;
-        continue;
-      }
-      std::int32_t v;
-      PixelHit r;
-      resolvePixel(pixelHits, v, r);
-      out.vessel[i] = v;
-      out.point[i] = r.point;
-      out.tIn[i] = static_cast<float>(r.tIn);
-      out.tOut[i] = static_cast<float>(r.tOut);
+      writePixel(pixelHits, i, intervals, s.thread, out, s.dropped);
     }
+}
+
+void writePixel(std::span<VesselHit> hits, std::size_t i, bool intervals, int thread, Footprint& out, std::uint64_t& dropped) {
+  if (hits.empty()) {
+    if (intervals) out.clearIntervalsOf(i);
+    out.vessel[i] = -1;
+    out.point[i] = -1;
+    out.tIn[i] = out.tOut[i] = std::numeric_limits<float>::quiet_NaN();
+    return;
+  }
+  if (intervals) {
+    std::vector<RayInterval>& store = out.store(thread);
+    const std::size_t first = store.size();
+    out.setIntervalsOf(i, thread, first, resolveIntervals(hits, store, dropped));  // leaves each vessel's hits together
+  }
+  std::int32_t v;
+  PixelHit r;
+  resolvePixel(hits, v, r);
+  out.vessel[i] = v;
+  out.point[i] = r.point;
+  out.tIn[i] = static_cast<float>(r.tIn);
+  out.tOut[i] = static_cast<float>(r.tOut);
 }
 
 }  // namespace tc

@@ -129,6 +129,11 @@ bool resolvePixel(std::span<VesselHit> hits, std::int32_t& vessel, PixelHit& res
 // resolvePixel's answer. Returns how many were appended; reorders `hits`.
 std::size_t resolveIntervals(std::span<VesselHit> hits, std::vector<RayInterval>& out, std::uint64_t& dropped);
 
+// Writes pixel i of `out` from its hits: the nearest vessel's interval and point (resolvePixel)
+// and, with intervals, every vessel's intervals into `thread`'s store (dropped ones counted).
+// The fast projection and the brute-force reference share it. Reorders `hits`.
+void writePixel(std::span<VesselHit> hits, std::size_t i, bool intervals, int thread, Footprint& out, std::uint64_t& dropped);
+
 // Holds its buffers between frames, so that a frame allocates nothing once sizes settle.
 // A frame: the solids (kept while the tree, visibility and margins stay), their screen
 // primitives, the primitives binned to the pool's tiles, then each tile resolved on its own.
