@@ -55,6 +55,7 @@ void Viewer::openSection() {
   if (focusFileField_) {
     ImGui::SetKeyboardFocusHere();
     focusFileField_ = false;
+    log("open field focused");  // tests type into it only after this
   }
   bool go = ImGui::InputText("volume", volumeField_, sizeof volumeField_, ImGuiInputTextFlags_EnterReturnsTrue);
   go |= ImGui::InputText("tubes", tubesField_, sizeof tubesField_, ImGuiInputTextFlags_EnterReturnsTrue);

@@ -116,12 +116,6 @@ std::string sh(const std::string& cmd) {
 
 // Ctrl+O, the path typed into the open dialog, Return. (xdotool --window sends synthetic
 // events: the modifier is pressed as its own key.)
-void openWithCtrlO(const std::string& win, const fs::path& file) {
-  sh("xdotool keydown --window " + win + " ctrl key --window " + win + " o keyup --window " + win + " ctrl");
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  sh("xdotool type --window " + win + " '" + file.string() + "'");
-  sh("xdotool key --window " + win + " Return");
-}
 
 // The viewer as a child process, its stdout in a file we poll.
 class Window {
@@ -172,6 +166,15 @@ class Window {
     sh("xdotool key --window " + win + " s");
     const std::string line = waitFor("screenshot ", at);
     return line.empty() ? Image{} : readPng(line.substr(line.find(' ') + 1));
+  }
+  // Ctrl+O focuses the volume field (awaited in the log, not guessed with a sleep); then types
+  // `file` (unless empty) and presses Return.
+  void openWithCtrlO(const std::string& win, const fs::path& file, std::size_t& at) {
+    sh("xdotool keydown --window " + win + " ctrl key --window " + win + " o keyup --window " + win + " ctrl");
+    if (waitFor("open field focused", at).empty()) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));  // the focus lands on the next frame
+    if (!file.empty()) sh("xdotool type --window " + win + " '" + file.string() + "'");
+    sh("xdotool key --window " + win + " Return");
   }
   std::string id() {
     for (int i = 0; i < 100; ++i) {
@@ -260,7 +263,7 @@ TEST(Viewer, DrivenByXdotool) {
   {
     std::ofstream(dir / "bad.mha") << "ObjectType = Image\nNDims = 3\nDimSize = 10 10\n";
   }
-  openWithCtrlO(win, dir / "bad.mha");
+  w.openWithCtrlO(win, dir / "bad.mha", at);
   const std::string failed = w.waitFor("load failed", at);
   EXPECT_NE(failed.find("bad.mha"), std::string::npos) << w.log();
   sh("xdotool mousemove --window " + win + " 3 3 click 1");  // clicking the background gives the keyboard back
@@ -288,7 +291,7 @@ TEST(Viewer, FileBrowserAndSessions) {
     const std::string win = w.ready(from);
     ASSERT_FALSE(win.empty()) << w.log();
     // The volume field names a file of the folder, so the browser opens there.
-    openWithCtrlO(win, dir / "data" / "none");
+    w.openWithCtrlO(win, dir / "data" / "none", from);
     EXPECT_FALSE(w.waitFor("load failed", from).empty()) << w.log();
     const auto chooseInBrowser = [&](const std::string& name) {
       sh("xdotool keydown --window " + win + " ctrl key --window " + win + " b keyup --window " + win + " ctrl");
@@ -300,9 +303,7 @@ TEST(Viewer, FileBrowserAndSessions) {
     };
     chooseInBrowser("phantom.mha");
     chooseInBrowser("phantom.tre");
-    sh("xdotool keydown --window " + win + " ctrl key --window " + win + " o keyup --window " + win + " ctrl");
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    sh("xdotool key --window " + win + " Return");
+    w.openWithCtrlO(win, {}, from);
     EXPECT_FALSE(w.waitFor("loaded " + (dir / "data" / "phantom.mha").string() + " + " + (dir / "data" / "phantom.tre").string(), from).empty()) << w.log();
     ASSERT_EQ(w.screenshot(win, from).w, 400) << w.log();
     sh("xdotool keydown --window " + win + " ctrl key --window " + win + " s keyup --window " + win + " ctrl");
@@ -584,7 +585,7 @@ TEST(Viewer, KeepsGoingThroughFaults) {
   EXPECT_NE(shot.find("not-a-folder"), std::string::npos) << w.log();
 
   // A file that fails halfway through loading: a message naming it; the scene stays.
-  openWithCtrlO(win, dir / "half.mha");
+  w.openWithCtrlO(win, dir / "half.mha", at);
   const std::string failed = w.waitFor("load failed", at);
   EXPECT_NE(failed.find("half.mha"), std::string::npos) << w.log();
   EXPECT_NE(failed.find("zlib"), std::string::npos) << failed;
