@@ -190,6 +190,34 @@ class Window {
   pid_t pid_ = -1;
 };
 
+// A window manager (openbox) for the session, as on a desktop: minimising means what it means
+// (without one, Xvfb ignores the request), and the window manager may take keys and clicks
+// (Alt+drag) before the viewer sees them.
+class WindowManager {
+ public:
+  WindowManager() {
+    pid_ = fork();
+    if (pid_ == 0) {
+      execlp("sh", "sh", "-c", "exec openbox >/dev/null 2>&1", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  }
+  ~WindowManager() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  bool running() const {
+    int status = 0;
+    return pid_ > 0 && waitpid(pid_, &status, WNOHANG) == 0;
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
 TEST(Viewer, DrivenByXdotool) {
   // ctest runs this through xvfb-run; without a display the test fails rather than pass unseen.
   ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
@@ -281,6 +309,8 @@ TEST(Viewer, DrivenByXdotool) {
 // session saved then (Ctrl+S) opens the same scene in a new window (--session).
 TEST(Viewer, FileBrowserAndSessions) {
   ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
+  const WindowManager manager;
+  ASSERT_TRUE(manager.running()) << "openbox did not start (scripts/install-deps installs it)";
   const fs::path dir = test::scratchDir("viewer-browser");
   auto r = runTubecast("phantom --size 48 -o " + (dir / "data").string());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -321,6 +351,8 @@ TEST(Viewer, FileBrowserAndSessions) {
 
 TEST(Viewer, RightClickMenuAndCtrlClick) {
   ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
+  const WindowManager manager;
+  ASSERT_TRUE(manager.running()) << "openbox did not start (scripts/install-deps installs it)";
   const fs::path dir = test::scratchDir("viewer-menu");
   auto r = runTubecast("render --size 400x400 -o " + (dir / "ref.png").string() + " --ids-out " + (dir / "ids.tif").string() +
                        " --camera-out " + (dir / "cam.json").string());
@@ -510,33 +542,6 @@ TEST(Viewer, VesselViewsFollowTheCursor) {
   if (!HasFailure()) fs::remove_all(dir);
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }
-
-// A window manager (openbox) for the session, so that minimising a window means what it means
-// on a desktop (without one, Xvfb ignores the request).
-class WindowManager {
- public:
-  WindowManager() {
-    pid_ = fork();
-    if (pid_ == 0) {
-      execlp("sh", "sh", "-c", "exec openbox >/dev/null 2>&1", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));
-  }
-  ~WindowManager() {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      waitpid(pid_, nullptr, 0);
-    }
-  }
-  bool running() const {
-    int status = 0;
-    return pid_ > 0 && waitpid(pid_, &status, WNOHANG) == 0;
-  }
-
- private:
-  pid_t pid_ = -1;
-};
 
 // A MetaImage whose header is sound and whose zlib stream is corrupt from its middle on: the
 // load fails halfway through inflating.
