@@ -45,8 +45,9 @@ Camera Camera::fitted(const Bounds& b, double azimuthDeg, double elevationDeg, d
   const double distance = radius / std::sin(std::atan(halfTan)) / std::max(zoom, 1e-6);
   c.focalPoint = centre;
   c.position = centre + distance * toEye;
-  // View up: superior, unless looking along it.
-  c.viewUp = orthogonalUp(-toEye, std::abs(std::sin(el)) > 0.999 ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
+  // View up: superior, unless looking along it; then anterior (-y), as Slicer's superior and
+  // inferior views put the face at the top.
+  c.viewUp = orthogonalUp(-toEye, std::abs(std::sin(el)) > 0.999 ? glm::dvec3(0, -1, 0) : glm::dvec3(0, 0, 1));
   c.parallelScale = radius / std::max(zoom, 1e-6) / std::min(1.0, aspect);
   c.clipTo(b);
   return c;

@@ -51,6 +51,18 @@ TEST(Annotations, EdgeLettersOfTheStandardViews) {
   EXPECT_EQ(directionLetters({1, -1, 0}), "LA");
 }
 
+TEST(Annotations, TheStandardViewsFromAboveAndBelowPutAnteriorAtTheTop) {
+  Bounds b;
+  b.add({-10, -10, -10});
+  b.add({10, 10, 10});
+  for (const double elevation : {90.0, -90.0}) {
+    const EdgeLabels e = edgeLabels(Camera::fitted(b, 0, elevation, 1, 30, 300, 300, false));
+    EXPECT_EQ(e.top, "A") << elevation;
+    EXPECT_EQ(e.bottom, "P") << elevation;
+  }
+  EXPECT_EQ(edgeLabels(Camera::fitted(b, 0, 0, 1, 30, 300, 300, false)).top, "S");
+}
+
 TEST(Annotations, MarkerArmsPointAlongTheScreen) {
   const AxisMarker m = axisMarker(cameraFrom({0, -100, 0}, {0, 0, 1}));
   EXPECT_NEAR(m.left.x, 1.0, 1e-9);  // patient left: image right
