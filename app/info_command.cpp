@@ -12,6 +12,7 @@
 #include "model/io/file_access.h"
 #include "model/io/tree_io.h"
 #include "model/scene_loader.h"
+#include "model/wall_profile.h"
 
 namespace tc {
 
@@ -83,6 +84,14 @@ void printTree(const std::string& path, const VesselTree& t) {
   for (const std::string& w : t.warnings()) std::printf("  warning     %s\n", w.c_str());
 }
 
+// The median value across the wall at multiples of the radius, and the margin it suggests.
+void printWallProfile(const Volume& volume, const VesselTree& tree) {
+  const WallProfile p = wallProfile(volume, tree, kProfileMultiples);
+  std::printf("wall profile (median value at multiples of the radius, %zu samples)\n ", p.samples);
+  for (std::size_t k = 0; k < p.multiples.size(); ++k) std::printf(" %.3gr %.5g", p.multiples[k], p.median[k]);
+  std::printf("\n  the wall's foot (a quarter of the contrast left) at %.3g r; opening margin %.3g (render --margin auto)\n", multipleReachingBackground(p), marginFromProfile(p));
+}
+
 }  // namespace
 
 Command addInfoCommand(CLI::App& app) {
@@ -121,11 +130,13 @@ Command addInfoCommand(CLI::App& app) {
         if (!parsed) throw InputError("--tubes-frame: '" + *frame + "', expected lps, ras, vtk, index or auto");
         chosen = *parsed;
       }
-      const Alignment a = checkAlignment(placeTree(*tree, chosen, *volume), *volume);
+      const VesselTree placed = placeTree(*tree, chosen, *volume);
+      const Alignment a = checkAlignment(placed, *volume);
       std::printf("  using %s: %.1f%% inside; median at centerline %.6g vs volume median %.6g and 99th percentile %.6g\n",
                   tubesFrameName(chosen), 100 * a.fractionInside, a.medianAtCenterline, a.volumeMedian, a.volumeP99);
       const TubesFrame best = bestFrame(*tree, *volume);
       if (best != chosen) std::printf("  hint: --tubes-frame %s lines the tree up better\n", tubesFrameName(best));
+      printWallProfile(*volume, placed);
     }
     std::printf("peak memory %.1f MB (resident, whole process)\n", peakRssMb());
     return 0;

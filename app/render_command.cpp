@@ -20,6 +20,7 @@
 #include "renderer/display.h"
 #include "renderer/frame_renderer.h"
 #include "model/visibility.h"
+#include "margin_option.h"
 #include "mode_options.h"
 #include "scene_setup.h"
 #include "ui/display_pass.h"
@@ -45,6 +46,7 @@ struct RenderOptions {
   bool pathGiven = false;  // --path on the command line
   bool viewGiven = false;  // --azimuth or --elevation on the command line
   std::string session;     // a session JSON: its files, camera, hidden vessels, settings, window/level
+  std::string margin = "auto";
 };
 
 // Registers the options; returns --size's, whose count says whether the size was given.
@@ -66,7 +68,7 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--zoom", o.zoom, "Zoom factor (1 fits the tree, or the volume)")->check(CLI::Range(1e-3, 1e3))->capture_default_str();
   cmd.add_option("--camera", o.cameraIn, "Camera JSON with VTK's fields (overrides azimuth/elevation/zoom/fov)");
   cmd.add_option("--camera-out", o.cameraOut, "Write the camera used as JSON (VTK's fields)");
-  cmd.add_option("--margin", o.view.tubes.margin, "Fuzzy margin: radius multiplier (the paper used 1.0, 2.0, 2.5)")->check(CLI::Range(0.1, 50.0))->capture_default_str();
+  addMarginOption(cmd, o.margin);
   cmd.add_option("--extra-margin", o.view.tubes.extraMarginMm, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
   cmd.add_option("--simplify", o.view.tubes.simplifyTolerance, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
@@ -217,6 +219,7 @@ int runRender(RenderOptions o, bool sizeGiven) {
   const Scene& s = loaded.scene;
   if (!o.session.empty()) fromSession = sessionView(o.session, s, w, h);
   ViewSettings view = fromSession ? fromSession->state.settings : o.view;
+  if (!fromSession) view.tubes.margin = resolveMargin(o.margin, s);
   if (view.path == RenderPath::Selective && s.tree.empty()) {
     if (o.pathGiven) throw InputError("--path selective needs a vessel tree (--tubes TREE); use --path block for the volume alone");
     // A volume alone: the block view of all of it, said so, with the way to a tree.
@@ -246,15 +249,19 @@ int runRender(RenderOptions o, bool sizeGiven) {
   if (o.annotate) {
     char wl[96];
     std::snprintf(wl, sizeof wl, "W %.0f L %.0f  %s", d.window * s.volume.valueScale, s.volume.toValue(d.level), compositingName(view.mode.compositing));
-    burnAnnotations(rgb, camera, d, {loaded.name, wl});
+    std::vector<std::string> lines{loaded.name, wl};
+    if (path == RenderPath::Selective && s.volume.voxelCount() > 0) lines.push_back(selectionNoteText(view.tubes));
+    burnAnnotations(rgb, camera, d, lines);
   }
   const double displayMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - displayStart).count();
   if (o.rotation > 0) timeRotation(renderer, s, visibility, camera, view, o.rotation);
   writeImage(o.output, w, h, 3, PixelType::UInt8, rgb.data());
   writeExtras(o, s, frame, camera);
   const std::string seen = viewName.empty() ? "" : ", " + viewName + " view (the widest; --azimuth/--elevation for another)";
-  std::printf("wrote %s (%dx%d, %s %s of %s%s, display %s)\n", o.output.c_str(), w, h, path == RenderPath::Block ? "block" : "selective",
-              compositingName(view.mode.compositing), loaded.name.c_str(), seen.c_str(), backend.c_str());
+  char margin[48] = "";
+  if (path == RenderPath::Selective) std::snprintf(margin, sizeof margin, ", margin %.3g%s", view.tubes.margin, o.margin == "auto" && !fromSession ? " (auto)" : "");
+  std::printf("wrote %s (%dx%d, %s %s of %s%s%s, display %s)\n", o.output.c_str(), w, h, path == RenderPath::Block ? "block" : "selective",
+              compositingName(view.mode.compositing), loaded.name.c_str(), seen.c_str(), margin, backend.c_str());
   if (o.stats) printStats(stats, d, s, displayMs, pool.threads());
   return 0;
 }

@@ -10,6 +10,7 @@
 #include "model/input_error.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/view_defaults.h"
+#include "margin_option.h"
 #include "mode_options.h"
 #include "scene_setup.h"
 #include "ui/display_pass.h"
@@ -25,7 +26,7 @@ namespace tc {
 namespace {
 
 struct ViewArgs {
-  std::string volume, tubes, frame, size = "500x500", camera, screenshots = "out", session;
+  std::string volume, tubes, frame, size = "500x500", camera, screenshots = "out", session, margin = "auto";
   bool logEvents = false;
   int threads = 0;
   ModeOptions mode;
@@ -37,9 +38,10 @@ void addViewOptions(CLI::App& app, ViewArgs& a) {
   app.add_option("--tubes-frame", a.frame, kTubesFrameHelp);
   app.add_option("--size", a.size, "Image area WxH in window pixels")->capture_default_str();
   app.add_option("--camera", a.camera, "Start from this camera (JSON with VTK's fields)");
+  addMarginOption(app, a.margin);
   app.add_option("--session", a.session, "Open this session (saved with Ctrl+S): its files, view, hidden vessels and settings")
       ->excludes(app.get_option("volume"))->excludes(app.get_option("--tubes"))->excludes(app.get_option("--tubes-frame"))
-      ->excludes(app.get_option("--camera"));
+      ->excludes(app.get_option("--camera"))->excludes(app.get_option("--margin"));
   app.add_option("--screenshots", a.screenshots, "Folder for screenshots (S)")->capture_default_str();
   app.add_flag("--log-events", a.logEvents, "Print one line per completed user action");
   app.add_option("--threads", a.threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256));
@@ -57,6 +59,7 @@ int renderHeadless(const ViewArgs& a, const std::string& why) {
   // The state the window would open with (and restore from a session).
   ViewerState st;
   st.reset(s, w, h);
+  st.settings.tubes.margin = resolveMargin(a.margin, s);
   st.settings.path = s.tree.empty() ? RenderPath::Block : RenderPath::Selective;
   st.settings.mode = resolveModeOptions(a.mode, s);
   Session session;
@@ -91,6 +94,7 @@ int runView(ViewArgs a) {
   o.tubes = a.tubes;
   o.frame = a.frame;
   o.camera = a.camera;
+  o.margin = a.margin == "auto" ? 0.0 : std::stod(a.margin);
   o.session = a.session;
   o.logEvents = a.logEvents;
   o.screenshotDir = a.screenshots;

@@ -98,6 +98,13 @@ void depthLegendColour(const DisplayOptions& d, double fraction, float rgb[3]) {
   displayPixel(white, static_cast<float>(o.depthNearMm + fraction * (o.depthFarMm - o.depthNearMm)), -1, o, rgb);
 }
 
+std::string selectionNoteText(const TubeSettings& tubes) {
+  char text[96];
+  if (tubes.extraMarginMm > 0) std::snprintf(text, sizeof text, "image inside the vessels x %.2f + %.2g mm only", tubes.margin, tubes.extraMarginMm);
+  else std::snprintf(text, sizeof text, "image inside the vessels x %.2f only", tubes.margin);
+  return text;
+}
+
 void burnAnnotations(std::vector<std::uint8_t>& rgb, const Camera& c, const DisplayOptions& d, const std::vector<std::string>& lines) {
   Picture pic{rgb, c.width, c.height};
   const int scale = std::clamp(std::min(c.width, c.height) / 250, 1, 4);

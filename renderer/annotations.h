@@ -12,6 +12,7 @@
 
 #include "renderer/camera.h"
 #include "renderer/display.h"
+#include "renderer/projection/footprint.h"
 
 namespace tc {
 
@@ -43,6 +44,10 @@ ScaleBar scaleBar(const Camera& camera, int targetPx);
 
 // The depth cue's colour at `fraction` from near (0) to far (1), for a white sample (0..1 rgb).
 void depthLegendColour(const DisplayOptions& display, double fraction, float rgb[3]);
+
+// What the selective view leaves out, in words: "image inside the vessels x 1.83 only" (and the
+// extra mm when there is one).
+std::string selectionNoteText(const TubeSettings& tubes);
 
 // Burns the edge labels, the marker, the scale bar, the depth legend (when the depth cue is
 // on) and `lines` (top-left, e.g. the file and window/level) into an RGB picture of the

@@ -6,6 +6,7 @@
 
 #include "model/input_error.h"
 #include "model/volume.h"
+#include "model/wall_profile.h"
 
 namespace tc {
 
@@ -38,6 +39,11 @@ Camera defaultCamera(const Scene& s, double azimuthDeg, double elevationDeg, dou
   Camera c = Camera::fitted(fitBounds(s), azimuthDeg, elevationDeg, zoom, viewAngleDeg, width, height, parallel);
   c.clipTo(sceneBounds(s));
   return c;
+}
+
+double openingMargin(const Scene& s) {
+  if (s.tree.empty() || s.volume.voxelCount() == 0) return 1.0;
+  return marginFromProfile(wallProfile(s.volume, s.tree, kProfileMultiples));
 }
 
 StandardView widestStandardView(const Scene& s) {

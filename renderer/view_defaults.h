@@ -24,6 +24,11 @@ struct StandardView {
 // running front to back (the aorta pair) would otherwise open end-on, as a circle.
 StandardView widestStandardView(const Scene& s);
 
+// The fuzzy margin a scene opens with: where its wall profile reaches the background
+// (model/wall_profile.h), so the view shows the lumen, its wall and a little around it rather
+// than cutting the image at the segmentation's surface; 1 for a tree without a volume.
+double openingMargin(const Scene& s);
+
 // The default camera: fitted to fitBounds(s) from azimuth/elevation, with near/far enclosing
 // the whole scene (the volume too: a block MIP must not be clipped to the tree's sphere).
 Camera defaultCamera(const Scene& s, double azimuthDeg, double elevationDeg, double zoom, double viewAngleDeg, int width, int height,

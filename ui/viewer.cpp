@@ -167,6 +167,7 @@ void Viewer::adoptScene(AsyncSceneLoader::Result& result) {
     }
   }
   st_.reset(*scene_, renderWidth(), renderHeight(), useGiven ? &given : nullptr);
+  applyOpeningMargin();
   pick_ = {};
   error_ = warnings;  // shown in the panel until dismissed; empty clears an old error
   tf_.global = globalHistogram(scene_->volume, 256);
@@ -179,6 +180,16 @@ void Viewer::adoptScene(AsyncSceneLoader::Result& result) {
   dirty_ = true;
   glfwSetWindowTitle(window_, ("tubecast: " + sceneName_).c_str());
   log("loaded " + result.what);
+}
+
+// The margin a new tree opens with: --margin's, else where the scene's wall profile reaches the
+// background (set by ViewerState::reset).
+void Viewer::applyOpeningMargin() {
+  if (options_.margin > 0) st_.settings.tubes.margin = options_.margin;
+  if (scene_->tree.empty()) return;
+  char line[80];
+  std::snprintf(line, sizeof line, "margin %.2f%s", st_.settings.tubes.margin, options_.margin > 0 ? "" : " (where the wall reaches the background)");
+  log(line);
 }
 
 // Dropped files: a tree goes to the tubes, anything else to the volume; a tree alone keeps the

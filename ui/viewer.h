@@ -12,6 +12,7 @@ struct ViewerOptions {
   std::string volume, tubes, frame;  // empty volume: the built-in phantom; empty frame: the format's own
   int width = 500, height = 500;             // the image area, in window pixels
   std::string camera;                        // camera JSON (VTK's fields), optional
+  double margin = 0;                         // fuzzy margin for every scene; 0: each scene's opening margin
   bool logEvents = false;                    // one line per completed user action on stdout
   std::string screenshotDir = "out";         // where S writes screenshots
   int threads = 0;

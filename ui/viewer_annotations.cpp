@@ -26,6 +26,7 @@ ImVec2 textSize(const std::string& s) { return ImGui::CalcTextSize(s.c_str()); }
 }  // namespace
 
 void Viewer::annotationsOverlay() {
+  if (haveScene_ && frame_.width != 0) selectionNote();
   if (!annotate_ || !haveScene_ || frame_.width == 0) return;
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float w = mainAreaWidth(), h = static_cast<float>(winH_), pad = 6.0f;
@@ -65,6 +66,13 @@ void Viewer::annotationsOverlay() {
 }
 
 // Near (top) to far (bottom), in mm from the eye, upper right (clear of the right edge's letter).
+// The selective view shows the image only inside the tubes: said at the top left, always, so
+// that what the margin cut away is not read as absent.
+void Viewer::selectionNote() {
+  if (st_.mode != ViewMode::Selective || scene_->volume.voxelCount() == 0) return;
+  shadowedText(ImGui::GetBackgroundDrawList(), ImVec2(6.0f, 6.0f), selectionNoteText(st_.settings.tubes) + "  ([ ] widen or narrow)");
+}
+
 void Viewer::depthLegend(ImDrawList* dl, float w, float h) {
   const float x = w - 26.0f, top = 0.1f * h, len = 0.33f * h;
   constexpr int kSteps = 32;

@@ -63,6 +63,7 @@ void Viewer::pollExtraction() {
   const Camera keep = st_.camera;
   scene_ = std::make_shared<Scene>(sceneFromExtraction(*o->source, *o->result));
   st_.reset(*scene_, renderWidth(), renderHeight(), &keep);
+  applyOpeningMargin();
   pick_ = {};
   views_.state.clear();
   tf_.localValid = false;

@@ -16,6 +16,7 @@ void ViewerState::reset(const Scene& scene, int width, int height, const Camera*
   selected = -1;
   mode = scene.tree.empty() ? ViewMode::Block : ViewMode::Selective;
   display = defaultDisplay(scene, camera, NAN, NAN);
+  settings.tubes.margin = openingMargin(scene);
   autoWindowPending = true;
 }
 

@@ -131,6 +131,7 @@ class Viewer {
   void pollLoad();
   void adoptScene(AsyncSceneLoader::Result& result);
   void openDropped();
+  void applyOpeningMargin();
   void loadTransferFunction();
   void transferFunctionChanged();
   void updateFrame();
@@ -202,6 +203,7 @@ class Viewer {
   void contextMenu();
   void helpOverlay();
   void annotationsOverlay();
+  void selectionNote();
   void depthLegend(ImDrawList* dl, float w, float h);
   std::vector<std::string> annotationLines() const;
   void centreOn(const glm::dvec3& pointMm);

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "renderer/view_defaults.h"
+
 #include "render_fixtures.h"
 #include "ui/input_actions.h"
 
@@ -83,6 +85,9 @@ TEST(InputActions, HideUndoAndShowAllChangeTheVisibility) {
 
 TEST(InputActions, MarginModeAndViewKeys) {
   Fixture f;
+  EXPECT_EQ(f.st.settings.tubes.margin, openingMargin(f.scene)) << "a scene opens at its wall profile's margin";
+  EXPECT_GT(f.st.settings.tubes.margin, 1.0);
+  f.st.settings.tubes.margin = 1.0;
   EXPECT_EQ(applyAction(ViewerAction::MarginUp, f.scene, f.st).event, "margin 1.25");
   for (int i = 0; i < 20; ++i) applyAction(ViewerAction::MarginUp, f.scene, f.st);
   EXPECT_EQ(f.st.settings.tubes.margin, 3.0) << "clamped";

@@ -222,8 +222,9 @@ TEST(Viewer, DrivenByXdotool) {
   // ctest runs this through xvfb-run; without a display the test fails rather than pass unseen.
   ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
   const fs::path dir = test::scratchDir("viewer");
-  // Headless reference: the default phantom view, its ids and camera.
-  auto r = runTubecast("render --size 400x400 -o " + (dir / "ref.png").string() + " --ids-out " + (dir / "ids.tif").string() +
+  // Headless reference: the default phantom view (at the paper's margin 1, as the window is
+  // told), its ids and camera.
+  auto r = runTubecast("render --size 400x400 --margin 1 -o " + (dir / "ref.png").string() + " --ids-out " + (dir / "ids.tif").string() +
                        " --camera-out " + (dir / "cam.json").string() + " --stats");
   ASSERT_EQ(r.status, 0) << r.output;
   // The window keeps the window/level it fitted to its first frame: the same as this render's.
@@ -239,7 +240,7 @@ TEST(Viewer, DrivenByXdotool) {
   const int px = deep.x, py = deep.y, vessel = deep.id;
   ASSERT_GE(vessel, 0) << "no vessel pixel found";
 
-  Window w("--size 400x400 --camera " + (dir / "cam.json").string() + " --log-events --screenshots " + (dir / "shots").string(), dir);
+  Window w("--size 400x400 --margin 1 --camera " + (dir / "cam.json").string() + " --log-events --screenshots " + (dir / "shots").string(), dir);
   std::size_t at = 0;
   const std::string win = w.ready(at);
   ASSERT_FALSE(win.empty()) << w.log();
@@ -260,7 +261,7 @@ TEST(Viewer, DrivenByXdotool) {
      " keydown alt sleep 0.1 click 1 sleep 0.1 keyup alt");
   const std::string hid = w.waitFor("hid subtree", at);
   EXPECT_EQ(hid.rfind("hid subtree " + std::to_string(vessel) + " (", 0), 0u) << hid << "\n" << w.log();
-  r = runTubecast("render --size 400x400 --camera " + (dir / "cam.json").string() + " --hide " + std::to_string(vessel) + windowLevel + " -o " +
+  r = runTubecast("render --size 400x400 --margin 1 --camera " + (dir / "cam.json").string() + " --hide " + std::to_string(vessel) + windowLevel + " -o " +
                   (dir / "hidden.png").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const Image hidden = screenshot();
@@ -449,7 +450,7 @@ TEST(Viewer, ExtractsATreeFromClicks) {
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string volume = (dir / "phantom.mha").string(), cam = (dir / "cam.json").string();
   // Where the thickest vessel covers the image, from the id buffer of the phantom with its tree.
-  r = runTubecast("render " + volume + " --tubes " + (dir / "phantom.tre").string() + " --size 400x400 -o " + (dir / "ref.png").string() +
+  r = runTubecast("render " + volume + " --tubes " + (dir / "phantom.tre").string() + " --margin 1 --size 400x400 -o " + (dir / "ref.png").string() +
                   " --ids-out " + (dir / "ids.tif").string() + " --camera-out " + cam);
   ASSERT_EQ(r.status, 0) << r.output;
   const Image ids = readIds(dir / "ids.tif");
@@ -574,7 +575,7 @@ TEST(Viewer, KeepsGoingThroughFaults) {
   const WindowManager manager;
   ASSERT_TRUE(manager.running()) << "openbox did not start (scripts/install-deps installs it)";
   Window w((dir / "ph" / "phantom.mha").string() + " --tubes " + (dir / "elsewhere.tre").string() +
-               " --size 300x300 --log-events --screenshots " + (dir / "not-a-folder").string(),
+               " --size 300x300 --margin 1 --log-events --screenshots " + (dir / "not-a-folder").string(),
            dir);
   std::size_t at = 0;
   EXPECT_FALSE(w.waitFor("lie inside", at).empty()) << w.log();
