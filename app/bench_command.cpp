@@ -249,7 +249,7 @@ void addBenchOptions(CLI::App& cmd, BenchOptions& o) {
   cmd.add_option("--tubes-frame", o.frame, kTubesFrameHelp);
   cmd.add_option("--scenes", o.scenes, "Built-in scenes: aorta (real CTA + VMTK tree), brava (angiogram around the BraVa tree), brain (512x512x256 phantom), phantom")
       ->capture_default_str();
-  cmd.add_option("--sizes", o.sizes, "Square image sizes")->capture_default_str();
+  cmd.add_option("--sizes", o.sizes, "Image sizes: N (square) or WxH, comma-separated")->check(imageSizeListCheck())->capture_default_str();
   cmd.add_option("--steps", o.steps, "Sample steps in voxels")->capture_default_str();
   cmd.add_option("--margins", o.margins, "Fuzzy margins (selective)")->capture_default_str();
   cmd.add_option("--threads", o.threads, "Thread counts")->capture_default_str();

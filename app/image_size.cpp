@@ -1,5 +1,7 @@
 #include "image_size.h"
 
+#include <sstream>
+
 #include <cctype>
 
 #include "model/input_error.h"
@@ -36,6 +38,35 @@ ImageSize parseImageSizeOrSide(const std::string& text, const std::string& optio
   if (!wholeInRange(text, s.width)) throw InputError(option + ": '" + text + "', expected N or WxH with 1.." + std::to_string(kMaxImageSide) + " each");
   s.height = s.width;
   return s;
+}
+
+CLI::Validator imageSizeListCheck() {
+  return CLI::Validator(
+      [](std::string& text) {
+        std::stringstream in(text);
+        for (std::string item; std::getline(in, item, ',');) {
+          try {
+            parseImageSizeOrSide(item, "");
+          } catch (const std::exception&) {
+            return "'" + item + "', expected N or WxH with 1.." + std::to_string(kMaxImageSide) + " each";
+          }
+        }
+        return std::string();
+      },
+      "N|WxH,...");
+}
+
+CLI::Validator imageSizeCheck() {
+  return CLI::Validator(
+      [](std::string& text) {
+        try {
+          parseImageSize(text, "");
+          return std::string();
+        } catch (const std::exception&) {
+          return "'" + text + "', expected WxH with 1.." + std::to_string(kMaxImageSide) + " each";
+        }
+      },
+      "WxH");
 }
 
 }  // namespace tc

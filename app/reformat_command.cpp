@@ -40,7 +40,7 @@ void addReformatOptions(CLI::App& cmd, ReformatOptions& o) {
   addEnumOption(cmd, "--slab-mode", o.settings.slabMode, {{"mip", SlabMode::Mip}, {"mean", SlabMode::Mean}, {"min", SlabMode::Min}},
                 "How a slab's samples combine");
   cmd.add_option("--half-width", o.settings.halfWidthMm, "Width either side of the path in mm (default: 3 radii, at least 5 mm)");
-  cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
+  cmd.add_option("--size", o.size, "Image size WxH")->check(imageSizeCheck())->capture_default_str();
   cmd.add_option("--window", o.window, "Values shown black and white, LO,HI (default: the background to 1.25 x the blood)");
   cmd.add_option("-o,--output", o.output, "The picture to write (.png), with the path, cursor, orientation letters and scale bar")->required();
   cmd.add_option("--tf", o.tf, "Colour the view by a transfer function (a JSON file, e.g. plaque-tf's TF_2D, or a preset), over the grey");

@@ -60,7 +60,7 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   addModeOptions(cmd, o.mode);
   addEnumOption(cmd, "--block-box", o.view.blockBox, {{"volume", BlockBox::Volume}, {"vessels", BlockBox::Vessels}},
                 "Box for block rendering: the volume's or the vessels'");
-  CLI::Option* sizeOpt = cmd.add_option("--size", o.size, "Image size WxH")->capture_default_str();
+  CLI::Option* sizeOpt = cmd.add_option("--size", o.size, "Image size WxH")->check(imageSizeCheck())->capture_default_str();
   cmd.add_option("--fov", o.fov, "Vertical field of view in degrees")->check(CLI::Range(0.1, 179.0))->capture_default_str();
   cmd.add_flag("--parallel", o.parallel, "Orthographic projection");
   cmd.add_option("--azimuth", o.azimuth, "Degrees about the superior axis (0: anterior view; default: the standard view the tree spreads widest across)")->capture_default_str();
@@ -250,7 +250,7 @@ int runRender(RenderOptions o, bool sizeGiven) {
     char wl[96];
     std::snprintf(wl, sizeof wl, "W %.0f L %.0f  %s", d.window * s.volume.valueScale, s.volume.toValue(d.level), compositingName(view.mode.compositing));
     std::vector<std::string> lines{loaded.name, wl};
-    if (path == RenderPath::Selective && s.volume.voxelCount() > 0) lines.push_back(selectionNoteText(view.tubes));
+    if (path == RenderPath::Selective && s.volume.voxelCount() > 0) lines.push_back(selectionNoteText(view.tubes.margin, view.tubes.extraMarginMm));
     burnAnnotations(rgb, camera, d, lines);
   }
   const double displayMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - displayStart).count();

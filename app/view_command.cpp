@@ -36,7 +36,7 @@ void addViewOptions(CLI::App& app, ViewArgs& a) {
   app.add_option("volume", a.volume, "Volume file or DICOM folder (none: the built-in phantom)");
   app.add_option("--tubes", a.tubes, "Vessel tree (.tre .vtp .swc .vtk)");
   app.add_option("--tubes-frame", a.frame, kTubesFrameHelp);
-  app.add_option("--size", a.size, "Image area WxH in window pixels")->capture_default_str();
+  app.add_option("--size", a.size, "Image area WxH in window pixels")->check(imageSizeCheck())->capture_default_str();
   app.add_option("--camera", a.camera, "Start from this camera (JSON with VTK's fields)");
   addMarginOption(app, a.margin);
   app.add_option("--session", a.session, "Open this session (saved with Ctrl+S): its files, view, hidden vessels and settings")

@@ -98,10 +98,10 @@ void depthLegendColour(const DisplayOptions& d, double fraction, float rgb[3]) {
   displayPixel(white, static_cast<float>(o.depthNearMm + fraction * (o.depthFarMm - o.depthNearMm)), -1, o, rgb);
 }
 
-std::string selectionNoteText(const TubeSettings& tubes) {
+std::string selectionNoteText(double margin, double extraMarginMm) {
   char text[96];
-  if (tubes.extraMarginMm > 0) std::snprintf(text, sizeof text, "image inside the vessels x %.2f + %.2g mm only", tubes.margin, tubes.extraMarginMm);
-  else std::snprintf(text, sizeof text, "image inside the vessels x %.2f only", tubes.margin);
+  if (extraMarginMm > 0) std::snprintf(text, sizeof text, "image inside the vessels x %.2f + %.2g mm only", margin, extraMarginMm);
+  else std::snprintf(text, sizeof text, "image inside the vessels x %.2f only", margin);
   return text;
 }
 

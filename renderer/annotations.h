@@ -12,7 +12,6 @@
 
 #include "renderer/camera.h"
 #include "renderer/display.h"
-#include "renderer/projection/footprint.h"
 
 namespace tc {
 
@@ -47,7 +46,7 @@ void depthLegendColour(const DisplayOptions& display, double fraction, float rgb
 
 // What the selective view leaves out, in words: "image inside the vessels x 1.83 only" (and the
 // extra mm when there is one).
-std::string selectionNoteText(const TubeSettings& tubes);
+std::string selectionNoteText(double margin, double extraMarginMm);
 
 // Burns the edge labels, the marker, the scale bar, the depth legend (when the depth cue is
 // on) and `lines` (top-left, e.g. the file and window/level) into an RGB picture of the

@@ -69,14 +69,15 @@ gtest_discover_tests(tubecast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # The window under Xvfb, driven by xdotool (needs the window build).
 if(TARGET tubecast_viewer)
   find_program(XVFB_RUN xvfb-run REQUIRED)
-  add_executable(tubecast_viewer_tests ui/viewer_test.cpp)
+  add_executable(tubecast_viewer_tests ui/viewer_test.cpp ui/viewer_soak_test.cpp)
   target_include_directories(tubecast_viewer_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
   target_link_libraries(tubecast_viewer_tests PRIVATE PkgConfig::OIIO ZLIB::ZLIB GTest::gtest_main tubecast_warnings)
   target_compile_definitions(tubecast_viewer_tests PRIVATE
     TUBECAST_SHARED_DATA="${TUBECAST_SHARED_DATA}"
-    TUBECAST_BINARY="$<TARGET_FILE:tubecast>")
+    TUBECAST_BINARY="$<TARGET_FILE:tubecast>"
+    $<$<BOOL:${TUBECAST_SANITIZE}>:TUBECAST_SANITIZED>)
   add_dependencies(tubecast_viewer_tests tubecast)
-  foreach(name DrivenByXdotool KeepsGoingThroughFaults RenderingModes ExtractsATreeFromClicks VesselViewsFollowTheCursor RightClickMenuAndCtrlClick FileBrowserAndSessions)
+  foreach(name DrivenByXdotool KeepsGoingThroughFaults RenderingModes ExtractsATreeFromClicks VesselViewsFollowTheCursor RightClickMenuAndCtrlClick FileBrowserAndSessions RandomInputSoak)
     add_test(NAME Viewer.${name}
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tubecast_viewer_tests> --gtest_filter=Viewer.${name})
     set_tests_properties(Viewer.${name} PROPERTIES TIMEOUT 300)

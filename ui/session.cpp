@@ -129,7 +129,12 @@ std::string sessionToJson(const Session& s) {
             {"mode", modeToJson(v.mode)},
             {"window", numberOrNull(s.windowValue)},
             {"level", numberOrNull(s.levelValue)},
-            {"depth_cue", s.depthCue}};
+            {"depth_cue", s.depthCue},
+            {"window_layout",
+             {{"annotate", s.layout.annotate},
+              {"ras_coordinates", s.layout.rasCoordinates},
+              {"vessel_views", s.layout.vesselViews},
+              {"resolution_scale", s.layout.resolutionScale}}}};
   if (s.hasCamera) j["camera"] = json::parse(cameraToJson(s.camera));
   if (v.mode.transferFunction) j["transfer_function"] = json::parse(transferFunctionToJson(*v.mode.transferFunction));
   return j.dump(2) + "\n";
@@ -174,6 +179,13 @@ Session sessionFromJson(const std::string& text, const std::string& source, cons
   s.windowValue = f.number("window", std::nan(""), 0, 1e12);
   s.levelValue = f.number("level", std::nan(""), -1e12, 1e12);
   s.depthCue = f.flag("depth_cue", false);
+  if (f.has("window_layout")) {
+    const Fields l(f.at("window_layout"), f.where("window_layout"));
+    s.layout.annotate = l.flag("annotate", true);
+    s.layout.rasCoordinates = l.flag("ras_coordinates", false);
+    s.layout.vesselViews = l.flag("vessel_views", false);
+    s.layout.resolutionScale = l.number("resolution_scale", 1.0, 0.25, 1.0);
+  }
   if (f.has("camera")) {
     s.camera = cameraFromJson(f.at("camera").dump(), f.where("camera"), Camera{});
     s.hasCamera = true;
@@ -206,6 +218,7 @@ Session sessionOf(const ViewerState& st, const Scene& scene, const std::string& 
   s.windowValue = st.display.window * scene.volume.valueScale;
   s.levelValue = scene.volume.toValue(st.display.level);
   s.depthCue = st.display.depthCue;
+  s.layout.resolutionScale = st.resolutionScale;
   return s;
 }
 
@@ -223,6 +236,7 @@ void applySession(const Session& session, const Scene& scene, const std::string&
   if (!st.settings.mode.transferFunction) st.settings.mode.transferFunction = tf;
   st.mode = session.view;
   st.display.depthCue = session.depthCue;
+  st.resolutionScale = session.layout.resolutionScale;
   if (!std::isnan(session.windowValue) && !std::isnan(session.levelValue)) {
     st.display.window = session.windowValue / scene.volume.valueScale;
     st.display.level = scene.volume.toStored(session.levelValue);

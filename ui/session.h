@@ -12,6 +12,14 @@
 
 namespace tc {
 
+// How the window was laid out: kept by the window only (render has none of it).
+struct SessionLayout {
+  bool annotate = true;          // orientation labels, marker, scale bar
+  bool rasCoordinates = false;   // positions shown in RAS instead of LPS
+  bool vesselViews = false;      // the CPR, cross-section and slice views open
+  double resolutionScale = 1.0;  // render resolution / window resolution
+};
+
 struct Session {
   std::string volume, tubes;  // empty volume (and tubes): the built-in phantom
   std::string tubesFrame;     // the frame the tree was placed with (lps, ras, vtk, index); empty: the format's own
@@ -22,6 +30,7 @@ struct Session {
   ViewSettings settings;       // with the transfer function, if the session has one
   double windowValue = std::nan(""), levelValue = std::nan("");  // data units; NaN: automatic
   bool depthCue = false;
+  SessionLayout layout;
 };
 
 std::string sessionToJson(const Session& s);

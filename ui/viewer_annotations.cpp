@@ -70,7 +70,7 @@ void Viewer::annotationsOverlay() {
 // that what the margin cut away is not read as absent.
 void Viewer::selectionNote() {
   if (st_.mode != ViewMode::Selective || scene_->volume.voxelCount() == 0) return;
-  shadowedText(ImGui::GetBackgroundDrawList(), ImVec2(6.0f, 6.0f), selectionNoteText(st_.settings.tubes) + "  ([ ] widen or narrow)");
+  shadowedText(ImGui::GetBackgroundDrawList(), ImVec2(6.0f, 6.0f), selectionNoteText(st_.settings.tubes.margin, st_.settings.tubes.extraMarginMm) + "  ([ ] widen or narrow)");
 }
 
 void Viewer::depthLegend(ImDrawList* dl, float w, float h) {

@@ -57,7 +57,8 @@ void Viewer::openSection() {
     focusFileField_ = false;
     log("open field focused");  // tests type into it only after this
   }
-  bool go = ImGui::InputText("volume", volumeField_, sizeof volumeField_, ImGuiInputTextFlags_EnterReturnsTrue);
+  // Ctrl+O selects the field's text, so that a typed path replaces it rather than extending it.
+  bool go = ImGui::InputText("volume", volumeField_, sizeof volumeField_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
   go |= ImGui::InputText("tubes", tubesField_, sizeof tubesField_, ImGuiInputTextFlags_EnterReturnsTrue);
   // The tree's frame: the format's own (lps for .tre, chosen from the points for the others), or one named.
   static constexpr const char* kFrames[] = {"", "auto", "lps", "ras", "vtk", "index"};

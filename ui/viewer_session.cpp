@@ -25,7 +25,11 @@ void Viewer::saveSession() {
   try {
     std::filesystem::create_directories(options_.screenshotDir);
     const std::string path = nextFreeSessionPath(options_.screenshotDir);
-    writeSession(path, sessionOf(st_, *scene_, sceneVolume_, sceneTubes_, sceneFrame_));
+    Session session = sessionOf(st_, *scene_, sceneVolume_, sceneTubes_, sceneFrame_);
+    session.layout.annotate = annotate_;
+    session.layout.rasCoordinates = rasCoordinates_;
+    session.layout.vesselViews = views_.state.open;
+    writeSession(path, session);
     lastSession_ = path;
     log("saved session " + path);
   } catch (const std::exception& e) {
@@ -39,6 +43,9 @@ void Viewer::restoreSession() {
   try {
     const Session s = readSession(options_.session);
     applySession(s, *scene_, options_.session, st_);
+    annotate_ = s.layout.annotate;
+    rasCoordinates_ = s.layout.rasCoordinates;
+    views_.state.open = s.layout.vesselViews;
     if (s.settings.mode.transferFunction) {
       tf_.function = *s.settings.mode.transferFunction;
       transferFunctionChanged();

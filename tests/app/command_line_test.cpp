@@ -56,12 +56,12 @@ TEST(CommandLine, SizeHasOneRangeEverywhere) {
   for (const std::string& c : commands)
     for (const char* bad : {"0x10", "10x", "10x10x3", "16385x10", "-5x10", "x", "12 x 12"}) {
       const auto r = runTubecast(c + "'" + bad + "'");
-      EXPECT_EQ(r.status, 2) << c << bad << ": " << r.output;
+      EXPECT_EQ(r.status, 1) << c << bad << ": a usage error: " << r.output;
       EXPECT_NE(r.output.find("expected WxH with 1..16384 each"), std::string::npos) << c << bad << ": " << r.output;
     }
   EXPECT_EQ(runTubecast(commands[0] + "3x2").status, 0);
   const auto r = runTubecast("bench --sizes 16385 --frames 1");
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("1..16384"), std::string::npos) << r.output;
 }
 

@@ -83,7 +83,6 @@ TEST(ReformatCommand, BadRequestsGetOneLineAndStatus2) {
   const auto dir = test::scratchDir("reformat-bad");
   const std::string out = " -o " + (dir / "x.png").string();
   for (const std::string& args : {"reformat " + kAorta + " --tubes-frame ras --vessel 99" + out, "reformat " + kAorta + " --tubes-frame ras --vessel 1 --point 100000" + out,
-                                  "reformat " + kAorta + " --tubes-frame ras --vessel 1 --size 0x5" + out,
                                   "measure " + kAorta + " --tubes-frame ras --vessel 99", std::string("measure nosuch.mha --tubes nosuch.tre --vessel 1")}) {
     const test::RunResult r = runTubecast(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;

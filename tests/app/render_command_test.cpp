@@ -102,7 +102,7 @@ TEST(RenderCommand, BadRequestsGetOneClearLineAndStatus2) {
   } cases[] = {
       {"render --hide 99999" + out, "--hide: no vessel with id 99999"},
       {"render --isolate 424242" + out, "--isolate: no vessel with id 424242"},
-      {"render --size 0x10" + out, "--size"},
+      {"render " + (dir / "missing.mha").string() + out, "missing.mha"},
       {"render " + test::dataPath("vmtk-aorta-cta/aorta.mha") + " --path selective" + out, "--path selective needs a vessel tree"},
       {"render --camera " + (dir / "missing.json").string() + out, "missing.json"},
       {"render -o " + (dir / "x.unknownformat").string(), "x.unknownformat"},

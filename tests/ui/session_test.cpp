@@ -68,6 +68,26 @@ TEST(Session, RoundTripKeepsTheView) {
   EXPECT_FALSE(after.autoWindowPending);
 }
 
+TEST(Session, KeepsTheWindowsLayout) {
+  Session s;
+  s.layout = {false, true, true, 0.5};
+  const Session loaded = sessionFromJson(sessionToJson(s), "s.json");
+  EXPECT_FALSE(loaded.layout.annotate);
+  EXPECT_TRUE(loaded.layout.rasCoordinates);
+  EXPECT_TRUE(loaded.layout.vesselViews);
+  EXPECT_EQ(loaded.layout.resolutionScale, 0.5);
+  const Scene& scene = test::smallPhantom();
+  ViewerState st;
+  st.reset(scene, 64, 64);
+  applySession(loaded, scene, "s.json", st);
+  EXPECT_EQ(st.resolutionScale, 0.5);
+  // An older session without the layout opens with the window's defaults.
+  const Session old = sessionFromJson("{\"tubecast_session\": 1}", "s.json");
+  EXPECT_TRUE(old.layout.annotate);
+  EXPECT_FALSE(old.layout.vesselViews);
+  EXPECT_EQ(old.layout.resolutionScale, 1.0);
+}
+
 TEST(Session, BadFieldsAreNamed) {
   const auto message = [](const std::string& text) {
     try {
@@ -84,6 +104,8 @@ TEST(Session, BadFieldsAreNamed) {
   EXPECT_NE(message("{\"tubecast_session\": 1, \"hidden\": [\"x\"]}").find("s.json.hidden"), std::string::npos);
   EXPECT_NE(message("{\"tubecast_session\": 1, \"mode\": {\"compositing\": \"xray\"}}").find("s.json.mode.compositing"), std::string::npos);
   EXPECT_NE(message("{\"tubecast_session\": 2}").find("version"), std::string::npos);
+  EXPECT_NE(message("{\"tubecast_session\": 1, \"window_layout\": {\"resolution_scale\": 4}}").find("s.json.window_layout.resolution_scale"),
+            std::string::npos);
   const Scene& scene = test::smallPhantom();
   ViewerState st;
   st.reset(scene, 64, 64);
