@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <malloc.h>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -124,6 +125,12 @@ void Viewer::requestLoad(const std::string& volume, const std::string& tubes) {
 void Viewer::pollLoad() {
   auto result = loader_.take();
   if (!result) return;
+  // Each load runs on its own thread, so glibc serves it from that thread's arena; what the
+  // load (and the scene it replaces) freed stays in those arenas unless trimmed, and over many
+  // loads the window's resident memory would creep up although nothing leaks.
+  struct TrimAfter {
+    ~TrimAfter() { malloc_trim(0); }
+  } trim;
   if (result->scene) {
     adoptScene(*result);
     return;

@@ -24,6 +24,12 @@ double envNumber(const char* name, double fallback) {
   return v && *v ? std::atof(v) : fallback;
 }
 
+long floorOf(std::vector<long> kb) {
+  if (kb.empty()) return 0;
+  std::nth_element(kb.begin(), kb.begin() + static_cast<std::ptrdiff_t>(kb.size() / 10), kb.end());
+  return kb[kb.size() / 10];
+}
+
 // One random user action on window `win`; `files` are opened by Ctrl+O.
 class RandomUser {
  public:
@@ -124,10 +130,12 @@ TEST(Viewer, RandomInputSoak) {
   RandomUser user(w, win, files, seed);
   user.tour();
 
-  // Resident memory: the highest in the warm-up's second half (every scene and buffer size has
-  // been met once), then the highest after it.
+  // Resident memory after every action: its floor (10th percentile: a frame or an extraction in
+  // flight holds memory for a moment) in the warm-up's second half, when every scene and buffer
+  // size has been met once, against the floor of the last third of the run.
   const double warm = std::min(60.0, seconds / 3);
-  long warmPeakKb = 0, laterPeakKb = 0, actions = 0;
+  std::vector<long> warmKb, lastKb;
+  long peakKb = 0, actions = 0;
   std::ofstream trace;  // TUBECAST_SOAK_TRACE=FILE: seconds and resident MB after every action
   if (const char* path = std::getenv("TUBECAST_SOAK_TRACE")) trace.open(path);
   const auto start = std::chrono::steady_clock::now();
@@ -137,9 +145,11 @@ TEST(Viewer, RandomInputSoak) {
     const long rss = w.residentKb();
     ASSERT_GT(rss, 0) << "the window exited after " << actions << " actions (seed " << seed << "):\n" << w.log().substr(w.log().size() > 4000 ? w.log().size() - 4000 : 0);
     if (trace) trace << t << ' ' << rss / 1024.0 << '\n';
-    if (t >= warm / 2 && t < warm) warmPeakKb = std::max(warmPeakKb, rss);
-    if (t >= warm) laterPeakKb = std::max(laterPeakKb, rss);
+    if (t >= warm / 2 && t < warm) warmKb.push_back(rss);
+    if (t >= seconds * 2 / 3) lastKb.push_back(rss);
+    peakKb = std::max(peakKb, rss);
   }
+  const long warmFloorKb = floorOf(warmKb), lastFloorKb = floorOf(lastKb);
   const std::string log = w.log();
   const auto count = [&](const std::string& what) {
     std::size_t n = 0;
@@ -147,11 +157,11 @@ TEST(Viewer, RandomInputSoak) {
     return n;
   };
   std::printf("soak: %ld actions in %.0f s (seed %u): %zu events, %zu loads, %zu failed loads, %zu screenshots, %zu modes; "
-              "resident peak %.1f MB in the warm-up's second half, %.1f MB after it\n",
+              "resident floor %.1f MB in the warm-up's second half, %.1f MB in the last third, peak %.1f MB\n",
               actions, seconds, seed, count("\n"), count("\nloaded "), count("\nload failed"), count("\nscreenshot "), count("\nmode "),
-              warmPeakKb / 1024.0, laterPeakKb / 1024.0);
+              warmFloorKb / 1024.0, lastFloorKb / 1024.0, peakKb / 1024.0);
 #ifndef TUBECAST_SANITIZED  // AddressSanitizer's quarantine holds freed memory by design
-  EXPECT_LE(laterPeakKb, warmPeakKb + warmPeakKb / 10 + 16 * 1024) << "resident memory grew after the warm-up";
+  EXPECT_LE(lastFloorKb, warmFloorKb + warmFloorKb / 10 + 16 * 1024) << "resident memory grew after the warm-up";
 #endif
   if (!HasFailure()) fs::remove_all(dir);
   else std::printf("kept %s\n", dir.c_str());
