@@ -31,6 +31,7 @@ add_library(tubecast_model STATIC
   phantom.cpp
   tree_rasterizer.cpp
   lumen_section.cpp
+  cerebral_tree.cpp
   wall_profile.cpp
   stenosis_phantom.cpp
   coronary_phantom.cpp

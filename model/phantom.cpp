@@ -1,5 +1,8 @@
 #include "phantom.h"
 
+#include "cerebral_tree.h"
+#include "deterministic_random.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -8,26 +11,7 @@ namespace tc {
 
 namespace {
 
-// A small deterministic generator (splitmix64): the phantom must be the same bytes everywhere,
-// which the standard library's distributions do not promise.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo = 0.0, double hi = 1.0) { return lo + (hi - lo) * (static_cast<double>(next() >> 11) * 0x1.0p-53); }
-  glm::dvec3 unitVector() {
-    const double z = uniform(-1, 1), phi = uniform(0, 6.283185307179586), r = std::sqrt(1 - z * z);
-    return {r * std::cos(phi), r * std::sin(phi), z};
-  }
-
- private:
-  std::uint64_t s_;
-};
+using Random = DeterministicRandom;
 
 glm::dvec3 anyPerpendicular(const glm::dvec3& d) {
   const glm::dvec3 a = std::abs(d.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
@@ -91,8 +75,36 @@ struct Grower {
 
 }  // namespace
 
+// The grown cerebral tree in the phantom's box; its aneurysm and clot beside mid-size vessels.
+VesselTree cerebralPhantomTree(const PhantomOptions& o, const glm::dvec3& extent, AngiogramStyle* pathology) {
+  CerebralTreeOptions c;
+  c.lo = -0.5 * extent;
+  c.hi = 0.5 * extent;
+  c.seed = o.seed;
+  c.rootRadiusMm = std::clamp(0.025 * extent.x, 1.0, 3.0);
+  c.maxVessels = o.size >= 384 ? 600 : 150;
+  VesselTree tree = growCerebralTree(c);
+  if (!pathology) return tree;
+  std::vector<TubePoint> sites;
+  for (std::size_t v = 0; v < tree.vesselCount(); ++v) {
+    const auto pts = tree.pointsOf(static_cast<int>(v));
+    const TubePoint mid = pts[pts.size() / 2];
+    if (mid.radiusMm >= 0.6 && mid.radiusMm <= 2.2 && pts.size() > 20) sites.push_back(mid);
+  }
+  if (sites.empty()) return tree;
+  Random pick(o.seed ^ 0xA5A5);
+  const TubePoint& a = sites[sites.size() / 3];
+  const double bulge = std::max(1.6 * a.radiusMm, 1.5);
+  pathology->aneurysms.push_back({a.positionMm + pick.unitVector() * (a.radiusMm + 0.6 * bulge), bulge});
+  const TubePoint& b = sites[(2 * sites.size()) / 3];
+  const double clotRadius = std::max(3.0, 0.06 * extent.x);
+  pathology->blobs.push_back({b.positionMm + pick.unitVector() * (b.radiusMm + clotRadius + 1.0), clotRadius});
+  return tree;
+}
+
 VesselTree makePhantomTree(const PhantomOptions& o, AngiogramStyle* pathology) {
   const glm::dvec3 extent = glm::dvec3(o.size, o.size, std::max(1, o.size / 2)) * o.spacingMm;
+  if (o.cerebral) return cerebralPhantomTree(o, extent, pathology);
   Grower g(Random(o.seed), -0.5 * extent, 0.5 * extent);
   const int roots = std::max(2, o.size / 64);
   g.maxGeneration = o.size >= 384 ? 6 : 5;

@@ -23,6 +23,9 @@ struct PhantomOptions {
   bool touching = false;        // a vessel alongside the first root, touching its wall (in the tree)
   bool bone = false;            // a bone-like blob (bright shell, marrow like blood) touching a root
   bool head = false;            // skin and specks about the vessels (the MRA mask's context)
+  // The tree: a cerebral-like one grown with Murray's law, no vessel entering another
+  // (model/cerebral_tree.h), instead of the branching tubes of before.
+  bool cerebral = false;
 };
 
 // Number of roots and generations grow with the size: 128 gives 62 vessels, 512 (brain

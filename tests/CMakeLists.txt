@@ -11,6 +11,7 @@ add_executable(tubecast_tests
   model/vessel_tree_test.cpp
   model/real_data_test.cpp
   model/wall_profile_test.cpp
+  model/cerebral_tree_test.cpp
   model/round_trip_test.cpp
   model/phantom_test.cpp
   model/vtp_encoding_test.cpp

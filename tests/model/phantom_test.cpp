@@ -43,6 +43,21 @@ TEST(Phantom, ShowsWhatTheViewerNeeds) {
   EXPECT_EQ(pathology.blobs.size(), 1u);
 }
 
+TEST(Phantom, TheCerebralTreeKeepsTheHardCases) {
+  PhantomOptions o;
+  o.cerebral = true;
+  AngiogramStyle pathology;
+  const VesselTree t = makePhantomTree(o, &pathology);
+  EXPECT_GE(t.treeDepth(), 3);
+  EXPECT_GE(t.radiusMin(), 0.3 - 1e-9);
+  EXPECT_EQ(pathology.aneurysms.size(), 1u) << "in the image, not in the tree";
+  EXPECT_EQ(pathology.blobs.size(), 1u) << "the clot";
+  const Scene s = makePhantom(o);
+  const Alignment a = checkAlignment(s.tree, s.volume);
+  EXPECT_GT(a.fractionInside, 0.99);
+  EXPECT_GT(a.medianAtCenterline, 3 * a.volumeMedian);
+}
+
 TEST(Phantom, TreeLinesUpWithVolume) {
   const Scene s = makePhantom();
   const Alignment a = checkAlignment(s.tree, s.volume);
