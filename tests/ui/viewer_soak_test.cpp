@@ -1,6 +1,6 @@
 // Random input for a while (keys, drags, clicks, wheel, right-click menus, resizes, opens of
 // good and bad files): the window must not crash, and its resident memory must stay flat after
-// the warm-up. ctest runs it for 60 s; TUBECAST_SOAK_SECONDS sets another length
+// the warm-up (the first minute, or half of a shorter run). ctest runs it for 90 s; TUBECAST_SOAK_SECONDS sets another length
 // (scripts/soak runs ten minutes) and TUBECAST_SOAK_SEED another input sequence.
 #include <gtest/gtest.h>
 
@@ -24,12 +24,6 @@ double envNumber(const char* name, double fallback) {
   return v && *v ? std::atof(v) : fallback;
 }
 
-long floorOf(std::vector<long> kb) {
-  if (kb.empty()) return 0;
-  std::nth_element(kb.begin(), kb.begin() + static_cast<std::ptrdiff_t>(kb.size() / 10), kb.end());
-  return kb[kb.size() / 10];
-}
-
 // One random user action on window `win`; `files` are opened by Ctrl+O.
 class RandomUser {
  public:
@@ -48,6 +42,28 @@ class RandomUser {
       if (f == files_.front()) everyMode();
     }
     x("windowsize " + win_ + " 760 500");
+  }
+
+  // The same state every time: the built-in phantom opened afresh (the volume field cleared),
+  // the selective view at the starting size, after a second's rest; false if it did not load.
+  bool checkpoint() {
+    bool loaded = false;
+    for (int attempt = 0; attempt < 3 && !loaded; ++attempt) {  // a load in flight refuses another
+      x("key --window " + win_ + " Escape mousemove --window " + win_ + " 3 3 click 1 sleep 1");
+      std::size_t from = w_.log().size();
+      x("keydown --window " + win_ + " ctrl key --window " + win_ + " o keyup --window " + win_ + " ctrl");
+      if (w_.waitFor("open field focused", from, 10).empty()) continue;
+      // Both fields cleared (random keys may have typed into the tubes field too).
+      x("sleep 0.15 key --window " + win_ + " BackSpace key --window " + win_ + " Tab sleep 0.15 keydown --window " + win_ +
+        " ctrl key --window " + win_ + " a keyup --window " + win_ + " ctrl key --window " + win_ + " BackSpace key --window " + win_ + " Return");
+      loaded = !w_.waitFor("loaded built-in phantom", from, 30).empty();
+    }
+    if (!loaded) return false;
+    x("mousemove --window " + win_ + " 3 3 click 1 windowsize " + win_ + " 760 500 key --window " + win_ + " 1 key --window " + win_ +
+      " Escape sleep 1");
+    width_ = 760;
+    height_ = 500;
+    return true;
   }
 
   void act() {
@@ -113,7 +129,7 @@ class RandomUser {
 
 TEST(Viewer, RandomInputSoak) {
   ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
-  const double seconds = envNumber("TUBECAST_SOAK_SECONDS", 60);
+  const double seconds = envNumber("TUBECAST_SOAK_SECONDS", 90);
   const unsigned seed = static_cast<unsigned>(envNumber("TUBECAST_SOAK_SEED", 20011));
   const fs::path dir = test::scratchDir("viewer-soak");
   ASSERT_EQ(runTubecast("phantom --size 48 -o " + (dir / "ph").string()).status, 0);
@@ -130,26 +146,35 @@ TEST(Viewer, RandomInputSoak) {
   RandomUser user(w, win, files, seed);
   user.tour();
 
-  // Resident memory after every action: its floor (10th percentile: a frame or an extraction in
-  // flight holds memory for a moment) in the warm-up's second half, when every scene and buffer
-  // size has been met once, against the floor of the last third of the run.
-  const double warm = std::min(60.0, seconds / 3);
-  std::vector<long> warmKb, lastKb;
+  // Resident memory at checkpoints (every 15 s, the same scene and view each time, at rest):
+  // the first after the warm-up, when every scene and buffer size has been met once, against
+  // the last.
+  const double warm = std::min(60.0, seconds / 2);
+  std::vector<long> checkpointsKb;
   long peakKb = 0, actions = 0;
   std::ofstream trace;  // TUBECAST_SOAK_TRACE=FILE: seconds and resident MB after every action
   if (const char* path = std::getenv("TUBECAST_SOAK_TRACE")) trace.open(path);
   const auto start = std::chrono::steady_clock::now();
+  double nextCheckpoint = warm;
   for (double t = 0; t < seconds; t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) {
     user.act();
     ++actions;
-    const long rss = w.residentKb();
+    long rss = w.residentKb();
     ASSERT_GT(rss, 0) << "the window exited after " << actions << " actions (seed " << seed << "):\n" << w.log().substr(w.log().size() > 4000 ? w.log().size() - 4000 : 0);
     if (trace) trace << t << ' ' << rss / 1024.0 << '\n';
-    if (t >= warm / 2 && t < warm) warmKb.push_back(rss);
-    if (t >= seconds * 2 / 3) lastKb.push_back(rss);
     peakKb = std::max(peakKb, rss);
+    if (t >= nextCheckpoint) {
+      ASSERT_TRUE(user.checkpoint()) << "the built-in phantom did not open again:\n" << w.log().substr(w.log().size() > 4000 ? w.log().size() - 4000 : 0);
+      rss = w.residentKb();
+      ASSERT_GT(rss, 0);
+      checkpointsKb.push_back(rss);
+      nextCheckpoint = t + 15;
+    }
   }
-  const long warmFloorKb = floorOf(warmKb), lastFloorKb = floorOf(lastKb);
+  ASSERT_TRUE(user.checkpoint()) << "the built-in phantom did not open again:\n" << w.log().substr(w.log().size() > 4000 ? w.log().size() - 4000 : 0);
+  checkpointsKb.push_back(w.residentKb());
+  std::string series;
+  for (long kb : checkpointsKb) series += " " + std::to_string(kb / 1024);
   const std::string log = w.log();
   const auto count = [&](const std::string& what) {
     std::size_t n = 0;
@@ -157,11 +182,11 @@ TEST(Viewer, RandomInputSoak) {
     return n;
   };
   std::printf("soak: %ld actions in %.0f s (seed %u): %zu events, %zu loads, %zu failed loads, %zu screenshots, %zu modes; "
-              "resident floor %.1f MB in the warm-up's second half, %.1f MB in the last third, peak %.1f MB\n",
+              "resident MB at the checkpoints%s; peak %.1f MB\n",
               actions, seconds, seed, count("\n"), count("\nloaded "), count("\nload failed"), count("\nscreenshot "), count("\nmode "),
-              warmFloorKb / 1024.0, lastFloorKb / 1024.0, peakKb / 1024.0);
+              series.c_str(), peakKb / 1024.0);
 #ifndef TUBECAST_SANITIZED  // AddressSanitizer's quarantine holds freed memory by design
-  EXPECT_LE(lastFloorKb, warmFloorKb + warmFloorKb / 10 + 16 * 1024) << "resident memory grew after the warm-up";
+  EXPECT_LE(checkpointsKb.back(), checkpointsKb.front() + checkpointsKb.front() / 10 + 16 * 1024) << "resident memory grew after the warm-up";
 #endif
   if (!HasFailure()) fs::remove_all(dir);
   else std::printf("kept %s\n", dir.c_str());
