@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "deterministic_random.h"
+#include "perpendicular.h"
 
 namespace tc {
 
@@ -25,11 +26,6 @@ MurraySplit murraySplit(double r0, double asymmetry) {
 
 namespace {
 
-glm::dvec3 perpendicularTo(const glm::dvec3& d) {
-  const glm::dvec3 a = std::abs(d.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-  return glm::normalize(glm::cross(d, a));
-}
-
 // `v` turned by `angle` about the unit `axis` (Rodrigues).
 glm::dvec3 turned(const glm::dvec3& v, const glm::dvec3& axis, double angle) {
   return v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle) + axis * glm::dot(axis, v) * (1 - std::cos(angle));
@@ -45,7 +41,10 @@ class PointGrid {
     int vessel;
     double arc;  // path length along its vessel
   };
-  void add(const Entry& e) { cells_[key(e.p)].push_back(static_cast<int>(entries_.size())), entries_.push_back(e); }
+  void add(const Entry& e) {
+    cells_[key(e.p)].push_back(static_cast<int>(entries_.size()));
+    entries_.push_back(e);
+  }
 
   // Calls f(entry) for every entry within `reach` mm of p.
   template <typename F>
@@ -126,7 +125,7 @@ class CerebralGrower {
   bool stepClear(glm::dvec3& p, glm::dvec3& dir, double r, int id, double arc, const Sprout& s) {
     for (int k = 0; k < 9; ++k) {
       glm::dvec3 d = dir;
-      if (k > 0) d = glm::normalize(turned(dir, turned(perpendicularTo(dir), dir, 0.7 * k), 0.12 * ((k + 1) / 2)));
+      if (k > 0) d = glm::normalize(turned(dir, turned(anyPerpendicular(dir), dir, 0.7 * k), 0.12 * ((k + 1) / 2)));
       if (clear(p + o_.stepMm * d, r, id, arc + o_.stepMm, s)) {
         dir = d;
         p += o_.stepMm * d;
@@ -157,7 +156,7 @@ class CerebralGrower {
     std::vector<TubePoint> pts{s.start};
     glm::dvec3 dir = s.dir, p = s.start.positionMm;
     double r = s.start.radiusMm, arc = 0, nextSplit = rng_.uniform(6, 10) * r;
-    bend_ = perpendicularTo(dir);
+    bend_ = anyPerpendicular(dir);
     std::vector<PointGrid::Entry> mine;
     std::vector<Sprout> children;
     const double length = std::min(30.0 * r + 6.0, 2.0 * glm::length(o_.hi - o_.lo));
@@ -172,7 +171,7 @@ class CerebralGrower {
         const MurraySplit m = murraySplit(r, rng_.uniform(0.45, 0.9));
         if (m.r2 >= o_.minRadiusMm) {
           // The daughters in one plane with the parent's axis, on either side of it.
-          const glm::dvec3 side = turned(perpendicularTo(dir), dir, rng_.uniform(0, 6.283185307179586));
+          const glm::dvec3 side = turned(anyPerpendicular(dir), dir, rng_.uniform(0, 6.283185307179586));
           const glm::dvec3 normal = glm::normalize(glm::cross(dir, side));
           children.push_back({id, static_cast<int>(pts.size()) - 1, {p, m.r2}, glm::normalize(turned(dir, normal, -m.angle2)), r});
           dir = glm::normalize(turned(dir, normal, m.angle1));

@@ -2,6 +2,7 @@
 
 #include "cerebral_tree.h"
 #include "deterministic_random.h"
+#include "perpendicular.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +13,6 @@ namespace tc {
 namespace {
 
 using Random = DeterministicRandom;
-
-glm::dvec3 anyPerpendicular(const glm::dvec3& d) {
-  const glm::dvec3 a = std::abs(d.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-  return glm::normalize(glm::cross(d, a));
-}
 
 struct Grower {
   Grower(Random r, glm::dvec3 l, glm::dvec3 h) : rng(r), lo(l), hi(h) {}

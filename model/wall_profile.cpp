@@ -4,14 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "perpendicular.h"
+
 namespace tc {
 
 namespace {
-
-glm::dvec3 anyPerpendicular(const glm::dvec3& d) {
-  const glm::dvec3 a = std::abs(d.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-  return glm::normalize(glm::cross(d, a));
-}
 
 double medianOf(std::vector<double>& v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
