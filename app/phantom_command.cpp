@@ -34,7 +34,6 @@ Command addPhantomCommand(CLI::App& app) {
   cmd->add_option("--bias", o->harder.biasAmplitude, "Smooth intensity inhomogeneity, +- this share")->capture_default_str()->check(CLI::Range(0.0, 0.9));
   cmd->add_flag("--touching", o->harder.touching, "Add a vessel touching the first root's wall (it is in the tree)");
   cmd->add_flag("--bone", o->harder.bone, "Add a bone-like blob touching the first root (bright shell, marrow like blood)");
-  cmd->add_flag("--cerebral", o->harder.cerebral, "A cerebral-like tree grown with Murray's law radii and branching angles, no vessel entering another");
   cmd->add_flag("--head", o->harder.head, "Add skin patches and noise specks about the vessels (for --method mra-mask)");
   cmd->add_flag("--stenosis", o->stenosis, "A straight vessel (radius 3 mm) with stenoses of 30, 50 and 70 % at 20, 40 and 60 mm, for measuring");
   cmd->add_flag("--coronary", o->coronary, "With --from-tree (a coronary tree): a CTA in HU with wall, fat, a 50 % soft and a 70 % calcified stenosis and a calcified spot");

@@ -32,6 +32,7 @@ add_library(tubecast_model STATIC
   tree_rasterizer.cpp
   lumen_section.cpp
   cerebral_tree.cpp
+  space_colonization.cpp
   wall_profile.cpp
   stenosis_phantom.cpp
   coronary_phantom.cpp

@@ -2,206 +2,250 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 #include <vector>
 
 #include "deterministic_random.h"
-#include "perpendicular.h"
+#include "space_colonization.h"
 
 namespace tc {
 
-MurraySplit murraySplit(double r0, double asymmetry) {
-  const double a = std::clamp(asymmetry, 1e-3, 1.0);
-  MurraySplit m;
-  m.r1 = r0 / std::cbrt(1.0 + a * a * a);
-  m.r2 = a * m.r1;
-  const auto angle = [r0](double ri, double rj) {
-    const double c = (std::pow(r0, 4) + std::pow(ri, 4) - std::pow(rj, 4)) / (2.0 * r0 * r0 * ri * ri);
-    return std::acos(std::clamp(c, -1.0, 1.0));
-  };
-  m.angle1 = angle(m.r1, m.r2);
-  m.angle2 = angle(m.r2, m.r1);
-  return m;
-}
-
 namespace {
 
-// `v` turned by `angle` about the unit `axis` (Rodrigues).
-glm::dvec3 turned(const glm::dvec3& v, const glm::dvec3& axis, double angle) {
-  return v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle) + axis * glm::dot(axis, v) * (1 - std::cos(angle));
+// The grown nodes as a tree: children, the terminals each feeds, and the radius of the segment
+// from its parent into it. A cut node and everything below it are no longer part of the tree.
+struct NodeTree {
+  std::vector<GrowthNode> nodes;
+  std::vector<std::vector<int>> children;
+  std::vector<char> cut;
+  std::vector<int> terminals;
+  std::vector<double> radius, arc;  // arc: path length from the root
+  std::vector<int> root, depth;
+
+  explicit NodeTree(std::vector<GrowthNode> grown) : nodes(std::move(grown)), children(nodes.size()), cut(nodes.size(), 0) {
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+      if (nodes[n].parent >= 0) children[static_cast<std::size_t>(nodes[n].parent)].push_back(static_cast<int>(n));
+  }
+  bool alive(int n) const { return !cut[static_cast<std::size_t>(n)]; }
+  std::vector<int> liveChildren(int n) const {
+    std::vector<int> c;
+    for (int k : children[static_cast<std::size_t>(n)])
+      if (alive(k)) c.push_back(k);
+    return c;
+  }
+};
+
+// Cuts node n and everything below it.
+void cutBelow(NodeTree& t, int n) {
+  t.cut[static_cast<std::size_t>(n)] = 1;
+  for (int c : t.children[static_cast<std::size_t>(n)])
+    if (t.alive(c)) cutBelow(t, c);
 }
 
-// The points grown so far, hashed by 2 mm cells: for collisions and for the push away from
-// what is already there.
-class PointGrid {
- public:
-  struct Entry {
-    glm::dvec3 p;
-    double r;
-    int vessel;
-    double arc;  // path length along its vessel
+// Terminals, radii (Murray's law through the terminals fed, scaled so each root has the root
+// radius unless its terminals would then be thinner than the minimum), arc length and depth.
+void deriveRadii(NodeTree& t, const CerebralTreeOptions& o) {
+  const std::size_t n = t.nodes.size();
+  t.terminals.assign(n, 0);
+  t.radius.assign(n, 0);
+  t.arc.assign(n, 0);
+  t.root.assign(n, -1);
+  t.depth.assign(n, 0);
+  for (std::size_t i = n; i-- > 0;) {  // every node comes after its parent
+    if (!t.alive(static_cast<int>(i))) continue;
+    if (t.terminals[i] == 0) t.terminals[i] = 1;
+    const int p = t.nodes[i].parent;
+    if (p >= 0) t.terminals[static_cast<std::size_t>(p)] += t.terminals[i];
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!t.alive(static_cast<int>(i))) continue;
+    const int p = t.nodes[i].parent;
+    if (p < 0) {
+      t.root[i] = static_cast<int>(i);
+      continue;
+    }
+    const auto pp = static_cast<std::size_t>(p);
+    t.root[i] = t.root[pp];
+    t.arc[i] = t.arc[pp] + glm::distance(t.nodes[i].p, t.nodes[pp].p);
+    t.depth[i] = t.depth[pp] + 1;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!t.alive(static_cast<int>(i))) continue;
+    const double rootTerminals = t.terminals[static_cast<std::size_t>(t.root[i])];
+    const double terminalRadius = std::max(o.minRadiusMm, o.rootRadiusMm / std::cbrt(rootTerminals));
+    t.radius[i] = terminalRadius * std::cbrt(static_cast<double>(t.terminals[i]));
+  }
+}
+
+// Cuts the terminal spurs shorter than `length` (a branch that found its territory at once):
+// they read as bumps, not vessels. True when any was cut.
+bool cutSpurs(NodeTree& t, double length) {
+  bool any = false;
+  for (std::size_t i = 0; i < t.nodes.size(); ++i) {
+    if (!t.alive(static_cast<int>(i)) || !t.liveChildren(static_cast<int>(i)).empty()) continue;
+    // Up from the terminal to the branch point it hangs from.
+    int n = static_cast<int>(i), p = t.nodes[i].parent;
+    while (p >= 0 && t.liveChildren(p).size() == 1) n = p, p = t.nodes[static_cast<std::size_t>(p)].parent;
+    if (p < 0) continue;  // a root's own course
+    if (t.arc[i] - t.arc[static_cast<std::size_t>(p)] < length) {
+      cutBelow(t, n);
+      any = true;
+    }
+  }
+  return any;
+}
+
+// The path length between two nodes through the tree (infinite across roots).
+double pathBetween(const NodeTree& t, int a, int b) {
+  if (t.root[static_cast<std::size_t>(a)] != t.root[static_cast<std::size_t>(b)]) return 1e300;
+  const double arcA = t.arc[static_cast<std::size_t>(a)], arcB = t.arc[static_cast<std::size_t>(b)];
+  while (a != b) {
+    if (t.depth[static_cast<std::size_t>(a)] >= t.depth[static_cast<std::size_t>(b)])
+      a = t.nodes[static_cast<std::size_t>(a)].parent;
+    else
+      b = t.nodes[static_cast<std::size_t>(b)].parent;
+  }
+  return arcA + arcB - 2 * t.arc[static_cast<std::size_t>(a)];
+}
+
+// One pass: cuts the thinner side of every pair of nodes whose tubes meet though the tree
+// does not join them there; false when there was none.
+bool cutCollisions(NodeTree& t, double stepMm) {
+  bool any = false;
+  for (std::size_t a = 0; a < t.nodes.size(); ++a)
+    for (std::size_t b = a + 1; b < t.nodes.size(); ++b) {
+      if (!t.alive(static_cast<int>(a)) || !t.alive(static_cast<int>(b))) continue;
+      const double touch = t.radius[a] + t.radius[b] + 0.5 * stepMm + 0.3;
+      if (glm::distance(t.nodes[a].p, t.nodes[b].p) >= touch) continue;
+      if (pathBetween(t, static_cast<int>(a), static_cast<int>(b)) < 3.0 * touch + 2.0 * stepMm) continue;  // near a shared branch point
+      cutBelow(t, t.terminals[a] < t.terminals[b] ? static_cast<int>(a) : static_cast<int>(b));
+      any = true;
+    }
+  return any;
+}
+
+// Smooths the nodes' course (each moves halfway to the mean of its neighbours); roots and
+// terminals stay.
+void smooth(NodeTree& t, int passes) {
+  for (int pass = 0; pass < passes; ++pass) {
+    std::vector<glm::dvec3> moved(t.nodes.size());
+    for (std::size_t i = 0; i < t.nodes.size(); ++i) {
+      moved[i] = t.nodes[i].p;
+      const std::vector<int> kids = t.liveChildren(static_cast<int>(i));
+      if (!t.alive(static_cast<int>(i)) || t.nodes[i].parent < 0 || kids.empty()) continue;
+      glm::dvec3 mean = t.nodes[static_cast<std::size_t>(t.nodes[i].parent)].p;
+      for (int k : kids) mean += t.nodes[static_cast<std::size_t>(k)].p;
+      moved[i] = 0.5 * t.nodes[i].p + 0.5 * mean / static_cast<double>(kids.size() + 1);
+    }
+    for (std::size_t i = 0; i < t.nodes.size(); ++i) t.nodes[i].p = moved[i];
+  }
+}
+
+glm::dvec3 catmullRom(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d, double s) {
+  return 0.5 * (2.0 * b + (c - a) * s + (2.0 * a - 5.0 * b + 4.0 * c - d) * s * s + (3.0 * b - a - 3.0 * c + d) * s * s * s);
+}
+
+// The node path of the vessel that starts at `first` (after `branch`, its parent's node, or -1
+// for a root): on through the child feeding the most terminals each time.
+std::vector<int> vesselCourse(const NodeTree& t, int branch, int first) {
+  std::vector<int> course;
+  if (branch >= 0) course.push_back(branch);
+  for (int n = first; n >= 0;) {
+    course.push_back(n);
+    int next = -1;
+    for (int c : t.liveChildren(n))
+      if (next < 0 || t.terminals[static_cast<std::size_t>(c)] > t.terminals[static_cast<std::size_t>(next)]) next = c;
+    n = next;
+  }
+  return course;
+}
+
+// The vessel's points along a spline through its course at about `stepMm`; a point between two
+// nodes has the radius of the segment into the later one, and the first point of a branch the
+// branch's radius. nodePoint[k] is the index of course[k]'s point.
+std::vector<TubePoint> vesselPoints(const NodeTree& t, const std::vector<int>& course, bool isBranch, double stepMm, std::vector<int>& nodePoint) {
+  std::vector<TubePoint> pts;
+  const auto at = [&](int k) { return t.nodes[static_cast<std::size_t>(course[static_cast<std::size_t>(std::clamp(k, 0, static_cast<int>(course.size()) - 1))])].p; };
+  const auto radius = [&](int k) { return t.radius[static_cast<std::size_t>(course[static_cast<std::size_t>(k)])]; };
+  nodePoint.assign(course.size(), 0);
+  const int last = static_cast<int>(course.size()) - 1;
+  for (int k = 0; k < last; ++k) {
+    nodePoint[static_cast<std::size_t>(k)] = static_cast<int>(pts.size());
+    pts.push_back({at(k), k == 0 && isBranch ? radius(1) : radius(k)});
+    const int sub = std::max(1, static_cast<int>(std::lround(glm::distance(at(k), at(k + 1)) / stepMm)));
+    for (int s = 1; s < sub; ++s) pts.push_back({catmullRom(at(k - 1), at(k), at(k + 1), at(k + 2), static_cast<double>(s) / sub), radius(k + 1)});
+  }
+  nodePoint[static_cast<std::size_t>(last)] = static_cast<int>(pts.size());
+  pts.push_back({at(last), radius(last)});
+  return pts;
+}
+
+// The node tree as vessels: each root's course first, then the branches off it, breadth first.
+VesselTree toVessels(const NodeTree& t, double stepMm) {
+  struct Pending {
+    int parentId, parentPoint, branchNode, firstNode;
   };
-  void add(const Entry& e) {
-    cells_[key(e.p)].push_back(static_cast<int>(entries_.size()));
-    entries_.push_back(e);
+  std::vector<Pending> queue;
+  for (std::size_t i = 0; i < t.nodes.size(); ++i)
+    if (t.nodes[i].parent < 0 && t.alive(static_cast<int>(i))) queue.push_back({Vessel::kNoParent, -1, -1, static_cast<int>(i)});
+  VesselTreeBuilder builder;
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const Pending v = queue[q];
+    const int id = static_cast<int>(q) + 1;
+    const std::vector<int> course = vesselCourse(t, v.branchNode, v.firstNode);
+    std::vector<int> nodePoint;
+    builder.addVessel(id, v.parentId, v.parentPoint, vesselPoints(t, course, v.branchNode >= 0, stepMm, nodePoint));
+    for (std::size_t k = v.branchNode >= 0 ? 1 : 0; k + 1 < course.size(); ++k)
+      for (int c : t.liveChildren(course[k]))
+        if (c != course[k + 1]) queue.push_back({id, nodePoint[k], course[k], c});
   }
+  return std::move(builder).build();
+}
 
-  // Calls f(entry) for every entry within `reach` mm of p.
-  template <typename F>
-  void near(const glm::dvec3& p, double reach, F&& f) const {
-    const int n = static_cast<int>(std::ceil(reach / kCell));
-    const glm::ivec3 c = cell(p);
-    for (int z = -n; z <= n; ++z)
-      for (int y = -n; y <= n; ++y)
-        for (int x = -n; x <= n; ++x) {
-          const auto it = cells_.find(pack(c + glm::ivec3(x, y, z)));
-          if (it == cells_.end()) continue;
-          for (int i : it->second)
-            if (glm::distance(entries_[static_cast<std::size_t>(i)].p, p) <= reach) f(entries_[static_cast<std::size_t>(i)]);
-        }
-  }
-
- private:
-  static constexpr double kCell = 2.0;
-  static glm::ivec3 cell(const glm::dvec3& p) { return glm::ivec3(glm::floor(p / kCell)); }
-  static std::int64_t pack(const glm::ivec3& c) {
-    return (static_cast<std::int64_t>(c.x + 4096) << 26) | (static_cast<std::int64_t>(c.y + 4096) << 13) | (c.z + 4096);
-  }
-  static std::int64_t key(const glm::dvec3& p) { return pack(cell(p)); }
-  std::unordered_map<std::int64_t, std::vector<int>> cells_;
-  std::vector<Entry> entries_;
-};
-
-// A vessel waiting to grow: where it starts, its direction and radius, and whose branch it is.
-struct Sprout {
-  int parentId, parentPoint;
-  TubePoint start;
-  glm::dvec3 dir;
-  double parentRadius;
-};
-
-class CerebralGrower {
- public:
-  CerebralGrower(const CerebralTreeOptions& o) : o_(o), rng_(o.seed) {}
-
-  VesselTree grow() {
-    const glm::dvec3 size = o_.hi - o_.lo;
-    for (int r = 0; r < o_.roots; ++r) {
-      // Two carotid-like roots side by side at the front, a basilar-like one behind.
-      const double u = o_.roots == 1 ? 0.5 : static_cast<double>(r) / (o_.roots - 1);
-      const glm::dvec3 at(o_.lo.x + size.x * (0.3 + 0.4 * u), o_.lo.y + size.y * (r % 2 ? 0.62 : 0.38), o_.lo.z + 2.0 * o_.rootRadiusMm);
-      queue_.push_back({Vessel::kNoParent, -1, {at, o_.rootRadiusMm}, glm::normalize(glm::dvec3(rng_.uniform(-0.2, 0.2), rng_.uniform(-0.2, 0.2), 1)), 0});
-    }
-    for (std::size_t q = 0; q < queue_.size() && nextId_ <= o_.maxVessels; ++q) growVessel(queue_[q]);
-    return std::move(builder_).build();
-  }
-
- private:
-  // The next direction: the current one, bent a little at random, pushed from the walls and from
-  // the vessels nearby.
-  glm::dvec3 steer(const glm::dvec3& p, glm::dvec3 dir, double r, int id, double arc) {
-    glm::dvec3 walls(0), push(0);
-    const glm::dvec3 size = o_.hi - o_.lo;
-    for (int a = 0; a < 3; ++a) {
-      const double wall = std::min(0.2 * size[a], 8.0);
-      const double toLo = p[a] - r - o_.lo[a], toHi = o_.hi[a] - r - p[a];
-      if (toLo < wall) walls[a] += (wall - toLo) / wall;
-      if (toHi < wall) walls[a] -= (wall - toHi) / wall;
-    }
-    grid_.near(p, 6.0 * r + 3.0, [&](const PointGrid::Entry& e) {
-      if (e.vessel == id && arc - e.arc < 8.0 * r) return;
-      const glm::dvec3 d = p - e.p;
-      const double len = glm::length(d);
-      if (len > 1e-9) push += 0.6 * d / (len * len) * e.r;
-    });
-    bend_ = glm::normalize(bend_ + 0.2 * rng_.unitVector());
-    bend_ = glm::normalize(bend_ - glm::dot(bend_, dir) * dir + 1e-9);
-    dir += o_.stepMm * (0.03 * bend_ + 0.6 * walls + 0.08 * push);
-    return glm::normalize(dir);
-  }
-
-  // The step from p along dir, or, if that is blocked, along the nearest of a few turned
-  // directions that is clear; false when none is.
-  bool stepClear(glm::dvec3& p, glm::dvec3& dir, double r, int id, double arc, const Sprout& s) {
-    for (int k = 0; k < 9; ++k) {
-      glm::dvec3 d = dir;
-      if (k > 0) d = glm::normalize(turned(dir, turned(anyPerpendicular(dir), dir, 0.7 * k), 0.12 * ((k + 1) / 2)));
-      if (clear(p + o_.stepMm * d, r, id, arc + o_.stepMm, s)) {
-        dir = d;
-        p += o_.stepMm * d;
-        return true;
+// The tissue to supply: one point per cell of a jittered grid filling the box inside a margin.
+std::vector<glm::dvec3> tissue(const CerebralTreeOptions& o, DeterministicRandom& rng) {
+  const glm::dvec3 lo = o.lo + 1.5 * o.rootRadiusMm, hi = o.hi - 1.5 * o.rootRadiusMm, size = hi - lo;
+  const double cell = std::cbrt(size.x * size.y * size.z / std::max(1, o.territories));
+  const glm::ivec3 dims = glm::max(glm::ivec3(1), glm::ivec3(glm::round(size / cell)));
+  std::vector<glm::dvec3> points;
+  for (int z = 0; z < dims.z; ++z)
+    for (int y = 0; y < dims.y; ++y)
+      for (int x = 0; x < dims.x; ++x) {
+        const glm::dvec3 u(rng.uniform(0.15, 0.85), rng.uniform(0.15, 0.85), rng.uniform(0.15, 0.85));
+        points.push_back(lo + (glm::dvec3(x, y, z) + u) * size / glm::dvec3(dims));
       }
-    }
-    return false;
-  }
+  return points;
+}
 
-  // Whether a sphere (p, r) stays in the box and clear of every other vessel (the start of
-  // this one, where it leaves its parent, excepted).
-  bool clear(const glm::dvec3& p, double r, int id, double arc, const Sprout& s) const {
-    for (int a = 0; a < 3; ++a)
-      if (p[a] - r < o_.lo[a] || p[a] + r > o_.hi[a]) return false;
-    const double grace = 2.5 * (s.parentRadius + r);
-    bool ok = true;
-    grid_.near(p, r + 2.0 * o_.rootRadiusMm + 0.3, [&](const PointGrid::Entry& e) {
-      if (!ok) return;
-      if (e.vessel == id && arc - e.arc < 4.0 * r + 1.0) return;
-      if (arc < grace && glm::distance(e.p, s.start.positionMm) < grace + e.r) return;
-      if (glm::distance(e.p, p) < r + e.r + 0.3) ok = false;
-    });
-    return ok;
+// The roots: trunks rising from the box's floor, two carotid-like ones side by side at the
+// front and a basilar-like one behind.
+std::vector<GrowthNode> trunks(const CerebralTreeOptions& o, double stepMm, DeterministicRandom& rng) {
+  const glm::dvec3 size = o.hi - o.lo;
+  std::vector<GrowthNode> nodes;
+  for (int r = 0; r < o.roots; ++r) {
+    const double u = o.roots == 1 ? 0.5 : static_cast<double>(r) / (o.roots - 1);
+    glm::dvec3 p(o.lo.x + size.x * (0.3 + 0.4 * u), o.lo.y + size.y * (r % 2 ? 0.62 : 0.38), o.lo.z + 1.5 * o.rootRadiusMm);
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15), 1));
+    nodes.push_back({p, -1});
+    for (double rise = stepMm; rise < 0.3 * size.z; rise += stepMm) nodes.push_back({p += stepMm * dir, static_cast<int>(nodes.size()) - 1});
   }
-
-  void growVessel(const Sprout& s) {
-    const int id = nextId_++;
-    std::vector<TubePoint> pts{s.start};
-    glm::dvec3 dir = s.dir, p = s.start.positionMm;
-    double r = s.start.radiusMm, arc = 0, nextSplit = rng_.uniform(6, 10) * r;
-    bend_ = anyPerpendicular(dir);
-    std::vector<PointGrid::Entry> mine;
-    std::vector<Sprout> children;
-    const double length = std::min(30.0 * r + 6.0, 2.0 * glm::length(o_.hi - o_.lo));
-    while (arc < length) {
-      dir = steer(p, dir, r, id, arc);
-      if (!stepClear(p, dir, r, id, arc, s)) break;
-      arc += o_.stepMm;
-      pts.push_back({p, r});
-      mine.push_back({p, r, id, arc});
-      if (mine.size() > 3) grid_.add(mine[mine.size() - 4]);  // behind the tip: its own neighbours do not push it
-      if (arc >= nextSplit) {
-        const MurraySplit m = murraySplit(r, rng_.uniform(0.45, 0.9));
-        if (m.r2 >= o_.minRadiusMm) {
-          // The daughters in one plane with the parent's axis, on either side of it.
-          const glm::dvec3 side = turned(anyPerpendicular(dir), dir, rng_.uniform(0, 6.283185307179586));
-          const glm::dvec3 normal = glm::normalize(glm::cross(dir, side));
-          children.push_back({id, static_cast<int>(pts.size()) - 1, {p, m.r2}, glm::normalize(turned(dir, normal, -m.angle2)), r});
-          dir = glm::normalize(turned(dir, normal, m.angle1));
-          r = m.r1;
-        } else {
-          r = std::max(o_.minRadiusMm, 0.97 * r);  // too thin to split: it tapers on
-        }
-        nextSplit = arc + rng_.uniform(6, 10) * r;
-      }
-    }
-    for (std::size_t k = mine.size() > 3 ? mine.size() - 3 : 0; k < mine.size(); ++k) grid_.add(mine[k]);
-    if (pts.size() < 3) return;  // a sprout with no room: not a vessel
-    builder_.addVessel(id, s.parentId, s.parentPoint, pts);
-    // Children only where the vessel went on past them (one that stopped at its branch point
-    // would leave a daughter without her sister, and Murray's law unkept).
-    for (const Sprout& c : children)
-      if (c.parentPoint + 1 < static_cast<int>(pts.size())) queue_.push_back(c);
-  }
-
-  CerebralTreeOptions o_;
-  DeterministicRandom rng_;
-  PointGrid grid_;
-  VesselTreeBuilder builder_;
-  std::vector<Sprout> queue_;
-  glm::dvec3 bend_{1, 0, 0};
-  int nextId_ = 1;
-};
+  return nodes;
+}
 
 }  // namespace
 
-VesselTree growCerebralTree(const CerebralTreeOptions& options) { return CerebralGrower(options).grow(); }
+VesselTree growCerebralTree(const CerebralTreeOptions& o) {
+  DeterministicRandom rng(o.seed);
+  const double extent = std::min({o.hi.x - o.lo.x, o.hi.y - o.lo.y, 2.0 * (o.hi.z - o.lo.z)});
+  ColonizationOptions c;
+  c.stepMm = extent / 50.0;
+  c.reachMm = extent / 4.0;
+  c.supplyMm = 2.5 * c.stepMm;
+  NodeTree t(colonize(trunks(o, c.stepMm, rng), tissue(o, rng), c));
+  deriveRadii(t, o);
+  if (cutSpurs(t, std::max(2.0 * c.stepMm, 4.0))) deriveRadii(t, o);
+  while (cutCollisions(t, c.stepMm)) deriveRadii(t, o);
+  smooth(t, 8);
+  return toVessels(t, o.stepMm);
+}
 
 }  // namespace tc

@@ -2,7 +2,6 @@
 
 #include "cerebral_tree.h"
 #include "deterministic_random.h"
-#include "perpendicular.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,75 +9,19 @@
 
 namespace tc {
 
-namespace {
-
 using Random = DeterministicRandom;
 
-struct Grower {
-  Grower(Random r, glm::dvec3 l, glm::dvec3 h) : rng(r), lo(l), hi(h) {}
-  Random rng;
-  glm::dvec3 lo, hi;  // where vessels may run (world mm)
-  double stepMm = 0.2;
-  int maxGeneration = 4;
-  VesselTreeBuilder builder;
-  int nextId = 1;
-  std::vector<std::pair<glm::dvec3, double>> sideSites;  // (point, radius) of mid-size vessels
-
-  // Grows one vessel from `start` along `dir`, then its children; returns its id.
-  void grow(int parentId, int parentPoint, const std::vector<TubePoint>& prefix, glm::dvec3 dir, double radius, int generation) {
-    const int id = nextId++;
-    std::vector<TubePoint> pts = prefix;
-    glm::dvec3 p = pts.back().positionMm;
-    const double length = std::min(10.0 * radius + 9.0, 0.7 * (hi.x - lo.x));
-    const int steps = std::max(8, static_cast<int>(length / stepMm));
-    const double endRadius = std::max(std::min(radius, 0.3), radius * 0.8);
-    glm::dvec3 bend = anyPerpendicular(dir);
-    const glm::dvec3 centre = 0.5 * (lo + hi);
-    const glm::dvec3 halfSize = 0.5 * (hi - lo);
-    for (int s = 1; s <= steps; ++s) {
-      // A slowly turning bend direction gives smooth, vessel-like curvature.
-      bend = glm::normalize(bend + 0.15 * rng.unitVector());
-      bend = glm::normalize(bend - glm::dot(bend, dir) * dir + 1e-9);
-      dir = glm::normalize(dir + stepMm * 0.06 * bend);
-      // Steer back inside when nearing the box walls.
-      const glm::dvec3 rel = (p - centre) / halfSize;
-      for (int a = 0; a < 3; ++a) {
-        if (std::abs(rel[a]) > 0.6) dir[a] -= 0.05 * rel[a];
-        if (std::abs(rel[a]) > 0.8 && dir[a] * rel[a] > 0) dir[a] = -0.5 * dir[a];  // turn back before the wall
-      }
-      dir = glm::normalize(dir);
-      p += stepMm * dir;
-      const double t = static_cast<double>(s) / steps;
-      pts.push_back({p, radius + t * (endRadius - radius)});
-    }
-    builder.addVessel(id, parentId, parentPoint, pts);
-    if (radius > 0.9 && radius < 2.2) sideSites.emplace_back(pts[pts.size() / 2].positionMm, pts[pts.size() / 2].radiusMm);
-    if (generation >= maxGeneration) return;
-    // Two children, at distinct points along the vessel, thinner (about Murray's law).
-    for (int c = 0; c < 2; ++c) {
-      const int at = static_cast<int>(static_cast<double>(pts.size() - 1) * (c == 0 ? rng.uniform(0.45, 0.6) : rng.uniform(0.85, 1.0)));
-      const TubePoint& attach = pts[static_cast<std::size_t>(at)];
-      const double childRadius = std::max(0.3, attach.radiusMm * rng.uniform(0.55, 0.72));
-      const glm::dvec3 local = at + 1 < static_cast<int>(pts.size()) ? glm::normalize(pts[static_cast<std::size_t>(at) + 1].positionMm - attach.positionMm) : dir;
-      const double angle = rng.uniform(0.5, 1.1);  // radians off the parent's direction
-      const glm::dvec3 side = glm::normalize(anyPerpendicular(local) * std::cos(rng.uniform(0, 6.28)) +
-                                             glm::cross(local, anyPerpendicular(local)) * std::sin(rng.uniform(0, 6.28)) + 1e-9);
-      const glm::dvec3 childDir = glm::normalize(std::cos(angle) * local + std::sin(angle) * side);
-      grow(id, at, {attach}, childDir, childRadius, generation + 1);
-    }
-  }
-};
-
-}  // namespace
-
-// The grown cerebral tree in the phantom's box; its aneurysm and clot beside mid-size vessels.
-VesselTree cerebralPhantomTree(const PhantomOptions& o, const glm::dvec3& extent, AngiogramStyle* pathology) {
+// The cerebral-like tree grown in the phantom's box; its aneurysm and clot beside mid-size
+// vessels.
+VesselTree makePhantomTree(const PhantomOptions& o, AngiogramStyle* pathology) {
+  const glm::dvec3 extent = glm::dvec3(o.size, o.size, std::max(1, o.size / 2)) * o.spacingMm;
   CerebralTreeOptions c;
   c.lo = -0.5 * extent;
   c.hi = 0.5 * extent;
   c.seed = o.seed;
-  c.rootRadiusMm = std::clamp(0.025 * extent.x, 1.0, 3.0);
-  c.maxVessels = o.size >= 384 ? 600 : 150;
+  c.roots = 1;
+  c.rootRadiusMm = std::clamp(0.035 * extent.x, 1.0, 4.0);
+  c.territories = o.size >= 384 ? 2000 : 600;
   VesselTree tree = growCerebralTree(c);
   if (!pathology) return tree;
   std::vector<TubePoint> sites;
@@ -96,35 +39,6 @@ VesselTree cerebralPhantomTree(const PhantomOptions& o, const glm::dvec3& extent
   const double clotRadius = std::max(3.0, 0.06 * extent.x);
   pathology->blobs.push_back({b.positionMm + pick.unitVector() * (b.radiusMm + clotRadius + 1.0), clotRadius});
   return tree;
-}
-
-VesselTree makePhantomTree(const PhantomOptions& o, AngiogramStyle* pathology) {
-  const glm::dvec3 extent = glm::dvec3(o.size, o.size, std::max(1, o.size / 2)) * o.spacingMm;
-  if (o.cerebral) return cerebralPhantomTree(o, extent, pathology);
-  Grower g(Random(o.seed), -0.5 * extent, 0.5 * extent);
-  const int roots = std::max(2, o.size / 64);
-  g.maxGeneration = o.size >= 384 ? 6 : 5;
-  for (int r = 0; r < roots; ++r) {
-    // Roots enter from the bottom of the box (like carotids and vertebrals) and rise.
-    const double u = (r + 0.5) / roots;
-    const glm::dvec3 start(g.lo.x + extent.x * (0.2 + 0.6 * u), g.lo.y + extent.y * g.rng.uniform(0.3, 0.7), g.lo.z + 0.15 * extent.z);
-    const glm::dvec3 dir = glm::normalize(glm::dvec3(g.rng.uniform(-0.3, 0.3), g.rng.uniform(-0.3, 0.3), 1.0));
-    g.grow(Vessel::kNoParent, -1, {{start, 3.5}}, dir, 3.5, 1);
-  }
-  if (pathology && !g.sideSites.empty()) {
-    Random pick(o.seed ^ 0xA5A5);
-    // The aneurysm: a bulge beside a mid-size vessel, out of the tree; its neck lies within
-    // about twice the vessel radius of the centerline.
-    const auto& [site, r] = g.sideSites[g.sideSites.size() / 3];
-    const glm::dvec3 out = pick.unitVector();
-    const double bulge = std::max(1.6 * r, 1.5);
-    pathology->aneurysms.push_back({site + out * (r + 0.6 * bulge), bulge});
-    // The clot: a bright blob beside a few vessels near the middle of the scene.
-    const auto& [clotSite, clotR] = g.sideSites[(2 * g.sideSites.size()) / 3];
-    const double clotRadius = std::max(3.0, 0.06 * extent.x);
-    pathology->blobs.push_back({clotSite + pick.unitVector() * (clotR + clotRadius + 1.0), clotRadius});
-  }
-  return std::move(g.builder).build();
 }
 
 namespace {

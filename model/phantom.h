@@ -1,7 +1,8 @@
 #pragma once
-// The built-in phantom, the default scene: a deterministic branching vessel tree (roots of
-// ~3.5 mm radius branching over several generations down to ~0.3 mm, curved, crossing in
-// projection) rasterized into an MRA-like volume, with a bright clot beside some vessels and an
+// The built-in phantom, the default scene: a deterministic cerebral-like arterial tree (three
+// roots rising from below and branching by space colonisation, radii by Murray's law down to
+// 0.3-0.6 mm, no vessel entering another, crossing in projection; model/cerebral_tree.h)
+// rasterized into an MRA-like volume, with a bright clot beside some vessels and an
 // aneurysm bulge on one vessel that the tree does not include (so it shows only with wider
 // fuzzy margins, as in the paper's figure 4).
 #include <cstdint>
@@ -23,13 +24,10 @@ struct PhantomOptions {
   bool touching = false;        // a vessel alongside the first root, touching its wall (in the tree)
   bool bone = false;            // a bone-like blob (bright shell, marrow like blood) touching a root
   bool head = false;            // skin and specks about the vessels (the MRA mask's context)
-  // The tree: a cerebral-like one grown with Murray's law, no vessel entering another
-  // (model/cerebral_tree.h), instead of the branching tubes of before.
-  bool cerebral = false;
 };
 
-// Number of roots and generations grow with the size: 128 gives 62 vessels, 512 (brain
-// scale: 512x512x256) gives >= 200 vessels and >= 20k points.
+// The tree's detail grows with the size: 128 gives about 90 vessels, 512 (brain scale:
+// 512x512x256) >= 200 vessels and >= 20k points.
 Scene makePhantom(const PhantomOptions& options = {});
 
 // Where the bone of `bone` lies: beside the first root, touching its wall (as a vertebra beside

@@ -12,6 +12,7 @@ add_executable(tubecast_tests
   model/real_data_test.cpp
   model/wall_profile_test.cpp
   model/cerebral_tree_test.cpp
+  model/space_colonization_test.cpp
   model/round_trip_test.cpp
   model/phantom_test.cpp
   model/vtp_encoding_test.cpp

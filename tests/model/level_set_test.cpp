@@ -31,8 +31,9 @@ TEST(LevelSet, HoldsTheVesselsWhereRegionGrowingLeaksIntoNoise) {
   const TreeEvaluation grown = evaluated(s, ExtractMethod::Region, &grownVessels), ls = evaluated(s, ExtractMethod::LevelSet, &levelSetVessels);
   RecordProperty("region growing", grown.toString());
   RecordProperty("level set", ls.toString());
-  EXPECT_GT(grown.meanRadiusError, 0.4) << "region growing's porous, hairy region: " << grown.toString();
-  EXPECT_GT(grownVessels, 1000u) << "a vessel per hair";
+  EXPECT_LT(grown.extractedRight, 0.9) << "region growing's porous, hairy region: " << grown.toString();
+  EXPECT_GT(grown.meanRadiusError, 1.5 * ls.meanRadiusError) << grown.toString();
+  EXPECT_GT(grownVessels, 2 * levelSetVessels) << "a vessel per hair";
   EXPECT_GE(ls.overlap, 0.9) << ls.toString();
   EXPECT_LE(ls.meanDistanceMm, 0.6 * voxel) << ls.toString();
   EXPECT_LE(ls.meanRadiusError, 0.2) << ls.toString();

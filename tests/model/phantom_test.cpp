@@ -36,26 +36,12 @@ TEST(Phantom, ShowsWhatTheViewerNeeds) {
   AngiogramStyle pathology;
   const VesselTree t = makePhantomTree({}, &pathology);
   EXPECT_GE(t.treeDepth(), 3) << "at least three generations";
-  EXPECT_NEAR(t.radiusMax(), 3.5, 0.5);
-  EXPECT_LE(t.radiusMin(), 0.35);
-  EXPECT_GE(t.radiusMin(), 0.3 - 1e-9);
-  EXPECT_EQ(pathology.aneurysms.size(), 1u);
-  EXPECT_EQ(pathology.blobs.size(), 1u);
-}
-
-TEST(Phantom, TheCerebralTreeKeepsTheHardCases) {
-  PhantomOptions o;
-  o.cerebral = true;
-  AngiogramStyle pathology;
-  const VesselTree t = makePhantomTree(o, &pathology);
-  EXPECT_GE(t.treeDepth(), 3);
+  EXPECT_GE(t.vesselCount(), 60u);
+  EXPECT_NEAR(t.radiusMax(), 1.8, 0.2) << "a root of 3.5 % of the box";
+  EXPECT_LE(t.radiusMin(), 0.45) << "terminals near the voxel size";
   EXPECT_GE(t.radiusMin(), 0.3 - 1e-9);
   EXPECT_EQ(pathology.aneurysms.size(), 1u) << "in the image, not in the tree";
   EXPECT_EQ(pathology.blobs.size(), 1u) << "the clot";
-  const Scene s = makePhantom(o);
-  const Alignment a = checkAlignment(s.tree, s.volume);
-  EXPECT_GT(a.fractionInside, 0.99);
-  EXPECT_GT(a.medianAtCenterline, 3 * a.volumeMedian);
 }
 
 TEST(Phantom, TreeLinesUpWithVolume) {

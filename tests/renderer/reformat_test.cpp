@@ -196,9 +196,10 @@ TEST(Reformat, OutsideTheVolumeIsNotANumber) {
   s.view = ReformatView::Cross;
   s.halfWidthMm = 200;  // far wider than the volume
   s.width = s.height = 64;
-  const ReformatImage im = render(phantom(), layoutReformat(curvedPath(), phantom().volume, s));
+  const ReformatLayout l = layoutReformat(curvedPath(), phantom().volume, s);
+  const ReformatImage im = render(phantom(), l);
   EXPECT_TRUE(std::isnan(im.at(0, 0)));
-  EXPECT_FALSE(std::isnan(im.at(32, 32)));
+  EXPECT_FALSE(std::isnan(im.at(static_cast<int>(std::lround(l.cursorPixel.x)), static_cast<int>(std::lround(l.cursorPixel.y))))) << "the vessel itself";
 }
 
 TEST(Reformat, BadSettingsThrow) {

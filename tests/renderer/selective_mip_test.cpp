@@ -136,17 +136,23 @@ TEST(SelectiveMip, MarginCoveringTheVolumeGivesTheBlockMip) {
   v.path = RenderPath::Block;
   renderer.render(s, {}, camera, v, block);
   const double range = s.volume.storedMax - s.volume.storedMin;
-  int compared = 0;
+  int compared = 0, unsampled = 0;
   double worst = 0;
   for (std::size_t i = 0; i < sel.value.size(); ++i) {
     if (std::isnan(block.value[i])) continue;
     ASSERT_GE(sel.vesselId[i], 0);
-    ASSERT_FALSE(std::isnan(sel.value[i]));
+    // A ray that only clips the box's edge for less than a step may fall between the selective
+    // samples (their phase is the vessel's entry); the block path samples from the box's entry.
+    if (std::isnan(sel.value[i])) {
+      ++unsampled;
+      continue;
+    }
     // Same ray, same step; only the phase of the samples differs (box entry vs vessel entry).
     worst = std::max(worst, std::abs(sel.value[i] - block.value[i]) / range);
     ++compared;
   }
   EXPECT_GT(compared, 1000);
+  EXPECT_LE(unsampled, compared / 500);
   EXPECT_LT(worst, 0.03) << "max difference " << 100 * worst << "% of the range";
 }
 

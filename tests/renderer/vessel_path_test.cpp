@@ -7,6 +7,7 @@
 
 #include "model/input_error.h"
 #include "model/io/tree_io.h"
+#include "model/cerebral_tree.h"
 #include "model/phantom.h"
 #include "model/tubes_frame.h"
 #include "render_fixtures.h"
@@ -110,8 +111,10 @@ TEST(VesselPath, BadPlacesNameTheIdAndPoint) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("point 100000"), std::string::npos) << e.what();
   }
-  const TreePlace otherTree{tree.vessels()[static_cast<std::size_t>(tree.roots()[1])].id, -1};
-  EXPECT_THROW(pathAlongTree(tree, {tree.vessels()[static_cast<std::size_t>(tree.roots()[0])].id, -1}, &otherTree), InputError);
+  const VesselTree forest = growCerebralTree({});  // three roots
+  ASSERT_GE(forest.roots().size(), 2u);
+  const TreePlace otherTree{forest.vessels()[static_cast<std::size_t>(forest.roots()[1])].id, -1};
+  EXPECT_THROW(pathAlongTree(forest, {forest.vessels()[static_cast<std::size_t>(forest.roots()[0])].id, -1}, &otherTree), InputError);
 }
 
 // Every root-to-leaf path of a tree.

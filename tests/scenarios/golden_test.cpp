@@ -45,11 +45,29 @@ struct GoldenCase {
   const Scene& (*scene)();
   RenderPath path;
   bool depthCue;
-  bool hideFirstSubtree;
+  bool hideLargestBranch;
   double elevation;
   Compositing mode = Compositing::Mip;
   bool loopback = false, shading = false, preIntegrated = false;
 };
+
+// Vessels in the subtree of vessel index v, itself included.
+int subtreeSize(const VesselTree& t, int v) {
+  int n = 1;
+  for (int c : t.children(v)) n += subtreeSize(t, c);
+  return n;
+}
+
+// Hides the first root's branch with the largest subtree: a change the eye sees.
+void hideLargestBranch(const VesselTree& t, Visibility& vis) {
+  int best = -1;
+  for (int r : t.roots()) {
+    for (int c : t.children(r))
+      if (best < 0 || subtreeSize(t, c) > subtreeSize(t, best)) best = c;
+    if (best >= 0) break;
+  }
+  if (best >= 0) vis.hideSubtree(t, best);
+}
 
 std::shared_ptr<const TransferFunction> functionFor(const Scene& s) {
   return std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
@@ -59,12 +77,7 @@ std::vector<std::uint8_t> render(const GoldenCase& g) {
   const Scene& s = g.scene();
   const Camera camera = defaultCamera(s, 30, g.elevation, 1.0, 20, 160, 160);
   Visibility vis(s.tree);
-  if (g.hideFirstSubtree)
-    for (int r : s.tree.roots())
-      if (!s.tree.children(r).empty()) {
-        vis.hideSubtree(s.tree, s.tree.children(r)[0]);
-        break;
-      }
+  if (g.hideLargestBranch) hideLargestBranch(s.tree, vis);
   TilePool pool(2);
   FrameRenderer renderer(pool);
   ViewSettings view;
