@@ -43,6 +43,10 @@ void plot(const fs::path& dir, const std::string& name, const std::string& title
   }
   const std::string cmd = "gnuplot '" + script.string() + "' 2>&1";
   if (std::system(cmd.c_str()) != 0) throw InputError("--plot: gnuplot failed on " + script.string() + " (is gnuplot-nox installed?)");
+  // The picture is what is kept; its data stays in the JSON (`--json`).
+  std::error_code ec;
+  fs::remove(data, ec);
+  fs::remove(script, ec);
   written.push_back(png.string());
 }
 

@@ -222,7 +222,9 @@ DistanceMap insideDistanceMm(const Volume& grid, const VoxelMask& mask, std::int
   std::int64_t pad = kPadStep;
   for (std::int64_t c0 = 0, c1 = 0; c0 < grid.dims[2]; c0 = c1)
     for (;; pad += kPadStep) {
-      c1 = std::min(grid.dims[2], c0 + std::max<std::int64_t>(1, slabSlices - 2 * pad));
+      // At least two pad steps of slices of its own: a wide blob (a clot in the region) needs a
+      // padding past `slabSlices`, and slabs of a slice or two would each redo it.
+      c1 = std::min(grid.dims[2], c0 + std::max<std::int64_t>(2 * kPadStep, slabSlices - 2 * pad));
       if (slabInsideDistance(grid, mask, c0, c1, pad, out)) break;
     }
   return out;

@@ -40,7 +40,8 @@ VoxelMask growRegion(const Volume& volume, const std::vector<std::array<std::int
 // The Euclidean distance in mm from each inside voxel's centre to the mask's wall (0 outside),
 // honouring anisotropic spacing: the mean of the distances to the nearest of the mask's contour
 // voxels and to the nearest outside voxel. Computed a slab of at most `slabSlices` slices
-// (padding included, unless a vessel is thicker) at a time, cropped to the mask, which bounds
+// (padding included, unless a structure is thicker: a slab then keeps 8 slices of its own
+// beside its padding) at a time, cropped to the mask, which bounds
 // ITK's images.
 DistanceMap insideDistanceMm(const Volume& grid, const VoxelMask& mask, std::int64_t slabSlices = 40);
 
