@@ -249,7 +249,7 @@ int runRender(RenderOptions o, bool sizeGiven) {
   if (o.annotate) {
     char wl[96];
     std::snprintf(wl, sizeof wl, "W %.0f L %.0f  %s", d.window * s.volume.valueScale, s.volume.toValue(d.level), compositingName(view.mode.compositing));
-    std::vector<std::string> lines{loaded.name, wl};
+    std::vector<std::string> lines{loaded.title, wl};
     if (path == RenderPath::Selective && s.volume.voxelCount() > 0) lines.push_back(selectionNoteText(view.tubes.margin, view.tubes.extraMarginMm));
     burnAnnotations(rgb, camera, d, lines);
   }

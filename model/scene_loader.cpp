@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "input_error.h"
 #include "io/file_access.h"
@@ -29,6 +30,17 @@ TubesFrame bestFrame(const VesselTree& tree, const Volume& volume, double* fract
 }
 
 bool treeFormatDeclaresFrame(const std::string& treePath) { return lowercaseExtension(treePath) == ".tre"; }
+
+namespace {
+
+// A file's or folder's own name, without the folders above it ("a/b/" gives "b").
+std::string fileNameOf(const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+}  // namespace
 
 namespace {
 
@@ -61,6 +73,7 @@ LoadedScene treeAlone(const SceneRequest& r) {
   plain.biasAmplitude = 0;
   rasterizeAngiogram(out.scene.volume, out.scene.tree, plain);
   out.name = r.treePath + " (tubes only: no image; drawn from the tree's radii)";
+  out.title = fileNameOf(r.treePath) + " (tubes only)";
   return out;
 }
 
@@ -71,11 +84,12 @@ LoadedScene loadScene(const SceneRequest& r) {
   if (r.volumePath.empty() && !r.treePath.empty()) return treeAlone(r);
   if (r.volumePath.empty()) {
     out.scene = makePhantom();
-    out.name = "built-in phantom";
+    out.name = out.title = "built-in phantom";
     return out;
   }
   out.scene.volume = r.dicomSeries.empty() ? readVolume(r.volumePath, r.limits, r.progress) : readDicomSeries(r.volumePath, r.dicomSeries, r.limits);
   out.name = r.volumePath;
+  out.title = fileNameOf(r.volumePath);
   if (r.treePath.empty()) return out;
   const VesselTree raw = readTree(r.treePath, r.limits);
   out.warnings = raw.warnings();
@@ -104,6 +118,7 @@ LoadedScene loadScene(const SceneRequest& r) {
     out.warnings.emplace_back(buf);
   }
   out.name += " + " + r.treePath;
+  out.title += " + " + fileNameOf(r.treePath);
   return out;
 }
 

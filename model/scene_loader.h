@@ -26,6 +26,7 @@ struct SceneRequest {
 struct LoadedScene {
   Scene scene;
   std::string name;                    // for titles and logs
+  std::string title;                   // the same with file names only, for labels burned in
   TubesFrame frameUsed = TubesFrame::Lps;
   std::vector<std::string> warnings;   // e.g. the tree does not line up, with a suggestion
   std::string frameNote;               // which frame was chosen and why, when one was chosen

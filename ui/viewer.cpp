@@ -157,6 +157,7 @@ void Viewer::adoptScene(AsyncSceneLoader::Result& result) {
   }
   scene_ = std::make_shared<Scene>(std::move(result.scene->scene));
   sceneName_ = result.scene->name;
+  sceneTitle_ = result.scene->title;
   sceneVolume_ = pendingVolume_;
   sceneTubes_ = pendingTubes_;
   sceneFrame_ = sceneTubes_.empty() ? "" : tubesFrameName(result.scene->frameUsed);

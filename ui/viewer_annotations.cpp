@@ -95,7 +95,7 @@ std::vector<std::string> Viewer::annotationLines() const {
   char wl[96];
   std::snprintf(wl, sizeof wl, "W %.0f L %.0f  %s", st_.display.window * scene_->volume.valueScale, scene_->volume.toValue(st_.display.level),
                 compositingName(st_.settings.mode.compositing));
-  return {sceneName_, wl};
+  return {sceneTitle_, wl};
 }
 
 }  // namespace tc

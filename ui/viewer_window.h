@@ -221,6 +221,7 @@ class Viewer {
 
   std::shared_ptr<Scene> scene_ = std::make_shared<Scene>();
   std::string sceneName_;
+  std::string sceneTitle_;  // file names only: for labels burned into screenshots
   bool haveScene_ = false;
   ViewerState st_;
   Frame frame_, blockFrame_;  // blockFrame_: the right half when side by side

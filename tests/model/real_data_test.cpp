@@ -4,6 +4,7 @@
 #include "model/io/tree_io.h"
 #include "model/io/volume_io.h"
 #include "model/phantom.h"
+#include "model/scene_loader.h"
 #include "model/tubes_frame.h"
 #include "test_paths.h"
 
@@ -63,6 +64,17 @@ TEST(RealData, AortaPairLinesUpInRasFrame) {
     const Alignment lps = checkAlignment(placeTree(raw, TubesFrame::Lps, v), v);
     EXPECT_LT(lps.fractionInside, 0.01) << f << ": SOURCE.md: the header's LPS frame puts every point outside";
   }
+}
+
+TEST(RealData, ALoadedSceneIsTitledByItsFileNames) {
+  SceneRequest r;
+  r.volumePath = dataPath("vmtk-aorta-cta/aorta.mha");
+  r.treePath = dataPath("vmtk-aorta-cta/aorta-centerline-branches.vtp");
+  r.frame = TubesFrame::Ras;
+  const LoadedScene s = loadScene(r);
+  EXPECT_EQ(s.title, "aorta.mha + aorta-centerline-branches.vtp") << "labels burned into images stay short";
+  EXPECT_EQ(s.name, r.volumePath + " + " + r.treePath) << "logs keep the paths";
+  EXPECT_EQ(loadScene({}).title, "built-in phantom");
 }
 
 TEST(RealData, CarotidPcMraLegacyVtkBigEndian) {

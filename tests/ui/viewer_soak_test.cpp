@@ -54,8 +54,10 @@ class RandomUser {
       x("keydown --window " + win_ + " ctrl key --window " + win_ + " o keyup --window " + win_ + " ctrl");
       if (w_.waitFor("open field focused", from, 10).empty()) continue;
       // Both fields cleared (random keys may have typed into the tubes field too).
-      x("sleep 0.15 key --window " + win_ + " BackSpace key --window " + win_ + " Tab sleep 0.15 keydown --window " + win_ +
-        " ctrl key --window " + win_ + " a keyup --window " + win_ + " ctrl key --window " + win_ + " BackSpace key --window " + win_ + " Return");
+      // Each selected whole with Ctrl+A first: the volume field selects its text when it takes
+      // focus, but not when it already had it.
+      const std::string clear = " keydown --window " + win_ + " ctrl key --window " + win_ + " a keyup --window " + win_ + " ctrl key --window " + win_ + " BackSpace";
+      x("sleep 0.15" + clear + " key --window " + win_ + " Tab sleep 0.15" + clear + " key --window " + win_ + " Return");
       loaded = !w_.waitFor("loaded built-in phantom", from, 30).empty();
     }
     if (!loaded) return false;
