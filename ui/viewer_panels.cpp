@@ -27,6 +27,7 @@ void Viewer::panel() {
     ImGui::ProgressBar(static_cast<float>(loader_.progress()));
   }
   if (haveScene_) ImGui::TextWrapped("%s", sceneName_.c_str());
+  if (focusFileField_) ImGui::SetNextItemOpen(true);  // Ctrl+O opens the section if it was folded
   if (ImGui::CollapsingHeader("Open", ImGuiTreeNodeFlags_DefaultOpen)) openSection();
   if (haveScene_) {
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) viewSection();
