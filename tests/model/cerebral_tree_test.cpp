@@ -115,7 +115,9 @@ TEST(CerebralTree, VesselsRunOnwardAndDoNotCurlBack) {
     double arc = 0;
     for (std::size_t k = 1; k < pts.size(); ++k) arc += glm::distance(pts[k].positionMm, pts[k - 1].positionMm);
     const double chord = glm::distance(pts.front().positionMm, pts.back().positionMm);
-    if (arc > 5.0) EXPECT_LT(arc / chord, 1.6) << "vessel " << t.vessels()[v].id << " winds (arc " << arc << " mm)";
+    if (arc > 5.0) {
+      EXPECT_LT(arc / chord, 1.6) << "vessel " << t.vessels()[v].id << " winds (arc " << arc << " mm)";
+    }
   }
 }
 
