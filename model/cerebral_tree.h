@@ -18,7 +18,8 @@ struct CerebralTreeOptions {
   double rootRadiusMm = 1.8;
   double minRadiusMm = 0.3;  // no vessel thinner than this (the roots thicken instead)
   double stepMm = 0.2;       // point spacing along a vessel
-  int territories = 150;     // points of tissue to supply: about as many terminal vessels
+  int territories = 150;     // points of tissue to supply: more give more, finer vessels (600 in
+                             // the phantom's box end in about 100 terminals)
   std::uint64_t seed = 20011;
 };
 

@@ -1,7 +1,7 @@
 #pragma once
-// The built-in phantom, the default scene: a deterministic cerebral-like arterial tree (three
-// roots rising from below and branching by space colonisation, radii by Murray's law down to
-// 0.3-0.6 mm, no vessel entering another, crossing in projection; model/cerebral_tree.h)
+// The built-in phantom, the default scene: a deterministic arterial tree (one root rising from
+// below and branching by space colonisation, radii by Murray's law down to about 0.4 mm, 0.64 at
+// 512; no vessel entering another, crossing in projection; model/cerebral_tree.h)
 // rasterized into an MRA-like volume, with a bright clot beside some vessels and an
 // aneurysm bulge on one vessel that the tree does not include (so it shows only with wider
 // fuzzy margins, as in the paper's figure 4).
@@ -26,7 +26,7 @@ struct PhantomOptions {
   bool head = false;            // skin and specks about the vessels (the MRA mask's context)
 };
 
-// The tree's detail grows with the size: 128 gives about 90 vessels, 512 (brain scale:
+// The tree's detail grows with the size: 128 gives about 100 vessels, 512 (brain scale:
 // 512x512x256) >= 200 vessels and >= 20k points.
 Scene makePhantom(const PhantomOptions& options = {});
 

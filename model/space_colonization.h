@@ -1,6 +1,7 @@
 #pragma once
 // Space colonisation (Runions et al. 2007): a tree grown toward points that stand for the
-// space still to be supplied. Each step every such point pulls the nearest node within reach;
+// space still to be supplied. Each step every such point pulls the nearest node within reach
+// that may still grow (a tip, or a node with one child and no branch point near it);
 // a pulled node grows one step toward the mean direction of its points; points a node comes
 // near are supplied and drop out. Branches arise where a node's points lie apart, and the
 // tree divides the space among its branches as arteries divide tissue.

@@ -144,6 +144,13 @@ TEST(SelectiveMip, MarginCoveringTheVolumeGivesTheBlockMip) {
     // A ray that only clips the box's edge for less than a step may fall between the selective
     // samples (their phase is the vessel's entry); the block path samples from the box's entry.
     if (std::isnan(sel.value[i])) {
+      const int x = static_cast<int>(i % 64), y = static_cast<int>(i / 64);
+      bool onSilhouette = false;
+      for (const auto& [dx, dy] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}}) {
+        const int nx = x + dx, ny = y + dy;
+        onSilhouette |= nx < 0 || ny < 0 || nx >= 64 || ny >= 64 || std::isnan(block.value[static_cast<std::size_t>(ny * 64 + nx)]);
+      }
+      EXPECT_TRUE(onSilhouette) << "pixel " << x << "," << y << " has no selective sample inside the box's silhouette";
       ++unsampled;
       continue;
     }

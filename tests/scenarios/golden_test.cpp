@@ -51,19 +51,12 @@ struct GoldenCase {
   bool loopback = false, shading = false, preIntegrated = false;
 };
 
-// Vessels in the subtree of vessel index v, itself included.
-int subtreeSize(const VesselTree& t, int v) {
-  int n = 1;
-  for (int c : t.children(v)) n += subtreeSize(t, c);
-  return n;
-}
-
 // Hides the first root's branch with the largest subtree: a change the eye sees.
 void hideLargestBranch(const VesselTree& t, Visibility& vis) {
   int best = -1;
   for (int r : t.roots()) {
     for (int c : t.children(r))
-      if (best < 0 || subtreeSize(t, c) > subtreeSize(t, best)) best = c;
+      if (best < 0 || t.subtree(c).size() > t.subtree(best).size()) best = c;
     if (best >= 0) break;
   }
   if (best >= 0) vis.hideSubtree(t, best);
