@@ -9,9 +9,10 @@ tubecast_embed_text("${PRESETS_HEADER}"
   "kPresetBone=${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json")
 
 if(NOT TUBECAST_FUZZ)
-add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp extraction/image_filters.cpp extraction/mask_filters.cpp extraction/level_set.cpp)
+add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp extraction/image_filters.cpp extraction/mask_filters.cpp extraction/level_set.cpp flow/float_image_io.cpp)
 target_link_libraries(tubecast_model_itk PRIVATE ${ITK_LIBRARIES} glm::glm tubecast_warnings)
 target_include_directories(tubecast_model_itk SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+target_include_directories(tubecast_model_itk PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(tubecast_model_itk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # ITK 5.2's own headers offset a null pointer in BinaryContourImageFilter's neighbourhood
 # iterator (reached through the Maurer distance map and the dilation); UBSan's pointer-overflow
@@ -58,6 +59,12 @@ add_library(tubecast_model STATIC
   extraction/centerline_correction.cpp
   extraction/branch_junctions.cpp
   extraction/tree_evaluation.cpp
+  flow/velocity_field.cpp
+  flow/velocity_io.cpp
+  flow/flow_mask.cpp
+  flow/particles.cpp
+  flow/flow_lines.cpp
+  flow/tmip.cpp
   "${PRESETS_HEADER}")
 target_include_directories(tubecast_model PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 # Debian's ITK headers accept only g++; the clang fuzz build links just the parsers, which do not

@@ -23,6 +23,8 @@ add_executable(tubecast_tests
   model/mra_mask_test.cpp
   model/branch_junctions_test.cpp
   model/level_set_test.cpp
+  model/flow_integrator_test.cpp
+  model/velocity_io_test.cpp
   renderer/camera_test.cpp
   renderer/tile_pool_test.cpp
   renderer/round_cone_test.cpp

@@ -1,0 +1,126 @@
+#include "model/flow/particles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+namespace tc {
+
+double defaultStepMs(const VelocityField& field) {
+  const double h = std::min({field.grid.spacingMm.x, field.grid.spacingMm.y, field.grid.spacingMm.z});
+  const double top = field.maxSpeedMmS();
+  double step = top > 0 ? 1000.0 * 0.5 * h / top : 10.0;
+  if (!field.steady()) step = std::min(step, 0.1 * field.phaseMs);
+  return std::clamp(step, 1e-3, 10.0);
+}
+
+int particlesForDensity(const FlowMask& mask, double perCm3) {
+  return static_cast<int>(std::clamp(std::round(perCm3 * mask.insideVolumeMm3() / 1000.0), 0.0, 1e7));
+}
+
+glm::dvec3 rk4Step(const VelocitySampler& v, const glm::dvec3& x, double t, double dt) {
+  const double h = dt / 1000.0;  // mm/s times seconds
+  const glm::dvec3 k1 = v.at(x, t);
+  const glm::dvec3 k2 = v.at(x + 0.5 * h * k1, t + 0.5 * dt);
+  const glm::dvec3 k3 = v.at(x + 0.5 * h * k2, t + 0.5 * dt);
+  const glm::dvec3 k4 = v.at(x + h * k3, t + dt);
+  return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+ParticleSystem::ParticleSystem(const VelocityField& field, FlowMask mask, const ParticleOptions& o, double startMs)
+    : field_(&field), sampler_(field), mask_(std::move(mask)), options_(o), now_(startMs) {
+  if (mask_.empty()) throw std::invalid_argument("ParticleSystem: the seed mask is empty");
+  step_ = std::isnan(o.stepMs) ? defaultStepMs(field) : o.stepMs;
+  if (!(step_ > 0)) throw std::invalid_argument("ParticleSystem: the step must be positive");
+  lifetime_ = !std::isnan(o.lifetimeMs) ? o.lifetimeMs : field.steady() ? 4 * o.trailMs : field.cycleMs();
+  trailCapacity_ = static_cast<std::size_t>(std::ceil(std::max(0.0, o.trailMs) / step_)) + 1;
+  const std::size_t n = static_cast<std::size_t>(std::max(0, o.count));
+  pos_.resize(n);
+  lastStep_.assign(n, glm::dvec3(0.0));
+  age_.resize(n);
+  turned_.resize(n);
+  generation_.assign(n, 0);
+  trailHead_.resize(n);
+  trailSize_.resize(n);
+  trail_.resize(n * trailCapacity_);
+  for (std::size_t i = 0; i < n; ++i) seed(i);
+  // Ages spread over the lifetime, so that particles are not all reseeded at once.
+  for (std::size_t i = 0; i < n; ++i) age_[i] = lifetime_ * static_cast<double>(i) / static_cast<double>(std::max<std::size_t>(1, n));
+}
+
+// A particle's own random stream (its index and generation), so that the result does not
+// depend on how particles are shared among threads.
+void ParticleSystem::seed(std::size_t i) {
+  DeterministicRandom r(options_.seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(i) << 20) ^ generation_[i]++);
+  pos_[i] = mask_.randomPoint(r);
+  age_[i] = 0;
+  turned_[i] = 0;
+  lastStep_[i] = glm::dvec3(0.0);
+  trailHead_[i] = 0;
+  trailSize_[i] = 1;
+  trail_[i * trailCapacity_] = {glm::vec3(pos_[i]), static_cast<float>(glm::length(sampler_.at(pos_[i], now_))), static_cast<float>(now_)};
+}
+
+bool ParticleSystem::stepParticle(std::size_t i, double t, double dt) {
+  const glm::dvec3 next = rk4Step(sampler_, pos_[i], t, dt);
+  age_[i] += dt;
+  if (!mask_.contains(next) || !sampler_.holds(next) || age_[i] > lifetime_) {
+    seed(i);
+    return true;
+  }
+  const glm::dvec3 d = next - pos_[i];
+  const double ld = glm::length(d), ll = glm::length(lastStep_[i]);
+  if (ld > 0 && ll > 0) turned_[i] += std::acos(std::clamp(glm::dot(d, lastStep_[i]) / (ld * ll), -1.0, 1.0));
+  if (ld > 0) lastStep_[i] = d;
+  pos_[i] = next;
+  trailHead_[i] = static_cast<std::uint32_t>((trailHead_[i] + 1) % trailCapacity_);
+  trailSize_[i] = static_cast<std::uint32_t>(std::min<std::size_t>(trailSize_[i] + 1, trailCapacity_));
+  trail_[i * trailCapacity_ + trailHead_[i]] = {glm::vec3(next), static_cast<float>(glm::length(sampler_.at(next, t + dt))), static_cast<float>(t + dt)};
+  return false;
+}
+
+void ParticleSystem::advanceTo(double timeMs) {
+  if (!(timeMs > now_)) return;
+  const int steps = static_cast<int>(std::ceil((timeMs - now_) / step_ - 1e-9));
+  const double dt = (timeMs - now_) / steps, t0 = now_;
+  const std::size_t n = pos_.size();
+  const int threads = std::clamp(options_.threads, 1, 64);
+  std::vector<std::uint64_t> reseeds(static_cast<std::size_t>(threads), 0);
+  auto work = [&](int k) {
+    const std::size_t share = static_cast<std::size_t>(threads);
+    for (std::size_t i = n * static_cast<std::size_t>(k) / share; i < n * static_cast<std::size_t>(k + 1) / share; ++i)
+      for (int s = 0; s < steps; ++s) reseeds[static_cast<std::size_t>(k)] += stepParticle(i, t0 + s * dt, dt);
+  };
+  if (n < 256) {
+    for (int k = 0; k < threads; ++k) work(k);
+  } else {
+    std::vector<std::thread> pool;
+    for (int k = 1; k < threads; ++k) pool.emplace_back(work, k);
+    work(0);
+    for (auto& t : pool) t.join();
+  }
+  for (std::uint64_t r : reseeds) reseeded_ += r;
+  now_ = timeMs;
+}
+
+FlowClass ParticleSystem::classOf(std::size_t i) const {
+  return turned_[i] >= 2 * M_PI * options_.vortexTurns ? FlowClass::Vortex : FlowClass::Laminar;
+}
+
+void ParticleSystem::trails(FlowLines& out, bool hideLaminar) const {
+  out.clear();
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    const FlowClass c = classOf(i);
+    if (trailSize_[i] < 2 || (hideLaminar && c == FlowClass::Laminar)) continue;
+    out.beginLine(c);
+    const std::size_t first = (trailHead_[i] + trailCapacity_ + 1 - trailSize_[i]) % trailCapacity_;
+    for (std::size_t k = 0; k < trailSize_[i]; ++k) {
+      const TrailPoint& p = trail_[i * trailCapacity_ + (first + k) % trailCapacity_];
+      out.addPoint(p.p, p.speed, p.time);
+    }
+    out.endLine();
+  }
+}
+
+}  // namespace tc
