@@ -20,12 +20,14 @@
 #include "renderer/display.h"
 #include "renderer/frame_renderer.h"
 #include "model/visibility.h"
+#include "flow_options.h"
 #include "margin_option.h"
 #include "mode_options.h"
 #include "scene_setup.h"
 #include "ui/display_pass.h"
 #include "ui/session.h"
 #include "renderer/annotations.h"
+#include "renderer/lines/line_composite.h"
 #include "model/transfer_presets.h"
 
 namespace tc {
@@ -47,6 +49,7 @@ struct RenderOptions {
   bool viewGiven = false;  // --azimuth or --elevation on the command line
   std::string session;     // a session JSON: its files, camera, hidden vessels, settings, window/level
   std::string margin = "auto";
+  FlowOptions flow;
 };
 
 // Registers the options; returns --size's, whose count says whether the size was given.
@@ -69,6 +72,7 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--camera", o.cameraIn, "Camera JSON with VTK's fields (overrides azimuth/elevation/zoom/fov)");
   cmd.add_option("--camera-out", o.cameraOut, "Write the camera used as JSON (VTK's fields)");
   addMarginOption(cmd, o.margin);
+  addFlowOptions(cmd, o.flow);
   cmd.add_option("--extra-margin", o.view.tubes.extraMarginMm, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
   cmd.add_option("--simplify", o.view.tubes.simplifyTolerance, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
@@ -215,7 +219,8 @@ int runRender(RenderOptions o, bool sizeGiven) {
   const int w = size.width, h = size.height;
   // A frame and a footprint hold about 40 bytes per pixel.
   checkAllocation(LoadLimits{}, std::uint64_t{40} * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), "--size " + o.size, "the image");
-  const LoadedScene loaded = loadSceneForCommand(o.volume, o.tubes, o.frame);
+  const std::optional<VelocityField> field = o.flow.given() ? std::optional(readFlowField(o.flow)) : std::nullopt;
+  const LoadedScene loaded = field && o.volume.empty() ? flowAnatomyScene(o.flow, *field) : loadSceneForCommand(o.volume, o.tubes, o.frame);
   const Scene& s = loaded.scene;
   if (!o.session.empty()) fromSession = sessionView(o.session, s, w, h);
   ViewSettings view = fromSession ? fromSession->state.settings : o.view;
@@ -223,7 +228,7 @@ int runRender(RenderOptions o, bool sizeGiven) {
   if (view.path == RenderPath::Selective && s.tree.empty()) {
     if (o.pathGiven) throw InputError("--path selective needs a vessel tree (--tubes TREE); use --path block for the volume alone");
     // A volume alone: the block view of all of it, said so, with the way to a tree.
-    std::fprintf(stderr, "tubecast: %s: no vessel tree: the block MIP of the whole volume (`tubecast extract` makes a tree)\n", o.volume.c_str());
+    std::fprintf(stderr, "tubecast: %s: no vessel tree: the block MIP of the whole volume (`tubecast extract` makes a tree)\n", loaded.name.c_str());
     view.path = RenderPath::Block;
   }
   const RenderPath path = view.path;
@@ -236,7 +241,8 @@ int runRender(RenderOptions o, bool sizeGiven) {
   TilePool& pool = sharedPool(o.threads);
   FrameRenderer renderer(pool);
   Frame frame;
-  const RenderStats stats = renderer.render(s, visibility.mask(), camera, view, frame);
+  const std::optional<FlowFrame> flow = field ? std::optional(drawFlow(o.flow, *field, s, view.mode, camera, pool)) : std::nullopt;
+  const RenderStats stats = renderer.render(s, visibility.mask(), camera, view, frame, flow ? flow->rayEnds(o.flow.linesInFront) : std::span<const float>());
 
   const double window = fromSession ? fromSession->session.windowValue : o.window;
   const double level = fromSession ? fromSession->session.levelValue : o.level;
@@ -246,6 +252,7 @@ int runRender(RenderOptions o, bool sizeGiven) {
   const auto displayStart = std::chrono::steady_clock::now();
   std::string backend;
   auto rgb = runDisplayPass(frame, d, parseDisplayBackend(o.gl), &backend);
+  if (flow) compositeLines(rgb, frame, d, flow->image, o.flow.linesInFront);
   if (o.annotate) {
     char wl[96];
     std::snprintf(wl, sizeof wl, "W %.0f L %.0f  %s", d.window * s.volume.valueScale, s.volume.toValue(d.level), compositingName(view.mode.compositing));
@@ -262,6 +269,7 @@ int runRender(RenderOptions o, bool sizeGiven) {
   if (path == RenderPath::Selective) std::snprintf(margin, sizeof margin, ", margin %.3g%s", view.tubes.margin, o.margin == "auto" && !fromSession ? " (auto)" : "");
   std::printf("wrote %s (%dx%d, %s %s of %s%s%s, display %s)\n", o.output.c_str(), w, h, path == RenderPath::Block ? "block" : "selective",
               compositingName(view.mode.compositing), loaded.name.c_str(), seen.c_str(), margin, backend.c_str());
+  if (flow) std::printf("%s\n", flowSummary(*flow).c_str());
   if (o.stats) printStats(stats, d, s, displayMs, pool.threads());
   return 0;
 }

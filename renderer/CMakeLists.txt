@@ -30,5 +30,7 @@ add_library(tubecast_renderer STATIC
   reformat/reformat_render.cpp
   reformat/reformat_picture.cpp
   reformat/lumen_profile.cpp
-  reformat/wall_profile.cpp)
+  reformat/wall_profile.cpp
+  lines/line_raster.cpp
+  lines/line_composite.cpp)
 target_link_libraries(tubecast_renderer PUBLIC tubecast_model Threads::Threads PRIVATE nlohmann_json::nlohmann_json tubecast_warnings)

@@ -43,41 +43,41 @@ ModeConstants FrameRenderer::modeConstantsFor(const Scene& scene, const ModeSett
 }
 
 RenderStats FrameRenderer::render(const Scene& scene, std::span<const std::uint8_t> visible, const Camera& camera,
-                                  const ViewSettings& view, Frame& frame) {
-  if (view.path == RenderPath::Selective) return renderSelective(scene, visible, camera, view, frame);
+                                  const ViewSettings& view, Frame& frame, std::span<const float> rayEndMm) {
+  if (view.path == RenderPath::Selective) return renderSelective(scene, visible, camera, view, frame, rayEndMm);
   RenderStats stats;
-  stats.cast = renderBlock(scene, camera, view, frame);
+  stats.cast = renderBlock(scene, camera, view, frame, rayEndMm);
   return stats;
 }
 
 RenderStats FrameRenderer::renderSelective(const Scene& scene, std::span<const std::uint8_t> visible, const Camera& camera,
-                                           const ViewSettings& view, Frame& frame) {
+                                           const ViewSettings& view, Frame& frame, std::span<const float> rayEndMm) {
   RenderStats stats;
   const bool mip = plainMip(view.mode);
   const bool intervals = !mip || view.sampling.vessels == RayVessels::Every;
   stats.project = projector_.project(scene.tree, visible, camera, view.tubes, intervals, *pool_, footprint_);
   if (mip) {
     frame.setColour(false);
-    stats.cast = castSelectiveMip(scene.volume, scene.tree, footprint_, camera, view.sampling, *pool_, frame);
+    stats.cast = castSelectiveMip(scene.volume, scene.tree, footprint_, camera, view.sampling, *pool_, frame, rayEndMm);
     return stats;
   }
   const CompositeSetup setup{view.mode, modeConstantsFor(scene, view.mode), classifierFor(scene, view), view.sampling.vessels};
-  stats.cast = castSelectiveComposite(scene.volume, scene.tree, footprint_, camera, setup, view.sampling.stepVoxels, *pool_, frame);
+  stats.cast = castSelectiveComposite(scene.volume, scene.tree, footprint_, camera, setup, view.sampling.stepVoxels, *pool_, frame, rayEndMm);
   return stats;
 }
 
-CastStats FrameRenderer::renderBlock(const Scene& scene, const Camera& camera, const ViewSettings& view, Frame& frame) {
+CastStats FrameRenderer::renderBlock(const Scene& scene, const Camera& camera, const ViewSettings& view, Frame& frame, std::span<const float> rayEndMm) {
   const VesselTree* boxTree = view.blockBox == BlockBox::Vessels ? &scene.tree : nullptr;
   if (!plainMip(view.mode)) {
     const CompositeSetup setup{view.mode, modeConstantsFor(scene, view.mode), classifierFor(scene, view)};
-    return castBlockComposite(scene.volume, boxTree, camera, setup, view.sampling.stepVoxels, *pool_, frame);
+    return castBlockComposite(scene.volume, boxTree, camera, setup, view.sampling.stepVoxels, *pool_, frame, 1, rayEndMm);
   }
   if (bricksFor_ != scene.volume.voxels.get()) {
     bricks_ = MinMaxBricks(scene.volume);
     bricksFor_ = scene.volume.voxels.get();
   }
   frame.setColour(false);
-  return castBlockMip(scene.volume, &bricks_, boxTree, camera, view.sampling, *pool_, frame);
+  return castBlockMip(scene.volume, &bricks_, boxTree, camera, view.sampling, *pool_, frame, 1, rayEndMm);
 }
 
 }  // namespace tc

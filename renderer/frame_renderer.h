@@ -28,9 +28,10 @@ class FrameRenderer {
   explicit FrameRenderer(TilePool& pool) : pool_(&pool) {}
 
   // `visible`: one flag per vessel index, empty for all. The scene must outlive the renderer's
-  // use of it; call forgetVolume() when the volume changes.
+  // use of it; call forgetVolume() when the volume changes. `rayEndMm` (per pixel, empty for
+  // none) ends each ray there: the depth of flow lines drawn first (renderer/lines).
   RenderStats render(const Scene& scene, std::span<const std::uint8_t> visible, const Camera& camera, const ViewSettings& view,
-                     Frame& frame);
+                     Frame& frame, std::span<const float> rayEndMm = {});
   void forgetVolume() { bricksFor_ = nullptr; }
 
   const Footprint& footprint() const { return footprint_; }
@@ -51,8 +52,8 @@ class FrameRenderer {
   const Classifier* classifierFor(const Scene& scene, const ViewSettings& view);
   ModeConstants modeConstantsFor(const Scene& scene, const ModeSettings& mode);
   RenderStats renderSelective(const Scene& scene, std::span<const std::uint8_t> visible, const Camera& camera,
-                              const ViewSettings& view, Frame& frame);
-  CastStats renderBlock(const Scene& scene, const Camera& camera, const ViewSettings& view, Frame& frame);
+                              const ViewSettings& view, Frame& frame, std::span<const float> rayEndMm);
+  CastStats renderBlock(const Scene& scene, const Camera& camera, const ViewSettings& view, Frame& frame, std::span<const float> rayEndMm);
   // The volume's median (value units), for the block path's loopback mask; computed once per volume.
   double median_ = 0;
   const std::uint16_t* medianFor_ = nullptr;

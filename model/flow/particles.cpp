@@ -7,9 +7,32 @@
 
 namespace tc {
 
-double defaultStepMs(const VelocityField& field) {
+namespace {
+constexpr double kTrailPoints = 48;  // enough for a smooth curve on screen
+}  // namespace
+
+namespace {
+
+// The top speed at the mask's voxels over every phase.
+double topSpeedIn(const VelocityField& field, const FlowMask& mask) {
+  const VelocitySampler s(field);
+  const FieldGrid& g = mask.grid();
+  double top = 0;
+  for (std::int64_t z = 0; z < g.dims[2]; ++z)
+    for (std::int64_t y = 0; y < g.dims[1]; ++y)
+      for (std::int64_t x = 0; x < g.dims[0]; ++x) {
+        const glm::dvec3 p = g.worldFromIndex(glm::dvec3(x, y, z));
+        if (!mask.contains(p)) continue;
+        for (std::size_t k = 0; k < field.phases.size(); ++k) top = std::max(top, glm::length(s.at(p, static_cast<double>(k) * field.phaseMs)));
+      }
+  return top;
+}
+
+}  // namespace
+
+double defaultStepMs(const VelocityField& field, const FlowMask* mask) {
   const double h = std::min({field.grid.spacingMm.x, field.grid.spacingMm.y, field.grid.spacingMm.z});
-  const double top = field.maxSpeedMmS();
+  const double top = mask ? topSpeedIn(field, *mask) : field.maxSpeedMmS();
   double step = top > 0 ? 1000.0 * 0.5 * h / top : 10.0;
   if (!field.steady()) step = std::min(step, 0.1 * field.phaseMs);
   return std::clamp(step, 1e-3, 10.0);
@@ -31,15 +54,17 @@ glm::dvec3 rk4Step(const VelocitySampler& v, const glm::dvec3& x, double t, doub
 ParticleSystem::ParticleSystem(const VelocityField& field, FlowMask mask, const ParticleOptions& o, double startMs)
     : field_(&field), sampler_(field), mask_(std::move(mask)), options_(o), now_(startMs) {
   if (mask_.empty()) throw std::invalid_argument("ParticleSystem: the seed mask is empty");
-  step_ = std::isnan(o.stepMs) ? defaultStepMs(field) : o.stepMs;
+  step_ = std::isnan(o.stepMs) ? defaultStepMs(field, &mask_) : o.stepMs;
   if (!(step_ > 0)) throw std::invalid_argument("ParticleSystem: the step must be positive");
   lifetime_ = !std::isnan(o.lifetimeMs) ? o.lifetimeMs : field.steady() ? 4 * o.trailMs : field.cycleMs();
-  trailCapacity_ = static_cast<std::size_t>(std::ceil(std::max(0.0, o.trailMs) / step_)) + 1;
+  recordMs_ = std::max(step_, o.trailMs / kTrailPoints);
+  trailCapacity_ = static_cast<std::size_t>(std::ceil(std::max(0.0, o.trailMs) / recordMs_ - 1e-9)) + 1;
   const std::size_t n = static_cast<std::size_t>(std::max(0, o.count));
   pos_.resize(n);
   lastStep_.assign(n, glm::dvec3(0.0));
   age_.resize(n);
   turned_.resize(n);
+  sinceRecord_.resize(n);
   generation_.assign(n, 0);
   trailHead_.resize(n);
   trailSize_.resize(n);
@@ -56,6 +81,7 @@ void ParticleSystem::seed(std::size_t i) {
   pos_[i] = mask_.randomPoint(r);
   age_[i] = 0;
   turned_[i] = 0;
+  sinceRecord_[i] = 0;
   lastStep_[i] = glm::dvec3(0.0);
   trailHead_[i] = 0;
   trailSize_[i] = 1;
@@ -74,8 +100,13 @@ bool ParticleSystem::stepParticle(std::size_t i, double t, double dt) {
   if (ld > 0 && ll > 0) turned_[i] += std::acos(std::clamp(glm::dot(d, lastStep_[i]) / (ld * ll), -1.0, 1.0));
   if (ld > 0) lastStep_[i] = d;
   pos_[i] = next;
-  trailHead_[i] = static_cast<std::uint32_t>((trailHead_[i] + 1) % trailCapacity_);
-  trailSize_[i] = static_cast<std::uint32_t>(std::min<std::size_t>(trailSize_[i] + 1, trailCapacity_));
+  // A new trail point once recordMs has passed since the last; until then the newest moves along.
+  sinceRecord_[i] += dt;
+  if (trailSize_[i] < 2 || sinceRecord_[i] >= recordMs_ - 1e-9) {
+    sinceRecord_[i] = 0;
+    trailHead_[i] = static_cast<std::uint32_t>((trailHead_[i] + 1) % trailCapacity_);
+    trailSize_[i] = static_cast<std::uint32_t>(std::min<std::size_t>(trailSize_[i] + 1, trailCapacity_));
+  }
   trail_[i * trailCapacity_ + trailHead_[i]] = {glm::vec3(next), static_cast<float>(glm::length(sampler_.at(next, t + dt))), static_cast<float>(t + dt)};
   return false;
 }

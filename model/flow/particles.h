@@ -19,15 +19,16 @@ namespace tc {
 struct ParticleOptions {
   int count = 2000;
   double stepMs = std::numeric_limits<double>::quiet_NaN();      // NaN: defaultStepMs
-  double trailMs = 200;
+  double trailMs = 100;
   double lifetimeMs = std::numeric_limits<double>::quiet_NaN();  // NaN: a cycle (steady: 4 trails)
   double vortexTurns = 1.0;
   std::uint64_t seed = 1;
   int threads = 2;
 };
 
-// Half the smallest voxel at the field's top speed, at most a tenth of a phase (and 10 ms).
-double defaultStepMs(const VelocityField& field);
+// Half the smallest voxel at the field's top speed (inside `mask` when given: outside it the
+// phase of a PC-MRI is noise), at most a tenth of a phase (and 10 ms).
+double defaultStepMs(const VelocityField& field, const FlowMask* mask = nullptr);
 
 // Seeds per cm^3 of the mask as a particle count.
 int particlesForDensity(const FlowMask& mask, double perCm3);
@@ -63,9 +64,10 @@ class ParticleSystem {
   FlowMask mask_;
   ParticleOptions options_;
   double step_, lifetime_, now_;
+  double recordMs_;  // a trail keeps a point this often (the newest follows the particle)
   std::size_t trailCapacity_;
   std::vector<glm::dvec3> pos_, lastStep_;
-  std::vector<double> age_, turned_;
+  std::vector<double> age_, turned_, sinceRecord_;
   std::vector<std::uint32_t> generation_, trailHead_, trailSize_;
   std::vector<TrailPoint> trail_;  // trailCapacity_ per particle, a ring each
   std::uint64_t reseeded_ = 0;

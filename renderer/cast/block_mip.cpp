@@ -75,8 +75,9 @@ void mipWithBricks(const VolumeSampler& s, const MinMaxBricks& bricks, const Ind
 }  // namespace
 
 CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const VesselTree* boxTree, const Camera& camera,
-                       const SampleSettings& o, TilePool& pool, Frame& frame, int stride) {
+                       const SampleSettings& o, TilePool& pool, Frame& frame, int stride, std::span<const float> rayEndMm) {
   CastPass pass(volume, camera, o.stepVoxels, pool, frame);
+  pass.rayEnd = rayEndMm;
   const RayGenerator& rays = pass.rays;
   const VolumeSampler& sampler = pass.sampler;
   const double stepMm = pass.stepMm;
@@ -90,6 +91,8 @@ CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const V
     const IndexRay r = sampler.toIndex(world);
     double t0 = rays.nearT(world), t1 = kInf;
     if (!VolumeSampler::clipToBox(r, lo, hi, t0, t1)) return;
+    t1 = std::min(t1, pass.endOf(i));
+    if (t1 <= t0) return;
     ++st.raysCast;
     MipSample m;
     if (skip) mipWithBricks(sampler, *bricks, r, t0, t1, stepMm, m);

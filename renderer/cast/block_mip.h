@@ -6,6 +6,7 @@
 //
 // With min-max bricks, the samples of a brick whose largest value cannot beat the running
 // maximum are skipped; the image is the same, bit for bit, as without them.
+#include <span>
 #include "renderer/camera.h"
 #include "renderer/frame.h"
 #include "renderer/cast/min_max_bricks.h"
@@ -18,8 +19,8 @@ namespace tc {
 
 // `bricks` may be null or empty (no skipping). `boxTree`: clip to this tree's box (with radii);
 // null: the volume's box. `stride` > 1 casts only pixels whose x and y are multiples of it
-// (references).
+// (references). `rayEndMm` (per pixel, empty for none) ends each ray there.
 CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const VesselTree* boxTree, const Camera& camera,
-                       const SampleSettings& sampling, TilePool& pool, Frame& frame, int stride = 1);
+                       const SampleSettings& sampling, TilePool& pool, Frame& frame, int stride = 1, std::span<const float> rayEndMm = {});
 
 }  // namespace tc

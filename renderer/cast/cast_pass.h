@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "model/volume.h"
@@ -34,6 +35,8 @@ struct CastPass {
         }
     });
   }
+  // Where each ray ends (mm along it: the depth of a flow line drawn first), or nowhere.
+  double endOf(std::size_t i) const { return rayEnd.empty() ? std::numeric_limits<double>::infinity() : static_cast<double>(rayEnd[i]); }
   CastStats finish() const {
     return totalOf(perThread, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
@@ -41,6 +44,7 @@ struct CastPass {
   RayGenerator rays;
   VolumeSampler sampler;
   double stepMm = 0;
+  std::span<const float> rayEnd;  // per pixel, empty for none
   std::vector<CastStats> perThread;
 };
 

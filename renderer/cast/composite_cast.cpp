@@ -60,10 +60,11 @@ struct BlockMask {
 
 // Loopback along the block's run: find the structure (b1), on leaving it jump back by `back`
 // samples (not before its entry) and render everything from there (b2). A ray that ends inside
-// the structure treats its end as the exit.
+// the structure treats its end as the exit, unless it was cut short (at a flow line inside the
+// structure, whose back then lies behind the line).
 template <class Acc>
 void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, double t1, double step, const BlockMask& mask,
-                       int back, double minThicknessMm, Acc& acc, std::uint64_t& samples) {
+                       int back, double minThicknessMm, bool cutShort, Acc& acc, std::uint64_t& samples) {
   const SampleRun run = sampleRun(s, r, t0, t1, step, t0, t1);
   bool b1 = false;
   int enter = 0, k = 0, from = -1;
@@ -82,7 +83,7 @@ void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, dou
       }
     }
   }
-  if (from < 0 && b1 && (run.count - enter) * step >= minThicknessMm) from = std::max(enter, run.count - back);
+  if (from < 0 && b1 && !cutShort && (run.count - enter) * step >= minThicknessMm) from = std::max(enter, run.count - back);
   if (from < 0) return;
   for (k = from; k < run.count; ++k) {
     const double t = run.t0 + k * step;
@@ -152,10 +153,11 @@ void checkClassifier(const CompositeSetup& c) {
 }  // namespace
 
 CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, const Footprint& fp, const Camera& camera,
-                                 const CompositeSetup& c, double stepVoxels, TilePool& pool, Frame& frame) {
+                                 const CompositeSetup& c, double stepVoxels, TilePool& pool, Frame& frame, std::span<const float> rayEndMm) {
   checkClassifier(c);
   if (!fp.hasIntervals()) throw std::invalid_argument("castSelectiveComposite: the footprint has no intervals");
   CastPass pass(volume, camera, stepVoxels, pool, frame);
+  pass.rayEnd = rayEndMm;
   frame.setColour(compositesColour(c.mode.compositing));
   CastSetup setup{c, colourContext(volume, c, pass.stepMm)};
   const auto vessels = tree.vessels();
@@ -174,6 +176,7 @@ CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, c
       const IndexRay r = pass.sampler.toIndex(world);
       double b0 = -kInf, b1 = kInf;
       if (!VolumeSampler::clipToBox(r, pass.sampler.boxLo(), pass.sampler.boxHi(), b0, b1)) return;
+      b1 = std::min(b1, pass.endOf(i));
       auto acc = make();
       ColourContext local = setup.colour;  // per ray: the headlight follows the ray
       local.towardsEye = -world.direction;
@@ -188,6 +191,7 @@ CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, c
           a = std::max(a, b - back);
           started = true;
         }
+        if (a > b1) return false;
         if (!walkInterval(pass.sampler, r, a, b, pass.stepMm, b0, b1, true, acc, st.samples)) return false;
         acc.gap();
         return true;
@@ -205,9 +209,10 @@ CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, c
 }
 
 CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, const Camera& camera, const CompositeSetup& c,
-                             double stepVoxels, TilePool& pool, Frame& frame, int stride) {
+                             double stepVoxels, TilePool& pool, Frame& frame, int stride, std::span<const float> rayEndMm) {
   checkClassifier(c);
   CastPass pass(volume, camera, stepVoxels, pool, frame);
+  pass.rayEnd = rayEndMm;
   frame.setColour(compositesColour(c.mode.compositing));
   CastSetup setup{c, colourContext(volume, c, pass.stepMm)};
   glm::dvec3 lo = pass.sampler.boxLo(), hi = pass.sampler.boxHi();
@@ -231,13 +236,16 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, co
       const IndexRay r = pass.sampler.toIndex(world);
       double t0 = pass.rays.nearT(world), t1 = kInf;
       if (!VolumeSampler::clipToBox(r, lo, hi, t0, t1)) return;
+      const bool cutShort = pass.endOf(i) < t1;
+      t1 = std::min(t1, pass.endOf(i));
+      if (t1 <= t0) return;
       ++st.raysCast;
       auto acc = make();
       ColourContext local = setup.colour;
       local.towardsEye = -world.direction;
       if constexpr (requires { acc.c; }) acc.c = &local;
       if constexpr (requires { acc.dvr; }) acc.dvr.c = &local;
-      if (loop) walkLoopbackBlock(pass.sampler, r, t0, t1, pass.stepMm, mask, back, c.mode.loopback.minThicknessMm, acc, st.samples);
+      if (loop) walkLoopbackBlock(pass.sampler, r, t0, t1, pass.stepMm, mask, back, c.mode.loopback.minThicknessMm, cutShort, acc, st.samples);
       else if (walkInterval(pass.sampler, r, t0, t1, pass.stepMm, t0, t1, false, acc, st.samples)) acc.gap();
       acc.store(frame, i);
     });

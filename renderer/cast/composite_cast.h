@@ -8,6 +8,9 @@
 //  - Block path: one interval, the box (the volume or the vessels') from the near plane.
 //    Loopback: per sample, the mask (a mask volume or the intensity threshold) is the structure.
 // Samples are those of the MIP kernels: s_k = start + (k + 1/2) step, trilinear.
+// `rayEndMm` (per pixel, empty for none: the depth of flow lines drawn first) ends each ray there;
+// with loopback, a ray that ends inside the structure shows none of it (its back lies behind).
+#include <span>
 #include <cmath>
 
 #include "renderer/camera.h"
@@ -34,10 +37,10 @@ struct CompositeSetup {
 };
 
 CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, const Footprint& footprint, const Camera& camera,
-                                 const CompositeSetup& setup, double stepVoxels, TilePool& pool, Frame& frame);
+                                 const CompositeSetup& setup, double stepVoxels, TilePool& pool, Frame& frame, std::span<const float> rayEndMm = {});
 // `boxTree`: clip to this tree's box (with radii); null: the volume's box. `stride` > 1 casts only
 // pixels whose x and y are multiples of it (references).
 CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, const Camera& camera, const CompositeSetup& setup,
-                             double stepVoxels, TilePool& pool, Frame& frame, int stride = 1);
+                             double stepVoxels, TilePool& pool, Frame& frame, int stride = 1, std::span<const float> rayEndMm = {});
 
 }  // namespace tc

@@ -14,7 +14,7 @@ namespace tc {
 namespace {
 
 // The paper's rule: the nearest vessel's interval.
-void mipOfNearest(const VolumeSampler& sampler, const IndexRay& r, const Footprint& fp, std::size_t i, double stepMm, bool refine,
+void mipOfNearest(const VolumeSampler& sampler, const IndexRay& r, const Footprint& fp, std::size_t i, double stepMm, bool refine, double end,
                   MipSample& m) {
   double b0 = -std::numeric_limits<double>::infinity(), b1 = std::numeric_limits<double>::infinity();
   // Most intervals lie inside the volume: then the box cannot cut them and its three divisions
@@ -22,6 +22,8 @@ void mipOfNearest(const VolumeSampler& sampler, const IndexRay& r, const Footpri
   if (!sampler.holds(r.origin + static_cast<double>(fp.tIn[i]) * r.direction) ||
       !sampler.holds(r.origin + static_cast<double>(fp.tOut[i]) * r.direction))
     if (!VolumeSampler::clipToBox(r, sampler.boxLo(), sampler.boxHi(), b0, b1)) return;
+  b1 = std::min(b1, end);
+  if (b1 < fp.tIn[i]) return;
   mipAlong(sampler, r, fp.tIn[i], fp.tOut[i], stepMm, b0, b1, true, m);
   if (refine) refinePeak(sampler, r, std::max<double>(fp.tIn[i], b0), std::min<double>(fp.tOut[i], b1), stepMm, m);
 }
@@ -29,10 +31,11 @@ void mipOfNearest(const VolumeSampler& sampler, const IndexRay& r, const Footpri
 // Through every vessel: each stretch of the union of the pixel's intervals, nearest first (the
 // first strict maximum wins, so a tie keeps the nearer); the refinement stays in the stretch
 // that holds the maximum.
-void mipOfEvery(const VolumeSampler& sampler, const IndexRay& r, const Footprint& fp, std::size_t i, double stepMm, bool refine,
+void mipOfEvery(const VolumeSampler& sampler, const IndexRay& r, const Footprint& fp, std::size_t i, double stepMm, bool refine, double end,
                 MipSample& m) {
   double b0 = -std::numeric_limits<double>::infinity(), b1 = std::numeric_limits<double>::infinity();
   if (!VolumeSampler::clipToBox(r, sampler.boxLo(), sampler.boxHi(), b0, b1)) return;
+  b1 = std::min(b1, end);
   double lo = 0, hi = 0;
   forEachUnionStretch(fp.intervals(i), [&](double a, double b) {
     if (a > b1) return false;
@@ -50,8 +53,9 @@ void mipOfEvery(const VolumeSampler& sampler, const IndexRay& r, const Footprint
 }  // namespace
 
 CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const Footprint& fp, const Camera& camera,
-                           const SampleSettings& o, TilePool& pool, Frame& frame) {
+                           const SampleSettings& o, TilePool& pool, Frame& frame, std::span<const float> rayEndMm) {
   CastPass pass(volume, camera, o.stepVoxels, pool, frame);
+  pass.rayEnd = rayEndMm;
   const RayGenerator& rays = pass.rays;
   const VolumeSampler& sampler = pass.sampler;
   const double stepMm = pass.stepMm;
@@ -67,14 +71,14 @@ CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const F
     const IndexRay r = sampler.toIndex(rays.ray(x, y));
     MipSample m;
     if (every) {
-      mipOfEvery(sampler, r, fp, i, stepMm, o.refinePeak, m);
+      mipOfEvery(sampler, r, fp, i, stepMm, o.refinePeak, pass.endOf(i), m);
       // Named after the vessel that holds the maximum.
       if (const RayInterval* at = m.value >= 0.0f ? intervalHolding(fp.intervals(i), m.t) : nullptr) {
         frame.vesselId[i] = vessels[static_cast<std::size_t>(at->vessel)].id;
         frame.pointId[i] = at->point;
       }
     } else {
-      mipOfNearest(sampler, r, fp, i, stepMm, o.refinePeak, m);
+      mipOfNearest(sampler, r, fp, i, stepMm, o.refinePeak, pass.endOf(i), m);
     }
     st.samples += m.samples;
     storeMip(frame.value, frame.depthMm, i, m);

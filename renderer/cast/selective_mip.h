@@ -3,8 +3,10 @@
 // vessels: every vessel on the ray (sampling.vessels, the default; needs the footprint's
 // intervals) or the nearest one's interval [tIn, tOut] (the paper). MIP value and the depth of
 // the maximum, plus the vessel id and point id of the vessel that holds it (the nearest rule:
-// the footprint's). Samples outside the volume are skipped: a vessel
+// the footprint's). `rayEndMm` (per pixel, empty for none) ends each ray there: nothing behind
+// it is sampled. Samples outside the volume are skipped: a vessel
 // outside the image keeps its ids (it can be picked) but has no value (NaN).
+#include <span>
 #include "renderer/camera.h"
 #include "renderer/projection/footprint.h"
 #include "renderer/frame.h"
@@ -16,6 +18,6 @@
 namespace tc {
 
 CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const Footprint& footprint, const Camera& camera,
-                           const SampleSettings& sampling, TilePool& pool, Frame& frame);
+                           const SampleSettings& sampling, TilePool& pool, Frame& frame, std::span<const float> rayEndMm = {});
 
 }  // namespace tc

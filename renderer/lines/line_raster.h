@@ -1,0 +1,36 @@
+#pragma once
+// Path and stream lines into a LineImage on the CPU: each segment clipped at the near plane,
+// projected, and drawn as a band of constant width in pixels; every pixel within it takes the
+// segment's point under its centre (perspective-correct), nearest first. Segments are binned
+// into the pool's tiles, so the image is the same for any thread count.
+#include <cstdint>
+#include <limits>
+
+#include "model/flow/flow_lines.h"
+#include "renderer/camera.h"
+#include "renderer/lines/line_image.h"
+#include "renderer/tile_pool.h"
+
+namespace tc {
+
+enum class LineColour { Speed, Class };
+
+struct LineStyle {
+  double widthPx = 2.0;
+  LineColour colour = LineColour::Speed;
+  double speedTopMmS = std::numeric_limits<double>::quiet_NaN();  // the colour scale's top; NaN: the lines' fastest
+};
+
+struct LineStats {
+  std::uint64_t segments = 0, pixelsWritten = 0;
+  double rasterMs = 0;
+};
+
+// The colour of a speed on the scale [0, top]: dark blue through cyan and yellow to red.
+void speedColour(double fraction, float rgb[3]);
+// Vortex red, laminar green (the paper's figure 2).
+void classColour(FlowClass c, float rgb[3]);
+
+LineStats rasterizeLines(const FlowLines& lines, const Camera& camera, const LineStyle& style, TilePool& pool, LineImage& out);
+
+}  // namespace tc
