@@ -10,8 +10,35 @@
 #include "model/phantom.h"
 #include "model/stenosis_phantom.h"
 #include "model/coronary_phantom.h"
+#include "model/flow/flow_phantom.h"
 
 namespace tc {
+
+namespace {
+
+// The real inlet waveform in the data beside the repository unless --waveform names another folder.
+constexpr const char* kDefaultWaveform = TUBECAST_SHARED_DATA "/flow4d-inlet-profiles";
+
+int writeFlowPhantomTo(const std::string& dir, std::string waveform, double voxelMm) {
+  if (waveform.empty()) waveform = kDefaultWaveform;
+  if (!std::filesystem::is_directory(waveform))
+    throw InputError("--flow: the inlet waveform folder " + waveform +
+                     " is missing: give --waveform DIR (../shared/data/flow4d-inlet-profiles)");
+  const auto t0 = std::chrono::steady_clock::now();
+  FlowPhantomOptions po;
+  po.inletMeanMS = readInletWaveform(waveform);
+  po.voxelMm = voxelMm;
+  const FlowPhantom ph = makeFlowPhantom(po);
+  writeFlowPhantom(dir, ph);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("wrote the flow phantom to %s: %s, %zu phases %.0f ms apart, peak %.2f m/s, divergence %.2g (mean |div v| h / |v|, phase 5); %.0f ms\n",
+              dir.c_str(), ph.field.grid.describe().c_str(), ph.field.phases.size(), ph.field.phaseMs, ph.field.maxSpeedMmS() / 1000,
+              relativeDivergence(ph.field, std::min<std::size_t>(5, ph.field.phases.size() - 1), ph.lumen), ms);
+  std::printf("files: velocity_NN.mha (3 channels, m/s), velocity.nii.gz (4D), vx/vy/vz.nrrd (4D), magnitude_NN.mha, mask.mha, velocity.vtk (phase 0)\n");
+  return 0;
+}
+
+}  // namespace
 
 Command addPhantomCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("phantom", "Write the built-in phantom (.mha + .tre), or an angiogram around a real tree");
@@ -22,7 +49,9 @@ Command addPhantomCommand(CLI::App& app) {
     double spacingMm = 0.5;
     std::uint64_t seed = 20011;
     PhantomOptions harder;
-    bool stenosis = false, coronary = false;
+    bool stenosis = false, coronary = false, flow = false;
+    std::string waveform;
+    double flowVoxelMm = 0.75;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("-o,--output", o->outDir, "Output folder")->required();
@@ -37,8 +66,12 @@ Command addPhantomCommand(CLI::App& app) {
   cmd->add_flag("--head", o->harder.head, "Add skin patches and noise specks about the vessels (for --method mra-mask)");
   cmd->add_flag("--stenosis", o->stenosis, "A straight vessel (radius 3 mm) with stenoses of 30, 50 and 70 % at 20, 40 and 60 mm, for measuring");
   cmd->add_flag("--coronary", o->coronary, "With --from-tree (a coronary tree): a CTA in HU with wall, fat, a 50 % soft and a 70 % calcified stenosis and a calcified spot");
+  cmd->add_flag("--flow", o->flow, "A 4D flow phantom instead: a curved tube with a saccular aneurysm (a vortex) and a branch, pulsatile over 19 phases");
+  cmd->add_option("--waveform", o->waveform, "--flow: the folder of the inlet profiles meanProf_NN.vtp (default: ../shared/data/flow4d-inlet-profiles)");
+  cmd->add_option("--flow-voxel", o->flowVoxelMm, "--flow: voxel size in mm")->capture_default_str()->check(CLI::Range(0.2, 4.0));
   return [o] {
     namespace fs = std::filesystem;
+    if (o->flow) return writeFlowPhantomTo(o->outDir, o->waveform, o->flowVoxelMm);
     std::error_code ec;
     fs::create_directories(o->outDir, ec);
     if (ec) throw InputError(o->outDir + ": cannot create folder: " + ec.message());

@@ -65,6 +65,8 @@ add_library(tubecast_model STATIC
   flow/particles.cpp
   flow/flow_lines.cpp
   flow/tmip.cpp
+  flow/flow_phantom.cpp
+  flow/flow_phantom_io.cpp
   "${PRESETS_HEADER}")
 target_include_directories(tubecast_model PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 # Debian's ITK headers accept only g++; the clang fuzz build links just the parsers, which do not

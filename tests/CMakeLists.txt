@@ -25,6 +25,7 @@ add_executable(tubecast_tests
   model/level_set_test.cpp
   model/flow_integrator_test.cpp
   model/velocity_io_test.cpp
+  model/flow_phantom_test.cpp
   renderer/camera_test.cpp
   renderer/tile_pool_test.cpp
   renderer/round_cone_test.cpp

@@ -58,6 +58,7 @@ ParticleSystem::ParticleSystem(const VelocityField& field, FlowMask mask, const 
   if (!(step_ > 0)) throw std::invalid_argument("ParticleSystem: the step must be positive");
   lifetime_ = !std::isnan(o.lifetimeMs) ? o.lifetimeMs : field.steady() ? 4 * o.trailMs : field.cycleMs();
   recordMs_ = std::max(step_, o.trailMs / kTrailPoints);
+  history_ = !std::isnan(o.historyMs) ? o.historyMs : field.steady() ? 2 * o.trailMs : 0.5 * field.cycleMs();
   trailCapacity_ = static_cast<std::size_t>(std::ceil(std::max(0.0, o.trailMs) / recordMs_ - 1e-9)) + 1;
   const std::size_t n = static_cast<std::size_t>(std::max(0, o.count));
   pos_.resize(n);
@@ -69,30 +70,51 @@ ParticleSystem::ParticleSystem(const VelocityField& field, FlowMask mask, const 
   trailHead_.resize(n);
   trailSize_.resize(n);
   trail_.resize(n * trailCapacity_);
-  for (std::size_t i = 0; i < n; ++i) seed(i);
+  for (std::size_t i = 0; i < n; ++i) seed(i, now_);
   // Ages spread over the lifetime, so that particles are not all reseeded at once.
   for (std::size_t i = 0; i < n; ++i) age_[i] = lifetime_ * static_cast<double>(i) / static_cast<double>(std::max<std::size_t>(1, n));
 }
 
 // A particle's own random stream (its index and generation), so that the result does not
 // depend on how particles are shared among threads.
-void ParticleSystem::seed(std::size_t i) {
+void ParticleSystem::seed(std::size_t i, double t) {
   DeterministicRandom r(options_.seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(i) << 20) ^ generation_[i]++);
   pos_[i] = mask_.randomPoint(r);
   age_[i] = 0;
-  turned_[i] = 0;
   sinceRecord_[i] = 0;
-  lastStep_[i] = glm::dvec3(0.0);
+  turned_[i] = pastTurning(pos_[i], t, lastStep_[i]);
   trailHead_[i] = 0;
   trailSize_[i] = 1;
-  trail_[i * trailCapacity_] = {glm::vec3(pos_[i]), static_cast<float>(glm::length(sampler_.at(pos_[i], now_))), static_cast<float>(now_)};
+  trail_[i * trailCapacity_] = {glm::vec3(pos_[i]), static_cast<float>(glm::length(sampler_.at(pos_[i], t))), static_cast<float>(t)};
+}
+
+// The path line through (x, t) followed back over historyMs (or until it enters the mask), in
+// steps of four: how far it had turned before the particle was seeded on it, so that its class
+// does not wait for it to age. `step` becomes the last displacement into x.
+double ParticleSystem::pastTurning(const glm::dvec3& x, double t, glm::dvec3& step) const {
+  step = glm::dvec3(0.0);
+  const double dt = 4 * step_;
+  const int n = static_cast<int>(history_ / dt);
+  glm::dvec3 at = x, back(0.0);
+  double turned = 0;
+  for (int k = 0; k < n; ++k) {
+    const glm::dvec3 prev = rk4Step(sampler_, at, t - k * dt, -dt);
+    if (!mask_.contains(prev)) break;
+    const glm::dvec3 d = at - prev;  // forwards in time
+    const double ld = glm::length(d), lb = glm::length(back);
+    if (ld > 0 && lb > 0) turned += std::acos(std::clamp(glm::dot(d, back) / (ld * lb), -1.0, 1.0));
+    if (ld > 0) back = d;
+    if (k == 0) step = d;
+    at = prev;
+  }
+  return turned;
 }
 
 bool ParticleSystem::stepParticle(std::size_t i, double t, double dt) {
   const glm::dvec3 next = rk4Step(sampler_, pos_[i], t, dt);
   age_[i] += dt;
   if (!mask_.contains(next) || !sampler_.holds(next) || age_[i] > lifetime_) {
-    seed(i);
+    seed(i, t + dt);
     return true;
   }
   const glm::dvec3 d = next - pos_[i];

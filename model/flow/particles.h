@@ -3,7 +3,8 @@
 // and time (the field trilinear in space, linear between phases), reseeded when they leave the
 // mask or outlive their lifetime, each trailing the points it passed over the last trailMs: its
 // path line (a stream line in a steady field). A line is a vortex once its direction has turned
-// through `vortexTurns` full turns since seeding, laminar before.
+// through `vortexTurns` full turns, counted along its path line from historyMs before it was
+// seeded (the path line followed back), laminar before.
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -22,6 +23,7 @@ struct ParticleOptions {
   double trailMs = 100;
   double lifetimeMs = std::numeric_limits<double>::quiet_NaN();  // NaN: a cycle (steady: 4 trails)
   double vortexTurns = 1.0;
+  double historyMs = std::numeric_limits<double>::quiet_NaN();   // NaN: half a cycle (steady: 2 trails)
   std::uint64_t seed = 1;
   int threads = 2;
 };
@@ -57,13 +59,14 @@ class ParticleSystem {
     glm::vec3 p;
     float speed, time;
   };
-  void seed(std::size_t i);
+  void seed(std::size_t i, double t);
+  double pastTurning(const glm::dvec3& x, double t, glm::dvec3& step) const;
   bool stepParticle(std::size_t i, double t, double dt);  // true: it left and was reseeded
   const VelocityField* field_;
   VelocitySampler sampler_;
   FlowMask mask_;
   ParticleOptions options_;
-  double step_, lifetime_, now_;
+  double step_, lifetime_, now_, history_;
   double recordMs_;  // a trail keeps a point this often (the newest follows the particle)
   std::size_t trailCapacity_;
   std::vector<glm::dvec3> pos_, lastStep_;

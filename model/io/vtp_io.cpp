@@ -69,7 +69,8 @@ void XMLCALL onEnd(void* user, const XML_Char* name) {
 
 void XMLCALL onText(void* user, const XML_Char* s, int len) {
   auto* doc = static_cast<XmlDoc*>(user);
-  if (doc->inArray) doc->arrays.back().text.append(s, static_cast<std::size_t>(len));
+  // Only the array's own text: VTK nests InformationKey elements (ranges, norms) inside it.
+  if (doc->inArray && !doc->stack.empty() && doc->stack.back() == "DataArray") doc->arrays.back().text.append(s, static_cast<std::size_t>(len));
 }
 
 std::string attr(const std::map<std::string, std::string>& m, const std::string& k, const std::string& fallback = "") {
