@@ -27,7 +27,7 @@
 #include "ui/display_pass.h"
 #include "ui/session.h"
 #include "renderer/annotations.h"
-#include "renderer/lines/line_composite.h"
+#include "renderer/lines/line_frame.h"
 #include "model/transfer_presets.h"
 
 namespace tc {
@@ -243,6 +243,7 @@ int runRender(RenderOptions o, bool sizeGiven) {
   Frame frame;
   const std::optional<FlowFrame> flow = field ? std::optional(drawFlow(o.flow, *field, s, view.mode, camera, pool)) : std::nullopt;
   const RenderStats stats = renderer.render(s, visibility.mask(), camera, view, frame, flow ? flow->rayEnds(o.flow.linesInFront) : std::span<const float>());
+  if (flow) attachLines(flow->image, o.flow.linesInFront, frame);
 
   const double window = fromSession ? fromSession->session.windowValue : o.window;
   const double level = fromSession ? fromSession->session.levelValue : o.level;
@@ -252,7 +253,6 @@ int runRender(RenderOptions o, bool sizeGiven) {
   const auto displayStart = std::chrono::steady_clock::now();
   std::string backend;
   auto rgb = runDisplayPass(frame, d, parseDisplayBackend(o.gl), &backend);
-  if (flow) compositeLines(rgb, frame, d, flow->image, o.flow.linesInFront);
   if (o.annotate) {
     char wl[96];
     std::snprintf(wl, sizeof wl, "W %.0f L %.0f  %s", d.window * s.volume.valueScale, s.volume.toValue(d.level), compositingName(view.mode.compositing));

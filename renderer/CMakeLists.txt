@@ -32,5 +32,5 @@ add_library(tubecast_renderer STATIC
   reformat/lumen_profile.cpp
   reformat/wall_profile.cpp
   lines/line_raster.cpp
-  lines/line_composite.cpp)
+  lines/line_frame.cpp)
 target_link_libraries(tubecast_renderer PUBLIC tubecast_model Threads::Threads PRIVATE nlohmann_json::nlohmann_json tubecast_warnings)

@@ -6,13 +6,31 @@
 namespace tc {
 
 // Keep in step with shaders/display.frag.
-void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3], const float* rgba) {
-  if (vesselId < 0 && std::isnan(value) && !(rgba && rgba[3] > 0.0f)) {
-    std::copy(o.background, o.background + 3, rgb);
+namespace {
+
+// The line behind the pixel, seen through its samples' opacity `a`.
+void overLine(const float* line, float a, const float* background, float rgb[3]) {
+  for (int k = 0; k < 3; ++k) rgb[k] += (1.0f - a) * (line[k] - background[k]);
+}
+
+}  // namespace
+
+void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3], const float* rgba, const float* line,
+                  bool lineInFront) {
+  const bool lined = line && line[3] > 0.0f;
+  if (lined && (lineInFront || (!rgba && std::isnan(value)))) {  // on top, or nothing sampled in front of it
+    std::copy(line, line + 3, rgb);
     return;
   }
+  if (vesselId < 0 && std::isnan(value) && !(rgba && rgba[3] > 0.0f)) {
+    std::copy(o.background, o.background + 3, rgb);
+    if (lined) overLine(line, 0.0f, o.background, rgb);
+    return;
+  }
+  float alpha = 1.0f;  // how much of a line behind the samples they hide
   if (rgba) {
     for (int k = 0; k < 3; ++k) rgb[k] = rgba[k] + (1.0f - rgba[3]) * o.background[k];
+    alpha = rgba[3];
   } else if (std::isnan(value)) {
     // A vessel with no image data under it (outside the volume): a dim slate, so it can still
     // be seen and picked.
@@ -23,6 +41,7 @@ void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions
     const float lo = static_cast<float>(o.level - 0.5 * o.window);
     const float g = std::clamp((value - lo) / static_cast<float>(std::max(o.window, 1e-12)), 0.0f, 1.0f);
     rgb[0] = rgb[1] = rgb[2] = g;
+    alpha = g;
     if (o.depthCue && !std::isnan(depthMm)) {
       // Near is warm (orange), far is cool (blue), modulating the grey value.
       const float d = std::clamp(static_cast<float>((depthMm - o.depthNearMm) / std::max(o.depthFarMm - o.depthNearMm, 1e-9)), 0.0f, 1.0f);
@@ -31,6 +50,7 @@ void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions
       rgb[2] = g * (0.35f + 0.65f * d);
     }
   }
+  if (lined) overLine(line, alpha, o.background, rgb);
   if (o.highlightVesselId >= 0 && vesselId == o.highlightVesselId) {
     // Selected vessel: blend towards yellow, keeping its shading visible.
     rgb[0] = 0.5f * rgb[0] + 0.5f;
@@ -45,7 +65,8 @@ void displayRows(const Frame& f, const DisplayOptions& o, int y0, int y1, std::u
   const std::size_t begin = static_cast<std::size_t>(y0) * static_cast<std::size_t>(f.width), end = static_cast<std::size_t>(y1) * static_cast<std::size_t>(f.width);
   for (std::size_t i = begin; i < end; ++i) {
     float c[3] = {0.0f, 0.0f, 0.0f};
-    displayPixel(f.value[i], f.depthMm[i], f.vesselId[i], o, c, f.hasColour() ? &f.rgba[4 * i] : nullptr);
+    displayPixel(f.value[i], f.depthMm[i], f.vesselId[i], o, c, f.hasColour() ? &f.rgba[4 * i] : nullptr, f.hasLines() ? &f.lines[4 * i] : nullptr,
+                 f.linesInFront);
     // Round half up by hand (the same as std::lround on [0, 255], without a libm call per channel).
     for (int k = 0; k < 3; ++k) rgb[3 * i + k] = static_cast<std::uint8_t>(255.0f * std::clamp(c[k], 0.0f, 1.0f) + 0.5f);
   }

@@ -20,8 +20,11 @@ struct DisplayOptions {
 
 // The colour of one pixel, 0..1 (shared by the CPU pass and documented for the shader).
 // `rgba` (premultiplied) is the pixel's composited colour in a colour frame, null otherwise: it
-// is shown over the background instead of the window/level grey.
-void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3], const float* rgba = nullptr);
+// is shown over the background instead of the window/level grey. `line` (RGB and coverage) is
+// a flow line behind the pixel's samples, null if none: they cover it by their opacity (a colour
+// frame's alpha, else the grey, bright tissue hiding it); `lineInFront` draws it on top.
+void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions& o, float rgb[3], const float* rgba = nullptr,
+                  const float* line = nullptr, bool lineInFront = false);
 
 // RGB, 3 bytes per pixel, row-major from the top; rows in parallel on `pool` when given (the
 // same bytes).

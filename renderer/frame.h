@@ -4,6 +4,8 @@
 // if none), and the vessel and point ids (-1 where none). MIP and CVP choose the maximum they
 // keep; compositing modes (DVR, MIDA, peeling) choose the sample that contributed most, and
 // also fill `rgba`: premultiplied colour and opacity, 4 floats per pixel (empty otherwise).
+// `lines` (empty if none) holds flow lines the rays ended at: RGB and coverage, 4 floats per
+// pixel; the display shows what the rays sampled over them (or, `linesInFront`, them on top).
 #include <cstdint>
 #include <vector>
 
@@ -16,10 +18,13 @@ struct Frame {
   std::vector<std::int32_t> vesselId;
   std::vector<std::int32_t> pointId;
   std::vector<float> rgba;
+  std::vector<float> lines;
+  bool linesInFront = false;
 
   void resize(int w, int h);
   void setColour(bool on);  // allocates (zeroed) or frees rgba
   bool hasColour() const { return !rgba.empty(); }
+  bool hasLines() const { return !lines.empty(); }
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x); }
 };
 

@@ -44,6 +44,7 @@ ModeConstants FrameRenderer::modeConstantsFor(const Scene& scene, const ModeSett
 
 RenderStats FrameRenderer::render(const Scene& scene, std::span<const std::uint8_t> visible, const Camera& camera,
                                   const ViewSettings& view, Frame& frame, std::span<const float> rayEndMm) {
+  std::vector<float>().swap(frame.lines);  // a frame shows lines only when they are attached after its cast
   if (view.path == RenderPath::Selective) return renderSelective(scene, visible, camera, view, frame, rayEndMm);
   RenderStats stats;
   stats.cast = renderBlock(scene, camera, view, frame, rayEndMm);

@@ -46,11 +46,11 @@ GlDisplayPass::GlDisplayPass(const GlFunctions& gl) : gl_(gl) {
   gl.DeleteShader(fs);
   checkStatus(program_, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog, "display shaders");
   gl.GenVertexArrays(1, &vao_);
-  gl.GenTextures(4, textures_);
+  gl.GenTextures(kPlanes, textures_);
 }
 
 GlDisplayPass::~GlDisplayPass() {
-  gl_.DeleteTextures(4, textures_);
+  gl_.DeleteTextures(kPlanes, textures_);
   if (fbo_) gl_.DeleteFramebuffers(1, &fbo_);
   if (fboColour_) gl_.DeleteTextures(1, &fboColour_);
   gl_.DeleteVertexArrays(1, &vao_);
@@ -58,31 +58,33 @@ GlDisplayPass::~GlDisplayPass() {
 }
 
 void GlDisplayPass::upload(const Frame& f) {
-  const bool resize = f.width != texWidth_ || f.height != texHeight_ || f.hasColour() != texColour_;
   const struct {
     GLint internal;
     GLenum format, type;
     const void* data;
-  } planes[4] = {{GL_R32F, GL_RED, GL_FLOAT, f.value.data()},
-                 {GL_R32F, GL_RED, GL_FLOAT, f.depthMm.data()},
-                 {GL_R32I, GL_RED_INTEGER, GL_INT, f.vesselId.data()},
-                 {GL_RGBA32F, GL_RGBA, GL_FLOAT, f.rgba.data()}};
+    bool present;
+    int unit;  // 3 is the offscreen target's
+  } planes[kPlanes] = {{GL_R32F, GL_RED, GL_FLOAT, f.value.data(), true, 0},
+                       {GL_R32F, GL_RED, GL_FLOAT, f.depthMm.data(), true, 1},
+                       {GL_R32I, GL_RED_INTEGER, GL_INT, f.vesselId.data(), true, 2},
+                       {GL_RGBA32F, GL_RGBA, GL_FLOAT, f.rgba.data(), f.hasColour(), 4},
+                       {GL_RGBA32F, GL_RGBA, GL_FLOAT, f.lines.data(), f.hasLines(), 5}};
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  // The colour plane is uploaded only for colour frames (units 0-2 and 4; 3 is the offscreen target's).
-  for (int i = 0; i < (f.hasColour() ? 4 : 3); ++i) {
-    gl_.ActiveTexture(GL_TEXTURE0 + (i == 3 ? 4 : i));
+  // The colour and line planes are uploaded only when the frame has them.
+  for (int i = 0; i < kPlanes; ++i) {
+    if (!planes[i].present) continue;
+    gl_.ActiveTexture(GL_TEXTURE0 + planes[i].unit);
     gl_.BindTexture(GL_TEXTURE_2D, textures_[i]);
-    if (resize) {
+    if (texSize_[i][0] != f.width || texSize_[i][1] != f.height) {
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
       gl_.TexImage2D(GL_TEXTURE_2D, 0, planes[i].internal, f.width, f.height, 0, planes[i].format, planes[i].type, planes[i].data);
+      texSize_[i][0] = f.width;
+      texSize_[i][1] = f.height;
     } else {
       gl_.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, f.width, f.height, planes[i].format, planes[i].type, planes[i].data);
     }
   }
-  texWidth_ = f.width;
-  texHeight_ = f.height;
-  texColour_ = f.hasColour();
 }
 
 void GlDisplayPass::draw(const Frame& f, const DisplayOptions& o, int viewportX, int viewportY, int viewportW, int viewportH) {
@@ -96,6 +98,9 @@ void GlDisplayPass::draw(const Frame& f, const DisplayOptions& o, int viewportX,
   gl_.Uniform1i(loc("vesselTex"), 2);
   gl_.Uniform1i(loc("colourTex"), 4);
   gl_.Uniform1i(loc("colourMode"), f.hasColour() ? 1 : 0);
+  gl_.Uniform1i(loc("linesTex"), 5);
+  gl_.Uniform1i(loc("linesMode"), f.hasLines() ? 1 : 0);
+  gl_.Uniform1i(loc("linesInFront"), f.linesInFront ? 1 : 0);
   gl_.Uniform2i(loc("frameSize"), f.width, f.height);
   gl_.Uniform2i(loc("viewOrigin"), viewportX, viewportY);
   gl_.Uniform2i(loc("viewSize"), viewportW, viewportH);

@@ -32,9 +32,9 @@ class GlDisplayPass {
 
   const GlFunctions& gl_;
   GLuint program_ = 0, vao_ = 0;
-  GLuint textures_[4] = {0, 0, 0, 0};  // value, depth, vessel id, colour
-  int texWidth_ = 0, texHeight_ = 0;
-  bool texColour_ = false;
+  static constexpr int kPlanes = 5;
+  GLuint textures_[kPlanes] = {0, 0, 0, 0, 0};  // value, depth, vessel id, colour, lines
+  int texSize_[kPlanes][2] = {};                 // each texture's allocated size
   GLuint fbo_ = 0, fboColour_ = 0;
   int fboWidth_ = 0, fboHeight_ = 0;
 };

@@ -78,7 +78,12 @@ void colourOf(const FlowLines& lines, std::size_t line, std::uint32_t point, con
 
 std::vector<ScreenSegment> projectSegments(const FlowLines& lines, const Projector& pr, const LineStyle& style) {
   double top = style.speedTopMmS;
-  if (std::isnan(top)) top = lines.speedMmS.empty() ? 1.0 : *std::max_element(lines.speedMmS.begin(), lines.speedMmS.end());
+  if (std::isnan(top) && !lines.speedMmS.empty()) {  // the 98th percentile: a few fast points do not darken the rest
+    std::vector<float> s = lines.speedMmS;
+    std::nth_element(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(s.size() - 1)), s.end());
+    top = s[static_cast<std::size_t>(0.98 * static_cast<double>(s.size() - 1))];
+  }
+  if (std::isnan(top)) top = 1.0;
   top = std::max(top, 1e-9);
   std::vector<ScreenSegment> out;
   ScreenSegment s;

@@ -18,7 +18,7 @@ enum class LineColour { Speed, Class };
 struct LineStyle {
   double widthPx = 2.0;
   LineColour colour = LineColour::Speed;
-  double speedTopMmS = std::numeric_limits<double>::quiet_NaN();  // the colour scale's top; NaN: the lines' fastest
+  double speedTopMmS = std::numeric_limits<double>::quiet_NaN();  // the colour scale's top; NaN: the lines' 98th percentile
 };
 
 struct LineStats {

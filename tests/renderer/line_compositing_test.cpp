@@ -9,7 +9,7 @@
 
 #include "renderer/display.h"
 #include "renderer/frame_renderer.h"
-#include "renderer/lines/line_composite.h"
+#include "renderer/lines/line_frame.h"
 #include "renderer/lines/line_raster.h"
 #include "render_fixtures.h"
 
@@ -133,8 +133,8 @@ struct SphereWithLine {
     DisplayOptions d;
     d.window = scene.volume.toStored(1000) - scene.volume.toStored(100);
     d.level = scene.volume.toStored(100) + 0.5 * d.window;
+    attachLines(lines, inFront, f);
     std::vector<std::uint8_t> rgb = displayFrame(f, d);
-    compositeLines(rgb, f, d, lines, inFront);
     const std::size_t c = static_cast<std::size_t>(32 * 64 + 32);
     EXPECT_TRUE(lines.covered(c));
     double dist = 0;

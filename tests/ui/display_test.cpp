@@ -54,6 +54,30 @@ TEST(DisplayPass, OsMesaMatchesTheCpuWithinOneLevel) {
   expectWithinOneLevel(runDisplayPass(f, d, DisplayBackend::OsMesa), runDisplayPass(f, d, DisplayBackend::Cpu));
 }
 
+TEST(DisplayPass, FlowLinesBehindTheSamplesMatchTheCpu) {
+  DisplayOptions d;
+  Frame f = testFrame(d);
+  // Lines over every third row: behind grey, colour-less, background and no-data pixels.
+  f.lines.assign(4 * f.value.size(), 0.0f);
+  for (int y = 0; y < f.height; y += 3)
+    for (int x = 0; x < f.width; ++x) {
+      float* l = &f.lines[4 * f.index(x, y)];
+      l[0] = 0.9f, l[1] = 0.3f * static_cast<float>(x % 3), l[2] = 0.1f, l[3] = 1.0f;
+    }
+  for (bool front : {false, true}) {
+    f.linesInFront = front;
+    expectWithinOneLevel(runDisplayPass(f, d, DisplayBackend::OsMesa), runDisplayPass(f, d, DisplayBackend::Cpu));
+  }
+  // A colour frame too (its alpha covers the line).
+  f.setColour(true);
+  for (std::size_t i = 0; i < f.value.size(); ++i) {
+    const float a = static_cast<float>(i % 5) / 4.0f;
+    f.rgba[4 * i] = 0.5f * a, f.rgba[4 * i + 1] = 0.2f * a, f.rgba[4 * i + 2] = 0.7f * a, f.rgba[4 * i + 3] = a;
+  }
+  f.linesInFront = false;
+  expectWithinOneLevel(runDisplayPass(f, d, DisplayBackend::OsMesa), runDisplayPass(f, d, DisplayBackend::Cpu));
+}
+
 TEST(DisplayPass, EglMatchesTheCpu) {
   // Mesa's EGL runs surfaceless on llvmpipe without a GPU, so CI must have it.
   DisplayOptions d;
