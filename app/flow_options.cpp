@@ -13,7 +13,7 @@
 
 namespace tc {
 
-void addFlowOptions(CLI::App& cmd, FlowOptions& o) {
+void addFlowOptions(CLI::App& cmd, FlowOptions& o, bool stillFrame) {
   cmd.add_option("--flow", o.sources.fields, "Velocity field: a 3-component image per phase (.mha .nii .nrrd, or one 4D image of every phase) or legacy VTK VECTORS")
       ->expected(1, -1);
   cmd.add_option("--vx", o.sources.vx, "Velocity x component, an image per phase (or one 4D image)")->expected(1, -1);
@@ -27,7 +27,7 @@ void addFlowOptions(CLI::App& cmd, FlowOptions& o) {
       ->expected(1, -1);
   cmd.add_option("--particles", o.particles, "Particles")->check(CLI::Range(0, 1000000))->capture_default_str();
   cmd.add_option("--particle-density", o.density, "Particles per cm^3 of the seed mask (instead of --particles)")->check(CLI::Range(0.0, 1e6));
-  cmd.add_option("--phase", o.phase, "The phase shown (0-based)")->check(CLI::Range(0, 100000))->capture_default_str();
+  if (stillFrame) cmd.add_option("--phase", o.phase, "The phase shown (0-based)")->check(CLI::Range(0, 100000))->capture_default_str();
   cmd.add_option("--trail-ms", o.trailMs, "Trail length behind each particle in ms")->check(CLI::Range(0.0, 1e5))->capture_default_str();
   cmd.add_option("--vortex-turns", o.vortexTurns, "A path line that has turned this many full turns is a vortex")->check(CLI::Range(0.01, 100.0))->capture_default_str();
   cmd.add_flag("--hide-laminar", o.hideLaminar, "Draw only the vortex lines");
@@ -38,7 +38,7 @@ void addFlowOptions(CLI::App& cmd, FlowOptions& o) {
   cmd.add_option("--seed-mask", o.seedMask, "Seed particles where this mask is >= 0.5 (default: where the anatomy is not transparent)");
   cmd.add_option("--seed-threshold", o.seedThreshold, "Seed particles where the anatomy exceeds this value");
   cmd.add_option("--particle-seed", o.seed, "Random seed of the particles")->capture_default_str();
-  cmd.add_option("--lines-out", o.linesOut, "Write the path lines as VTK XML polylines (.vtp) with speed, time and class");
+  if (stillFrame) cmd.add_option("--lines-out", o.linesOut, "Write the path lines as VTK XML polylines (.vtp) with speed, time and class");
 }
 
 VelocityField readFlowField(const FlowOptions& o) {
@@ -54,63 +54,8 @@ VelocityField readFlowField(const FlowOptions& o) {
   return f;
 }
 
-LoadedScene flowAnatomyScene(const FlowOptions& o, const VelocityField& field) {
-  LoadedScene s;
-  const std::string first = o.sources.fields.empty() ? o.sources.vx.front() : o.sources.fields.front();
-  if (!o.magnitude.empty()) {
-    s.scene.volume = magnitudeTmip(o.magnitude, &field.grid);
-    s.name = "TMIP of " + o.magnitude.front();
-  } else {
-    s.scene.volume = speedTmip(field);
-    s.name = "TMIP of the speed of " + first;
-  }
-  s.title = s.name.substr(0, s.name.rfind(' ') + 1) + first.substr(first.rfind('/') + 1);
-  return s;
-}
-
-namespace {
-
-// The lowest value a transfer function does not make wholly transparent.
-double firstVisibleValue(const TransferFunction& tf) {
-  if (tf.kind == TransferFunction::Kind::TwoD) {
-    double lo = INFINITY;
-    for (const Widget2D& w : tf.widgets)
-      if (w.opacity > 0) lo = std::min(lo, w.valueLo);
-    return lo;
-  }
-  for (std::size_t k = 0; k < tf.points.size(); ++k)
-    if (tf.points[k].opacity > 0) return k == 0 ? -INFINITY : tf.points[k - 1].value;
-  return INFINITY;
-}
-
-}  // namespace
-
-FlowMask particleMask(const FlowOptions& o, const Scene& scene, const ModeSettings& mode, std::string& how) {
-  FlowMask mask;
-  if (!o.seedMask.empty()) {
-    mask = FlowMask::above(readVolume(o.seedMask), 0.5);
-    how = o.seedMask;
-  } else {
-    double t = o.seedThreshold;
-    if (std::isnan(t)) {
-      const TransferFunction tf = mode.transferFunction ? *mode.transferFunction : defaultTransferFunction(scene.volume, scene.tree);
-      t = firstVisibleValue(tf);
-    }
-    mask = FlowMask::above(scene.volume, t);
-    char text[96];
-    std::snprintf(text, sizeof text, "the anatomy above %.6g", t);
-    how = text;
-  }
-  if (mask.empty()) throw InputError((o.seedMask.empty() ? std::string("--seed-threshold") : o.seedMask) + ": no voxel to seed particles in (" + how + ")");
-  return mask;
-}
-
 FlowRun runParticles(const FlowOptions& o, const VelocityField& field, FlowMask mask) {
-  ParticleOptions p;
-  p.count = std::isnan(o.density) ? o.particles : particlesForDensity(mask, o.density);
-  p.trailMs = o.trailMs;
-  p.vortexTurns = o.vortexTurns;
-  p.seed = o.seed;
+  const ParticleOptions p = particleOptionsFor(o, mask);
   const double end = field.steady() ? 0 : o.phase * field.phaseMs;
   const double history = field.steady() ? 4 * o.trailMs : field.cycleMs();
   FlowRun run;
@@ -127,7 +72,8 @@ namespace tc {
 FlowFrame drawFlow(const FlowOptions& o, const VelocityField& field, const Scene& scene, const ModeSettings& mode, const Camera& camera, TilePool& pool) {
   FlowFrame f;
   const auto t0 = std::chrono::steady_clock::now();
-  f.run = runParticles(o, field, particleMask(o, scene, mode, f.maskHow));
+  const TransferFunction tf = mode.transferFunction ? *mode.transferFunction : defaultTransferFunction(scene.volume, scene.tree);
+  f.run = runParticles(o, field, particleMask(o, scene, tf, f.maskHow));
   f.particlesMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!o.linesOut.empty()) writeLinesVtp(o.linesOut, f.run.lines);
   f.stats = rasterizeLines(f.run.lines, camera, o.style, pool, f.image);

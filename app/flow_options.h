@@ -16,40 +16,25 @@
 #include "model/flow/particles.h"
 #include "model/flow/velocity_io.h"
 #include "model/scene_loader.h"
+#include "ui/flow_setup.h"
 #include "renderer/lines/line_image.h"
 #include "renderer/lines/line_raster.h"
 #include "renderer/modes/render_mode.h"
 
 namespace tc {
 
-struct FlowOptions {
-  VelocitySources sources;
-  std::vector<std::string> magnitude;
-  int particles = 2000;
-  double density = std::numeric_limits<double>::quiet_NaN();  // per cm^3 instead of a count
+// The window's flow setup, and what only a still frame needs: the phase and the lines' file.
+struct FlowOptions : FlowSetup {
   int phase = 0;
-  double trailMs = 200, vortexTurns = 1.0;
-  double seedThreshold = std::numeric_limits<double>::quiet_NaN();
-  bool hideLaminar = false, linesInFront = false;
-  std::string seedMask, linesOut;
-  LineStyle style;
-  std::uint64_t seed = 1;
-
-  bool given() const { return !sources.fields.empty() || !sources.vx.empty() || !sources.vy.empty() || !sources.vz.empty(); }
+  std::string linesOut;
 };
 
-void addFlowOptions(CLI::App& cmd, FlowOptions& o);
+// `stillFrame`: also the options of one frame (--phase, --lines-out), which `render` has and
+// the window (which plays the phases) has not.
+void addFlowOptions(CLI::App& cmd, FlowOptions& o, bool stillFrame);
 
 // The field, read with progress on stderr. Throws InputError.
 VelocityField readFlowField(const FlowOptions& o);
-
-// The anatomy when no volume is given: the TMIP of the magnitude images, else of the speed.
-LoadedScene flowAnatomyScene(const FlowOptions& o, const VelocityField& field);
-
-// Where particles are seeded: --seed-mask, else the anatomy above --seed-threshold, else above
-// the first value the transfer function does not make transparent (the automatic one for MIP and
-// CVP), so that no particle starts where the anatomy is not drawn. `how` says which.
-FlowMask particleMask(const FlowOptions& o, const Scene& scene, const ModeSettings& mode, std::string& how);
 
 // The particles run for a cycle (a steady field: four trails) up to the phase asked for, and
 // their trails then.

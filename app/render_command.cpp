@@ -72,7 +72,7 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--camera", o.cameraIn, "Camera JSON with VTK's fields (overrides azimuth/elevation/zoom/fov)");
   cmd.add_option("--camera-out", o.cameraOut, "Write the camera used as JSON (VTK's fields)");
   addMarginOption(cmd, o.margin);
-  addFlowOptions(cmd, o.flow);
+  addFlowOptions(cmd, o.flow, true);
   cmd.add_option("--extra-margin", o.view.tubes.extraMarginMm, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
   cmd.add_option("--simplify", o.view.tubes.simplifyTolerance, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();

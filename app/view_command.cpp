@@ -4,13 +4,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "commands.h"
 #include "image_size.h"
 #include "model/input_error.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/view_defaults.h"
+#include "flow_options.h"
 #include "margin_option.h"
+#include "renderer/lines/line_frame.h"
 #include "mode_options.h"
 #include "scene_setup.h"
 #include "ui/display_pass.h"
@@ -30,6 +33,7 @@ struct ViewArgs {
   bool logEvents = false;
   int threads = 0;
   ModeOptions mode;
+  FlowOptions flow;
 };
 
 void addViewOptions(CLI::App& app, ViewArgs& a) {
@@ -46,11 +50,13 @@ void addViewOptions(CLI::App& app, ViewArgs& a) {
   app.add_flag("--log-events", a.logEvents, "Print one line per completed user action");
   app.add_option("--threads", a.threads, "Render threads (0: all cores)")->check(CLI::Range(0, 256));
   addModeOptions(app, a.mode);
+  addFlowOptions(app, a.flow, false);
 }
 
 // No display: the same scene, default view, rendered to a PNG.
 int renderHeadless(const ViewArgs& a, const std::string& why) {
-  const LoadedScene loaded = loadSceneForCommand(a.volume, a.tubes, a.frame);
+  const std::optional<VelocityField> field = a.flow.given() ? std::optional(readFlowField(a.flow)) : std::nullopt;
+  const LoadedScene loaded = field && a.volume.empty() ? flowAnatomyScene(a.flow, *field) : loadSceneForCommand(a.volume, a.tubes, a.frame);
   const Scene& s = loaded.scene;
   int w = 500, h = 500;
   std::sscanf(a.size.c_str(), "%dx%d", &w, &h);
@@ -70,7 +76,10 @@ int renderHeadless(const ViewArgs& a, const std::string& why) {
   }
   FrameRenderer renderer(sharedPool(a.threads));
   Frame frame;
-  renderer.render(s, st.visibility.mask(), st.camera, st.settings, frame);
+  const std::optional<FlowFrame> flow =
+      field ? std::optional(drawFlow(a.flow, *field, s, st.settings.mode, st.camera, sharedPool(a.threads))) : std::nullopt;
+  renderer.render(s, st.visibility.mask(), st.camera, st.settings, frame, flow ? flow->rayEnds(a.flow.linesInFront) : std::span<const float>());
+  if (flow) attachLines(flow->image, a.flow.linesInFront, frame);
   DisplayOptions d = displayForFrame(s, st.camera, frame, st.settings.path == RenderPath::Selective, session.windowValue, session.levelValue);
   d.depthCue = session.depthCue;
   const auto rgb = runDisplayPass(frame, d, DisplayBackend::OsMesa);
@@ -101,6 +110,7 @@ int runView(ViewArgs a) {
   o.threads = a.threads;
   o.mode = modeSettingsFrom(a.mode);
   o.transferFunction = a.mode.transferFunction;
+  o.flow = a.flow;
   const ImageSize size = parseImageSize(a.size, "--size");
   o.width = size.width;
   o.height = size.height;

@@ -14,7 +14,7 @@ target_link_libraries(tubecast_gl PUBLIC tubecast_renderer PRIVATE OpenGL::EGL $
 
 # The rest of ui/ without GL: picking, view state, image files, background loading, the render
 # worker thread (testable, and run under ThreadSanitizer, without a window).
-add_library(tubecast_ui_core STATIC pick.cpp viewer_state.cpp input_actions.cpp image_output.cpp async_loader.cpp render_worker.cpp extraction_job.cpp vessel_view_state.cpp screenshot_names.cpp session.cpp file_listing.cpp)
+add_library(tubecast_ui_core STATIC pick.cpp viewer_state.cpp input_actions.cpp image_output.cpp async_loader.cpp render_worker.cpp extraction_job.cpp vessel_view_state.cpp screenshot_names.cpp session.cpp file_listing.cpp flow_setup.cpp flow_playback.cpp)
 target_link_libraries(tubecast_ui_core PUBLIC tubecast_renderer Threads::Threads PRIVATE ${CMAKE_DL_LIBS} tubecast_warnings)
 
 # OpenImageIO behind a module loaded on the first image write (image_output.h says why). It is
@@ -36,7 +36,7 @@ if(TUBECAST_BUILD_UI)
   add_library(imgui_backends STATIC ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
   target_include_directories(imgui_backends SYSTEM PUBLIC /usr/include/imgui/backends)
   target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
-  add_library(tubecast_viewer STATIC viewer.cpp viewer_panels.cpp viewer_input.cpp viewer_menus.cpp viewer_extract.cpp viewer_session.cpp viewer_annotations.cpp viewer_browser.cpp mode_panel.cpp views/vessel_views.cpp views/view_texture.cpp)
+  add_library(tubecast_viewer STATIC viewer.cpp viewer_panels.cpp viewer_input.cpp viewer_menus.cpp viewer_extract.cpp viewer_flow.cpp viewer_session.cpp viewer_annotations.cpp viewer_browser.cpp mode_panel.cpp views/vessel_views.cpp views/view_texture.cpp)
   target_compile_definitions(tubecast_viewer PUBLIC TUBECAST_HAVE_VIEWER=1)
   target_link_libraries(tubecast_viewer PUBLIC tubecast_ui_core tubecast_gl PRIVATE imgui_backends tubecast_warnings)
 endif()

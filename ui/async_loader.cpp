@@ -8,17 +8,22 @@ AsyncSceneLoader::~AsyncSceneLoader() {
   if (worker_.joinable()) worker_.join();
 }
 
-bool AsyncSceneLoader::start(SceneRequest request, std::string what) {
+bool AsyncSceneLoader::start(SceneRequest request, std::string what, std::optional<FlowSetup> flow) {
   if (busy_) return false;
   if (worker_.joinable()) worker_.join();
   busy_ = true;
   progress_ = 0.0;
-  worker_ = std::thread([this, request = std::move(request), what = std::move(what)]() mutable {
+  worker_ = std::thread([this, request = std::move(request), what = std::move(what), flow = std::move(flow)]() mutable {
     request.progress = [this](double f) { progress_ = f; };
     Result r;
     r.what = what;
     try {
-      r.scene = loadScene(request);
+      if (flow) {
+        auto field = std::make_shared<VelocityField>(readVelocityField(flow->sources, request.limits, [this](double f) { progress_ = 0.5 * f; }));
+        r.field = field;
+        if (request.volumePath.empty()) r.scene = flowAnatomyScene(*flow, *field);
+      }
+      if (!r.scene) r.scene = loadScene(request);
     } catch (const std::bad_alloc&) {
       r.error = what + ": out of memory";
     } catch (const std::exception& e) {

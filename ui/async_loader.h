@@ -7,7 +7,9 @@
 #include <string>
 #include <thread>
 
+#include "model/flow/velocity_field.h"
 #include "model/scene_loader.h"
+#include "ui/flow_setup.h"
 
 namespace tc {
 
@@ -17,11 +19,13 @@ class AsyncSceneLoader {
     std::optional<LoadedScene> scene;  // empty on failure
     std::string error;                 // one line naming the file and the field
     std::string what;                  // the files asked for
+    std::shared_ptr<const VelocityField> field;  // with a flow setup: the velocity field
   };
 
   ~AsyncSceneLoader();
-  // Starts loading; ignored while a load is running (returns false).
-  bool start(SceneRequest request, std::string what);
+  // Starts loading; ignored while a load is running (returns false). With `flow`, the velocity
+  // field too, and with no volume asked for its TMIP is the volume.
+  bool start(SceneRequest request, std::string what, std::optional<FlowSetup> flow = std::nullopt);
   bool busy() const { return busy_; }
   double progress() const { return progress_; }
   // The finished result, once.

@@ -37,6 +37,9 @@ ViewerAction actionForKey(const KeyChord& k) {
     case '1': return ViewerAction::ViewSelective;
     case '2': return ViewerAction::ViewBlock;
     case '3': return ViewerAction::ViewSideBySide;
+    case ' ': return ViewerAction::PlayFlow;
+    case '.': return ViewerAction::NextPhase;
+    case ',': return ViewerAction::PreviousPhase;
     case kKeyEscape: return ViewerAction::ClearSelection;
     case kKeyF1: return ViewerAction::ToggleHelp;
     case kKeySlash: return k.shift ? ViewerAction::ToggleHelp : ViewerAction::None;
@@ -66,6 +69,7 @@ constexpr Binding kBindings[] = {
     {"[ / ]", "narrower / wider margin about the segmentation (more of the image around it)"},
     {"V", "vessel views of the picked vessel: straightened (CPR), cross-section, slice"},
     {"E", "extract a tree from the seeds clicked on the block view (again: cancel)"},
+    {"Space / , / .", "flow: play or pause the cine / the previous / the next phase"},
     {"S / Shift + S", "save the image / the whole window as a numbered PNG"},
     {"Ctrl + S", "save the session (files, view, hidden vessels, settings) as a numbered JSON"},
     {"Ctrl + Shift + S", "save the extracted tree"},

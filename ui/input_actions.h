@@ -37,6 +37,9 @@ enum class ViewerAction {
   SaveSession,       // Ctrl+S: the files, camera, hidden vessels and settings as a numbered JSON
   ToggleVesselViews, // V: the vessel views (CPR, cross-section, slice) of the picked path
   ToggleHelp,        // F1 or ?: every key and mouse action
+  PlayFlow,          // Space: play or pause the flow's cine
+  NextPhase,         // . : the flow's next phase
+  PreviousPhase,     // , : the flow's previous phase
 };
 
 // A key press: the key by GLFW's codes (letters and digits are their upper-case ASCII, Escape

@@ -1,5 +1,7 @@
 #include "render_worker.h"
 
+#include "renderer/lines/line_frame.h"
+
 #include <chrono>
 
 namespace tc {
@@ -36,6 +38,28 @@ bool RenderWorker::idle() const {
   return !pending_ && !running_;
 }
 
+void RenderWorker::renderJob(const RenderJob& job, RenderedFrames& out) {
+  std::span<const float> ends;
+  if (job.lines) {
+    out.lineStats = rasterizeLines(*job.lines, job.camera, job.lineStyle, pool_, lineImage_);
+    if (!job.linesInFront) ends = lineImage_.depthMm;
+  }
+  ViewSettings v = job.settings;
+  if (job.block) {
+    v.path = RenderPath::Block;
+    out.stats = block_.render(*job.scene, job.visibility, job.camera, v, out.frame, ends);
+  } else {
+    v.path = RenderPath::Selective;
+    out.stats = selective_.render(*job.scene, job.visibility, job.camera, v, out.frame, ends);
+    if (job.sideBySide) {
+      v.path = RenderPath::Block;
+      out.blockStats = block_.render(*job.scene, job.visibility, job.camera, v, out.blockFrame, ends);
+      if (job.lines) attachLines(lineImage_, job.linesInFront, out.blockFrame);
+    }
+  }
+  if (job.lines) attachLines(lineImage_, job.linesInFront, out.frame);
+}
+
 void RenderWorker::loop() {
   for (;;) {
     RenderJob job;
@@ -57,19 +81,8 @@ void RenderWorker::loop() {
     out.reduced = job.reduced;
     out.camera = job.camera;
     const auto t0 = std::chrono::steady_clock::now();
-    ViewSettings v = job.settings;
     try {
-      if (job.block) {
-        v.path = RenderPath::Block;
-        out.stats = block_.render(*job.scene, job.visibility, job.camera, v, out.frame);
-      } else {
-        v.path = RenderPath::Selective;
-        out.stats = selective_.render(*job.scene, job.visibility, job.camera, v, out.frame);
-        if (job.sideBySide) {
-          v.path = RenderPath::Block;
-          out.blockStats = block_.render(*job.scene, job.visibility, job.camera, v, out.blockFrame);
-        }
-      }
+      renderJob(job, out);
     } catch (const std::exception& e) {  // a setting the renderer refuses: reported, the window goes on
       out.error = e.what();
     }

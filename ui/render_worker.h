@@ -13,7 +13,10 @@
 #include <vector>
 
 #include "model/scene.h"
+#include "model/flow/flow_lines.h"
 #include "renderer/frame_renderer.h"
+#include "renderer/lines/line_image.h"
+#include "renderer/lines/line_raster.h"
 
 namespace tc {
 
@@ -26,6 +29,11 @@ struct RenderJob {
   std::vector<std::uint8_t> visibility;
   bool reduced = false;
   std::uint64_t id = 0;
+  // Flow lines drawn first: their depth ends the rays (unless drawn in front), and the frames
+  // carry them to the display.
+  std::shared_ptr<const FlowLines> lines;
+  LineStyle lineStyle;
+  bool linesInFront = false;
 };
 
 struct RenderedFrames {
@@ -34,6 +42,7 @@ struct RenderedFrames {
   Camera camera;
   Frame frame, blockFrame;
   RenderStats stats, blockStats;
+  LineStats lineStats;
   double ms = 0;
   std::string error;  // non-empty: the frame failed (the frames are not valid)
 };
@@ -53,9 +62,11 @@ class RenderWorker {
 
  private:
   void loop();
+  void renderJob(const RenderJob& job, RenderedFrames& out);
 
   TilePool pool_;
   FrameRenderer selective_, block_;
+  LineImage lineImage_;
   std::shared_ptr<const Scene> lastScene_;  // kept alive so that its address is not reused
   std::function<void()> wake_;
   mutable std::mutex mutex_;

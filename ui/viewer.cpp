@@ -118,8 +118,12 @@ void Viewer::requestLoad(const std::string& volume, const std::string& tubes) {
   if (!dicomSeries_.empty() && volume == dicomSeriesDir_) r.dicomSeries = dicomSeries_;
   if (options_.frame == "auto") r.chooseFrame = true;
   else if (const auto f = parseTubesFrame(options_.frame)) r.frame = f;
-  const std::string what = volume.empty() ? (tubes.empty() ? std::string("built-in phantom") : tubes) : volume + (tubes.empty() ? "" : " + " + tubes);
-  if (!loader_.start(std::move(r), what)) error_ = "still loading; try again when it is done";
+  // The flow plays on the first scene only: a scene opened later is anatomy alone.
+  std::optional<FlowSetup> flow;
+  if (initialLoad_ && options_.flow.given()) flow = options_.flow;
+  std::string what = volume.empty() ? (tubes.empty() ? std::string("built-in phantom") : tubes) : volume + (tubes.empty() ? "" : " + " + tubes);
+  if (flow) what = (volume.empty() ? "the TMIP of " : volume + " + ") + flow->firstFile();
+  if (!loader_.start(std::move(r), what, flow)) error_ = "still loading; try again when it is done";
 }
 
 void Viewer::pollLoad() {
@@ -182,6 +186,7 @@ void Viewer::adoptScene(AsyncSceneLoader::Result& result) {
   tf_.localValid = false;
   loadTransferFunction();
   if (initialLoad_ && !options_.session.empty()) restoreSession();
+  startFlow(result);
   initialLoad_ = false;
   resetExtraction();
   views_.state.clear();
@@ -314,6 +319,11 @@ void Viewer::submitFrame(bool interacting) {
   job.visibility.assign(st_.visibility.mask().begin(), st_.visibility.mask().end());
   job.reduced = reduction_ < 1.0;
   job.id = ++submittedId_;
+  if (flow_.active()) {
+    job.lines = flow_.lines();
+    job.lineStyle = flow_.setup().style;
+    job.linesInFront = flow_.setup().linesInFront;
+  }
   if (!job.reduced) {
     fullWidth_ = job.camera.width;
     fullHeight_ = job.camera.height;
@@ -439,7 +449,7 @@ int Viewer::run() {
   requestLoad(options_.volume, options_.tubes);
   while (!glfwWindowShouldClose(window_)) {
     // Wait for input or for the worker's frame; the loop itself never waits for a render.
-    if (!dirty_ && !loader_.busy() && !extract_.job.busy() && !shots_.pending && !shots_.windowPending) glfwWaitEventsTimeout(loader_.busy() ? 0.05 : 0.1);
+    if (!dirty_ && !loader_.busy() && !extract_.job.busy() && !shots_.pending && !shots_.windowPending && !flow_.playing()) glfwWaitEventsTimeout(loader_.busy() ? 0.05 : 0.1);
     else glfwWaitEventsTimeout(0.01);
     glfwGetWindowSize(window_, &winW_, &winH_);
     glfwGetFramebufferSize(window_, &fbW_, &fbH_);
@@ -465,6 +475,7 @@ int Viewer::run() {
     annotationsOverlay();
     if (haveScene_) {
       log(views_.state.followVisibility(st_.visibility));
+      playFlow();
       vesselViewsWindow();
       updateFrame();
       drawOverlay3D();

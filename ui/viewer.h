@@ -5,6 +5,7 @@
 #include <string>
 
 #include "renderer/modes/render_mode.h"
+#include "ui/flow_setup.h"
 
 namespace tc {
 
@@ -19,6 +20,7 @@ struct ViewerOptions {
   ModeSettings mode;                         // the rendering mode to start in (its transfer function: below)
   std::string transferFunction = "auto";     // "auto", a preset name or a JSON file, resolved per scene
   std::string session;                       // a session JSON to restore on the first scene (its files: above)
+  FlowSetup flow;                            // a velocity field to play on the first scene (none: no flow)
 };
 
 // Thrown when no window can be opened (no display): the caller renders headless instead.

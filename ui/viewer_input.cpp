@@ -11,7 +11,7 @@
 namespace tc {
 
 static_assert(GLFW_KEY_A == 'A' && GLFW_KEY_1 == '1' && GLFW_KEY_LEFT_BRACKET == '[' && GLFW_KEY_RIGHT_BRACKET == ']' &&
-                  GLFW_KEY_ESCAPE == kKeyEscape && GLFW_KEY_F1 == kKeyF1 && GLFW_KEY_SLASH == kKeySlash,
+                  GLFW_KEY_ESCAPE == kKeyEscape && GLFW_KEY_F1 == kKeyF1 && GLFW_KEY_SLASH == kKeySlash && GLFW_KEY_SPACE == ' ' && GLFW_KEY_PERIOD == '.' && GLFW_KEY_COMMA == ',',
               "KeyChord uses GLFW's key codes");
 
 void Viewer::handleInput() {
@@ -114,6 +114,18 @@ void Viewer::apply(ViewerAction action) {
     case ViewerAction::ClearSelection:
       select(-1);
       pick_ = {};
+      return;
+    case ViewerAction::PlayFlow:
+      if (!flow_.active()) return;
+      flow_.setPlaying(!flow_.playing());
+      log(flow_.playing() ? "flow play" : "flow pause");
+      return;
+    case ViewerAction::NextPhase:
+    case ViewerAction::PreviousPhase:
+      if (!flow_.active()) return;
+      flow_.seekPhase((flow_.phase() + (action == ViewerAction::NextPhase ? 1 : flow_.phaseCount() - 1)) % std::max(1, flow_.phaseCount()));
+      dirty_ = true;
+      log("flow phase " + std::to_string(flow_.phase()));
       return;
     case ViewerAction::ToggleHelp:
       helpOpen_ = !helpOpen_;

@@ -35,7 +35,8 @@ void Viewer::panel() {
     if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) selectionSection();
     if (ImGui::CollapsingHeader("Vessels")) vesselsSection();
     if (!scene_->tree.empty() && ImGui::CollapsingHeader("Vessel views (V)")) vesselViewsSection();
-    if (ImGui::CollapsingHeader("Extract", scene_->tree.empty() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) extractSection();
+    if (flow_.active() && ImGui::CollapsingHeader("Flow", ImGuiTreeNodeFlags_DefaultOpen)) flowSection();
+    if (ImGui::CollapsingHeader("Extract", scene_->tree.empty() && !flow_.active() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) extractSection();
     if (ImGui::CollapsingHeader("Screenshot")) screenshotSection();
   }
   ImGui::EndChild();

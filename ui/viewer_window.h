@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "async_loader.h"
+#include "flow_playback.h"
 #include "extraction_job.h"
 #include "file_listing.h"
 #include "model/io/volume_io.h"
@@ -168,6 +169,11 @@ class Viewer {
   void screenshotSection();
   void statusSection();
 
+  // viewer_flow.cpp: the Flow panel and the cine of particles.
+  void startFlow(AsyncSceneLoader::Result& result);
+  void flowSection();
+  void playFlow();
+
   // viewer_extract.cpp: the Extract panel and its background job.
   void resetExtraction();
   void extractSection();
@@ -246,6 +252,8 @@ class Viewer {
   ScreenshotState shots_;
   TransferState tf_;
   ExtractPanelState extract_;
+  FlowPlayback flow_;
+  ViewerClock::time_point lastFlowTick_ = ViewerClock::now();
   VesselViewsWindow views_;
   PointerState pointer_;
   ContextMenuState menu_;
