@@ -29,11 +29,13 @@ void Viewer::startFlow(AsyncSceneLoader::Result& result) {
 }
 
 // Once a frame: the cine moves on by the time since the last frame (at most a tenth of a second,
-// so that a stall does not jump).
+// so that a stall does not jump). A screenshot asked for holds it until the frame it waits for
+// is shown.
 void Viewer::playFlow() {
   const ViewerClock::time_point now = ViewerClock::now();
   const double wallMs = std::min(100.0, std::chrono::duration<double, std::milli>(now - lastFlowTick_).count());
   lastFlowTick_ = now;
+  if (shots_.pending || shots_.windowPending) return;
   const int before = flow_.phase();
   if (!flow_.tick(wallMs)) return;
   dirty_ = true;

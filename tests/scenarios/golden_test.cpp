@@ -9,6 +9,12 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include "model/flow/flow_phantom.h"
+#include "model/flow/particles.h"
+#include "model/flow/tmip.h"
+#include "renderer/lines/line_frame.h"
+#include "renderer/lines/line_raster.h"
+
 #include "model/scene_loader.h"
 #include "renderer/frame_renderer.h"
 #include "model/transfer_presets.h"
@@ -194,6 +200,58 @@ INSTANTIATE_TEST_SUITE_P(
                       ViewCase{"aorta_view_projected", aorta, ReformatView::Projected}, ViewCase{"aorta_view_axial", aorta, ReformatView::Axial},
                       ViewCase{"aorta_view_coronal", aorta, ReformatView::Coronal}, ViewCase{"aorta_view_sagittal", aorta, ReformatView::Sagittal}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// Flow: the flow phantom's path lines at phase 5 inside the TMIP of its magnitude images (block
+// path), without loopback (the near wall covers them), with it (DVR and MIP), and drawn in front.
+struct FlowCase {
+  const char* name;
+  Compositing mode;
+  bool loopback, inFront;
+};
+
+std::vector<std::uint8_t> renderFlow(const FlowCase& c) {
+  static const FlowPhantom ph = [] {
+    FlowPhantomOptions o;
+    o.inletMeanMS = readInletWaveform(test::dataPath("flow4d-inlet-profiles"));
+    return makeFlowPhantom(o);
+  }();
+  Scene s;
+  std::vector<float> tmip(ph.magnitude[0].size(), 0.0f);
+  for (const auto& m : ph.magnitude)
+    for (std::size_t i = 0; i < m.size(); ++i) tmip[i] = std::max(tmip[i], m[i]);
+  s.volume = volumeOnFieldGrid(ph.field.grid, tmip);
+  ParticleOptions po;
+  po.count = 600;
+  ParticleSystem particles(ph.field, FlowMask(ph.field.grid, ph.lumen), po, 5 * ph.field.phaseMs - po.trailMs);
+  particles.advanceTo(5 * ph.field.phaseMs);
+  FlowLines lines;
+  particles.trails(lines);
+  const Camera camera = defaultCamera(s, 0, 60, 1.0, 20, 160, 160);
+  TilePool pool(2);
+  LineImage image;
+  LineStyle style;
+  style.colour = LineColour::Class;
+  rasterizeLines(lines, camera, style, pool, image);
+  FrameRenderer renderer(pool);
+  ViewSettings view;
+  view.path = RenderPath::Block;
+  view.mode.compositing = c.mode;
+  view.mode.loopback.enabled = c.loopback;
+  view.mode.transferFunction = functionFor(s);
+  Frame f;
+  renderer.render(s, {}, camera, view, f, c.inFront ? std::span<const float>() : std::span<const float>(image.depthMm));
+  attachLines(image, c.inFront, f);
+  return displayFrame(f, displayForFrame(s, camera, f, false, NAN, NAN));
+}
+
+class FlowGolden : public ::testing::TestWithParam<FlowCase> {};
+
+TEST_P(FlowGolden, MatchesWithinTolerance) { expectMatchesGolden(GetParam().name, renderFlow(GetParam()), 160, 160); }
+
+INSTANTIATE_TEST_SUITE_P(Flow, FlowGolden,
+                         ::testing::Values(FlowCase{"flow_dvr", Compositing::Dvr, false, false}, FlowCase{"flow_loopback_dvr", Compositing::Dvr, true, false},
+                                           FlowCase{"flow_loopback_mip", Compositing::Mip, true, false}, FlowCase{"flow_mip_lines_in_front", Compositing::Mip, false, true}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace tc

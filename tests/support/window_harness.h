@@ -145,9 +145,10 @@ class Window {
     }
     return {};
   }
-  // Waits for the built-in phantom to load and the window to appear; its X id, or empty.
-  std::string ready(std::size_t& at) {
-    if (waitFor("loaded built-in phantom", at).empty()) return {};
+  // Waits for the built-in phantom (or what `loaded` names) to load and the window to appear;
+  // its X id, or empty.
+  std::string ready(std::size_t& at, const std::string& loaded = "loaded built-in phantom") {
+    if (waitFor(loaded, at).empty()) return {};
     const std::string win = id();
     std::this_thread::sleep_for(std::chrono::milliseconds(500));
     return win;

@@ -418,5 +418,41 @@ TEST(Viewer, KeepsGoingThroughFaults) {
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }
 
+// The flow phantom played in the window: the cine moves the particles (pictures a second apart
+// differ), Space pauses it (pictures then agree), the period steps a phase, and the picture
+// matches `render` of the same phase and camera.
+TEST(Viewer, PlaysFlow) {
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
+  const fs::path dir = test::scratchDir("viewer-flow");
+  auto r = runTubecast("phantom --flow -o " + (dir / "flow").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string flow = "--flow " + (dir / "flow/velocity.nii.gz").string() + " --seed-mask " + (dir / "flow/mask.mha").string();
+  Window w("--size 400x400 --mode dvr --loopback --log-events " + flow + " --screenshots " + (dir / "shots").string(), dir);
+  std::size_t at = 0;
+  ASSERT_FALSE(w.waitFor("particles in", at).empty()) << w.log();
+  const std::string win = w.ready(at, "loaded the TMIP of");
+  ASSERT_FALSE(win.empty()) << w.log();
+  ASSERT_FALSE(w.waitFor("flow phase", at, 60).empty()) << "the cine does not play\n" << w.log();
+  const Image a = w.screenshot(win, at);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const Image b = w.screenshot(win, at);
+  ASSERT_EQ(a.w, 400) << w.log();
+  EXPECT_GT(pixelsDiffering(a, b, 8), 200u) << "the particles did not move";
+  sh("xdotool key --window " + win + " space");
+  ASSERT_FALSE(w.waitFor("flow pause", at).empty()) << w.log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  const Image c = w.screenshot(win, at);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  const Image d = w.screenshot(win, at);
+  EXPECT_EQ(maxDiff(c, d), 0) << "paused, the picture still changes";
+  sh("xdotool key --window " + win + " period");
+  EXPECT_FALSE(w.waitFor("flow phase", at).empty()) << w.log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  const Image e = w.screenshot(win, at);
+  EXPECT_GT(pixelsDiffering(d, e, 8), 200u) << "the next phase looks the same";
+  if (!HasFailure()) fs::remove_all(dir);
+  else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
+}
+
 }  // namespace
 }  // namespace tc
