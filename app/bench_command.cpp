@@ -15,6 +15,7 @@
 
 #include "bench_config.h"
 #include "bench_plots.h"
+#include "bench_flow.h"
 #include "bench_reformat.h"
 #include "bench_scaling.h"
 #include "bench_scenes.h"
@@ -238,7 +239,7 @@ struct BenchOptions {
               threads = "1,2", json, csv, plot, scaling = "aorta", volume, tubes, frame, data = TUBECAST_SHARED_DATA,
               renderModes = "cvp,dvr,dvr-pre,dvr-shaded,mida,peel,loopback-mip,loopback-dvr", modeSteps = "0.5,1,2",
               paths = "selective,block-vessels,block-volume";
-  int frames = 36, modeFrames = 12, reformatSize = 512;
+  int frames = 36, modeFrames = 12, reformatSize = 512, flowParticles = 10000;
   double simplify = kDefaultSimplifyTolerance;
   bool quick = false, noRefine = false;
 };
@@ -266,6 +267,7 @@ void addBenchOptions(CLI::App& cmd, BenchOptions& o) {
   cmd.add_option("--render-modes", o.renderModes, "Rendering modes to time against their step-1/16 reference (none: skip)")->capture_default_str();
   cmd.add_option("--mode-steps", o.modeSteps, "Steps for the rendering modes")->capture_default_str();
   cmd.add_option("--mode-frames", o.modeFrames, "Frames per turn for the rendering modes")->check(CLI::Range(1, 3600))->capture_default_str();
+  cmd.add_option("--flow-particles", o.flowParticles, "Particles of the flow benchmark (0: skip it)")->check(CLI::Range(0, 1000000))->capture_default_str();
   cmd.add_option("--reformat-size", o.reformatSize, "Size of the vessel views timed on each scene (0: skip)")->check(CLI::Range(0, 4096))->capture_default_str();
   cmd.add_flag("--quick", o.quick, "A small subset in under a minute: phantom and aorta, 250 px, 6 frames");
 }
@@ -380,9 +382,10 @@ void writeCsv(const std::string& path, const nlohmann::ordered_json& results) {
   std::printf("wrote %s\n", path.c_str());
 }
 
-void writeOutputs(const BenchOptions& o, const nlohmann::ordered_json& results, const nlohmann::ordered_json& scaling, const nlohmann::ordered_json& views) {
-  const nlohmann::ordered_json top = {
-      {"machine", machineDescription()}, {"commit", sourceCommit()}, {"results", results}, {"scaling", scaling}, {"vessel_views", views}};
+void writeOutputs(const BenchOptions& o, const nlohmann::ordered_json& results, const nlohmann::ordered_json& scaling, const nlohmann::ordered_json& views,
+                  const nlohmann::ordered_json& flow) {
+  const nlohmann::ordered_json top = {{"machine", machineDescription()}, {"commit", sourceCommit()}, {"results", results},
+                                      {"scaling", scaling}, {"vessel_views", views}, {"flow", flow}};
   if (!o.plot.empty())
     for (const std::string& f : writePlots(results, scaling, o.plot)) std::printf("wrote %s\n", f.c_str());
   if (!o.json.empty()) {
@@ -410,7 +413,9 @@ int runBench(BenchOptions o) {
   };
   for (const std::string& name : splitNames(o.scenes)) bench(makeBenchScene(name, o.data));
   if (!o.volume.empty()) bench(loadBenchScene(o.volume, o.tubes, o.frame));
-  writeOutputs(o, results, runScalingPart(o, defaultSize, defaultThreads), views);
+  const nlohmann::ordered_json scaling = runScalingPart(o, defaultSize, defaultThreads);
+  const nlohmann::ordered_json flow = o.flowParticles > 0 ? runFlowBench(o.data, o.quick ? 2000 : o.flowParticles, 2, o.quick ? 6 : 24) : nlohmann::ordered_json::array();
+  writeOutputs(o, results, scaling, views, flow);
   return 0;
 }
 

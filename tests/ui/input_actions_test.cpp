@@ -52,7 +52,7 @@ TEST(InputActions, TheHelpListsEveryKey) {
     for (bool ctrl : {false, true})
       for (bool shift : {false, true}) {
         if (actionForKey({key, ctrl, false, shift}) == ViewerAction::None) continue;
-        const std::string name(1, static_cast<char>(key == kKeySlash && shift ? '?' : key));
+        const std::string name = key == ' ' ? "Space" : std::string(1, static_cast<char>(key == kKeySlash && shift ? '?' : key));
         EXPECT_TRUE(tokens.count(name)) << "key '" << name << "' (ctrl " << ctrl << ", shift " << shift << ") is not in the help";
       }
   EXPECT_TRUE(tokens.count("Escape"));

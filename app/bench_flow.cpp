@@ -1,0 +1,136 @@
+#include "bench_flow.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "model/flow/flow_phantom.h"
+#include "model/flow/particles.h"
+#include "model/flow/tmip.h"
+#include "model/flow/velocity_io.h"
+#include "model/transfer_presets.h"
+#include "renderer/frame_renderer.h"
+#include "renderer/lines/line_frame.h"
+#include "renderer/lines/line_raster.h"
+#include "renderer/view_defaults.h"
+#include "ui/flow_setup.h"
+
+namespace tc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+// One turn of solid-body rotation (5 rad/s) at multiples of the default step: how far the circle
+// of radius 20 mm misses closing, as a share of the radius.
+nlohmann::ordered_json integratorRows() {
+  VelocityField f;
+  f.grid.dims = {96, 96, 4};
+  f.grid.originMm = glm::dvec3(-47.5, -47.5, -1.5);
+  std::vector<float> v(3 * f.grid.voxelCount());
+  for (std::size_t i = 0; i < f.grid.voxelCount(); ++i) {
+    const glm::dvec3 p = f.grid.worldFromIndex(glm::dvec3(static_cast<double>(i % 96), static_cast<double>(i / 96 % 96), 0));
+    v[3 * i] = static_cast<float>(-5 * p.y), v[3 * i + 1] = static_cast<float>(5 * p.x);
+  }
+  f.phases.push_back(std::move(v));
+  const VelocitySampler s(f);
+  const double turnMs = 1000 * 2 * M_PI / 5, step = defaultStepMs(f);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (double k : {1.0, 4.0, 16.0, 64.0}) {
+    const int n = static_cast<int>(std::ceil(turnMs / (k * step)));
+    glm::dvec3 x(20, 0, 0);
+    const auto t0 = Clock::now();
+    for (int i = 0; i < n; ++i) x = rk4Step(s, x, 0, turnMs / n);
+    const double ms = msSince(t0), miss = glm::distance(x, glm::dvec3(20, 0, 0)) / 20;
+    std::printf("flow     rk4 solid-body turn        step %6.2f ms (%3.0fx default): %5d steps, closes within %.2e of the radius, %.0f ns a step\n",
+                turnMs / n, k, n, miss, 1e6 * ms / n);
+    rows.push_back({{"what", "integrator"}, {"step_ms", turnMs / n}, {"steps_per_turn", n}, {"closure_error", miss}, {"ns_per_step", 1e6 * ms / n}});
+  }
+  return rows;
+}
+
+// The composited frame, turning: lines drawn, the block cast stopped at them, median ms.
+nlohmann::ordered_json compositedFrame(const std::string& name, const Scene& s, const FlowLines& lines, int threads, int repeats) {
+  TilePool pool(threads);
+  FrameRenderer renderer(pool);
+  ViewSettings view;
+  view.path = RenderPath::Block;
+  view.mode.compositing = Compositing::Dvr;
+  view.mode.loopback.enabled = true;
+  view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
+  Camera c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
+  std::vector<double> raster, total;
+  LineImage image;
+  Frame f;
+  for (int k = 0; k < repeats; ++k) {
+    const auto t0 = Clock::now();
+    const LineStats st = rasterizeLines(lines, c, LineStyle{}, pool, image);
+    renderer.render(s, {}, c, view, f, image.depthMm);
+    attachLines(image, false, f);
+    total.push_back(msSince(t0));
+    raster.push_back(st.rasterMs);
+    c.orbit(360.0 / repeats, 0);
+  }
+  std::printf("flow     %-8s DVR+loopback+lines 500x500, %zu lines: median %.1f ms a frame (lines %.1f ms), %d threads\n", name.c_str(), lines.lineCount(),
+              median(total), median(raster), threads);
+  return {{"what", "composited frame"}, {"scene", name}, {"size", 500}, {"lines", lines.lineCount()}, {"median_ms", median(total)}, {"lines_ms", median(raster)}, {"threads", threads}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json runFlowBench(const std::string& dataDir, int particles, int threads, int repeats) {
+  nlohmann::ordered_json rows = integratorRows();
+  FlowPhantomOptions po;
+  po.inletMeanMS = readInletWaveform(dataDir + "/flow4d-inlet-profiles");
+  const FlowPhantom ph = makeFlowPhantom(po);
+  ParticleOptions o;
+  o.count = particles;
+  o.threads = threads;
+  ParticleSystem ps(ph.field, FlowMask(ph.field.grid, ph.lumen), o, 250 - o.trailMs);
+  ps.advanceTo(250);
+  std::vector<double> step, frame;
+  FlowLines lines;
+  for (int k = 0; k < repeats; ++k) {
+    auto t0 = Clock::now();
+    ps.advanceTo(ps.timeMs() + ps.stepMs());
+    ps.trails(lines);
+    step.push_back(msSince(t0));
+    t0 = Clock::now();
+    ps.advanceTo(ps.timeMs() + 4 * ps.stepMs());  // a cine frame at a twentieth of real time
+    ps.trails(lines);
+    frame.push_back(msSince(t0));
+  }
+  std::printf("flow     phantom  %d particles: one step and the trails %.2f ms, a cine frame (4 steps) %.2f ms, %d threads\n", particles, median(step),
+              median(frame), threads);
+  rows.push_back({{"what", "particles"}, {"particles", particles}, {"step_ms", ps.stepMs()}, {"one_step_and_trails_ms", median(step)},
+                  {"cine_frame_ms", median(frame)}, {"threads", threads}});
+  Scene phantom;
+  std::vector<float> tmip(ph.magnitude[0].size(), 0.0f);
+  for (const auto& m : ph.magnitude)
+    for (std::size_t i = 0; i < m.size(); ++i) tmip[i] = std::max(tmip[i], m[i]);
+  phantom.volume = volumeOnFieldGrid(ph.field.grid, tmip);
+  rows.push_back(compositedFrame("phantom", phantom, lines, threads, repeats));
+  FlowSetup carotid;
+  carotid.sources.fields = {dataDir + "/vtk-carotid-pcmra/carotid.vtk"};
+  carotid.sources.unit = VelocityUnit::CentimetresPerSecond;
+  carotid.particles = particles;
+  const VelocityField cf = readVelocityField(carotid.sources);
+  const LoadedScene cs = flowAnatomyScene(carotid, cf);
+  std::string how;
+  const FlowMask mask = particleMask(carotid, cs.scene, defaultTransferFunction(cs.scene.volume, cs.scene.tree), how);
+  ParticleSystem cp(cf, mask, particleOptionsFor(carotid, mask), -4 * carotid.trailMs);
+  cp.advanceTo(0);
+  FlowLines clines;
+  cp.trails(clines);
+  rows.push_back(compositedFrame("carotid", cs.scene, clines, threads, repeats));
+  return rows;
+}
+
+}  // namespace tc
