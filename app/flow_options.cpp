@@ -56,8 +56,10 @@ VelocityField readFlowField(const FlowOptions& o) {
 
 FlowRun runParticles(const FlowOptions& o, const VelocityField& field, FlowMask mask) {
   const ParticleOptions p = particleOptionsFor(o, mask);
+  // A trail's length before the phase, so that the trails are full (the class looks further
+  // back along each path line by itself).
   const double end = field.steady() ? 0 : o.phase * field.phaseMs;
-  const double history = field.steady() ? 4 * o.trailMs : field.cycleMs();
+  const double history = o.trailMs;
   FlowRun run;
   run.particles = std::make_unique<ParticleSystem>(field, std::move(mask), p, end - history);
   run.particles->advanceTo(end);

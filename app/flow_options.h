@@ -36,8 +36,7 @@ void addFlowOptions(CLI::App& cmd, FlowOptions& o, bool stillFrame);
 // The field, read with progress on stderr. Throws InputError.
 VelocityField readFlowField(const FlowOptions& o);
 
-// The particles run for a cycle (a steady field: four trails) up to the phase asked for, and
-// their trails then.
+// The particles run for a trail's length up to the phase asked for, and their trails then.
 struct FlowRun {
   std::unique_ptr<ParticleSystem> particles;
   FlowLines lines;

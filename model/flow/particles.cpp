@@ -28,6 +28,10 @@ double topSpeedIn(const VelocityField& field, const FlowMask& mask) {
   return top;
 }
 
+double angleBetween(const glm::dvec3& a, const glm::dvec3& b) {
+  return std::acos(std::clamp(glm::dot(a, b) / (glm::length(a) * glm::length(b)), -1.0, 1.0));
+}
+
 }  // namespace
 
 double defaultStepMs(const VelocityField& field, const FlowMask* mask) {
@@ -62,7 +66,9 @@ ParticleSystem::ParticleSystem(const VelocityField& field, FlowMask mask, const 
   trailCapacity_ = static_cast<std::size_t>(std::ceil(std::max(0.0, o.trailMs) / recordMs_ - 1e-9)) + 1;
   const std::size_t n = static_cast<std::size_t>(std::max(0, o.count));
   pos_.resize(n);
-  lastStep_.assign(n, glm::dvec3(0.0));
+  lastChord_.assign(n, glm::dvec3(0.0));
+  anchor_.assign(n, glm::dvec3(0.0));
+  chordMm_ = 0.5 * std::min({field.grid.spacingMm.x, field.grid.spacingMm.y, field.grid.spacingMm.z});
   age_.resize(n);
   turned_.resize(n);
   sinceRecord_.resize(n);
@@ -82,7 +88,8 @@ void ParticleSystem::seed(std::size_t i, double t) {
   pos_[i] = mask_.randomPoint(r);
   age_[i] = 0;
   sinceRecord_[i] = 0;
-  turned_[i] = pastTurning(pos_[i], t, lastStep_[i]);
+  turned_[i] = pastTurning(pos_[i], t, lastChord_[i]);
+  anchor_[i] = pos_[i];
   trailHead_[i] = 0;
   trailSize_[i] = 1;
   trail_[i * trailCapacity_] = {glm::vec3(pos_[i]), static_cast<float>(glm::length(sampler_.at(pos_[i], t))), static_cast<float>(t)};
@@ -90,22 +97,23 @@ void ParticleSystem::seed(std::size_t i, double t) {
 
 // The path line through (x, t) followed back over historyMs (or until it enters the mask), in
 // steps of four: how far it had turned before the particle was seeded on it, so that its class
-// does not wait for it to age. `step` becomes the last displacement into x.
-double ParticleSystem::pastTurning(const glm::dvec3& x, double t, glm::dvec3& step) const {
-  step = glm::dvec3(0.0);
+// does not wait for it to age. `lastChord` becomes the chord that ends at x.
+double ParticleSystem::pastTurning(const glm::dvec3& x, double t, glm::dvec3& lastChord) const {
+  lastChord = glm::dvec3(0.0);
   const double dt = 4 * step_;
   const int n = static_cast<int>(history_ / dt);
-  glm::dvec3 at = x, back(0.0);
+  glm::dvec3 at = x, anchor = x, later(0.0);
   double turned = 0;
   for (int k = 0; k < n; ++k) {
     const glm::dvec3 prev = rk4Step(sampler_, at, t - k * dt, -dt);
     if (!mask_.contains(prev)) break;
-    const glm::dvec3 d = at - prev;  // forwards in time
-    const double ld = glm::length(d), lb = glm::length(back);
-    if (ld > 0 && lb > 0) turned += std::acos(std::clamp(glm::dot(d, back) / (ld * lb), -1.0, 1.0));
-    if (ld > 0) back = d;
-    if (k == 0) step = d;
     at = prev;
+    const glm::dvec3 c = anchor - at;  // a chord, forwards in time
+    if (glm::length(c) < chordMm_) continue;
+    if (glm::length(later) > 0) turned += angleBetween(c, later);
+    else lastChord = c;  // the chord that ends at x
+    later = c;
+    anchor = at;
   }
   return turned;
 }
@@ -117,11 +125,13 @@ bool ParticleSystem::stepParticle(std::size_t i, double t, double dt) {
     seed(i, t + dt);
     return true;
   }
-  const glm::dvec3 d = next - pos_[i];
-  const double ld = glm::length(d), ll = glm::length(lastStep_[i]);
-  if (ld > 0 && ll > 0) turned_[i] += std::acos(std::clamp(glm::dot(d, lastStep_[i]) / (ld * ll), -1.0, 1.0));
-  if (ld > 0) lastStep_[i] = d;
   pos_[i] = next;
+  const glm::dvec3 c = next - anchor_[i];
+  if (glm::length(c) >= chordMm_) {
+    if (glm::length(lastChord_[i]) > 0) turned_[i] += angleBetween(lastChord_[i], c);
+    lastChord_[i] = c;
+    anchor_[i] = next;
+  }
   // A new trail point once recordMs has passed since the last; until then the newest moves along.
   sinceRecord_[i] += dt;
   if (trailSize_[i] < 2 || sinceRecord_[i] >= recordMs_ - 1e-9) {

@@ -4,7 +4,8 @@
 // mask or outlive their lifetime, each trailing the points it passed over the last trailMs: its
 // path line (a stream line in a steady field). A line is a vortex once its direction has turned
 // through `vortexTurns` full turns, counted along its path line from historyMs before it was
-// seeded (the path line followed back), laminar before.
+// seeded (the path line followed back), laminar before. The turning is measured between chords
+// of half a voxel, so that slow steps near a wall, whose directions wander, add nothing.
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -60,16 +61,16 @@ class ParticleSystem {
     float speed, time;
   };
   void seed(std::size_t i, double t);
-  double pastTurning(const glm::dvec3& x, double t, glm::dvec3& step) const;
+  double pastTurning(const glm::dvec3& x, double t, glm::dvec3& lastChord) const;
   bool stepParticle(std::size_t i, double t, double dt);  // true: it left and was reseeded
   const VelocityField* field_;
   VelocitySampler sampler_;
   FlowMask mask_;
   ParticleOptions options_;
-  double step_, lifetime_, now_, history_;
+  double step_, lifetime_, now_, history_, chordMm_;
   double recordMs_;  // a trail keeps a point this often (the newest follows the particle)
   std::size_t trailCapacity_;
-  std::vector<glm::dvec3> pos_, lastStep_;
+  std::vector<glm::dvec3> pos_, anchor_, lastChord_;  // the turning is counted between chords
   std::vector<double> age_, turned_, sinceRecord_;
   std::vector<std::uint32_t> generation_, trailHead_, trailSize_;
   std::vector<TrailPoint> trail_;  // trailCapacity_ per particle, a ring each

@@ -76,7 +76,8 @@ void colourOf(const FlowLines& lines, std::size_t line, std::uint32_t point, con
   else speedColour(lines.speedMmS[point] / top, rgb);
 }
 
-std::vector<ScreenSegment> projectSegments(const FlowLines& lines, const Projector& pr, const LineStyle& style) {
+// Into `out` (cleared; its capacity is kept from frame to frame: fresh pages cost a fault each).
+void projectSegments(const FlowLines& lines, const Projector& pr, const LineStyle& style, std::vector<ScreenSegment>& out) {
   double top = style.speedTopMmS;
   if (std::isnan(top) && !lines.speedMmS.empty()) {  // the 98th percentile: a few fast points do not darken the rest
     std::vector<float> s = lines.speedMmS;
@@ -85,7 +86,8 @@ std::vector<ScreenSegment> projectSegments(const FlowLines& lines, const Project
   }
   if (std::isnan(top)) top = 1.0;
   top = std::max(top, 1e-9);
-  std::vector<ScreenSegment> out;
+  out.clear();
+  out.reserve(lines.points.size());
   ScreenSegment s;
   for (std::size_t l = 0; l < lines.lineCount(); ++l)
     for (std::uint32_t i = lines.lineStart[l]; i + 1 < lines.lineStart[l + 1]; ++i) {
@@ -94,30 +96,43 @@ std::vector<ScreenSegment> projectSegments(const FlowLines& lines, const Project
       colourOf(lines, l, i + 1, style, top, cb);
       if (pr.project(glm::dvec3(lines.points[i]), glm::dvec3(lines.points[i + 1]), ca, cb, s)) out.push_back(s);
     }
-  return out;
 }
 
-// Draws segment s into the pixels of `tile`; returns the pixels written.
+// Writes pixel (x, y) if it lies within the band about s and its point on s is the nearest yet.
+inline bool drawPixel(const ScreenSegment& s, int x, int y, const RayGenerator& rays, double halfWidthPx, LineImage& out) {
+  const glm::dvec2 d = s.b - s.a, c(x + 0.5, y + 0.5);
+  const double len2 = glm::dot(d, d);
+  const double u = len2 > 0 ? std::clamp(glm::dot(c - s.a, d) / len2, 0.0, 1.0) : 0.0;
+  const glm::dvec2 off = c - (s.a + u * d);
+  if (glm::dot(off, off) > halfWidthPx * halfWidthPx) return false;
+  // The screen parameter u to the segment's own: perspective divides by view depth.
+  const double w = rays.parallel() ? u : u / s.zb / ((1 - u) / s.za + u / s.zb);
+  const glm::dvec3 p = s.pa + w * (s.pb - s.pa);
+  const float t = static_cast<float>(rays.parallel() ? glm::dot(p - rays.eye(), rays.forward()) : glm::distance(p, rays.eye()));
+  const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
+  if (!(t < out.depthMm[i])) return false;
+  out.depthMm[i] = t;
+  for (int k = 0; k < 3; ++k) out.rgb[3 * i + static_cast<std::size_t>(k)] = s.ca[k] + static_cast<float>(w) * (s.cb[k] - s.ca[k]);
+  return true;
+}
+
+// Draws segment s into the pixels of `tile`; returns the pixels written. Along its major axis,
+// each column (or row) visits only the pixels the band can cover there.
 std::uint64_t drawSegment(const ScreenSegment& s, const Tile& tile, const RayGenerator& rays, double halfWidthPx, LineImage& out) {
   const int x0 = std::max(s.x0, tile.x0), x1 = std::min(s.x1, tile.x1 - 1), y0 = std::max(s.y0, tile.y0), y1 = std::min(s.y1, tile.y1 - 1);
+  if (x0 > x1 || y0 > y1) return 0;
   const glm::dvec2 d = s.b - s.a;
-  const double len2 = glm::dot(d, d);
+  const bool xMajor = std::abs(d.x) >= std::abs(d.y);
+  const double slope = xMajor ? (d.x != 0 ? d.y / d.x : 0) : (d.y != 0 ? d.x / d.y : 0);
+  const double reach = halfWidthPx * std::sqrt(1 + slope * slope) + 1;  // across the major axis, at most
   std::uint64_t written = 0;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      const glm::dvec2 c(x + 0.5, y + 0.5);
-      const double u = len2 > 0 ? std::clamp(glm::dot(c - s.a, d) / len2, 0.0, 1.0) : 0.0;
-      if (glm::length(c - (s.a + u * d)) > halfWidthPx) continue;
-      // The screen parameter u to the segment's own: perspective divides by view depth.
-      const double w = rays.parallel() ? u : u / s.zb / ((1 - u) / s.za + u / s.zb);
-      const glm::dvec3 p = s.pa + w * (s.pb - s.pa);
-      const float t = static_cast<float>(rays.parallel() ? glm::dot(p - rays.eye(), rays.forward()) : glm::distance(p, rays.eye()));
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
-      if (!(t < out.depthMm[i])) continue;
-      out.depthMm[i] = t;
-      for (int k = 0; k < 3; ++k) out.rgb[3 * i + static_cast<std::size_t>(k)] = s.ca[k] + static_cast<float>(w) * (s.cb[k] - s.ca[k]);
-      ++written;
-    }
+  const int m0 = xMajor ? x0 : y0, m1 = xMajor ? x1 : y1;
+  for (int m = m0; m <= m1; ++m) {
+    const double along = m + 0.5 - (xMajor ? s.a.x : s.a.y);
+    const double centre = (xMajor ? s.a.y : s.a.x) + std::clamp(along, std::min(0.0, xMajor ? d.x : d.y), std::max(0.0, xMajor ? d.x : d.y)) * slope;
+    const int lo = std::max(xMajor ? y0 : x0, static_cast<int>(std::floor(centre - reach))), hi = std::min(xMajor ? y1 : x1, static_cast<int>(std::floor(centre + reach)));
+    for (int n = lo; n <= hi; ++n) written += xMajor ? drawPixel(s, m, n, rays, halfWidthPx, out) : drawPixel(s, n, m, rays, halfWidthPx, out);
+  }
   return written;
 }
 
@@ -129,11 +144,17 @@ LineStats rasterizeLines(const FlowLines& lines, const Camera& camera, const Lin
   const RayGenerator rays(camera);
   const double half = 0.5 * std::max(style.widthPx, 0.5);
   const Projector pr{rays, half, camera.width, camera.height};
-  const std::vector<ScreenSegment> segs = projectSegments(lines, pr, style);
+  // Kept per thread between frames (the render worker draws every frame on one thread).
+  thread_local std::vector<ScreenSegment> mySegs;
+  thread_local std::vector<std::vector<std::uint32_t>> myBins;
+  std::vector<ScreenSegment>& segs = mySegs;  // the tiles' threads read this thread's
+  std::vector<std::vector<std::uint32_t>>& bins = myBins;
+  projectSegments(lines, pr, style, segs);
   // Bins: the segments whose box meets each tile, in line order (the nearest-first test then
   // breaks ties the same way in every tile).
   const int ts = pool.tileSize(), tilesX = (camera.width + ts - 1) / ts, tilesY = (camera.height + ts - 1) / ts;
-  std::vector<std::vector<std::uint32_t>> bins(static_cast<std::size_t>(tilesX * tilesY));
+  bins.resize(static_cast<std::size_t>(tilesX * tilesY));
+  for (auto& b : bins) b.clear();
   for (std::size_t k = 0; k < segs.size(); ++k)
     for (int ty = segs[k].y0 / ts; ty <= segs[k].y1 / ts; ++ty)
       for (int tx = segs[k].x0 / ts; tx <= segs[k].x1 / ts; ++tx) bins[static_cast<std::size_t>(tx * tilesY + ty)].push_back(static_cast<std::uint32_t>(k));
