@@ -59,6 +59,7 @@ add_executable(tubecast_tests
   app/extract_command_test.cpp
   app/reformat_command_test.cpp
   app/command_line_test.cpp
+  app/flow_command_test.cpp
   scenarios/golden_test.cpp
   scenarios/hard_cases_test.cpp
   scenarios/renderer_stress_test.cpp)
