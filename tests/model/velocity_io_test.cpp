@@ -184,5 +184,28 @@ TEST(VelocityIo, TheTmipIsTheLargestOverThePhases) {
   EXPECT_THROW(magnitudeTmip({mag}, &f.grid), InputError);
 }
 
+TEST(VelocityIo, AFlippedAnisotropicGridTurnsItsComponentsIntoTheWorld) {
+  const auto dir = test::scratchDir("velocity-flipped");
+  FloatImage img = testImage(3, 1, 0.5);  // 0.5 x 0.5 x 2 mm voxels
+  img.grid.direction = glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1));  // x runs to -x
+  const std::string path = (dir / "flipped.nii.gz").string();
+  writeFloatImage(path, img);
+  VelocitySources s;
+  s.fields = {path};
+  s.unit = VelocityUnit::MillimetresPerSecond;
+  const VelocityField f = readVelocityField(s);
+  EXPECT_NEAR(f.grid.direction[0][0], -1.0, 1e-9);
+  EXPECT_NEAR(f.grid.spacingMm.z, 2.0, 1e-6);
+  // Voxel (3, 2, 1) holds (3, 2, 0) along the image's axes: (-3, 2, 0) in the world.
+  const std::size_t i = 3 + 6 * (2 + 5 * 1);
+  EXPECT_FLOAT_EQ(f.phases[0][3 * i], -3.0f);
+  EXPECT_FLOAT_EQ(f.phases[0][3 * i + 1], 2.0f);
+  // The sampler finds that voxel at its world position.
+  const VelocitySampler sampler(f);
+  const glm::dvec3 v = sampler.at(f.grid.worldFromIndex(glm::dvec3(3, 2, 1)), 0);
+  EXPECT_NEAR(v.x, -3.0, 1e-5);
+  EXPECT_NEAR(v.y, 2.0, 1e-5);
+}
+
 }  // namespace
 }  // namespace tc
