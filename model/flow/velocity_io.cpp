@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <regex>
+#include <algorithm>
+#include <cctype>
 
 #include "model/flow/float_image_io.h"
 #include "model/input_error.h"
@@ -107,13 +108,33 @@ void toWorldMmPerSecond(VelocityField& field, double scale) {
 
 }  // namespace
 
+namespace {
+
+// "v_07.mha" -> {"v_", 7, ".mha"}: the digits just before the extension (from the name's first
+// dot, so ".nii.gz" is one). False if there are none.
+struct NumberedName {
+  std::string stem, extension;
+  long number = 0;
+};
+bool splitNumbered(const std::string& path, NumberedName& n) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  const std::size_t dot = std::min(name.find('.'), name.size());
+  std::size_t begin = dot;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(name[begin - 1]))) --begin;
+  if (begin == dot || dot - begin > 9) return false;
+  n.stem = name.substr(0, begin);
+  n.extension = name.substr(dot);
+  n.number = std::stol(name.substr(begin, dot - begin));
+  return true;
+}
+
+}  // namespace
+
 void checkPhaseNumbering(const std::vector<std::string>& files) {
-  static const std::regex numbered(R"(^(.*?)([0-9]+)(\.[A-Za-z.]+)$)");
-  std::smatch first, m;
+  NumberedName first, next;
   for (std::size_t k = 0; k + 1 < files.size(); ++k) {
-    const std::string a = std::filesystem::path(files[k]).filename().string(), b = std::filesystem::path(files[k + 1]).filename().string();
-    if (!std::regex_match(a, first, numbered) || !std::regex_match(b, m, numbered) || first[1] != m[1] || first[3] != m[3]) return;
-    const long na = std::stol(first[2]), nb = std::stol(m[2]);
+    if (!splitNumbered(files[k], first) || !splitNumbered(files[k + 1], next) || first.stem != next.stem || first.extension != next.extension) return;
+    const long na = first.number, nb = next.number;
     if (nb != na + 1)
       throw InputError(files[k + 1] + ": phase " + std::to_string(nb) + " follows phase " + std::to_string(na) +
                        (nb > na + 1 ? ": phase " + std::to_string(na + 1) + " is missing" : ": phases out of order"));
