@@ -96,7 +96,7 @@ TEST(CommandLine, BenchTakesWxHAndTimesTheDefaultView) {
   writeTree((dir / "line.tre").string(), test::treeOf({test::straight(1, v.worldFromIndex(n * 0.2), v.worldFromIndex(n * 0.8), 12, 1.0)}));
   const auto r = test::runTubecast("bench " + (dir / "phantom.mha").string() + " --tubes " + (dir / "line.tre").string() +
                                    " --scenes '' --paths selective --sizes 48x32 --steps 0.5 --margins 1 --threads 1 --frames 2 --render-modes none "
-                                   "--reformat-size 0 --scaling none --json " + json);
+                                   "--reformat-size 0 --scaling none --flow-particles 0 --json " + json);
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(json);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
