@@ -112,10 +112,7 @@ nlohmann::ordered_json runFlowBench(const std::string& dataDir, int particles, i
   rows.push_back({{"what", "particles"}, {"particles", particles}, {"step_ms", ps.stepMs()}, {"one_step_and_trails_ms", median(step)},
                   {"cine_frame_ms", median(frame)}, {"threads", threads}});
   Scene phantom;
-  std::vector<float> tmip(ph.magnitude[0].size(), 0.0f);
-  for (const auto& m : ph.magnitude)
-    for (std::size_t i = 0; i < m.size(); ++i) tmip[i] = std::max(tmip[i], m[i]);
-  phantom.volume = volumeOnFieldGrid(ph.field.grid, tmip);
+  phantom.volume = temporalMaximum(ph.field.grid, ph.magnitude);
   rows.push_back(compositedFrame("phantom", phantom, lines, threads, repeats));
   FlowSetup carotid;
   carotid.sources.fields = {dataDir + "/vtk-carotid-pcmra/carotid.vtk"};

@@ -20,11 +20,12 @@ LoadedScene flowAnatomyScene(const FlowSetup& o, const VelocityField& field) {
   if (!o.magnitude.empty()) {
     s.scene.volume = magnitudeTmip(o.magnitude, &field.grid);
     s.name = "TMIP of " + o.magnitude.front();
+    s.title = "TMIP of " + o.magnitude.front().substr(o.magnitude.front().rfind('/') + 1);
   } else {
     s.scene.volume = speedTmip(field);
     s.name = "TMIP of the speed of " + first;
+    s.title = "TMIP of the speed of " + first.substr(first.rfind('/') + 1);
   }
-  s.title = s.name.substr(0, s.name.rfind(' ') + 1) + first.substr(first.rfind('/') + 1);
   return s;
 }
 

@@ -56,7 +56,7 @@ glm::dvec3 rk4Step(const VelocitySampler& v, const glm::dvec3& x, double t, doub
 }
 
 ParticleSystem::ParticleSystem(const VelocityField& field, FlowMask mask, const ParticleOptions& o, double startMs)
-    : field_(&field), sampler_(field), mask_(std::move(mask)), options_(o), now_(startMs) {
+    : sampler_(field), mask_(std::move(mask)), options_(o), now_(startMs) {
   if (mask_.empty()) throw std::invalid_argument("ParticleSystem: the seed mask is empty");
   step_ = std::isnan(o.stepMs) ? defaultStepMs(field, &mask_) : o.stepMs;
   if (!(step_ > 0)) throw std::invalid_argument("ParticleSystem: the step must be positive");
@@ -125,6 +125,7 @@ bool ParticleSystem::stepParticle(std::size_t i, double t, double dt) {
     seed(i, t + dt);
     return true;
   }
+  const glm::dvec3 previous = pos_[i];
   pos_[i] = next;
   const glm::dvec3 c = next - anchor_[i];
   if (glm::length(c) >= chordMm_) {
@@ -139,7 +140,9 @@ bool ParticleSystem::stepParticle(std::size_t i, double t, double dt) {
     trailHead_[i] = static_cast<std::uint32_t>((trailHead_[i] + 1) % trailCapacity_);
     trailSize_[i] = static_cast<std::uint32_t>(std::min<std::size_t>(trailSize_[i] + 1, trailCapacity_));
   }
-  trail_[i * trailCapacity_ + trailHead_[i]] = {glm::vec3(next), static_cast<float>(glm::length(sampler_.at(next, t + dt))), static_cast<float>(t + dt)};
+  // The step's mean speed (RK4's weighted velocity): no fifth sample of the field per step.
+  const float speed = static_cast<float>(1000.0 * glm::length(next - previous) / dt);
+  trail_[i * trailCapacity_ + trailHead_[i]] = {glm::vec3(next), speed, static_cast<float>(t + dt)};
   return false;
 }
 

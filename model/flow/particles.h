@@ -63,7 +63,6 @@ class ParticleSystem {
   void seed(std::size_t i, double t);
   double pastTurning(const glm::dvec3& x, double t, glm::dvec3& lastChord) const;
   bool stepParticle(std::size_t i, double t, double dt);  // true: it left and was reseeded
-  const VelocityField* field_;
   VelocitySampler sampler_;
   FlowMask mask_;
   ParticleOptions options_;

@@ -18,6 +18,13 @@ Volume volumeOnFieldGrid(const FieldGrid& grid, const std::vector<float>& values
   return volumeOnGrid(g, values);
 }
 
+Volume temporalMaximum(const FieldGrid& grid, const std::vector<std::vector<float>>& phases) {
+  std::vector<float> m(grid.voxelCount(), 0.0f);
+  for (const auto& p : phases)
+    for (std::size_t i = 0; i < m.size() && i < p.size(); ++i) m[i] = std::max(m[i], p[i]);
+  return volumeOnFieldGrid(grid, m);
+}
+
 Volume speedTmip(const VelocityField& field) {
   std::vector<float> m(field.grid.voxelCount(), 0.0f);
   for (std::size_t p = 0; p < field.phases.size(); ++p) {

@@ -18,6 +18,9 @@ Volume speedTmip(const VelocityField& field);
 // field's, when one is given). Throws InputError naming the file that differs.
 Volume magnitudeTmip(const std::vector<std::string>& files, const FieldGrid* mustMatch, const LoadLimits& limits = {});
 
+// Of phases held in memory (one float per voxel each), as a phantom's magnitude images.
+Volume temporalMaximum(const FieldGrid& grid, const std::vector<std::vector<float>>& phases);
+
 // A Volume on `grid` holding `values` (float, one per voxel).
 Volume volumeOnFieldGrid(const FieldGrid& grid, const std::vector<float>& values);
 

@@ -40,12 +40,17 @@ std::vector<float> speedOf(const VelocityField& field, std::size_t phase) {
 
 VelocitySampler::VelocitySampler(const VelocityField& field) : field_(&field), indexFromWorld_(glm::inverse(field.grid.worldFromIndexLinear())) {}
 
-bool VelocitySampler::holds(const glm::dvec3& worldMm) const {
-  const glm::dvec3 i = indexOf(worldMm);
+namespace {
+
+bool inBox(const glm::dvec3& index, const std::array<std::int64_t, 3>& dims) {
   for (int a = 0; a < 3; ++a)
-    if (!(i[a] >= -0.5 && i[a] <= static_cast<double>(field_->grid.dims[a]) - 0.5)) return false;
+    if (!(index[a] >= -0.5 && index[a] <= static_cast<double>(dims[static_cast<std::size_t>(a)]) - 0.5)) return false;
   return true;
 }
+
+}  // namespace
+
+bool VelocitySampler::holds(const glm::dvec3& worldMm) const { return inBox(indexOf(worldMm), field_->grid.dims); }
 
 // Trilinear, the edge voxels repeated over the half-voxel rim of the box.
 glm::dvec3 VelocitySampler::phaseAt(std::size_t phase, const glm::dvec3& index) const {
@@ -73,10 +78,10 @@ glm::dvec3 VelocitySampler::phaseAt(std::size_t phase, const glm::dvec3& index) 
 }
 
 glm::dvec3 VelocitySampler::at(const glm::dvec3& worldMm, double timeMs, bool* inside) const {
-  const bool in = holds(worldMm);
+  const glm::dvec3 index = indexOf(worldMm);
+  const bool in = inBox(index, field_->grid.dims);
   if (inside) *inside = in;
   if (!in || field_->phases.empty()) return glm::dvec3(0.0);
-  const glm::dvec3 index = indexOf(worldMm);
   if (field_->steady()) return phaseAt(0, index);
   const double n = static_cast<double>(field_->phases.size());
   double u = std::fmod(timeMs / field_->phaseMs, n);

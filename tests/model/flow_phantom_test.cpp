@@ -51,7 +51,6 @@ TEST(FlowPhantom, ParticlesStayInTheLumenAndTheVortexIsToldFromTheTube) {
     if (g.sacDistance(x) < -1 && g.tubeDistance(x) > 1) ++sac, sacVortex += vortex;
     if (g.tubeDistance(x) < 0 && g.sacDistance(x) > 2 && g.branchDistance(x) > 1) ++tube, tubeVortex += vortex;
   }
-  std::printf("aneurysm: %d of %d path lines vortex; tube: %d of %d\n", sacVortex, sac, tubeVortex, tube);
   ASSERT_GT(sac, 100);
   ASSERT_GT(tube, 1000);
   EXPECT_GE(sacVortex, 0.9 * sac) << sacVortex << " of " << sac << " path lines in the aneurysm are vortex";

@@ -216,10 +216,7 @@ std::vector<std::uint8_t> renderFlow(const FlowCase& c) {
     return makeFlowPhantom(o);
   }();
   Scene s;
-  std::vector<float> tmip(ph.magnitude[0].size(), 0.0f);
-  for (const auto& m : ph.magnitude)
-    for (std::size_t i = 0; i < m.size(); ++i) tmip[i] = std::max(tmip[i], m[i]);
-  s.volume = volumeOnFieldGrid(ph.field.grid, tmip);
+  s.volume = temporalMaximum(ph.field.grid, ph.magnitude);
   ParticleOptions po;
   po.count = 600;
   ParticleSystem particles(ph.field, FlowMask(ph.field.grid, ph.lumen), po, 5 * ph.field.phaseMs - po.trailMs);
