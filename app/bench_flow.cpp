@@ -56,6 +56,36 @@ nlohmann::ordered_json integratorRows() {
   return rows;
 }
 
+// The lines of one camera drawn exactly (every segment) and merged (the default): times, and
+// the merged picture against the exact one (covered pixels that differ; median depth gap).
+nlohmann::ordered_json lineRows(const std::string& name, const FlowLines& lines, const Camera& c, TilePool& pool) {
+  LineStyle exact;
+  exact.simplifyPx = 0;
+  LineImage a, b;
+  std::vector<double> exactMs, mergedMs;
+  LineStats sa, sb;
+  for (int k = 0; k < 5; ++k) {
+    sa = rasterizeLines(lines, c, exact, pool, a);
+    sb = rasterizeLines(lines, c, LineStyle{}, pool, b);
+    exactMs.push_back(sa.rasterMs);
+    mergedMs.push_back(sb.rasterMs);
+  }
+  std::size_t covered = 0, differ = 0;
+  std::vector<double> gaps;
+  for (std::size_t i = 0; i < a.depthMm.size(); ++i) {
+    covered += a.covered(i);
+    differ += a.covered(i) != b.covered(i);
+    if (a.covered(i) && b.covered(i)) gaps.push_back(std::abs(a.depthMm[i] - b.depthMm[i]));
+  }
+  const double differPct = covered ? 100.0 * static_cast<double>(differ) / static_cast<double>(covered) : 0.0, gap = median(gaps);
+  std::printf("flow     %-8s lines 500x500: exact %.1f ms (%llu segments), merged %.1f ms (%llu segments); %.2f %% of covered pixels differ, "
+              "median depth gap %.3f mm\n",
+              name.c_str(), median(exactMs), static_cast<unsigned long long>(sa.segments), median(mergedMs), static_cast<unsigned long long>(sb.segments),
+              differPct, gap);
+  return {{"what", "lines"}, {"scene", name}, {"size", 500}, {"exact_ms", median(exactMs)}, {"exact_segments", sa.segments},
+          {"merged_ms", median(mergedMs)}, {"merged_segments", sb.segments}, {"covered_differ_percent", differPct}, {"median_depth_gap_mm", gap}};
+}
+
 // The composited frame, turning: lines drawn, the block cast stopped at them, median ms.
 nlohmann::ordered_json compositedFrame(const std::string& name, const Scene& s, const FlowLines& lines, int threads, int repeats) {
   TilePool pool(threads);
@@ -66,21 +96,39 @@ nlohmann::ordered_json compositedFrame(const std::string& name, const Scene& s, 
   view.mode.loopback.enabled = true;
   view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
   Camera c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
-  std::vector<double> raster, total;
+  std::vector<double> raster, total, cast;
   LineImage image;
   Frame f;
   for (int k = 0; k < repeats; ++k) {
     const auto t0 = Clock::now();
     const LineStats st = rasterizeLines(lines, c, LineStyle{}, pool, image);
-    renderer.render(s, {}, c, view, f, image.depthMm);
+    const RenderStats rs = renderer.render(s, {}, c, view, f, image.depthMm);
     attachLines(image, false, f);
     total.push_back(msSince(t0));
     raster.push_back(st.rasterMs);
+    cast.push_back(rs.cast.castMs);
     c.orbit(360.0 / repeats, 0);
   }
-  std::printf("flow     %-8s DVR+loopback+lines 500x500, %zu lines: median %.1f ms a frame (lines %.1f ms), %d threads\n", name.c_str(), lines.lineCount(),
-              median(total), median(raster), threads);
-  return {{"what", "composited frame"}, {"scene", name}, {"size", 500}, {"lines", lines.lineCount()}, {"median_ms", median(total)}, {"lines_ms", median(raster)}, {"threads", threads}};
+  std::printf("flow     %-8s DVR+loopback+lines 500x500, %zu lines: median %.1f ms a frame (lines %.1f ms, cast %.1f ms), %d threads\n", name.c_str(),
+              lines.lineCount(), median(total), median(raster), median(cast), threads);
+  return {{"what", "composited frame"}, {"scene", name},           {"size", 500},           {"lines", lines.lineCount()},
+          {"median_ms", median(total)},  {"lines_ms", median(raster)}, {"cast_ms", median(cast)}, {"threads", threads}};
+}
+
+// The scene's composited frame with `lines`, and with the first `fewer` of them (the window's
+// default particle count).
+void compositedRows(const std::string& name, const Scene& s, const FlowLines& lines, std::size_t fewer, int threads, int repeats,
+                    nlohmann::ordered_json& rows) {
+  TilePool pool(threads);
+  rows.push_back(lineRows(name, lines, defaultCamera(s, 0, 30, 1.0, 20, 500, 500), pool));
+  rows.push_back(compositedFrame(name, s, lines, threads, repeats));
+  FlowLines some;
+  for (std::size_t l = 0; l < std::min(fewer, lines.lineCount()); ++l) {
+    some.beginLine(lines.lineClass[l]);
+    for (std::uint32_t i = lines.lineStart[l]; i < lines.lineStart[l + 1]; ++i) some.addPoint(lines.points[i], lines.speedMmS[i], lines.timeMs[i]);
+    some.endLine();
+  }
+  if (some.lineCount() < lines.lineCount()) rows.push_back(compositedFrame(name, s, some, threads, repeats));
 }
 
 }  // namespace
@@ -113,7 +161,7 @@ nlohmann::ordered_json runFlowBench(const std::string& dataDir, int particles, i
                   {"cine_frame_ms", median(frame)}, {"threads", threads}});
   Scene phantom;
   phantom.volume = temporalMaximum(ph.field.grid, ph.magnitude);
-  rows.push_back(compositedFrame("phantom", phantom, lines, threads, repeats));
+  compositedRows("phantom", phantom, lines, FlowSetup{}.particles, threads, repeats, rows);
   FlowSetup carotid;
   carotid.sources.fields = {dataDir + "/vtk-carotid-pcmra/carotid.vtk"};
   carotid.sources.unit = VelocityUnit::CentimetresPerSecond;
@@ -126,7 +174,7 @@ nlohmann::ordered_json runFlowBench(const std::string& dataDir, int particles, i
   cp.advanceTo(0);
   FlowLines clines;
   cp.trails(clines);
-  rows.push_back(compositedFrame("carotid", cs.scene, clines, threads, repeats));
+  compositedRows("carotid", cs.scene, clines, FlowSetup{}.particles, threads, repeats, rows);
   return rows;
 }
 

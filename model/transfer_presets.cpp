@@ -74,10 +74,16 @@ TransferFunction defaultTransferFunction(const Volume& volume, const VesselTree&
       if (fit.ok) return automaticTransferFunction(fit);
     }
   }
-  const double p50 = volumePercentile(volume, 0.5), p999 = std::max(volumePercentile(volume, 0.999), p50 + 1e-6);
+  // From the median, or where the background's noise ends if that lies higher: six robust
+  // standard deviations (1.4826 MAD) above the median, at most Otsu's split. A small bright
+  // structure in a noisy background (a PC-MRI's TMIP) then leaves the noise transparent.
+  const double p50 = volumePercentile(volume, 0.5);
+  const double noiseTop = p50 + 6 * 1.4826 * volumeMedianAbsoluteDeviation(volume);
+  const double start = std::max(p50, std::min(volumeOtsuThreshold(volume), noiseTop));
+  const double p999 = std::max(volumePercentile(volume, 0.999), start + 1e-6);
   TransferFunction tf;
-  tf.points.push_back({p50, {0.6f, 0.15f, 0.1f}, 0.0f});
-  tf.points.push_back({p50 + 0.5 * (p999 - p50), {0.95f, 0.6f, 0.45f}, 0.2f});
+  tf.points.push_back({start, {0.6f, 0.15f, 0.1f}, 0.0f});
+  tf.points.push_back({start + 0.5 * (p999 - start), {0.95f, 0.6f, 0.45f}, 0.2f});
   tf.points.push_back({p999, {1.0f, 1.0f, 1.0f}, 0.8f});
   return tf;
 }

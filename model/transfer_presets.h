@@ -26,7 +26,8 @@ TransferFunction automaticTransferFunction(const GaussianFit& blood);
 TransferFunction coronaryTransferFunction(const GaussianFit& blood, double wallMu, double wallSigma, bool forSlices);
 
 // The function a scene opens with: automatic from its vessels when it has any that cover
-// voxels, else a ramp from the volume's median to its 99.9th percentile.
+// voxels, else a ramp to its 99.9th percentile from its median, or from where the background's
+// noise ends where that lies higher.
 TransferFunction defaultTransferFunction(const Volume& volume, const VesselTree& tree);
 
 // The presets in Hounsfield units (cta, bone) on a volume whose values are not (a CT in HU has

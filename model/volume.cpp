@@ -202,6 +202,47 @@ double volumePercentile(const Volume& v, double fraction) {
   return v.valueMax();
 }
 
+double volumeOtsuThreshold(const Volume& v) {
+  std::vector<std::uint64_t> histogram(65536, 0);
+  for (std::uint16_t s : v.stored()) ++histogram[s];
+  double total = 0, sumAll = 0;
+  for (std::size_t s = 0; s < histogram.size(); ++s) total += static_cast<double>(histogram[s]), sumAll += static_cast<double>(s) * static_cast<double>(histogram[s]);
+  double below = 0, sumBelow = 0, best = -1;
+  std::size_t first = 0, last = 0;  // class one: stored values <= split; the best splits' range
+  for (std::size_t s = 0; s + 1 < histogram.size(); ++s) {
+    below += static_cast<double>(histogram[s]);
+    sumBelow += static_cast<double>(s) * static_cast<double>(histogram[s]);
+    const double above = total - below;
+    if (below <= 0 || above <= 0) continue;
+    const double d = sumBelow / below - (sumAll - sumBelow) / above;
+    const double between = below * above * d * d;
+    if (between > best * (1 + 1e-12)) best = between, first = last = s;
+    else if (between >= best * (1 - 1e-12)) last = s;
+  }
+  // Every split across an empty stretch of the histogram is as good: take its middle.
+  return v.toValue(0.5 * static_cast<double>(first + last));
+}
+
+double volumeMedianAbsoluteDeviation(const Volume& v) {
+  std::vector<std::uint64_t> histogram(65536, 0);
+  for (std::uint16_t s : v.stored()) ++histogram[s];
+  const auto half = static_cast<std::uint64_t>(0.5 * static_cast<double>(v.voxelCount()));
+  std::uint64_t seen = 0;
+  std::size_t median = 0;
+  for (; median + 1 < histogram.size(); ++median)
+    if ((seen += histogram[median]) > half) break;
+  // Deviations grow outwards from the median: take bins from both sides, nearest first.
+  std::int64_t lo = static_cast<std::int64_t>(median), hi = lo + 1;
+  seen = 0;
+  while (true) {
+    const std::int64_t dLo = static_cast<std::int64_t>(median) - lo, dHi = hi - static_cast<std::int64_t>(median);
+    const bool takeLo = lo >= 0 && (hi >= 65536 || dLo <= dHi);
+    if (!takeLo && hi >= 65536) return 0;
+    seen += histogram[static_cast<std::size_t>(takeLo ? lo-- : hi++)];
+    if (seen > half) return std::abs(v.valueScale) * static_cast<double>(takeLo ? dLo : dHi);
+  }
+}
+
 namespace {
 Volume withGridOf(const Volume& grid) {
   Volume v;

@@ -114,5 +114,11 @@ Volume volumeCopy(const Volume& volume);
 
 // Value percentile (0..1) of the whole volume, from a histogram of the stored values.
 double volumePercentile(const Volume& volume, double fraction);
+// Otsu's threshold of the whole volume (value units): the value that best splits its histogram
+// of stored values into two classes (the largest between-class variance; the middle of an empty
+// stretch where every split there is as good); the lowest value for a volume of one value.
+double volumeOtsuThreshold(const Volume& volume);
+// The median of |value - median| over the whole volume (value units).
+double volumeMedianAbsoluteDeviation(const Volume& volume);
 
 }  // namespace tc

@@ -69,13 +69,14 @@ RenderStats FrameRenderer::renderSelective(const Scene& scene, std::span<const s
 
 CastStats FrameRenderer::renderBlock(const Scene& scene, const Camera& camera, const ViewSettings& view, Frame& frame, std::span<const float> rayEndMm) {
   const VesselTree* boxTree = view.blockBox == BlockBox::Vessels ? &scene.tree : nullptr;
-  if (!plainMip(view.mode)) {
-    const CompositeSetup setup{view.mode, modeConstantsFor(scene, view.mode), classifierFor(scene, view)};
-    return castBlockComposite(scene.volume, boxTree, camera, setup, view.sampling.stepVoxels, *pool_, frame, 1, rayEndMm);
-  }
   if (bricksFor_ != scene.volume.voxels.get()) {
     bricks_ = MinMaxBricks(scene.volume);
     bricksFor_ = scene.volume.voxels.get();
+  }
+  if (!plainMip(view.mode)) {
+    CompositeSetup setup{view.mode, modeConstantsFor(scene, view.mode), classifierFor(scene, view)};
+    setup.bricks = &bricks_;
+    return castBlockComposite(scene.volume, boxTree, camera, setup, view.sampling.stepVoxels, *pool_, frame, 1, rayEndMm);
   }
   frame.setColour(false);
   return castBlockMip(scene.volume, &bricks_, boxTree, camera, view.sampling, *pool_, frame, 1, rayEndMm);

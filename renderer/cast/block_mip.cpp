@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "renderer/cast/brick_walk.h"
 #include "renderer/cast/cast_pass.h"
 #include "renderer/cast/mip_kernels.h"
 
@@ -19,52 +20,20 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 void mipWithBricks(const VolumeSampler& s, const MinMaxBricks& bricks, const IndexRay& r, double t0, double t1, double step,
                    MipSample& m) {
   const SampleRun run = sampleRun(s, r, t0, t1, step, t0, t1);
-  const std::int64_t* n = s.dims();
-  const double maxPos[3] = {static_cast<double>(n[0] - 1), static_cast<double>(n[1] - 1), static_cast<double>(n[2] - 1)};
-  // Rounding in trilinear interpolation can exceed a corner by a few ulps of 65535.
-  constexpr float kSlack = 0.0625f;
   int bestK = -1;
   float best = m.value;
   std::uint64_t taken = 0;
-  std::size_t current = static_cast<std::size_t>(-1);
-  for (int k = 0; k < run.count; ++k) {
-    std::int64_t b[3];
-    if (run.fast) {  // the sample's own float position (the widened bricks absorb rounding)
-      const glm::vec3 p = run.p0f + static_cast<float>(k) * run.dpf;
-      for (int a = 0; a < 3; ++a) b[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>(p[a]), 0, n[a] - 1) >> MinMaxBricks::kShift;
-    } else {
-      const glm::dvec3 p = r.origin + (run.t0 + k * step) * r.direction;
-      for (int a = 0; a < 3; ++a) b[a] = static_cast<std::int64_t>(std::clamp(p[a], 0.0, maxPos[a])) >> MinMaxBricks::kShift;
-    }
-    const std::size_t bi = bricks.index(b[0], b[1], b[2]);
-    if (bi != current) {
-      current = bi;
-      if (static_cast<float>(bricks.max(bi)) + kSlack <= best) {
-        // Leave the brick: the first t where a coordinate crosses the brick's far face (edge
-        // bricks extend to infinity, as samples beyond the volume clamp into them). The
-        // widened brick range covers samples that rounding puts just past a face.
-        double exit = kInf;
-        for (int a = 0; a < 3; ++a) {
-          const double d = r.direction[a];
-          if (d > 0 && b[a] + 1 < bricks.bricks(a)) exit = std::min(exit, (static_cast<double>((b[a] + 1) << MinMaxBricks::kShift) - r.origin[a]) / d);
-          if (d < 0 && b[a] > 0) exit = std::min(exit, (static_cast<double>(b[a] << MinMaxBricks::kShift) - r.origin[a]) / d);
+  walkBricks(
+      s, &bricks, r, run, 0, [&](std::size_t brick) { return static_cast<float>(bricks.max(brick)) + kBrickSlack <= best; },
+      [&](int k) {
+        const float v = sampleOf(s, run, k);
+        ++taken;
+        if (v > best) {
+          best = v;
+          bestK = k;
         }
-        if (exit >= t1) break;
-        const double next = std::ceil((exit - run.t0) / step);
-        if (next > k) {
-          k = static_cast<int>(std::min(next, static_cast<double>(run.count))) - 1;  // the loop's increment lands on `next`
-          current = static_cast<std::size_t>(-1);
-          continue;
-        }
-      }
-    }
-    const float v = sampleOf(s, run, k);
-    ++taken;
-    if (v > best) {
-      best = v;
-      bestK = k;
-    }
-  }
+        return true;
+      });
   m.samples += taken;
   if (bestK >= 0) {
     m.value = best;

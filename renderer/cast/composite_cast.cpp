@@ -1,10 +1,13 @@
 #include "renderer/cast/composite_cast.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <type_traits>
 
 #include "renderer/modes/compositing.h"
 #include "model/volume.h"
+#include "renderer/cast/brick_walk.h"
 #include "renderer/cast/cast_pass.h"
 #include "renderer/sampling/volume_sampler.h"
 
@@ -14,11 +17,28 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// What a block walk may jump over, by the volume's min-max bricks (none: nothing): bricks below
+// the loopback structure's threshold while looking for it, and bricks that hold nothing for the
+// accumulator: wholly transparent ones for post-classified 1D DVR, for MIP those no brighter
+// than its maximum so far. Skipping them leaves every result bit for bit the same.
+struct BlockSkip {
+  const MinMaxBricks* bricks = nullptr;
+  const Classifier* transparent = nullptr;  // set only where transparent samples add nothing
+  float structureStored = std::numeric_limits<float>::quiet_NaN();  // NaN: the structure is a mask volume
+
+  bool noStructure(std::size_t b) const { return static_cast<float>(bricks->max(b)) + kBrickSlack < structureStored; }
+  template <class Acc>
+  bool emptyFor(const Acc& acc, std::size_t b) const {
+    if constexpr (std::is_same_v<Acc, MipAccumulator>) return static_cast<float>(bricks->max(b)) + kBrickSlack <= acc.best;
+    else return transparent && transparent->transparentOver(static_cast<float>(bricks->min(b)) - kBrickSlack, static_cast<float>(bricks->max(b)) + kBrickSlack);
+  }
+};
+
 // Samples of [a, b) into `acc`, each standing for one step of the ray; false once the
-// accumulator is done.
+// accumulator is done. `skip` (block path) jumps over bricks that hold nothing for it.
 template <class Acc>
 bool walkInterval(const VolumeSampler& s, const IndexRay& r, double a, double b, double step, double boxT0, double boxT1,
-                  bool atLeastOne, Acc& acc, std::uint64_t& samples) {
+                  bool atLeastOne, Acc& acc, std::uint64_t& samples, const BlockSkip& skip = {}) {
   if (atLeastOne && a + 0.5 * step >= b) {
     const double t = 0.5 * (a + b);
     if (!(t >= boxT0 && t <= boxT1)) return true;
@@ -30,13 +50,14 @@ bool walkInterval(const VolumeSampler& s, const IndexRay& r, double a, double b,
   // The last sample stands for the rest of the interval (between half a step and one and a half),
   // so that compositing sees the interval's true length, not a whole number of steps.
   const double end = std::min(b, boxT1);
-  for (int k = 0; k < run.count; ++k) {
+  bool going = true;
+  walkBricks(s, skip.bricks, r, run, 0, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
     const double t = run.t0 + k * step;
     const double length = k + 1 < run.count ? step : std::clamp(end - t + 0.5 * step, 0.0, 1.5 * step);
     ++samples;
-    if (!acc.add(sampleOf(s, run, k), t, length, SamplePoint{&s, run.origin + t * run.direction})) return false;
-  }
-  return true;
+    return going = acc.add(sampleOf(s, run, k), t, length, SamplePoint{&s, run.origin + t * run.direction});
+  });
+  return going;
 }
 
 // The block path's structure for loopback: a mask volume (nearest voxel, value >= 0.5) or
@@ -64,32 +85,33 @@ struct BlockMask {
 // structure, whose back then lies behind the line).
 template <class Acc>
 void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, double t1, double step, const BlockMask& mask,
-                       int back, double minThicknessMm, bool cutShort, Acc& acc, std::uint64_t& samples) {
+                       int back, double minThicknessMm, bool cutShort, const BlockSkip& skip, Acc& acc, std::uint64_t& samples) {
   const SampleRun run = sampleRun(s, r, t0, t1, step, t0, t1);
   bool b1 = false;
-  int enter = 0, k = 0, from = -1;
-  for (; k < run.count; ++k) {
+  int enter = 0, from = -1;
+  const auto outside = [&](std::size_t brick) { return !b1 && !std::isnan(skip.structureStored) && skip.noStructure(brick); };
+  walkBricks(s, skip.bricks, r, run, 0, outside, [&](int k) {
     const double t = run.t0 + k * step;
     const bool in = mask.inside(sampleOf(s, run, k), run.origin + t * run.direction);
     ++samples;
     if (!b1) {
       if (in) b1 = true, enter = k;
     } else if (!in) {
-      if ((k - enter) * step < minThicknessMm) {
-        b1 = false;  // too thin: culled
-      } else {
+      if ((k - enter) * step >= minThicknessMm) {
         from = std::max(enter, k - back);
-        break;
+        return false;
       }
+      b1 = false;  // too thin: culled
     }
-  }
+    return true;
+  });
   if (from < 0 && b1 && !cutShort && (run.count - enter) * step >= minThicknessMm) from = std::max(enter, run.count - back);
   if (from < 0) return;
-  for (k = from; k < run.count; ++k) {
+  walkBricks(s, skip.bricks, r, run, from, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
     const double t = run.t0 + k * step;
     ++samples;
-    if (!acc.add(sampleOf(s, run, k), t, step, SamplePoint{&s, run.origin + t * run.direction})) return;
-  }
+    return acc.add(sampleOf(s, run, k), t, step, SamplePoint{&s, run.origin + t * run.direction});
+  });
   acc.gap();
 }
 
@@ -227,6 +249,11 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, co
   }
   const bool loop = c.mode.loopback.enabled;
   const int back = static_cast<int>(std::ceil(c.constants.loopbackDistanceMm / pass.stepMm));
+  BlockSkip skip;
+  skip.bricks = c.bricks;
+  if (c.mode.compositing == Compositing::Dvr && !c.classifier->preIntegrated() && !c.classifier->twoD()) skip.transparent = c.classifier;
+  if (!mask.mask) skip.structureStored = mask.thresholdStored;
+  if (c.bricks) { int ns=0, tr=0, tot=0; for (std::int64_t i=0;i<c.bricks->bricks(0)*c.bricks->bricks(1)*c.bricks->bricks(2);++i){ ++tot; ns+= skip.noStructure(i); tr += skip.transparent && skip.transparent->transparentOver(c.bricks->min(i)-kBrickSlack, c.bricks->max(i)+kBrickSlack);} fprintf(stderr,"bricks %d nostructure %d transparent %d thr %g dims %lld %lld %lld\n",tot,ns,tr,(double)mask.thresholdStored,(long long)volume.dims[0],(long long)volume.dims[1],(long long)volume.dims[2]); }
   withAccumulator(setup, [&](auto make) {
     pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
       frame.vesselId[i] = frame.pointId[i] = -1;
@@ -245,8 +272,8 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, co
       local.towardsEye = -world.direction;
       if constexpr (requires { acc.c; }) acc.c = &local;
       if constexpr (requires { acc.dvr; }) acc.dvr.c = &local;
-      if (loop) walkLoopbackBlock(pass.sampler, r, t0, t1, pass.stepMm, mask, back, c.mode.loopback.minThicknessMm, cutShort, acc, st.samples);
-      else if (walkInterval(pass.sampler, r, t0, t1, pass.stepMm, t0, t1, false, acc, st.samples)) acc.gap();
+      if (loop) walkLoopbackBlock(pass.sampler, r, t0, t1, pass.stepMm, mask, back, c.mode.loopback.minThicknessMm, cutShort, skip, acc, st.samples);
+      else if (walkInterval(pass.sampler, r, t0, t1, pass.stepMm, t0, t1, false, acc, st.samples, skip)) acc.gap();
       acc.store(frame, i);
     });
   });

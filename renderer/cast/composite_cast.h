@@ -7,6 +7,7 @@
 //    is the structure; only its last `distance` and what follows are cast.
 //  - Block path: one interval, the box (the volume or the vessels') from the near plane.
 //    Loopback: per sample, the mask (a mask volume or the intensity threshold) is the structure.
+//    With bricks, space that cannot change a ray is jumped over, leaving every result the same.
 // Samples are those of the MIP kernels: s_k = start + (k + 1/2) step, trilinear.
 // `rayEndMm` (per pixel, empty for none: the depth of flow lines drawn first) ends each ray there;
 // with loopback, a ray that ends inside the structure shows none of it (its back lies behind).
@@ -14,6 +15,7 @@
 #include <cmath>
 
 #include "renderer/camera.h"
+#include "renderer/cast/min_max_bricks.h"
 #include "renderer/modes/classification.h"
 #include "renderer/projection/footprint.h"
 #include "renderer/frame.h"
@@ -34,6 +36,8 @@ struct CompositeSetup {
   // Selective path: whose ids a pixel takes. Every: the vessel that holds the sample kept (the
   // frame's depth); Nearest: the nearest vessel. The colour is the union's either way.
   RayVessels naming = RayVessels::Every;
+  // Block path: the volume's min-max bricks, to jump over what cannot change a ray (null: none).
+  const MinMaxBricks* bricks = nullptr;
 };
 
 CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, const Footprint& footprint, const Camera& camera,

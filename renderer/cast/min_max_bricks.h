@@ -1,8 +1,8 @@
 #pragma once
-// The smallest and largest stored value of every 8x8x8 brick of a volume, widened to the
-// neighbouring bricks so that any trilinear sample whose position falls in a brick (even
-// with rounding at its faces) lies within the brick's range. Block casts use it to skip
-// space that cannot change their answer. Built once per volume.
+// The smallest and largest stored value of every 8x8x8 brick of a volume, widened by two voxels
+// beyond each face: a trilinear sample whose position falls in a brick reads at most one voxel
+// past its far faces, and the second absorbs a position rounded across a face. Block casts use
+// it to skip space that cannot change their answer (brick_walk.h). Built once per volume.
 #include <cstdint>
 #include <vector>
 

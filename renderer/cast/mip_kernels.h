@@ -25,27 +25,32 @@ inline void storeMip(std::vector<float>& value, std::vector<float>& depthMm, std
   depthMm[i] = static_cast<float>(m.t);
 }
 
-// mip_run_x8.cpp: the MIP of a fast run eight samples at a time (AVX2). Each sample is the
-// scalar fast path's float arithmetic in the same order and the first strict maximum is kept, so
-// the answer is mipOfRun's to the bit.
-void mipOfFastRunWide(const VolumeSampler& s, const SampleRun& run, MipSample& m);
+// mip_run_x8.cpp: the first strict maximum of a run's fast span [fastBegin, fastEnd) eight
+// samples at a time (AVX2), updating best and bestK (run indices). Each sample is the scalar
+// fast path's float arithmetic in the same order, so the answer is the scalar loop's to the bit.
+void mipOfFastSpanWide(const VolumeSampler& s, const SampleRun& run, float& best, int& bestK);
 // trilinearFast at eight positions (AVX2), the same bits.
 void trilinearFast8(const VolumeSampler& s, const float* px, const float* py, const float* pz, float* out);
 
 // The MIP of a run: the first strict maximum.
 inline void mipOfRun(const VolumeSampler& s, const SampleRun& run, MipSample& m) {
-  if (run.fast && s.wideMip()) {
-    mipOfFastRunWide(s, run, m);
-    return;
-  }
   int bestK = -1;
   float best = m.value;
-  for (int k = 0; k < run.count; ++k) {
-    const float v = sampleOf(s, run, k);
-    if (v > best) {
-      best = v;
-      bestK = k;
+  const auto scalar = [&](int k0, int k1) {
+    for (int k = k0; k < k1; ++k) {
+      const float v = sampleOf(s, run, k);
+      if (v > best) {
+        best = v;
+        bestK = k;
+      }
     }
+  };
+  if (s.wideMip() && run.fastEnd > run.fastBegin) {
+    scalar(0, run.fastBegin);
+    mipOfFastSpanWide(s, run, best, bestK);
+    scalar(run.fastEnd, run.count);
+  } else {
+    scalar(0, run.count);
   }
   m.samples += static_cast<std::uint64_t>(std::max(0, run.count));
   if (bestK >= 0) {

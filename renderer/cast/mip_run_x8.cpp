@@ -43,30 +43,24 @@ TC_AVX2 inline __m256 trilinear8(const VolumeSampler& s, __m256 px, __m256 py, _
 
 }  // namespace
 
-TC_AVX2 void mipOfFastRunWide(const VolumeSampler& s, const SampleRun& run, MipSample& m) {
+TC_AVX2 void mipOfFastSpanWide(const VolumeSampler& s, const SampleRun& run, float& best, int& bestK) {
   const __m256 p0x = _mm256_set1_ps(run.p0f.x), p0y = _mm256_set1_ps(run.p0f.y), p0z = _mm256_set1_ps(run.p0f.z);
   const __m256 dpx = _mm256_set1_ps(run.dpf.x), dpy = _mm256_set1_ps(run.dpf.y), dpz = _mm256_set1_ps(run.dpf.z);
   const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
-  int bestK = -1;
-  float best = m.value;
-  for (int k = 0; k < run.count; k += 8) {
-    // p = p0 + k dp, as the scalar path forms it (float(k) * dp, then the add). Lanes past the
-    // run's end are computed on clamped cells and ignored.
-    const __m256 kf = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(k)), lane);
+  const int count = run.fastEnd - run.fastBegin;
+  for (int j = 0; j < count; j += 8) {
+    // p = p0 + j dp, as the scalar path forms it (float(j) * dp, then the add). Lanes past the
+    // span's end are computed on clamped cells and ignored.
+    const __m256 jf = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(j)), lane);
     alignas(32) float v[8];
-    _mm256_store_ps(v, trilinear8(s, _mm256_add_ps(p0x, _mm256_mul_ps(kf, dpx)), _mm256_add_ps(p0y, _mm256_mul_ps(kf, dpy)),
-                                  _mm256_add_ps(p0z, _mm256_mul_ps(kf, dpz))));
-    const int lanes = std::min(8, run.count - k);
-    for (int j = 0; j < lanes; ++j)
-      if (v[j] > best) {
-        best = v[j];
-        bestK = k + j;
+    _mm256_store_ps(v, trilinear8(s, _mm256_add_ps(p0x, _mm256_mul_ps(jf, dpx)), _mm256_add_ps(p0y, _mm256_mul_ps(jf, dpy)),
+                                  _mm256_add_ps(p0z, _mm256_mul_ps(jf, dpz))));
+    const int lanes = std::min(8, count - j);
+    for (int l = 0; l < lanes; ++l)
+      if (v[l] > best) {
+        best = v[l];
+        bestK = run.fastBegin + j + l;
       }
-  }
-  m.samples += static_cast<std::uint64_t>(std::max(0, run.count));
-  if (bestK >= 0) {
-    m.value = best;
-    m.t = run.t0 + bestK * run.step;
   }
 }
 

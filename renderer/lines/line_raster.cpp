@@ -22,119 +22,215 @@ void classColour(FlowClass c, float rgb[3]) {
 
 namespace {
 
-// A segment on the screen: pixel coordinates and view depth (along the forward axis) of its
-// ends, its world ends, and the colour at each end.
+// One point of the lines as the camera sees it: relative to the eye (mm), its view depth along
+// the forward axis, where it appears (pixels; meaningful in front of the near plane), its colour.
+struct ViewPoint {
+  glm::dvec3 rel;
+  double z;
+  glm::dvec2 px;
+  float rgb[3];
+};
+
+// A segment on the screen, in float: ends in pixels (and 1 / the squared length), their view
+// depths, their positions relative to the eye, the colour at each end, and the pixel box.
 struct ScreenSegment {
-  glm::dvec2 a, b;
-  double za, zb;
-  glm::dvec3 pa, pb;
+  glm::vec2 a, b;
+  float invLen2;
+  float za, zb;
+  glm::vec3 pa, pb;
   float ca[3], cb[3];
-  int x0, y0, x1, y1;  // pixel box, inclusive
+  std::int32_t x0, y0, x1, y1;  // inclusive
 };
 
 struct Projector {
   const RayGenerator& rays;
-  double halfWidthPx;
+  double halfWidthPx, simplifyPx;
   int width, height;
+  double nearZ, mmPerPxAtUnitDepth;  // the pixel's size in mm is this times the view depth (perspective)
 
-  double viewDepth(const glm::dvec3& p) const { return glm::dot(p - rays.eye(), rays.forward()); }
-  // Clips [pa, pb] to the near plane; false if it lies wholly behind.
-  bool clip(glm::dvec3& pa, glm::dvec3& pb, float* ca, float* cb) const {
-    const double nearZ = rays.nearMm() * 1.0001, za = viewDepth(pa), zb = viewDepth(pb);
-    if (za <= nearZ && zb <= nearZ) return false;
-    if (za > nearZ && zb > nearZ) return true;
-    const double s = (nearZ - za) / (zb - za);
-    const glm::dvec3 p = pa + s * (pb - pa);
-    float c[3];
-    for (int k = 0; k < 3; ++k) c[k] = ca[k] + static_cast<float>(s) * (cb[k] - ca[k]);
-    if (za <= nearZ) pa = p, std::copy_n(c, 3, ca);
-    else pb = p, std::copy_n(c, 3, cb);
+  Projector(const RayGenerator& r, double half, double simplify, int w, int h)
+      : rays(r), halfWidthPx(half), simplifyPx(simplify), width(w), height(h), nearZ(r.nearMm() * 1.0001),
+        mmPerPxAtUnitDepth(2 * r.halfHeight() / h) {}
+
+  ViewPoint view(const glm::dvec3& p) const {
+    ViewPoint v;
+    v.rel = p - rays.eye();
+    v.z = glm::dot(v.rel, rays.forward());
+    if (const auto px = rays.pixelOf(p)) v.px = glm::dvec2(px->x, px->y);
+    return v;
+  }
+  bool inFront(const ViewPoint& v) const { return v.z > nearZ; }
+  double pixelMm(double z) const { return rays.parallel() ? mmPerPxAtUnitDepth : z * mmPerPxAtUnitDepth; }
+
+  // Whether points (i, k] of `v` may be drawn as one segment from i to k: a chord of at most
+  // 1.5 pixels from which no point between strays more than simplifyPx, on the screen or in
+  // depth (simplifyPx of a pixel's size in mm, in 3D), so the band and its depths move by at
+  // most that.
+  bool mergeable(const ViewPoint* v, std::size_t i, std::size_t k) const {
+    if (!inFront(v[k])) return false;
+    const glm::dvec2 d = v[k].px - v[i].px;
+    const double len2 = glm::dot(d, d);
+    if (len2 > 1.5 * 1.5) return false;
+    const glm::dvec3 e = v[k].rel - v[i].rel;
+    const double e2 = glm::dot(e, e);
+    for (std::size_t m = i + 1; m < k; ++m) {
+      const double u = len2 > 0 ? std::clamp(glm::dot(v[m].px - v[i].px, d) / len2, 0.0, 1.0) : 0.0;
+      if (glm::distance(v[m].px, v[i].px + u * d) > simplifyPx) return false;
+      const double w = e2 > 0 ? std::clamp(glm::dot(v[m].rel - v[i].rel, e) / e2, 0.0, 1.0) : 0.0;
+      if (glm::distance(v[m].rel, v[i].rel + w * e) > simplifyPx * pixelMm(v[m].z)) return false;
+    }
     return true;
   }
-  bool project(glm::dvec3 pa, glm::dvec3 pb, float* ca, float* cb, ScreenSegment& s) const {
-    if (!clip(pa, pb, ca, cb)) return false;
-    const auto ua = rays.pixelOf(pa), ub = rays.pixelOf(pb);
-    if (!ua || !ub) return false;
-    s.a = glm::dvec2(ua->x, ua->y);
-    s.b = glm::dvec2(ub->x, ub->y);
-    s.za = viewDepth(pa);
-    s.zb = viewDepth(pb);
-    s.pa = pa;
-    s.pb = pb;
-    std::copy_n(ca, 3, s.ca);
-    std::copy_n(cb, 3, s.cb);
-    s.x0 = std::max(0, static_cast<int>(std::floor(std::min(s.a.x, s.b.x) - halfWidthPx)));
-    s.y0 = std::max(0, static_cast<int>(std::floor(std::min(s.a.y, s.b.y) - halfWidthPx)));
-    s.x1 = std::min(width - 1, static_cast<int>(std::floor(std::max(s.a.x, s.b.x) + halfWidthPx)));
-    s.y1 = std::min(height - 1, static_cast<int>(std::floor(std::max(s.a.y, s.b.y) + halfWidthPx)));
-    return s.x0 <= s.x1 && s.y0 <= s.y1;
+
+  // The segment A-B clipped at the near plane and projected, appended to `out` if any of it lies
+  // in front of the near plane and on the image.
+  void segment(ViewPoint a, ViewPoint b, std::vector<ScreenSegment>& out) const {
+    if (!inFront(a) && !inFront(b)) return;
+    if (!inFront(a) || !inFront(b)) {  // through the near plane: the part in front
+      const double f = (nearZ - a.z) / (b.z - a.z);
+      ViewPoint c = view(rays.eye() + a.rel + f * (b.rel - a.rel));
+      if (!rays.pixelOf(rays.eye() + c.rel)) return;
+      for (int k = 0; k < 3; ++k) c.rgb[k] = a.rgb[k] + static_cast<float>(f) * (b.rgb[k] - a.rgb[k]);
+      (inFront(a) ? b : a) = c;
+    }
+    ScreenSegment s;
+    s.x0 = std::max(0, static_cast<int>(std::floor(std::min(a.px.x, b.px.x) - halfWidthPx)));
+    s.y0 = std::max(0, static_cast<int>(std::floor(std::min(a.px.y, b.px.y) - halfWidthPx)));
+    s.x1 = std::min(width - 1, static_cast<int>(std::floor(std::max(a.px.x, b.px.x) + halfWidthPx)));
+    s.y1 = std::min(height - 1, static_cast<int>(std::floor(std::max(a.px.y, b.px.y) + halfWidthPx)));
+    if (s.x0 > s.x1 || s.y0 > s.y1) return;
+    s.a = glm::vec2(a.px), s.b = glm::vec2(b.px);
+    const float len2 = glm::dot(s.b - s.a, s.b - s.a);
+    s.invLen2 = len2 > 0 ? 1.0f / len2 : 0.0f;
+    s.za = static_cast<float>(rays.parallel() ? 1.0 : a.z), s.zb = static_cast<float>(rays.parallel() ? 1.0 : b.z);
+    s.pa = glm::vec3(a.rel), s.pb = glm::vec3(b.rel);
+    std::copy_n(a.rgb, 3, s.ca);
+    std::copy_n(b.rgb, 3, s.cb);
+    out.push_back(s);
   }
 };
 
-void colourOf(const FlowLines& lines, std::size_t line, std::uint32_t point, const LineStyle& style, double top, float rgb[3]) {
-  if (style.colour == LineColour::Class) classColour(lines.lineClass[line], rgb);
-  else speedColour(lines.speedMmS[point] / top, rgb);
-}
-
-// Into `out` (cleared; its capacity is kept from frame to frame: fresh pages cost a fault each).
-void projectSegments(const FlowLines& lines, const Projector& pr, const LineStyle& style, std::vector<ScreenSegment>& out) {
+// The top of the speed scale: the style's, else the lines' 98th percentile (a few fast points
+// do not darken the rest).
+double speedTop(const FlowLines& lines, const LineStyle& style) {
   double top = style.speedTopMmS;
-  if (std::isnan(top) && !lines.speedMmS.empty()) {  // the 98th percentile: a few fast points do not darken the rest
-    std::vector<float> s = lines.speedMmS;
-    std::nth_element(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(s.size() - 1)), s.end());
-    top = s[static_cast<std::size_t>(0.98 * static_cast<double>(s.size() - 1))];
+  if (std::isnan(top) && !lines.speedMmS.empty()) {
+    thread_local std::vector<float> s;
+    s.assign(lines.speedMmS.begin(), lines.speedMmS.end());
+    const auto k = static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(s.size() - 1));
+    std::nth_element(s.begin(), s.begin() + k, s.end());
+    top = s[static_cast<std::size_t>(k)];
   }
   if (std::isnan(top)) top = 1.0;
-  top = std::max(top, 1e-9);
+  return std::max(top, 1e-9);
+}
+
+// The segments of lines [l0, l1), in line order, into `out` (cleared). Each point is projected
+// once; with simplification, runs of points that stay within it of their chord become one
+// segment (of at most kMaxMergedPoints steps: each step rechecks the points between).
+constexpr std::size_t kMaxMergedPoints = 12;
+
+void projectLines(const FlowLines& lines, std::size_t l0, std::size_t l1, const Projector& pr, const LineStyle& style, double top,
+                  std::vector<ViewPoint>& v, std::vector<ScreenSegment>& out) {
   out.clear();
-  out.reserve(lines.points.size());
-  ScreenSegment s;
-  for (std::size_t l = 0; l < lines.lineCount(); ++l)
-    for (std::uint32_t i = lines.lineStart[l]; i + 1 < lines.lineStart[l + 1]; ++i) {
-      float ca[3], cb[3];
-      colourOf(lines, l, i, style, top, ca);
-      colourOf(lines, l, i + 1, style, top, cb);
-      if (pr.project(glm::dvec3(lines.points[i]), glm::dvec3(lines.points[i + 1]), ca, cb, s)) out.push_back(s);
+  for (std::size_t l = l0; l < l1; ++l) {
+    const std::uint32_t p0 = lines.lineStart[l], n = lines.lineStart[l + 1] - p0;
+    v.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      v[i] = pr.view(glm::dvec3(lines.points[p0 + i]));
+      if (style.colour == LineColour::Class) classColour(lines.lineClass[l], v[i].rgb);
+      else speedColour(lines.speedMmS[p0 + i] / top, v[i].rgb);
     }
+    for (std::size_t i = 0; i + 1 < n;) {
+      std::size_t j = i + 1;
+      if (pr.simplifyPx > 0 && pr.inFront(v[i]))
+        while (j + 1 < n && j + 1 - i <= kMaxMergedPoints && pr.mergeable(v.data(), i, j + 1)) ++j;
+      pr.segment(v[i], v[j], out);
+      i = j;
+    }
+  }
 }
 
 // Writes pixel (x, y) if it lies within the band about s and its point on s is the nearest yet.
-inline bool drawPixel(const ScreenSegment& s, int x, int y, const RayGenerator& rays, double halfWidthPx, LineImage& out) {
-  const glm::dvec2 d = s.b - s.a, c(x + 0.5, y + 0.5);
-  const double len2 = glm::dot(d, d);
-  const double u = len2 > 0 ? std::clamp(glm::dot(c - s.a, d) / len2, 0.0, 1.0) : 0.0;
-  const glm::dvec2 off = c - (s.a + u * d);
-  if (glm::dot(off, off) > halfWidthPx * halfWidthPx) return false;
-  // The screen parameter u to the segment's own: perspective divides by view depth.
-  const double w = rays.parallel() ? u : u / s.zb / ((1 - u) / s.za + u / s.zb);
-  const glm::dvec3 p = s.pa + w * (s.pb - s.pa);
-  const float t = static_cast<float>(rays.parallel() ? glm::dot(p - rays.eye(), rays.forward()) : glm::distance(p, rays.eye()));
-  const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
-  if (!(t < out.depthMm[i])) return false;
-  out.depthMm[i] = t;
-  for (int k = 0; k < 3; ++k) out.rgb[3 * i + static_cast<std::size_t>(k)] = s.ca[k] + static_cast<float>(w) * (s.cb[k] - s.ca[k]);
-  return true;
-}
+struct PixelWriter {
+  bool parallel;
+  glm::vec3 forward;
+  float half2;
+  LineImage& out;
+
+  bool operator()(const ScreenSegment& s, int x, int y) const {
+    const glm::vec2 d = s.b - s.a, c(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+    const float u = std::clamp(glm::dot(c - s.a, d) * s.invLen2, 0.0f, 1.0f);
+    const glm::vec2 off = c - (s.a + u * d);
+    if (glm::dot(off, off) > half2) return false;
+    // The screen parameter u to the segment's own: perspective divides by view depth.
+    const float w = u * s.za / ((1 - u) * s.zb + u * s.za);
+    const glm::vec3 p = s.pa + w * (s.pb - s.pa);
+    const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
+    const float nearest = out.depthMm[i];
+    if (parallel) {
+      if (!(glm::dot(p, forward) < nearest)) return false;
+      out.depthMm[i] = glm::dot(p, forward);
+    } else {
+      const float t2 = glm::dot(p, p);  // most pixels lie behind a nearer line: no root for them
+      if (!(t2 < nearest * nearest)) return false;
+      const float t = std::sqrt(t2);
+      if (!(t < nearest)) return false;
+      out.depthMm[i] = t;
+    }
+    for (int k = 0; k < 3; ++k) out.rgb[3 * i + static_cast<std::size_t>(k)] = s.ca[k] + w * (s.cb[k] - s.ca[k]);
+    return true;
+  }
+};
 
 // Draws segment s into the pixels of `tile`; returns the pixels written. Along its major axis,
-// each column (or row) visits only the pixels the band can cover there.
-std::uint64_t drawSegment(const ScreenSegment& s, const Tile& tile, const RayGenerator& rays, double halfWidthPx, LineImage& out) {
+// each column (or row) visits only the pixels whose centres the band can cover there: the
+// centre line's crossing (clamped to the segment) plus or minus half the width over the cosine,
+// which bounds the round ends too.
+std::uint64_t drawSegment(const ScreenSegment& s, const Tile& tile, float half, const PixelWriter& write) {
   const int x0 = std::max(s.x0, tile.x0), x1 = std::min(s.x1, tile.x1 - 1), y0 = std::max(s.y0, tile.y0), y1 = std::min(s.y1, tile.y1 - 1);
   if (x0 > x1 || y0 > y1) return 0;
-  const glm::dvec2 d = s.b - s.a;
+  const glm::vec2 d = s.b - s.a;
   const bool xMajor = std::abs(d.x) >= std::abs(d.y);
-  const double slope = xMajor ? (d.x != 0 ? d.y / d.x : 0) : (d.y != 0 ? d.x / d.y : 0);
-  const double reach = halfWidthPx * std::sqrt(1 + slope * slope) + 1;  // across the major axis, at most
+  const float dm = xMajor ? d.x : d.y, dn = xMajor ? d.y : d.x;
+  const float slope = dm != 0 ? dn / dm : 0.0f;
+  const float reach = half * std::sqrt(1 + slope * slope) + 1e-3f;
+  const float am = xMajor ? s.a.x : s.a.y, an = xMajor ? s.a.y : s.a.x;
+  const int n0 = xMajor ? y0 : x0, n1 = xMajor ? y1 : x1;
   std::uint64_t written = 0;
-  const int m0 = xMajor ? x0 : y0, m1 = xMajor ? x1 : y1;
-  for (int m = m0; m <= m1; ++m) {
-    const double along = m + 0.5 - (xMajor ? s.a.x : s.a.y);
-    const double centre = (xMajor ? s.a.y : s.a.x) + std::clamp(along, std::min(0.0, xMajor ? d.x : d.y), std::max(0.0, xMajor ? d.x : d.y)) * slope;
-    const int lo = std::max(xMajor ? y0 : x0, static_cast<int>(std::floor(centre - reach))), hi = std::min(xMajor ? y1 : x1, static_cast<int>(std::floor(centre + reach)));
-    for (int n = lo; n <= hi; ++n) written += xMajor ? drawPixel(s, m, n, rays, halfWidthPx, out) : drawPixel(s, n, m, rays, halfWidthPx, out);
+  for (int m = xMajor ? x0 : y0, m1 = xMajor ? x1 : y1; m <= m1; ++m) {
+    const float along = std::clamp(static_cast<float>(m) + 0.5f - am, std::min(0.0f, dm), std::max(0.0f, dm));
+    const float centre = an + along * slope - 0.5f;  // in the index of pixel centres
+    const int lo = std::max(n0, static_cast<int>(std::ceil(centre - reach))), hi = std::min(n1, static_cast<int>(std::floor(centre + reach)));
+    for (int n = lo; n <= hi; ++n) written += xMajor ? write(s, m, n) : write(s, n, m);
   }
   return written;
 }
+
+// The segments by tile, in line order within each (the nearest-first test then breaks ties the
+// same way in every tile): tile k's are order[start[k], start[k + 1]).
+void binSegments(const std::vector<ScreenSegment>& segs, int tileSize, int tilesY, std::size_t tiles, std::vector<std::uint32_t>& start,
+                 std::vector<std::uint32_t>& order) {
+  auto forTiles = [&](const ScreenSegment& s, auto&& f) {
+    for (int tx = s.x0 / tileSize; tx <= s.x1 / tileSize; ++tx)
+      for (int ty = s.y0 / tileSize; ty <= s.y1 / tileSize; ++ty) f(static_cast<std::size_t>(tx * tilesY + ty));
+  };
+  start.assign(tiles + 1, 0);
+  for (const ScreenSegment& s : segs) forTiles(s, [&](std::size_t t) { ++start[t + 1]; });
+  for (std::size_t t = 0; t < tiles; ++t) start[t + 1] += start[t];
+  order.resize(start[tiles]);
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < segs.size(); ++k) forTiles(segs[k], [&](std::size_t t) { order[fill[t]++] = static_cast<std::uint32_t>(k); });
+}
+
+// Per-frame buffers, kept per calling thread between frames (the render worker draws every
+// frame on one thread): fresh pages cost a fault each.
+struct RasterBuffers {
+  std::vector<std::vector<ScreenSegment>> chunks;
+  std::vector<std::vector<ViewPoint>> points;  // per pool thread
+  std::vector<ScreenSegment> segs;
+  std::vector<std::uint32_t> binStart, binned;
+};
 
 }  // namespace
 
@@ -143,28 +239,33 @@ LineStats rasterizeLines(const FlowLines& lines, const Camera& camera, const Lin
   out.reset(camera.width, camera.height);
   const RayGenerator rays(camera);
   const double half = 0.5 * std::max(style.widthPx, 0.5);
-  const Projector pr{rays, half, camera.width, camera.height};
-  // Kept per thread between frames (the render worker draws every frame on one thread).
-  thread_local std::vector<ScreenSegment> mySegs;
-  thread_local std::vector<std::vector<std::uint32_t>> myBins;
-  std::vector<ScreenSegment>& segs = mySegs;  // the tiles' threads read this thread's
-  std::vector<std::vector<std::uint32_t>>& bins = myBins;
-  projectSegments(lines, pr, style, segs);
-  // Bins: the segments whose box meets each tile, in line order (the nearest-first test then
-  // breaks ties the same way in every tile).
+  const Projector pr(rays, half, std::max(0.0, style.simplifyPx), camera.width, camera.height);
+  thread_local RasterBuffers buffers;
+  RasterBuffers& b = buffers;  // the pool's threads use this thread's
+  // Projected in chunks of lines on every thread, then joined in line order.
+  const double top = speedTop(lines, style);
+  const std::size_t chunk = 256, chunks = (lines.lineCount() + chunk - 1) / chunk;
+  b.chunks.resize(chunks);
+  b.points.resize(static_cast<std::size_t>(pool.threads()));
+  pool.run(static_cast<int>(chunks), [&](int c, int thread) {
+    const std::size_t l0 = static_cast<std::size_t>(c) * chunk;
+    projectLines(lines, l0, std::min(lines.lineCount(), l0 + chunk), pr, style, top, b.points[static_cast<std::size_t>(thread)],
+                 b.chunks[static_cast<std::size_t>(c)]);
+  });
+  b.segs.clear();
+  for (const auto& c : b.chunks) b.segs.insert(b.segs.end(), c.begin(), c.end());
   const int ts = pool.tileSize(), tilesX = (camera.width + ts - 1) / ts, tilesY = (camera.height + ts - 1) / ts;
-  bins.resize(static_cast<std::size_t>(tilesX * tilesY));
-  for (auto& b : bins) b.clear();
-  for (std::size_t k = 0; k < segs.size(); ++k)
-    for (int ty = segs[k].y0 / ts; ty <= segs[k].y1 / ts; ++ty)
-      for (int tx = segs[k].x0 / ts; tx <= segs[k].x1 / ts; ++tx) bins[static_cast<std::size_t>(tx * tilesY + ty)].push_back(static_cast<std::uint32_t>(k));
+  binSegments(b.segs, ts, tilesY, static_cast<std::size_t>(tilesX * tilesY), b.binStart, b.binned);
+  const PixelWriter write{rays.parallel(), glm::vec3(rays.forward()), static_cast<float>(half * half), out};
   std::vector<std::uint64_t> written(static_cast<std::size_t>(pool.threads()), 0);
   pool.forEachTile(camera.width, camera.height, [&](const Tile& tile, int thread) {
-    const auto& bin = bins[static_cast<std::size_t>((tile.x0 / ts) * tilesY + tile.y0 / ts)];
-    for (std::uint32_t k : bin) written[static_cast<std::size_t>(thread)] += drawSegment(segs[k], tile, rays, half, out);
+    const std::size_t t = static_cast<std::size_t>((tile.x0 / ts) * tilesY + tile.y0 / ts);
+    std::uint64_t n = 0;  // counted here: the threads' counters share a cache line
+    for (std::uint32_t k = b.binStart[t]; k < b.binStart[t + 1]; ++k) n += drawSegment(b.segs[b.binned[k]], tile, static_cast<float>(half), write);
+    written[static_cast<std::size_t>(thread)] += n;
   });
   LineStats st;
-  st.segments = segs.size();
+  st.segments = b.segs.size();
   for (auto w : written) st.pixelsWritten += w;
   st.rasterMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return st;

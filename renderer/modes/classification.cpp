@@ -35,6 +35,9 @@ Classifier::Classifier(const TransferFunction& tf, const Volume& volume, double 
     const Rgba c = tf.classify(volume.toValue(stored));
     lut_[static_cast<std::size_t>(j)] = {c.r, c.g, c.b, c.a, corrected(c.a, exponent_)};
   }
+  opaqueBefore_.assign(static_cast<std::size_t>(lutSize_) + 1, 0);
+  for (int j = 0; j < lutSize_; ++j)
+    opaqueBefore_[static_cast<std::size_t>(j) + 1] = opaqueBefore_[static_cast<std::size_t>(j)] + (lut_[static_cast<std::size_t>(j)].aStep != 0.0f);
   if (!preIntegrated) return;
   // Each segment runs linearly from front to back over one step: composite kSub sub-samples of
   // length step / kSub front to back. kSub grows with the value change (capped).

@@ -49,6 +49,14 @@ class Classifier {
     const float f = x - static_cast<float>(j);
     return lut_[static_cast<std::size_t>(j)].a + f * (lut_[static_cast<std::size_t>(j) + 1].a - lut_[static_cast<std::size_t>(j)].a);
   }
+  // 1D: whether every stored value in [lo, hi] classifies wholly transparent (at() gives opacity
+  // 0 exactly), so that samples there add nothing. False for 2D functions.
+  bool transparentOver(float lo, float hi) const {
+    if (lut_.empty()) return false;
+    const auto entry = [&](float v) { return std::min(static_cast<int>(std::clamp((v - lo_) * toEntry_, 0.0f, static_cast<float>(lutSize_ - 1))), lutSize_ - 2); };
+    const int a = entry(lo), b = entry(hi) + 1;  // at() reads entries j and j + 1
+    return opaqueBefore_[static_cast<std::size_t>(b) + 1] == opaqueBefore_[static_cast<std::size_t>(a)];
+  }
   // 2D (or 1D, ignoring the gradient): colour and step-corrected opacity; raw opacity in `raw`.
   SampleColour at(float stored, float gradientValuePerMm, float* raw = nullptr) const;
 
@@ -64,6 +72,7 @@ class Classifier {
     float r, g, b, a, aStep;
   };
   std::vector<Entry> lut_;
+  std::vector<int> opaqueBefore_;  // entries j < i whose step opacity is not 0 (lutSize_ + 1 of them)
   int lutSize_ = 0;
   float lo_ = 0, toEntry_ = 0;
   bool twoD_ = false;

@@ -104,17 +104,48 @@ inline double stepMmFor(const VolumeSampler& sampler, double stepVoxels) { retur
 // or flipped axes), within [lo, hi]: the block casts' "vessels' box".
 void clipToTreeBox(const Volume& volume, const VesselTree& tree, glm::dvec3& lo, glm::dvec3& hi);
 
-// The samples of one ray: s_k = t0 + k step for k in [0, count). When every sample lies within
-// the voxel centres (and the volume is at least 2 wide on each axis) they are taken in float
-// without clamping (`fast`); otherwise in double with clamping at the faces. Block casts with
-// and without bricks take exactly these samples, so skipping cannot change a bit.
+// The samples of one ray: s_k = t0 + k step for k in [0, count). Those whose positions lie
+// within the voxel centres, a span [fastBegin, fastEnd) (on a volume at least 2 wide on each
+// axis), are taken in float without clamping, at p0f + (k - fastBegin) dpf; the others (a ray's
+// first and last half voxel inside the box) in double with clamping at the faces. `fast`: the
+// whole run is that span. Casts with and without bricks take exactly these samples, so skipping
+// cannot change a bit.
 struct SampleRun {
   double t0 = 0, step = 1;
   int count = 0;
+  int fastBegin = 0, fastEnd = 0;
   bool fast = false;
   glm::vec3 p0f{0.0f}, dpf{0.0f};
   glm::dvec3 origin{0.0}, direction{0.0};
 };
+
+// The span of samples k in [0, count) whose positions p0 + k d (index space) lie within the voxel
+// centres, a thousandth of a voxel clear of them (float rounding stays inside); empty if none.
+inline void fastSpanOf(const std::int64_t* n, const glm::dvec3& p0, const glm::dvec3& d, int count, int& begin, int& end) {
+  constexpr double kClear = 1e-3;
+  double lo = 0, hi = count;  // k in [lo, hi)
+  for (int a = 0; a < 3; ++a) {
+    const double top = static_cast<double>(n[a] - 1) - kClear;
+    if (n[a] < 2) hi = lo;
+    if (d[a] == 0) {
+      if (!(p0[a] >= kClear && p0[a] <= top)) hi = lo;
+      continue;
+    }
+    const double k0 = (kClear - p0[a]) / d[a], k1 = (top - p0[a]) / d[a];
+    lo = std::max(lo, std::ceil(std::min(k0, k1)));
+    hi = std::min(hi, std::floor(std::max(k0, k1)) + 1);
+  }
+  begin = static_cast<int>(std::clamp(lo, 0.0, static_cast<double>(count)));
+  end = std::max(begin, static_cast<int>(std::clamp(hi, 0.0, static_cast<double>(count))));
+  const auto inside = [&](int k) {
+    const glm::dvec3 p = p0 + static_cast<double>(k) * d;
+    for (int a = 0; a < 3; ++a)
+      if (!(p[a] >= 0.0 && p[a] <= static_cast<double>(n[a] - 1))) return false;
+    return true;
+  };
+  while (begin < end && !inside(begin)) ++begin;  // the division's rounding, at the span's ends
+  while (end > begin && !inside(end - 1)) --end;
+}
 
 // The run of samples s_k = tStart + (k + 1/2) step with s_k < tEnd that lie in [boxT0, boxT1].
 inline SampleRun sampleRun(const VolumeSampler& s, const IndexRay& r, double tStart, double tEnd, double step, double boxT0, double boxT1) {
@@ -128,16 +159,17 @@ inline SampleRun sampleRun(const VolumeSampler& s, const IndexRay& r, double tSt
   run.count = static_cast<int>(std::min(kEnd - kFirst, 1e9));
   run.t0 = tStart + (kFirst + 0.5) * step;
   if (run.count <= 0) return run;
-  const glm::dvec3 p0 = r.origin + run.t0 * r.direction, p1 = r.origin + (run.t0 + (run.count - 1) * step) * r.direction;
-  const std::int64_t* n = s.dims();
-  bool inside = n[0] >= 2 && n[1] >= 2 && n[2] >= 2;
-  for (int a = 0; a < 3 && inside; ++a)
-    inside = std::min(p0[a], p1[a]) >= 0.0 && std::max(p0[a], p1[a]) <= static_cast<double>(n[a] - 1);
-  run.fast = inside;
-  run.p0f = glm::vec3(p0);
-  run.dpf = glm::vec3(step * r.direction);
+  const glm::dvec3 p0 = r.origin + run.t0 * r.direction, d = step * r.direction;
+  fastSpanOf(s.dims(), p0, d, run.count, run.fastBegin, run.fastEnd);
+  run.fast = run.fastBegin == 0 && run.fastEnd == run.count;
+  run.p0f = glm::vec3(r.origin + (run.t0 + run.fastBegin * step) * r.direction);
+  run.dpf = glm::vec3(d);
   return run;
 }
+
+// Whether sample k of a run is taken in float, and where.
+inline bool inFastSpan(const SampleRun& run, int k) { return k >= run.fastBegin && k < run.fastEnd; }
+inline glm::vec3 fastPosition(const SampleRun& run, int k) { return run.p0f + static_cast<float>(k - run.fastBegin) * run.dpf; }
 
 // The trilinear sample at float index position p within the voxel centres (a volume at least 2
 // wide on each axis). It clamps only the cell index: rounding can put p a float ulp past the last
@@ -154,8 +186,8 @@ inline float trilinearFast(const VolumeSampler& s, const glm::vec3& p) {
 
 // Sample k of a run.
 inline float sampleOf(const VolumeSampler& s, const SampleRun& run, int k) {
-  if (!run.fast) return s.sample(run.origin + (run.t0 + k * run.step) * run.direction);
-  return trilinearFast(s, run.p0f + static_cast<float>(k) * run.dpf);
+  if (!inFastSpan(run, k)) return s.sample(run.origin + (run.t0 + k * run.step) * run.direction);
+  return trilinearFast(s, fastPosition(run, k));
 }
 
 }  // namespace tc

@@ -1,5 +1,6 @@
 // The compositing casts called directly: MIP through one vessel's interval is the selective MIP,
-// the block cast keeps to its stride, and settings that cannot be rendered are refused.
+// the block cast keeps to its stride, jumping over bricks changes no bit of any block mode, and
+// settings that cannot be rendered are refused.
 #include <cmath>
 #include <stdexcept>
 
@@ -8,6 +9,9 @@
 #include "render_fixtures.h"
 #include "renderer/cast/composite_cast.h"
 #include "renderer/cast/selective_mip.h"
+#include "renderer/cast/min_max_bricks.h"
+#include "model/transfer_presets.h"
+#include <cstring>
 
 namespace tc {
 namespace {
@@ -63,6 +67,52 @@ TEST(CompositeCast, BlockStrideCastsOnlyItsPixels) {
       cast += has;
     }
   EXPECT_GT(cast, 50);
+}
+
+// A bright curved tube in a dim, noisy background (a TMIP's look), seen obliquely.
+struct NoisyTube {
+  Scene scene;
+  Camera camera;
+  NoisyTube() {
+    scene.volume = test::volumeOf({48, 40, 36}, glm::dvec3(0.75, 0.75, 1.0), glm::dvec3(-18, -15, -18), glm::dmat3(1.0), [](glm::dvec3 p) {
+      const double d = std::hypot(std::hypot(p.x, p.z) - 10.0, p.y);
+      const double noise = std::fmod(std::abs(std::sin(12.9898 * p.x + 78.233 * p.y + 37.719 * p.z) * 43758.5453), 1.0);
+      return 100.0 + 40.0 * noise + (d < 4.0 ? 800.0 : 0.0);
+    });
+    Bounds box;
+    box.add(glm::dvec3(-18)), box.add(glm::dvec3(18));
+    camera = Camera::fitted(box, 35, 25, 1.0, 30, 64, 64);
+  }
+};
+
+TEST(CompositeCast, BricksChangeNoBitOfTheBlockModes) {
+  const NoisyTube s;
+  TilePool pool(2);
+  const MinMaxBricks bricks(s.scene.volume);
+  const TransferFunction tf = defaultTransferFunction(s.scene.volume, s.scene.tree);
+  const VolumeSampler sampler(s.scene.volume);
+  for (auto [mode, loopback, shading] : {std::tuple{Compositing::Dvr, false, false}, {Compositing::Dvr, true, false}, {Compositing::Dvr, false, true},
+                                         {Compositing::Mip, true, false}, {Compositing::Mida, false, false}}) {
+    ModeSettings m;
+    m.compositing = mode;
+    m.loopback.enabled = loopback;
+    m.loopback.thresholdValue = 500;  // the tube: bricks of background hold no structure
+    m.shading = shading;
+    const Classifier classifier(tf, s.scene.volume, stepMmFor(sampler, 0.5), sampler.minSpacingMm(), false);
+    CompositeSetup plain{m, deriveModeConstants(s.scene.volume, m), &classifier};
+    CompositeSetup skipping = plain;
+    skipping.bricks = &bricks;
+    Frame a, b;
+    const CastStats all = castBlockComposite(s.scene.volume, nullptr, s.camera, plain, 0.5, pool, a);
+    const CastStats fewer = castBlockComposite(s.scene.volume, nullptr, s.camera, skipping, 0.5, pool, b);
+    const std::string what = std::string(compositingName(mode)) + (loopback ? " loopback" : "") + (shading ? " shaded" : "");
+    ASSERT_EQ(std::memcmp(a.value.data(), b.value.data(), a.value.size() * sizeof(float)), 0) << what;
+    ASSERT_EQ(std::memcmp(a.depthMm.data(), b.depthMm.data(), a.depthMm.size() * sizeof(float)), 0) << what;
+    ASSERT_EQ(a.rgba.size(), b.rgba.size()) << what;
+    if (!a.rgba.empty()) ASSERT_EQ(std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)), 0) << what;
+    if (mode != Compositing::Mida) EXPECT_LT(fewer.samples, all.samples) << what << ": nothing was skipped";
+    else EXPECT_EQ(fewer.samples, all.samples) << what << ": MIDA has nothing to skip";
+  }
 }
 
 TEST(CompositeCast, RefusesWhatCannotBeRendered) {

@@ -2,6 +2,7 @@
 // the pixel's ray, the near plane, determinism over threads and tiles; a line inside a hollow
 // sphere is hidden by its near wall without loopback and shown with it, in the block and the
 // selective path, MIP and DVR.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -94,6 +95,48 @@ TEST(LineRaster, TheSameForEveryThreadCountAndTileSize) {
     EXPECT_EQ(img.depthMm, ref.depthMm) << threads << " threads, tiles of " << tile;
     EXPECT_EQ(img.rgb, ref.rgb);
   }
+}
+
+// Curves whose points lie a tenth of a pixel apart, each in its own part of the image and
+// running in depth: merged into fewer segments, they cover nearly the same pixels at nearly the
+// same depths as the exact drawing.
+TEST(LineRaster, MergingSubPixelRunsKeepsThePicture) {
+  FlowLines many;
+  for (int k = 0; k < 64; ++k) {
+    many.beginLine(FlowClass::Laminar);
+    const double ox = 2.2 * (k % 8) - 7.7, oy = 2.2 * (k / 8) - 7.7;
+    for (int i = 0; i < 400; ++i) {
+      const double a = M_PI * i / 399;
+      many.addPoint(glm::vec3(static_cast<float>(ox + 0.9 * std::cos(a)), static_cast<float>(oy + 0.45 * std::sin(2 * a)),
+                              static_cast<float>(4 * std::sin(a + k))),
+                    static_cast<float>(50 + i % 97), 0);
+    }
+    many.endLine();
+  }
+  TilePool pool(2);
+  LineStyle exact;
+  exact.simplifyPx = 0;
+  LineImage a, b;
+  const LineStats all = rasterizeLines(many, frontCamera(200), exact, pool, a);
+  const LineStats merged = rasterizeLines(many, frontCamera(200), LineStyle{}, pool, b);
+  EXPECT_LT(merged.segments, all.segments / 4);  // measured 2,178 of 25,536
+  // A line that runs in depth spans a range of depths across its band (the exact drawing keeps
+  // the nearest of the segments there): compare with the line's own depth change over a pixel,
+  // at most 4 mm per 2.2 mm of screen here, 0.2 mm a pixel.
+  std::size_t covered = 0, differ = 0;
+  std::vector<float> gaps;
+  for (std::size_t i = 0; i < a.depthMm.size(); ++i) {
+    covered += a.covered(i);
+    differ += a.covered(i) != b.covered(i);
+    if (a.covered(i) && b.covered(i)) gaps.push_back(std::abs(a.depthMm[i] - b.depthMm[i]));
+  }
+  std::sort(gaps.begin(), gaps.end());
+  ASSERT_FALSE(gaps.empty());
+  const float median = gaps[gaps.size() / 2], p99 = gaps[gaps.size() * 99 / 100];
+  EXPECT_GT(covered, 2000u);
+  EXPECT_LE(differ, covered / 50) << differ << " of " << covered << " covered pixels differ";
+  EXPECT_LE(median, 0.15f);  // measured 0.08 mm
+  EXPECT_LE(p99, 0.5f);      // measured 0.32 mm
 }
 
 // The hollow sphere of the loopback tests: a bright 2 mm shell at radius 8 mm, dark inside; its

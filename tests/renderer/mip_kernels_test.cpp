@@ -45,23 +45,26 @@ TEST(WideMip, SameBitsAsTheScalarFastPath) {
     const IndexRay r{a, (b - a) / len};
     const double step = 0.05 + u(rng);
     const SampleRun run = sampleRun(s, r, 0.0, len, step, -1e9, 1e9);
-    if (!run.fast || run.count <= 0) continue;
+    if (run.fastEnd - run.fastBegin <= 0) continue;
     ++runs;
-    MipSample wide, scalar;
-    mipOfFastRunWide(s, run, wide);
-    int bestK = -1;
-    for (int k = 0; k < run.count; ++k) {
-      const float x = trilinearFast(s, run.p0f + static_cast<float>(k) * run.dpf);
-      if (x > scalar.value) {
-        scalar.value = x;
+    float wideBest = -1, scalarBest = -1;
+    int wideK = -1, bestK = -1;
+    mipOfFastSpanWide(s, run, wideBest, wideK);
+    for (int k = run.fastBegin; k < run.fastEnd; ++k) {
+      const float x = trilinearFast(s, fastPosition(run, k));
+      if (x > scalarBest) {
+        scalarBest = x;
         bestK = k;
       }
     }
+    MipSample wide, scalar;
+    wide.value = wideBest, scalar.value = scalarBest;
+    wide.t = run.t0 + wideK * run.step;
     ASSERT_EQ(std::memcmp(&wide.value, &scalar.value, sizeof(float)), 0) << "run " << i;
     ASSERT_EQ(wide.t, run.t0 + bestK * run.step) << "run " << i;
     float px[8], py[8], pz[8], out[8];
     for (int j = 0; j < 8; ++j) {
-      const glm::vec3 p = run.p0f + static_cast<float>(j % run.count) * run.dpf;
+      const glm::vec3 p = fastPosition(run, run.fastBegin + j % (run.fastEnd - run.fastBegin));
       px[j] = p.x;
       py[j] = p.y;
       pz[j] = p.z;

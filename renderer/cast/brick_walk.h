@@ -1,0 +1,67 @@
+#pragma once
+// Walking a ray's samples brick by brick, jumping over the bricks that cannot change the walk's
+// answer. The walk takes exactly the samples of the plain loop over the run, minus those in
+// skipped bricks, in the same order, so skipping never changes a bit of what the samples give.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "renderer/cast/min_max_bricks.h"
+#include "renderer/sampling/volume_sampler.h"
+
+namespace tc {
+
+// Rounding in trilinear interpolation can exceed a corner by a few ulps of 65535: bricks are
+// compared with this much slack.
+constexpr float kBrickSlack = 0.0625f;
+
+// Calls visit(k) for the samples k0, k0 + 1, ... of `run` (a run of ray `r`), in order, until
+// visit returns false. On entering a brick, skip(brick index) may say that it holds nothing for
+// the walk: its samples are not visited. `bricks` null: no skipping.
+template <class Skip, class Visit>
+void walkBricks(const VolumeSampler& s, const MinMaxBricks* bricks, const IndexRay& r, const SampleRun& run, int k0, Skip&& skip, Visit&& visit) {
+  if (!bricks || bricks->empty()) {
+    for (int k = k0; k < run.count; ++k)
+      if (!visit(k)) return;
+    return;
+  }
+  const std::int64_t* n = s.dims();
+  const double maxPos[3] = {static_cast<double>(n[0] - 1), static_cast<double>(n[1] - 1), static_cast<double>(n[2] - 1)};
+  std::size_t current = static_cast<std::size_t>(-1);
+  for (int k = k0; k < run.count; ++k) {
+    std::int64_t b[3];
+    if (inFastSpan(run, k)) {  // the sample's own float position, as sampleOf takes it
+      const glm::vec3 p = fastPosition(run, k);
+      for (int a = 0; a < 3; ++a) b[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>(p[a]), 0, n[a] - 1) >> MinMaxBricks::kShift;
+    } else {
+      const glm::dvec3 p = r.origin + (run.t0 + k * run.step) * r.direction;
+      for (int a = 0; a < 3; ++a) b[a] = static_cast<std::int64_t>(std::clamp(p[a], 0.0, maxPos[a])) >> MinMaxBricks::kShift;
+    }
+    const std::size_t bi = bricks->index(b[0], b[1], b[2]);
+    if (bi != current) {
+      current = bi;
+      if (skip(bi)) {
+        // Leave the brick: the first t where a coordinate crosses the brick's far face (edge
+        // bricks extend to infinity, as samples beyond the volume clamp into them). The bricks'
+        // widened range covers samples that rounding puts just past a face.
+        double exit = std::numeric_limits<double>::infinity();
+        for (int a = 0; a < 3; ++a) {
+          const double d = r.direction[a];
+          if (d > 0 && b[a] + 1 < bricks->bricks(a)) exit = std::min(exit, (static_cast<double>((b[a] + 1) << MinMaxBricks::kShift) - r.origin[a]) / d);
+          if (d < 0 && b[a] > 0) exit = std::min(exit, (static_cast<double>(b[a] << MinMaxBricks::kShift) - r.origin[a]) / d);
+        }
+        const double next = std::ceil((exit - run.t0) / run.step);
+        if (!(next < run.count)) return;
+        if (next > k) {
+          k = static_cast<int>(next) - 1;  // the loop's increment lands on `next`
+          current = static_cast<std::size_t>(-1);
+          continue;
+        }
+      }
+    }
+    if (!visit(k)) return;
+  }
+}
+
+}  // namespace tc
