@@ -109,9 +109,14 @@ TEST(CompositeCast, BricksChangeNoBitOfTheBlockModes) {
     ASSERT_EQ(std::memcmp(a.value.data(), b.value.data(), a.value.size() * sizeof(float)), 0) << what;
     ASSERT_EQ(std::memcmp(a.depthMm.data(), b.depthMm.data(), a.depthMm.size() * sizeof(float)), 0) << what;
     ASSERT_EQ(a.rgba.size(), b.rgba.size()) << what;
-    if (!a.rgba.empty()) ASSERT_EQ(std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)), 0) << what;
-    if (mode != Compositing::Mida) EXPECT_LT(fewer.samples, all.samples) << what << ": nothing was skipped";
-    else EXPECT_EQ(fewer.samples, all.samples) << what << ": MIDA has nothing to skip";
+    if (!a.rgba.empty()) {
+      ASSERT_EQ(std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)), 0) << what;
+    }
+    if (mode != Compositing::Mida) {
+      EXPECT_LT(fewer.samples, all.samples) << what << ": nothing was skipped";
+    } else {
+      EXPECT_EQ(fewer.samples, all.samples) << what << ": MIDA has nothing to skip";
+    }
   }
 }
 
