@@ -1,7 +1,6 @@
 #include "renderer/cast/composite_cast.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <type_traits>
 
@@ -253,7 +252,6 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, co
   skip.bricks = c.bricks;
   if (c.mode.compositing == Compositing::Dvr && !c.classifier->preIntegrated() && !c.classifier->twoD()) skip.transparent = c.classifier;
   if (!mask.mask) skip.structureStored = mask.thresholdStored;
-  if (c.bricks) { int ns=0, tr=0, tot=0; for (std::int64_t i=0;i<c.bricks->bricks(0)*c.bricks->bricks(1)*c.bricks->bricks(2);++i){ ++tot; ns+= skip.noStructure(i); tr += skip.transparent && skip.transparent->transparentOver(c.bricks->min(i)-kBrickSlack, c.bricks->max(i)+kBrickSlack);} fprintf(stderr,"bricks %d nostructure %d transparent %d thr %g dims %lld %lld %lld\n",tot,ns,tr,(double)mask.thresholdStored,(long long)volume.dims[0],(long long)volume.dims[1],(long long)volume.dims[2]); }
   withAccumulator(setup, [&](auto make) {
     pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
       frame.vesselId[i] = frame.pointId[i] = -1;
