@@ -7,6 +7,7 @@ add_library(tubecast_renderer STATIC
   frame.cpp
   projection/round_cone.cpp
   projection/round_cone_x4.cpp
+  projection/piece_merge_x4.cpp
   projection/screen_primitive.cpp
   projection/tube_simplify.cpp
   projection/footprint.cpp

@@ -1,5 +1,6 @@
 #include "renderer/projection/footprint.h"
 
+#include "renderer/projection/piece_merge_x4.h"
 #include "renderer/projection/round_cone_x4.h"
 #include "renderer/projection/tube_simplify.h"
 
@@ -77,6 +78,8 @@ TubeSolids buildTubeSolids(const VesselTree& tree, std::span<const std::uint8_t>
 
 namespace {
 constexpr std::uint32_t kNoPrimitive = ~std::uint32_t{0};
+// Set bits of a four-lane mask (without the popcnt instruction, a library call).
+constexpr std::uint8_t kLaneCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 
 // Lexicographic (tIn, point): the hit that starts a vessel's interval (and names its point).
 bool startsBefore(const PixelHit& a, const PixelHit& b) {
@@ -261,7 +264,7 @@ void TubeProjector::clearTile(const Tile& tile, bool intervals, Footprint& out) 
 void TubeProjector::setUpRays(const TileView& t, const RayGenerator& rays, Scratch& s) {
   const std::size_t tilePixels = static_cast<std::size_t>(t.width) * (t.tile.y1 - t.tile.y0);
   s.rays.resize(tilePixels);
-  s.tNear.resize(tilePixels);
+  s.tNear.assign(tilePixels + 3, 0.0);  // padded like dx
   for (std::vector<double>* d : {&s.dx, &s.dy, &s.dz}) d->assign(tilePixels + 3, 0.0);
   for (std::size_t k = tilePixels; k < tilePixels + 3; ++k) s.dz[k] = 1.0;
   for (int y = t.tile.y0; y < t.tile.y1; ++y)
@@ -276,7 +279,12 @@ void TubeProjector::setUpRays(const TileView& t, const RayGenerator& rays, Scrat
   s.hits.clear();
   s.pixelOf.clear();
   s.entryPrim.clear();
-  s.last.assign(tilePixels, -1);
+  // Padded by three like dx, for the four-pixel merge at a row's end.
+  s.openIn.assign(tilePixels + 3, 0.0);
+  s.openOut.assign(tilePixels + 3, 0.0);
+  s.openPoint.assign(tilePixels + 3, -1);
+  s.openEntry.assign(tilePixels + 3, kNoPrimitive);
+  s.openVessel.assign(tilePixels + 3, -1);
 }
 
 void TubeProjector::resolveTile(const TileView& t, std::uint32_t binBegin, std::uint32_t binEnd, const RayGenerator& rays,
@@ -285,6 +293,7 @@ void TubeProjector::resolveTile(const TileView& t, std::uint32_t binBegin, std::
   std::uint64_t tests = 0, met = 0;  // counted locally: the scratch of another thread may share a cache line
   const bool wide = haveWideConeTest();
   for (std::uint32_t b = binBegin; b < binEnd; ++b) testPrimitive(t, binItems_[b], wide, s, tests, met);
+  for (std::size_t k = 0; k < s.rays.size(); ++k) closePiece(s, k);
   for (std::size_t li = 0; li < s.hits.size(); ++li) nameEntryPoint(s, li, s.pixelOf[li]);
   s.tests += tests;
   s.hitCount += met;
@@ -301,23 +310,27 @@ void TubeProjector::testPrimitive(const TileView& t, std::uint32_t primIndex, bo
   tests += static_cast<std::uint64_t>(x1 - x0 + 1) * static_cast<std::uint64_t>(y1 - y0 + 1);
   // The four-ray test costs about three scalar ones: worth it from three pixels a row.
   if (wide && p.perspective && !p.cone->sphereOnly && x1 - x0 >= 2) {
-    // Four pixels of a row at a time; the same answers as testPixelInterval, lane by lane.
+    // Four pixels of a row at a time; the same answers as testPixelInterval, lane by lane. Hits
+    // that merge into their pixel's open piece are merged four at once; the rest one by one.
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; x += 4) {
         const std::size_t k0 = t.pixel(x, y);
         double t0[4], t1[4];
         const unsigned metMask = intersect4(*p.cone, p.fromEye, &s.dx[k0], &s.dy[k0], &s.dz[k0], t0, t1);
-        const int lanes = std::min(4, x1 - x + 1);
-        for (int j = 0; j < lanes; ++j) {
+        const unsigned lanes = (1u << std::min(4, x1 - x + 1)) - 1u;
+        const OpenPieces4 open{&s.openIn[k0], &s.openOut[k0], &s.openVessel[k0], &s.openPoint[k0], &s.openEntry[k0]};
+        const MergeResult4 merged = mergeSolidHits4(t0, t1, metMask, &s.tNear[k0], lanes, p.vessel, primIndex, open);
+        met += static_cast<std::uint64_t>(kLaneCount[merged.solid]);
+        for (unsigned rest = (p.mayBeThin ? lanes : merged.solid) & ~merged.merged; rest; rest &= rest - 1) {
+          const int j = __builtin_ctz(rest);
           const std::size_t k = k0 + static_cast<std::size_t>(j);
           PixelHit h;
-          if ((metMask >> j & 1u) && t1[j] > s.tNear[k]) {
+          if (merged.solid >> j & 1u) {
             h.tIn = std::max(t0[j], s.tNear[k]);
             h.tOut = t1[j];
             h.point = -1;
-            ++met;
             addHit(p, primIndex, k, h, true, s);
-          } else if (p.mayBeThin && thinRuleHit(p, s.rays[k], s.tNear[k], x + j, y, h)) {
+          } else if (thinRuleHit(p, s.rays[k], s.tNear[k], x + j, y, h)) {
             ++met;
             addHit(p, primIndex, k, h, false, s);
           }
@@ -336,37 +349,50 @@ void TubeProjector::testPrimitive(const TileView& t, std::uint32_t primIndex, bo
     }
 }
 
-// Consecutive cones of a vessel overlap along most rays: a hit merges into the pixel's last piece
+// Consecutive cones of a vessel overlap along most rays: a hit merges into the pixel's open piece
 // when it is the same vessel and overlaps (the union, and so the resolved interval, is
 // unchanged), which keeps about one piece per vessel and pixel. A piece names its point only at
 // the end (one division per piece, not per hit), except on a tie of entries, where the smaller
 // point wins.
 void TubeProjector::addHit(const ScreenPrimitive& p, std::uint32_t primIndex, std::size_t k, PixelHit h, bool solid, Scratch& s) {
   const std::uint32_t entry = solid ? primIndex : kNoPrimitive;  // whose entry names the point, if still unnamed
-  const std::int32_t last = s.last[k];
-  if (last >= 0) {
-    const auto li = static_cast<std::size_t>(last);
-    PixelHit& m = s.hits[li].hit;
-    if (s.hits[li].vessel == p.vessel && h.tIn <= m.tOut && h.tOut >= m.tIn) {
-      if (h.tIn == m.tIn) [[unlikely]] {
-        nameEntryPoint(s, li, k);
-        if (solid) h.point = entryPoint(p, s.rays[k], h.tIn);
-        if (h.point < m.point) m.point = h.point;
-      }
-      // Which of the two entries is nearer is a coin toss along a tube: selects, not a branch
-      // the CPU would mispredict half the time.
-      const bool earlier = h.tIn < m.tIn;
-      m.tIn = earlier ? h.tIn : m.tIn;
-      m.point = earlier ? h.point : m.point;
-      s.entryPrim[li] = earlier ? entry : s.entryPrim[li];
-      m.tOut = std::max(m.tOut, h.tOut);
-      return;
+  if (s.openVessel[k] == p.vessel && h.tIn <= s.openOut[k] && h.tOut >= s.openIn[k]) {
+    if (h.tIn == s.openIn[k]) [[unlikely]] {
+      nameOpenPoint(s, k);
+      if (solid) h.point = entryPoint(p, s.rays[k], h.tIn);
+      if (h.point < s.openPoint[k]) s.openPoint[k] = h.point;
     }
+    // Which of the two entries is nearer is a coin toss along a tube: selects, not a branch
+    // the CPU would mispredict half the time.
+    const bool earlier = h.tIn < s.openIn[k];
+    s.openIn[k] = earlier ? h.tIn : s.openIn[k];
+    s.openPoint[k] = earlier ? h.point : s.openPoint[k];
+    s.openEntry[k] = earlier ? entry : s.openEntry[k];
+    s.openOut[k] = std::max(s.openOut[k], h.tOut);
+    return;
   }
-  s.last[k] = static_cast<std::int32_t>(s.hits.size());
-  s.hits.push_back({p.vessel, h});
+  closePiece(s, k);
+  s.openIn[k] = h.tIn;
+  s.openOut[k] = h.tOut;
+  s.openVessel[k] = p.vessel;
+  s.openPoint[k] = h.point;
+  s.openEntry[k] = entry;
+}
+
+void TubeProjector::nameOpenPoint(Scratch& s, std::size_t k) const {
+  std::uint32_t& prim = s.openEntry[k];
+  if (prim == kNoPrimitive) return;
+  s.openPoint[k] = entryPoint(prims_[prim], s.rays[k], s.openIn[k]);
+  prim = kNoPrimitive;
+}
+
+// Moves pixel k's open piece (if any) to the closed ones.
+void TubeProjector::closePiece(Scratch& s, std::size_t k) {
+  if (s.openVessel[k] < 0) return;
+  s.hits.push_back({s.openVessel[k], {s.openIn[k], s.openOut[k], s.openPoint[k]}});
   s.pixelOf.push_back(static_cast<std::uint32_t>(k));
-  s.entryPrim.push_back(entry);
+  s.entryPrim.push_back(s.openEntry[k]);
+  s.openVessel[k] = -1;
 }
 
 // Names a piece's point from the primitive whose entry starts it (once).
@@ -380,7 +406,7 @@ void TubeProjector::nameEntryPoint(Scratch& s, std::size_t piece, std::size_t pi
 
 // Groups the tile's hits by pixel (counting sort), then resolves each pixel into the footprint.
 void TubeProjector::writeTile(const TileView& t, bool intervals, Scratch& s, Footprint& out) {
-  const std::size_t tilePixels = s.last.size();
+  const std::size_t tilePixels = s.rays.size();
   s.start.assign(tilePixels + 1, 0);
   for (std::uint32_t k : s.pixelOf) ++s.start[k + 1];
   for (std::size_t k = 1; k <= tilePixels; ++k) s.start[k] += s.start[k - 1];

@@ -150,11 +150,17 @@ class TubeProjector {
     std::vector<Ray> rays;
     std::vector<double> tNear;
     std::vector<double> dx, dy, dz;  // the rays' directions by component, padded (round_cone_x4.h)
+    // Closed pieces (a pixel's hits of one vessel merged where they overlap), in order of opening.
+    std::vector<VesselHit> hits, grouped;
     std::vector<std::uint32_t> pixelOf;    // per piece, its pixel within the tile
     std::vector<std::uint32_t> entryPrim;  // per piece, the primitive that names its point (none: named)
-    std::vector<VesselHit> hits, grouped;
     std::vector<std::uint32_t> order, start;
-    std::vector<std::int32_t> last;  // per tile pixel: its latest piece in hits, -1 none
+    // Per tile pixel, its open piece: the latest, into which the next hits of its vessel merge
+    // while they overlap. Kept by pixel rather than in hits, so that a merge touches memory next
+    // to its neighbours'. Vessel -1: none.
+    std::vector<double> openIn, openOut;
+    std::vector<std::int32_t> openVessel, openPoint;
+    std::vector<std::uint32_t> openEntry;
     std::uint64_t tests = 0, hitCount = 0, dropped = 0;
     int thread = 0;
   };
@@ -173,6 +179,8 @@ class TubeProjector {
   static void setUpRays(const TileView& t, const RayGenerator& rays, Scratch& s);
   void testPrimitive(const TileView& t, std::uint32_t primIndex, bool wide, Scratch& s, std::uint64_t& tests, std::uint64_t& met);
   void addHit(const ScreenPrimitive& p, std::uint32_t primIndex, std::size_t k, PixelHit h, bool solid, Scratch& s);
+  void nameOpenPoint(Scratch& s, std::size_t pixel) const;
+  static void closePiece(Scratch& s, std::size_t pixel);
   void nameEntryPoint(Scratch& s, std::size_t piece, std::size_t pixel) const;
   static void writeTile(const TileView& t, bool intervals, Scratch& s, Footprint& out);
 
