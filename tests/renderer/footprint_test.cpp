@@ -1,5 +1,6 @@
 // Properties of the projection pass: it equals the brute-force definition, for any camera,
 // thread count and tile size; hiding removes exactly a subtree.
+#include <array>
 #include <cstring>
 #include <random>
 #include <set>
@@ -9,6 +10,7 @@
 #include "render_fixtures.h"
 #include "renderer/projection/footprint.h"
 #include "renderer/reference_renderer.h"
+#include "renderer/view_settings.h"
 #include "model/visibility.h"
 
 namespace tc {
@@ -67,6 +69,50 @@ TEST(Footprint, MatchesBruteForceOn200RandomCameras) {
   EXPECT_GT(covered, pixels / 20) << "the cameras should see the trees";
   EXPECT_LE(differ * 1000, pixels) << differ << " of " << pixels << " pixels differ";
   EXPECT_EQ(unexplained, 0u);
+}
+
+// The level of detail's promise: every dropped sphere lies within tolerance x its radius of the
+// simplified tube, so the simplified solids lie between the exact ones with every radius scaled
+// by (1 - tolerance) and by (1 + tolerance). Every pixel the simplified projection covers is
+// covered by the inflated reference, and every pixel the deflated reference covers is covered by
+// it; at the default tolerance at most 0.1 % of covered pixels change vessel.
+TEST(Footprint, SimplifiedProjectionStaysWithinItsTolerance) {
+  TilePool pool(2);
+  TubeProjector projector;
+  std::mt19937_64 rng(2002);
+  for (double tol : {kDefaultSimplifyTolerance, 0.01, 0.05}) {
+    std::uint64_t covered = 0, differ = 0, outside = 0, dropped = 0;
+    for (int k = 0; k < 200; ++k) {
+      const VesselTree tree = randomTree(300 + k / 20, 12);
+      const Camera camera = randomCamera(rng, tree.bounds(true));
+      TubeSettings exact;
+      exact.margin = std::array{1.0, 2.0, 2.5}[k % 3];
+      TubeSettings simplified = exact, inner = exact, outer = exact;
+      simplified.simplifyTolerance = tol;
+      inner.margin *= (1 - tol) * (1 - 1e-9);
+      outer.margin *= (1 + tol) * (1 + 1e-9);
+      Footprint fast, ref, in, out;
+      const ProjectStats st = projector.project(tree, {}, camera, simplified, false, pool, fast);
+      dropped += projector.project(tree, {}, camera, exact, false, pool, ref).primitives - st.primitives;
+      referenceFootprint(tree, {}, camera, inner, false, 1, pool, in);
+      referenceFootprint(tree, {}, camera, outer, false, 1, pool, out);
+      for (std::size_t i = 0; i < fast.vessel.size(); ++i) {
+        covered += ref.vessel[i] >= 0;
+        differ += ref.vessel[i] >= 0 && fast.vessel[i] != ref.vessel[i];
+        const bool bad = (fast.vessel[i] >= 0 && out.vessel[i] < 0) || (in.vessel[i] >= 0 && fast.vessel[i] < 0);
+        outside += bad;
+        if (bad) {
+          ADD_FAILURE() << "tolerance " << tol << " camera " << k << " pixel " << i << " leaves the tolerance's bounds";
+        }
+      }
+    }
+    EXPECT_EQ(outside, 0u) << "tolerance " << tol;
+    EXPECT_GT(dropped, 0u) << "tolerance " << tol << " should drop some cones";
+    RecordProperty("differ_per_million_at_" + std::to_string(tol), std::to_string(differ * 1000000 / std::max<std::uint64_t>(1, covered)));
+    if (tol == kDefaultSimplifyTolerance) {
+      EXPECT_LE(differ * 1000, covered) << differ << " of " << covered << " covered pixels change vessel";
+    }
+  }
 }
 
 // The projector caches its solids between frames; a new tree assigned into the same object (same
