@@ -248,7 +248,7 @@ void addBenchOptions(CLI::App& cmd, BenchOptions& o) {
   cmd.add_option("volume", o.volume, "Also bench this volume (with --tubes)");
   cmd.add_option("--tubes", o.tubes, "Vessel tree for the volume");
   cmd.add_option("--tubes-frame", o.frame, kTubesFrameHelp);
-  cmd.add_option("--scenes", o.scenes, "Built-in scenes: aorta (real CTA + VMTK tree), brava (angiogram around the BraVa tree), brain (512x512x256 phantom), phantom")
+  cmd.add_option("--scenes", o.scenes, "Built-in scenes: aorta (real CTA + VMTK tree), brava (angiogram around the BraVa tree), neuron (angiogram around the MouseLight axon G-001, 22,935 points), brain (512x512x256 phantom), phantom")
       ->capture_default_str();
   cmd.add_option("--sizes", o.sizes, "Image sizes: N (square) or WxH, comma-separated")->check(imageSizeListCheck())->capture_default_str();
   cmd.add_option("--steps", o.steps, "Sample steps in voxels")->capture_default_str();
@@ -259,7 +259,7 @@ void addBenchOptions(CLI::App& cmd, BenchOptions& o) {
   cmd.add_option("--csv", o.csv, "Write results as CSV");
   cmd.add_option("--plot", o.plot, "Write PNG plots (gnuplot) into this folder");
   cmd.add_option("--scaling", o.scaling, "Scene for the point and voxel scaling runs (none: skip)")->capture_default_str();
-  cmd.add_option("--data", o.data, "Folder of the shared data (for the aorta and BraVa scenes)")->capture_default_str();
+  cmd.add_option("--data", o.data, "Folder of the shared data (for the aorta, BraVa and neuron scenes)")->capture_default_str();
   cmd.add_option("--simplify", o.simplify, "The selective projection's simplification tolerance (fraction of the radius; 0 exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
   cmd.add_flag("--no-refine-peak", o.noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");

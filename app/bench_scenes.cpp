@@ -22,6 +22,12 @@ BenchScene makeBenchScene(const std::string& name, const std::string& dataDir) {
     b.scene = loadScene(r).scene;
   } else if (name == "brava") {
     b.scene = makeAngiogramAround(readTree(dataDir + "/brava-cerebral-arteries-swc/BG0003_ColorCoded.CNG.swc"), 0.5);
+  } else if (name == "neuron") {
+    // A large tree: the MouseLight axon G-001 (22,935 points, 1,194 branches). Its positions are
+    // in micrometres: read as hundredths of a millimetre, the tree is magnified to the size of a
+    // head (about 100 x 66 x 80 mm); its placeholder radii (0.5 and 1) are read as millimetres.
+    const VesselTree axon = readTree(dataDir + "/mouselight-neurons-swc/2014-06-24_G-001_consensus.ccf.swc");
+    b.scene = makeAngiogramAround(axon.transformed([](const glm::dvec3& p) { return 0.01 * p; }), 0.5);
   } else if (name == "brain") {
     PhantomOptions o;
     o.size = 512;
@@ -29,7 +35,7 @@ BenchScene makeBenchScene(const std::string& name, const std::string& dataDir) {
   } else if (name == "phantom") {
     b.scene = makePhantom();
   } else {
-    throw InputError("--scenes: unknown scene '" + name + "' (expected aorta, brava, brain or phantom)");
+    throw InputError("--scenes: unknown scene '" + name + "' (expected aorta, brava, neuron, brain or phantom)");
   }
   std::fprintf(stderr, "bench: scene %s: %lld x %lld x %lld voxels, %zu vessels, %zu points (ready in %.1f s)\n", name.c_str(),
                static_cast<long long>(b.scene.volume.dims[0]), static_cast<long long>(b.scene.volume.dims[1]),

@@ -20,9 +20,10 @@ enum class BlockBox {
   Vessels,  // the vessels' bounding box (with radii), within the volume
 };
 
-// The projection's default simplification: points within 0.1 % of their radius of the
-// simplified tube are dropped (the error it adds is in docs/benchmarks.md).
-inline constexpr double kDefaultSimplifyTolerance = 0.001;
+// The projection's default simplification: points within 0.2 % of their radius of the
+// simplified tube are dropped. At most 0.04 % of covered pixels change vessel on the bench's
+// scenes (the target is 0.1 %); the sweep that chose it is in docs/benchmarks.md.
+inline constexpr double kDefaultSimplifyTolerance = 0.002;
 
 struct ViewSettings {
   RenderPath path = RenderPath::Selective;
