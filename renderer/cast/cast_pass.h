@@ -10,6 +10,7 @@
 #include "model/volume.h"
 #include "renderer/camera.h"
 #include "renderer/frame.h"
+#include "renderer/projection/footprint.h"
 #include "renderer/sampling/volume_sampler.h"
 #include "renderer/tile_pool.h"
 
@@ -33,6 +34,29 @@ struct CastPass {
           frame.value[i] = frame.depthMm[i] = std::numeric_limits<float>::quiet_NaN();
           body(x, y, i, st);
         }
+    });
+  }
+  // Runs body(x, y, i, stats) for the pixels the footprint covers, after clearing every pixel:
+  // value and depth to NaN, the vessel id to -1 (the body names its covered pixel), the point to
+  // the footprint's, the colour to zero. Rows are cleared whole: most of a frame is uncovered,
+  // and a pixel-by-pixel loop over it spends its time waiting on memory.
+  template <class Body>
+  void forEachCoveredPixel(TilePool& pool, Frame& frame, const Footprint& fp, Body&& body) {
+    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+    pool.forEachTile(frame.width, frame.height, [&](const Tile& tile, int thread) {
+      CastStats& st = perThread[static_cast<std::size_t>(thread)];
+      const std::size_t w = static_cast<std::size_t>(tile.x1 - tile.x0);
+      for (int y = tile.y0; y < tile.y1; ++y) {
+        const std::size_t row = frame.index(tile.x0, y);
+        std::fill_n(frame.value.data() + row, w, kNaN);
+        std::fill_n(frame.depthMm.data() + row, w, kNaN);
+        std::fill_n(frame.vesselId.data() + row, w, -1);
+        std::copy_n(fp.point.data() + row, w, frame.pointId.data() + row);
+        if (frame.hasColour()) std::fill_n(frame.rgba.data() + 4 * row, 4 * w, 0.0f);
+        const std::int32_t* vessel = fp.vessel.data() + row;
+        for (std::size_t k = 0; k < w; ++k)
+          if (vessel[k] >= 0) body(tile.x0 + static_cast<int>(k), y, row + k, st);
+      }
     });
   }
   // Where each ray ends (mm along it: the depth of a flow line drawn first), or nowhere.

@@ -186,12 +186,9 @@ CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, c
   const bool every = c.naming == RayVessels::Every;
   const double minThick = c.mode.loopback.minThicknessMm, back = c.constants.loopbackDistanceMm;
   withAccumulator(setup, [&](auto make) {
-    pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
+    pass.forEachCoveredPixel(pool, frame, fp, [&](int x, int y, std::size_t i, CastStats& st) {
       const std::int32_t v = fp.vessel[i];
-      frame.vesselId[i] = v >= 0 ? vessels[static_cast<std::size_t>(v)].id : -1;
-      frame.pointId[i] = fp.point[i];
-      if (frame.hasColour()) std::fill_n(&frame.rgba[4 * i], 4, 0.0f);
-      if (v < 0) return;
+      frame.vesselId[i] = vessels[static_cast<std::size_t>(v)].id;
       ++st.raysCast;
       const Ray world = pass.rays.ray(x, y);
       const IndexRay r = pass.sampler.toIndex(world);

@@ -62,11 +62,8 @@ CastStats castSelectiveMip(const Volume& volume, const VesselTree& tree, const F
   const auto vessels = tree.vessels();
   const bool every = o.vessels == RayVessels::Every;
   if (every && !fp.hasIntervals()) throw std::invalid_argument("castSelectiveMip: MIP through every vessel needs the footprint's intervals");
-  pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
-    const std::int32_t v = fp.vessel[i];
-    frame.vesselId[i] = v >= 0 ? vessels[static_cast<std::size_t>(v)].id : -1;
-    frame.pointId[i] = fp.point[i];
-    if (v < 0) return;
+  pass.forEachCoveredPixel(pool, frame, fp, [&](int x, int y, std::size_t i, CastStats& st) {
+    frame.vesselId[i] = vessels[static_cast<std::size_t>(fp.vessel[i])].id;
     ++st.raysCast;
     const IndexRay r = sampler.toIndex(rays.ray(x, y));
     MipSample m;

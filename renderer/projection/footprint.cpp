@@ -414,12 +414,14 @@ void TubeProjector::writeTile(const TileView& t, bool intervals, Scratch& s, Foo
   std::vector<VesselHit>& sorted = s.grouped;
   sorted.resize(s.hits.size());
   for (std::size_t h = 0; h < s.hits.size(); ++h) sorted[s.order[s.pixelOf[h]]++] = s.hits[h];
+  // The tile is cleared whole (most of its pixels have no hit), then the pixels with hits written.
+  clearTile(t.tile, intervals, out);
   for (int y = t.tile.y0; y < t.tile.y1; ++y)
     for (int x = t.tile.x0; x < t.tile.x1; ++x) {
       const std::size_t k = t.pixel(x, y);
-      const std::size_t i = out.index(x, y);
+      if (s.start[k + 1] == s.start[k]) continue;
       const std::span<VesselHit> pixelHits(sorted.data() + s.start[k], s.start[k + 1] - s.start[k]);
-      writePixel(pixelHits, i, intervals, s.thread, out, s.dropped);
+      writePixel(pixelHits, out.index(x, y), intervals, s.thread, out, s.dropped);
     }
 }
 
