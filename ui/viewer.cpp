@@ -349,6 +349,7 @@ void Viewer::receiveFrames() {
     times_.lastFullMs = r->ms;
     times_.fullFrameMs.push_back(r->ms);
   } else {
+    ++times_.reducedFrames;
     times_.lastFullMs = std::max(times_.lastFullMs * 0.9, r->ms / (reduction_ * reduction_));
   }
   times_.projectMs = r->stats.project.projectMs + r->blockStats.project.projectMs;
@@ -437,9 +438,9 @@ void Viewer::logExitSummary() const {
   if (times_.fullFrameMs.empty()) return;
   std::vector<double> v = times_.fullFrameMs;
   std::sort(v.begin(), v.end());
-  char line[160];
-  std::snprintf(line, sizeof line, "rendered %zu full frames of %dx%d: median %.2f ms, p90 %.2f ms", v.size(), frame_.width, frame_.height,
-                v[v.size() / 2], v[v.size() * 9 / 10]);
+  char line[200];
+  std::snprintf(line, sizeof line, "rendered %zu full frames of %dx%d: median %.2f ms, p90 %.2f ms; %zu at reduced resolution", v.size(),
+                frame_.width, frame_.height, v[v.size() / 2], v[v.size() * 9 / 10], times_.reducedFrames);
   log(line);
 }
 

@@ -40,6 +40,7 @@ struct FrameTimes {
   double lastFullMs = 0, projectMs = 0, castMs = 0, displayMs = 0;
   std::uint64_t rays = 0;
   std::vector<double> fullFrameMs;  // every full-resolution frame, for the exit summary
+  std::size_t reducedFrames = 0;     // frames rendered at reduced resolution during a drag
   std::vector<ViewerClock::time_point> received;  // when the frames of the last second arrived
   // Frames rendered and shown in the last second (not the UI loop's rate); 0 when idle.
   int renderedPerSecond(ViewerClock::time_point now) {
