@@ -7,8 +7,10 @@
 #include "model/input_error.h"
 #include "model/io/tree_io.h"
 #include "model/io/volume_io.h"
+#include "model/load_limits.h"
 #include "model/phantom.h"
 #include "model/stenosis_phantom.h"
+#include "model/tree_rasterizer.h"
 #include "model/coronary_phantom.h"
 #include "model/flow/flow_phantom.h"
 
@@ -36,6 +38,23 @@ int writeFlowPhantomTo(const std::string& dir, std::string waveform, double voxe
               relativeDivergence(ph.field, std::min<std::size_t>(5, ph.field.phases.size() - 1), ph.lumen), ms);
   std::printf("files: velocity_NN.mha (3 channels, m/s), velocity.nii.gz (4D), vx/vy/vz.nrrd (4D), magnitude_NN.mha, mask.mha, velocity.vtk (phase 0)\n");
   return 0;
+}
+
+// A tree in micrometres read as millimetres (a neuron's SWC) would ask for terabytes: say so, with
+// the sizes, before allocating anything.
+void checkAngiogramFits(const std::string& file, const VesselTree& tree, double spacingMm) {
+  const Volume grid = volumeAround(tree, spacingMm, kAngiogramPadMm);
+  const double bytes = 2.0 * static_cast<double>(grid.dims[0]) * static_cast<double>(grid.dims[1]) * static_cast<double>(grid.dims[2]);
+  const double limit = static_cast<double>(LoadLimits::defaultMaxBytes());
+  if (bytes <= limit) return;
+  const glm::dvec3 size = tree.bounds(true).size();
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s: the tree spans %.0f x %.0f x %.0f mm, so its angiogram at --spacing %g mm would be %lld x %lld x %lld voxels "
+                "(%.1f GB), more than the memory limit (%.1f GB): give a coarser --spacing, or a tree in millimetres",
+                file.c_str(), size.x, size.y, size.z, spacingMm, static_cast<long long>(grid.dims[0]), static_cast<long long>(grid.dims[1]),
+                static_cast<long long>(grid.dims[2]), bytes / 1e9, limit / 1e9);
+  throw InputError(line);
 }
 
 }  // namespace
@@ -98,6 +117,7 @@ Command addPhantomCommand(CLI::App& app) {
       scene = makePhantom(po);
     } else {
       VesselTree tree = readTree(o->fromTree);
+      checkAngiogramFits(o->fromTree, tree, o->spacingMm);
       scene = makeAngiogramAround(std::move(tree), o->spacingMm, o->seed, o->harder.head);
       stem = fs::path(o->fromTree).stem().string() + "-angiogram";
     }

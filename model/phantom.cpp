@@ -110,7 +110,7 @@ Scene makePhantom(const PhantomOptions& o) {
 
 Scene makeAngiogramAround(VesselTree tree, double spacingMm, std::uint64_t seed, bool head) {
   Scene scene;
-  scene.volume = volumeAround(tree, spacingMm, 6.0);
+  scene.volume = volumeAround(tree, spacingMm, kAngiogramPadMm);
   AngiogramStyle style;
   style.seed = seed;
   // The clot beside the vessel nearest to the middle of those with radius >= 1 mm.

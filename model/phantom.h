@@ -38,7 +38,9 @@ Sphere phantomBone(const VesselTree& tree, const PhantomOptions& options);
 VesselTree makePhantomTree(const PhantomOptions& options, AngiogramStyle* pathology = nullptr);
 
 // A synthetic angiogram of a real tree that has no image (e.g. the BraVa cerebral arteries):
-// the volume box around it at `spacingMm`, with a clot placed beside one of its larger vessels.
+// the volume box around it (kAngiogramPadMm beyond its radii) at `spacingMm`, with a clot placed
+// beside one of its larger vessels.
+inline constexpr double kAngiogramPadMm = 6.0;
 Scene makeAngiogramAround(VesselTree tree, double spacingMm, std::uint64_t seed = 20011, bool head = false);
 
 }  // namespace tc

@@ -109,6 +109,27 @@ TEST(CommandLine, BenchTakesWxHAndTimesTheDefaultView) {
 }
 
 
+// The large-tree scene: the MouseLight axon G-001 in an angiogram of its own, all its branches.
+TEST(CommandLine, BenchHasTheLargeTreeScene) {
+  const auto r = test::runTubecast("bench --scenes neuron --paths selective --sizes 24 --steps 1 --margins 1 --threads 1 --frames 1 --render-modes none"
+                                   " --reformat-size 0 --scaling none --flow-particles 0");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("scene neuron: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" 1194 vessels"), std::string::npos) << r.output;
+  EXPECT_EQ(test::runTubecast("bench --scenes nerve --frames 1").status, 2);
+}
+
+// A neuron's SWC is in micrometres: read as millimetres its angiogram would take terabytes, and
+// phantom --from-tree says so (sizes and the way out) instead of running out of memory.
+TEST(CommandLine, AnAngiogramTooLargeForMemoryIsRefusedWithItsSize) {
+  const auto dir = test::scratchDir("cli-angiogram-too-large");
+  const auto r = runTubecast("phantom --from-tree " + test::dataPath("mouselight-neurons-swc/2014-06-24_G-001_consensus.ccf.swc") + " -o " +
+                             dir.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("voxels ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("give a coarser --spacing"), std::string::npos) << r.output;
+}
+
 // A tree given without a volume is drawn from its own radii and says so: not through the
 // built-in phantom's image, which belongs to another tree. Its frame is lps unless told (said),
 // and a frame that needs a volume's grid is refused.
