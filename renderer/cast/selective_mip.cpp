@@ -33,11 +33,18 @@ void mipOfNearest(const VolumeSampler& sampler, const IndexRay& r, const Footpri
 // that holds the maximum.
 void mipOfEvery(const VolumeSampler& sampler, const IndexRay& r, const Footprint& fp, std::size_t i, double stepMm, bool refine, double end,
                 MipSample& m) {
+  const auto iv = fp.intervals(i);
+  if (iv.empty()) return;
   double b0 = -std::numeric_limits<double>::infinity(), b1 = std::numeric_limits<double>::infinity();
-  if (!VolumeSampler::clipToBox(r, sampler.boxLo(), sampler.boxHi(), b0, b1)) return;
+  // As for the nearest vessel: when the union lies inside the volume (its first entry and last
+  // exit do; the box is convex), the box cannot cut it and its divisions are skipped.
+  double last = iv[0].tOut;
+  for (const RayInterval& v : iv) last = std::max<double>(last, v.tOut);
+  if (!sampler.holds(r.origin + static_cast<double>(iv[0].tIn) * r.direction) || !sampler.holds(r.origin + last * r.direction))
+    if (!VolumeSampler::clipToBox(r, sampler.boxLo(), sampler.boxHi(), b0, b1)) return;
   b1 = std::min(b1, end);
   double lo = 0, hi = 0;
-  forEachUnionStretch(fp.intervals(i), [&](double a, double b) {
+  forEachUnionStretch(iv, [&](double a, double b) {
     if (a > b1) return false;
     const float before = m.value;
     mipAlong(sampler, r, a, b, stepMm, b0, b1, true, m);
