@@ -109,14 +109,13 @@ TEST(CommandLine, BenchTakesWxHAndTimesTheDefaultView) {
 }
 
 
-// The large-tree scene: the MouseLight axon G-001 in an angiogram of its own, all its branches.
-TEST(CommandLine, BenchHasTheLargeTreeScene) {
-  const auto r = test::runTubecast("bench --scenes neuron --paths selective --sizes 24 --steps 1 --margins 1 --threads 1 --frames 1 --render-modes none"
-                                   " --reformat-size 0 --scaling none --flow-particles 0");
-  ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("scene neuron: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(" 1194 vessels"), std::string::npos) << r.output;
-  EXPECT_EQ(test::runTubecast("bench --scenes nerve --frames 1").status, 2);
+// bench names its scenes; an unknown one is refused before anything is built. (The large-tree
+// scene itself, the MouseLight axon in an angiogram of its own, is checked in the phantom tests:
+// a bench run of it makes a 500x500 brute-force reference, too slow under the sanitizers.)
+TEST(CommandLine, BenchRefusesAnUnknownScene) {
+  const auto r = test::runTubecast("bench --scenes nerve --frames 1");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("neuron"), std::string::npos) << "the message lists the scenes: " << r.output;
 }
 
 // A neuron's SWC is in micrometres: read as millimetres its angiogram would take terabytes, and

@@ -141,5 +141,20 @@ TEST(RealData, BravaAngiogramLinesUpWithItsTree) {
   EXPECT_GT(a.medianAtCenterline, a.volumeP99 * 0.9) << "vessels are bright";
 }
 
+// The bench's large-tree scene: the MouseLight axon G-001, its micrometres read as hundredths of
+// a millimetre, in an angiogram of its own (the same as app/bench_scenes.cpp, at a coarser
+// spacing here): every branch kept, a head-sized box, the tree inside it and bright.
+TEST(RealData, NeuronAngiogramLinesUpWithItsTree) {
+  const VesselTree axon = readTree(dataPath("mouselight-neurons-swc/2014-06-24_G-001_consensus.ccf.swc"));
+  const Scene s = makeAngiogramAround(axon.transformed([](const glm::dvec3& p) { return 0.01 * p; }), 1.0);
+  EXPECT_EQ(s.tree.vesselCount(), 1194u);
+  const glm::dvec3 size = s.tree.bounds(true).size();
+  EXPECT_GT(size.x, 80.0);
+  EXPECT_LT(size.x, 120.0);
+  const Alignment a = checkAlignment(s.tree, s.volume);
+  EXPECT_EQ(a.fractionInside, 1.0);
+  EXPECT_GT(a.medianAtCenterline, a.volumeP99 * 0.9) << "vessels are bright";
+}
+
 }  // namespace
 }  // namespace tc
