@@ -110,7 +110,7 @@ TEST(CommandLine, BenchTakesWxHAndTimesTheDefaultView) {
 
 
 // bench names its scenes; an unknown one is refused before anything is built. (The large-tree
-// scene itself, the MouseLight axon in an angiogram of its own, is checked in the phantom tests:
+// scene itself, the MouseLight axon in an angiogram of its own, is checked in the real-data tests:
 // a bench run of it makes a 500x500 brute-force reference, too slow under the sanitizers.)
 TEST(CommandLine, BenchRefusesAnUnknownScene) {
   const auto r = test::runTubecast("bench --scenes nerve --frames 1");
