@@ -97,13 +97,15 @@ void printEvaluation(const ExtractOptions& o, const Volume& volume, const Vessel
 
 // The mask (the MRA weights for mra-mask), the vesselness and the cleaned volume, as asked.
 void writeOutputs(const ExtractOptions& o, const Volume& volume, const ExtractResult& r, const ExtractionControl& control) {
-  if (!o.maskOut.empty())
-    writeVolume(o.maskOut, r.mraWeight.empty() ? volumeOnGrid(volume, std::span<const std::uint8_t>(r.mask)) : volumeOnGrid(volume, std::span<const float>(r.mraWeight)));
+  const bool mra = o.settings.method == ExtractMethod::MraMask;
+  WeightMask weights;
+  if (mra && (!o.maskOut.empty() || !o.volumeOut.empty())) weights = mraWeights(volume, r.mask, o.settings.mra, r.bone.empty() ? nullptr : &r.bone);
+  if (!o.maskOut.empty()) writeVolume(o.maskOut, mra ? weightVolume(volume, weights) : volumeOnGrid(volume, std::span<const std::uint8_t>(r.mask)));
   if (!o.vesselnessOut.empty()) {
     if (r.vesselness) writeVolume(o.vesselnessOut, *r.vesselness);
     else writeVolume(o.vesselnessOut, vesselnessOfFile(o.volume, volume, o.settings.vesselness, control));
   }
-  if (!o.volumeOut.empty()) writeVolume(o.volumeOut, cleanedVolume(volume, r.bone, r.mraWeight.empty() ? nullptr : &r.mraWeight));
+  if (!o.volumeOut.empty()) writeVolume(o.volumeOut, cleanedVolume(volume, r.bone, mra ? &weights : nullptr));
 }
 
 int runExtract(ExtractOptions o) {

@@ -243,7 +243,6 @@ double volumeMedianAbsoluteDeviation(const Volume& v) {
   }
 }
 
-namespace {
 Volume withGridOf(const Volume& grid) {
   Volume v;
   v.dims = grid.dims;
@@ -252,6 +251,8 @@ Volume withGridOf(const Volume& grid) {
   v.direction = grid.direction;
   return v;
 }
+
+namespace {
 
 template <class T>
 Volume onGrid(const Volume& grid, std::span<const T> values, ElementType type) {

@@ -108,6 +108,9 @@ void* allocateConversionBuffer(ElementType type, std::uint64_t count);
 Volume volumeOnGrid(const Volume& grid, std::span<const float> values);
 Volume volumeOnGrid(const Volume& grid, std::span<const std::uint8_t> values);
 
+// A volume on `grid`'s grid (size, spacing, origin, direction) with no voxels yet.
+Volume withGridOf(const Volume& grid);
+
 // A copy of `volume`: its grid, value map and stored values (the voxels are not copyable, on
 // purpose; this is the one explicit copy). Throws std::bad_alloc.
 Volume volumeCopy(const Volume& volume);

@@ -72,14 +72,14 @@ VoxelMask boneMask(const Volume& volume, const std::vector<std::array<std::int64
   return dilateBox(volume, fillHoles(volume, growRegion(volume, boneSeeds, lo, std::numeric_limits<double>::max())));
 }
 
-Volume cleanedVolume(const Volume& v, const VoxelMask& bone, const std::vector<float>* weight) {
+Volume cleanedVolume(const Volume& v, const VoxelMask& bone, const WeightMask* weight) {
   Volume out = volumeCopy(v);
   const double background = v.toStored(volumePercentile(v, 0.5));
   const auto to = out.stored();
   for (std::size_t i = 0; i < to.size(); ++i) {
     double s = to[i];
     if (!bone.empty() && bone[i]) s = background;
-    else if (weight && s > background) s = background + (s - background) * std::clamp((*weight)[i], 0.0f, 1.0f);
+    else if (weight && s > background) s = background + (s - background) * ((*weight)[i] / kWeightSteps);
     to[i] = static_cast<std::uint16_t>(std::lround(s));
   }
   out.updateStoredRange();
@@ -97,11 +97,7 @@ VoxelMask regionFor(const Volume& volume, const ExtractSettings& s, ExtractResul
     r.threshold = {m.threshold, volume.valueMax()};
     if (bone)
       for (std::size_t i = 0; i < bone->size(); ++i)
-        if ((*bone)[i]) {
-          m.arteries[i] = 0;
-          m.weight[i] = 0.0f;
-        }
-    r.mraWeight = std::move(m.weight);
+        if ((*bone)[i]) m.arteries[i] = 0;
     return std::move(m.arteries);
   }
   const bool needVesselness = s.method == ExtractMethod::Vesselness || r.seeds.empty();

@@ -46,7 +46,6 @@ struct ExtractResult {
   VesselTree tree;
   VoxelMask mask;                   // on the volume's grid: the region the tree was made from
   VoxelMask bone;                   // the removed bone (empty without bone seeds)
-  std::vector<float> mraWeight;     // the MRA mask's weights (MraMask method only)
   std::optional<Volume> vesselness; // when it was computed
   std::pair<double, double> threshold;  // the interval used
   std::vector<std::array<std::int64_t, 3>> seeds;  // index positions used
@@ -73,6 +72,6 @@ VoxelMask boneMask(const Volume& volume, const std::vector<std::array<std::int64
 
 // The volume with the removed bone at the background (the volume's median), and, when `weight`
 // is given, every value's rise above the background scaled by it (the MRA mask applied).
-Volume cleanedVolume(const Volume& volume, const VoxelMask& bone, const std::vector<float>* weight = nullptr);
+Volume cleanedVolume(const Volume& volume, const VoxelMask& bone, const WeightMask* weight = nullptr);
 
 }  // namespace tc

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <numeric>
 
 #include "../input_error.h"
@@ -49,24 +51,20 @@ std::vector<char> clusteredAboutAxis(const std::vector<glm::dvec2>& centres, con
   return keep;
 }
 
-std::vector<float> proximityRamp(const Volume& grid, const glm::dvec3& focusMm, double radiusMm, double c) {
+ProximityRamp::ProximityRamp(const Volume& grid, const glm::dvec3& focusMm, double radiusMm, double c)
+    : focusMm_(focusMm), radiusMm_(radiusMm), c_(c) {
   // The focus is a sphere, so its distance transform is exact in closed form; the largest
   // distance is at one of the box's corners.
-  double largest = 0;
   for (int k = 0; k < 8; ++k) {
     const glm::dvec3 corner((k & 1) ? grid.dims[0] - 1 : 0, (k & 2) ? grid.dims[1] - 1 : 0, (k & 4) ? grid.dims[2] - 1 : 0);
-    largest = std::max(largest, glm::distance(grid.worldFromIndex(corner), focusMm) - radiusMm);
+    largestMm_ = std::max(largestMm_, glm::distance(grid.worldFromIndex(corner), focusMm) - radiusMm);
   }
-  std::vector<float> w(grid.voxelCount(), 0.0f);
-  if (!(largest > 0)) return w;
-  std::size_t i = 0;
-  for (std::int64_t z = 0; z < grid.dims[2]; ++z)
-    for (std::int64_t y = 0; y < grid.dims[1]; ++y)
-      for (std::int64_t x = 0; x < grid.dims[0]; ++x, ++i) {
-        const double f = std::max(0.0, glm::distance(grid.worldFromIndex(glm::dvec3(x, y, z)), focusMm) - radiusMm) / largest;
-        w[i] = static_cast<float>(std::max(0.0, 1.0 - c * f));
-      }
-  return w;
+}
+
+double ProximityRamp::at(const glm::dvec3& worldMm) const {
+  if (!(largestMm_ > 0)) return 0.0;
+  const double f = std::max(0.0, glm::distance(worldMm, focusMm_) - radiusMm_) / largestMm_;
+  return std::max(0.0, 1.0 - c_ * f);
 }
 
 namespace {
@@ -94,21 +92,45 @@ MraMask cerebralMraMask(const Volume& volume, const MraMaskSettings& s, const Ex
   control.report("MRA mask: components", 0.0);
   const auto minVoxels = static_cast<std::uint64_t>(std::ceil(s.minComponentShare * static_cast<double>(volume.voxelCount())));
   const glm::dvec3 middle = volume.worldFromIndex(0.5 * (glm::dvec3(volume.dims[0], volume.dims[1], volume.dims[2]) - 1.0));
-  ChosenComponents arteries = chooseComponents(volume, bright, std::max<std::uint64_t>(1, minVoxels), [&](const std::vector<ComponentBox>& boxes) {
+  ChosenComponents arteries = chooseComponents(volume, std::move(bright), std::max<std::uint64_t>(1, minVoxels), [&](const std::vector<ComponentBox>& boxes) {
     return clusteredAboutAxis(componentCentres(volume, boxes), glm::dvec2(middle.x, middle.y), s.clusterFactor);
   });
   out.components = arteries.components;
   if (!out.components) throw InputError("no vessels found: nothing above the MRA threshold " + std::to_string(out.threshold) + " is large enough");
   out.arteryComponents = arteries.chosen;
   out.arteries = std::move(arteries.mask);
-  VoxelMask().swap(bright);
-  control.checkCancel();
-  control.report("MRA mask: dilation", 0.0);
-  const VoxelMask dilated = dilateBox(volume, out.arteries);
-  out.weight = s.focusMm ? proximityRamp(volume, *s.focusMm, s.focusRadiusMm, s.rampConstant) : std::vector<float>(stored.size(), 0.0f);
-  for (std::size_t i = 0; i < stored.size(); ++i) out.weight[i] = std::max(out.weight[i], static_cast<float>(dilated[i]));
-  control.report("MRA mask: dilation", 1.0);
   return out;
+}
+
+WeightMask mraWeights(const Volume& grid, const VoxelMask& arteries, const MraMaskSettings& s, const VoxelMask* excluded) {
+  WeightMask w = dilateBox(grid, arteries);
+  for (std::uint8_t& x : w) x = x ? static_cast<std::uint8_t>(kWeightSteps) : 0;
+  if (s.focusMm) {
+    const ProximityRamp ramp(grid, *s.focusMm, s.focusRadiusMm, s.rampConstant);
+    std::size_t i = 0;
+    for (std::int64_t z = 0; z < grid.dims[2]; ++z)
+      for (std::int64_t y = 0; y < grid.dims[1]; ++y)
+        for (std::int64_t x = 0; x < grid.dims[0]; ++x, ++i) {
+          const auto r = static_cast<std::uint8_t>(std::lround(kWeightSteps * ramp.at(grid.worldFromIndex(glm::dvec3(x, y, z)))));
+          w[i] = std::max(w[i], r);
+        }
+  }
+  if (excluded)
+    for (std::size_t i = 0; i < w.size(); ++i)
+      if ((*excluded)[i]) w[i] = 0;
+  return w;
+}
+
+Volume weightVolume(const Volume& grid, const WeightMask& weights) {
+  Volume v = withGridOf(grid);
+  v.voxels.reset(static_cast<std::uint16_t*>(std::malloc(grid.voxelCount() * sizeof(std::uint16_t))));
+  if (!v.voxels && grid.voxelCount()) throw std::bad_alloc();
+  std::copy(weights.begin(), weights.end(), v.stored().begin());
+  v.valueOffset = 0.0;
+  v.valueScale = 1.0 / kWeightSteps;
+  v.sourceType = ElementType::Float32;
+  v.updateStoredRange();
+  return v;
 }
 
 }  // namespace tc

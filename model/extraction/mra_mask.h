@@ -23,9 +23,13 @@ struct MraMaskSettings {
   double rampConstant = 10.0;         // c of equation 10: the weight falls to 0 at 1/c of the largest distance
 };
 
+// A weight in 0..1 per voxel on a volume's grid, as a byte (255 is 1): a float a voxel would be
+// twice a 16-bit volume.
+using WeightMask = std::vector<std::uint8_t>;
+inline constexpr double kWeightSteps = 255.0;
+
 struct MraMask {
   VoxelMask arteries;          // the components kept as arteries (the region for a tree)
-  std::vector<float> weight;   // the final mask in 0..1: the dilated arteries, max-combined with the ramp
   double threshold = 0.0;      // T, in value units
   std::uint32_t components = 0, arteryComponents = 0;  // after the noise is dropped; kept as arteries
 };
@@ -42,10 +46,27 @@ std::vector<char> clusteredAboutAxis(const std::vector<glm::dvec2>& centres, con
 
 // The weight of equation 10: F is the distance to the focus region over the largest distance in
 // the volume; the weight is max(0, 1 - c F).
-std::vector<float> proximityRamp(const Volume& grid, const glm::dvec3& focusMm, double radiusMm, double c);
+class ProximityRamp {
+ public:
+  ProximityRamp(const Volume& grid, const glm::dvec3& focusMm, double radiusMm, double c);
+  double at(const glm::dvec3& worldMm) const;
+
+ private:
+  glm::dvec3 focusMm_;
+  double radiusMm_, c_, largestMm_ = 0.0;
+};
 
 // Throws InputError("no vessels found ...") when no component survives; ExtractionCancelled on
 // cancel.
 MraMask cerebralMraMask(const Volume& volume, const MraMaskSettings& settings, const ExtractionControl& control = {});
+
+// Steps (3) and (4), the final mask: the arteries dilated by a 3x3x3 box, max-combined with the
+// proximity ramp about `settings.focusMm` (none: the dilated arteries alone), 0 on `excluded`
+// (removed bone). Made only when a file or the cleaned volume asks for it, so that the extraction
+// does not hold it while it builds the tree.
+WeightMask mraWeights(const Volume& grid, const VoxelMask& arteries, const MraMaskSettings& settings, const VoxelMask* excluded = nullptr);
+
+// Weights as a volume of values 0..1 on the grid (for --mask-out).
+Volume weightVolume(const Volume& grid, const WeightMask& weights);
 
 }  // namespace tc

@@ -3,6 +3,7 @@
 #include <array>
 #include <algorithm>
 #include <climits>
+#include <stdexcept>
 
 #include <zlib.h>
 
@@ -130,6 +131,50 @@ std::string deflate(const std::uint8_t* data, std::size_t size) {
     throw std::runtime_error("zlib compression failed");
   out.resize(bound);
   return out;
+}
+
+struct Deflater::Stream {
+  z_stream z{};
+};
+
+Deflater::Deflater() : z_(new Stream) {
+  if (deflateInit(&z_->z, Z_BEST_SPEED) != Z_OK) {
+    delete z_;
+    throw std::runtime_error("zlib compression failed");
+  }
+}
+
+Deflater::~Deflater() {
+  deflateEnd(&z_->z);
+  delete z_;
+}
+
+void Deflater::run(const std::uint8_t* data, std::size_t size, int flush) {
+  z_->z.next_in = const_cast<Bytef*>(data);
+  z_->z.avail_in = static_cast<uInt>(size);
+  int rc;
+  do {
+    std::array<char, 1 << 16> chunk;
+    z_->z.next_out = reinterpret_cast<Bytef*>(chunk.data());
+    z_->z.avail_out = static_cast<uInt>(chunk.size());
+    rc = ::deflate(&z_->z, flush);
+    if (rc == Z_STREAM_ERROR) throw std::runtime_error("zlib compression failed");
+    out_.append(chunk.data(), chunk.size() - z_->z.avail_out);
+  } while (z_->z.avail_out == 0 || (flush == Z_FINISH && rc != Z_STREAM_END));
+}
+
+void Deflater::add(const std::uint8_t* data, std::size_t size) {
+  while (size > 0) {  // avail_in is 32 bits
+    const std::size_t n = std::min<std::size_t>(size, 1u << 30);
+    run(data, n, Z_NO_FLUSH);
+    data += n;
+    size -= n;
+  }
+}
+
+std::string Deflater::finish() {
+  run(nullptr, 0, Z_FINISH);
+  return std::move(out_);
 }
 
 }  // namespace tc

@@ -31,4 +31,22 @@ void inflateStreamInto(const std::function<std::size_t(const std::uint8_t*&)>& n
 
 std::string deflate(const std::uint8_t* data, std::size_t size);
 
+// A zlib stream built piece by piece, so that a large image is compressed a slice at a time
+// without its whole uncompressed copy in memory.
+class Deflater {
+ public:
+  Deflater();
+  ~Deflater();
+  Deflater(const Deflater&) = delete;
+  Deflater& operator=(const Deflater&) = delete;
+  void add(const std::uint8_t* data, std::size_t size);
+  std::string finish();  // the whole stream; the deflater is spent
+
+ private:
+  void run(const std::uint8_t* data, std::size_t size, int flush);
+  struct Stream;
+  Stream* z_;
+  std::string out_;
+};
+
 }  // namespace tc

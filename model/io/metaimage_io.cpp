@@ -1,11 +1,13 @@
 // MetaImage (.mha/.mhd) reading and writing, own code so that every claim in the header is
 // checked against the file before allocating, zlib data are inflated straight into the final
 // buffer (load peak = one source-typed copy), and the parser can be fuzzed.
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -295,13 +297,28 @@ ElementType exactElementType(const Volume& v) {
 
 namespace {
 
+// The values in the file's element type, a slice at a time (a whole float copy of a large
+// volume would be twice the volume).
 template <typename T>
-void appendValues(std::string& bytes, const Volume& v) {
+void forEachSliceOfValues(const Volume& v, const std::function<void(const char*, std::size_t)>& take) {
   const auto s = v.stored();
-  bytes.resize(s.size() * sizeof(T));
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const T value = static_cast<T>(v.toValue(s[i]));
-    std::memcpy(bytes.data() + i * sizeof(T), &value, sizeof(T));
+  const auto sliceVoxels = static_cast<std::size_t>(v.dims[0] * v.dims[1]);
+  std::vector<T> slice(sliceVoxels);
+  for (std::size_t start = 0; start < s.size(); start += sliceVoxels) {
+    const std::size_t n = std::min(sliceVoxels, s.size() - start);
+    for (std::size_t i = 0; i < n; ++i) slice[i] = static_cast<T>(v.toValue(s[start + i]));
+    take(reinterpret_cast<const char*>(slice.data()), n * sizeof(T));
+  }
+}
+
+void forEachSliceOfBytes(const Volume& v, ElementType type, const std::function<void(const char*, std::size_t)>& take) {
+  switch (type) {
+    case ElementType::UInt8: return forEachSliceOfValues<std::uint8_t>(v, take);
+    case ElementType::Int8: return forEachSliceOfValues<std::int8_t>(v, take);
+    case ElementType::UInt16: return forEachSliceOfValues<std::uint16_t>(v, take);
+    case ElementType::Int16: return forEachSliceOfValues<std::int16_t>(v, take);
+    case ElementType::Int32: return forEachSliceOfValues<std::int32_t>(v, take);
+    default: return forEachSliceOfValues<float>(v, take);
   }
 }
 
@@ -315,20 +332,20 @@ std::string fmt(double d) {
 
 void writeMetaImage(const std::string& path, const Volume& v, bool compress) {
   const ElementType type = exactElementType(v);
-  std::string bytes;
-  switch (type) {
-    case ElementType::UInt8: appendValues<std::uint8_t>(bytes, v); break;
-    case ElementType::Int8: appendValues<std::int8_t>(bytes, v); break;
-    case ElementType::UInt16: appendValues<std::uint16_t>(bytes, v); break;
-    case ElementType::Int16: appendValues<std::int16_t>(bytes, v); break;
-    case ElementType::Int32: appendValues<std::int32_t>(bytes, v); break;
-    default: appendValues<float>(bytes, v); break;
+  std::string compressed;
+  if (compress) {
+    Deflater deflater;
+    forEachSliceOfBytes(v, type, [&](const char* p, std::size_t n) { deflater.add(reinterpret_cast<const std::uint8_t*>(p), n); });
+    compressed = deflater.finish();
   }
-  if (compress) bytes = deflate(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  const auto writeData = [&](std::ostream& out) {
+    if (compress) out.write(compressed.data(), static_cast<std::streamsize>(compressed.size()));
+    else forEachSliceOfBytes(v, type, [&](const char* p, std::size_t n) { out.write(p, static_cast<std::streamsize>(n)); });
+  };
   std::ostringstream header;
   header << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n";
   header << "CompressedData = " << (compress ? "True" : "False") << "\n";
-  if (compress) header << "CompressedDataSize = " << bytes.size() << "\n";
+  if (compress) header << "CompressedDataSize = " << compressed.size() << "\n";
   header << "TransformMatrix =";
   for (int axis = 0; axis < 3; ++axis)
     for (int r = 0; r < 3; ++r) header << " " << fmt(v.direction[axis][r]);
@@ -342,13 +359,13 @@ void writeMetaImage(const std::string& path, const Volume& v, bool compress) {
   header << "ElementDataFile = " << (detached ? rawName : "LOCAL") << "\n";
   if (detached) {
     const std::string rawPath = (std::filesystem::path(path).parent_path() / rawName).string();
-    writeFileAtomically(rawPath, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+    writeFileAtomically(rawPath, writeData);
     writeFileAtomically(path, [&](std::ostream& out) { out << header.str(); });
     return;
   }
   writeFileAtomically(path, [&](std::ostream& out) {
     out << header.str();
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    writeData(out);
   });
 }
 

@@ -1,10 +1,12 @@
 // The cerebral MRA mask (case study 6.1) step by step and on a head phantom with skin and noise
 // specks; bone removal by a click; a skeleton of several parts made into one tree per part.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "model/extraction/extract.h"
+#include "model/extraction/mask_filters.h"
 #include "model/extraction/mra_mask.h"
 #include "model/extraction/thinning.h"
 #include "model/extraction/tree_evaluation.h"
@@ -38,13 +40,32 @@ TEST(MraMask, ClusteringKeepsTheCentreAndDropsTheRing) {
   EXPECT_EQ(clusteredAboutAxis({{3, 3}}, glm::dvec2(0), 1.2), std::vector<char>{1});
 }
 
+TEST(MraMask, MoreComponentsThanSixteenBitsHoldAreAllLabelled) {
+  // A voxel at every even index: 65 x 65 x 16 = 67,600 components, none touching another.
+  const Volume grid = test::volumeOf({130, 130, 32}, glm::dvec3(1.0), glm::dvec3(0), glm::dmat3(1.0), [](glm::dvec3) { return 0.0; });
+  VoxelMask mask(grid.voxelCount(), 0);
+  std::size_t i = 0;
+  for (std::int64_t z = 0; z < 32; ++z)
+    for (std::int64_t y = 0; y < 130; ++y)
+      for (std::int64_t x = 0; x < 130; ++x, ++i) mask[i] = x % 2 == 0 && y % 2 == 0 && z % 2 == 0;
+  const ChosenComponents c = chooseComponents(grid, mask, 1, [](const std::vector<ComponentBox>& boxes) {
+    std::vector<char> keep(boxes.size(), 0);
+    keep.back() = 1;
+    return keep;
+  });
+  EXPECT_EQ(c.components, 67600u);
+  EXPECT_EQ(c.chosen, 1u);
+  EXPECT_EQ(std::count(c.mask.begin(), c.mask.end(), std::uint8_t{1}), 1) << "one component of one voxel chosen";
+}
+
 TEST(MraMask, ProximityRampFallsToZeroAtATenthOfTheLargestDistance) {
   const Volume grid = test::volumeOf({101, 1, 1}, glm::dvec3(1.0), glm::dvec3(0), glm::dmat3(1.0), [](glm::dvec3) { return 0.0; });
-  const std::vector<float> w = proximityRamp(grid, glm::dvec3(0, 0, 0), 0.0, 10.0);
-  EXPECT_FLOAT_EQ(w[0], 1.0f);
-  EXPECT_NEAR(w[5], 0.5f, 1e-5);  // F = 5/100, 1 - 10 F
-  EXPECT_FLOAT_EQ(w[10], 0.0f);
-  EXPECT_FLOAT_EQ(w[100], 0.0f);
+  const ProximityRamp ramp(grid, glm::dvec3(0, 0, 0), 0.0, 10.0);
+  const auto w = [&](int x) { return ramp.at(grid.worldFromIndex(glm::dvec3(x, 0, 0))); };
+  EXPECT_DOUBLE_EQ(w(0), 1.0);
+  EXPECT_NEAR(w(5), 0.5, 1e-12);  // F = 5/100, 1 - 10 F
+  EXPECT_DOUBLE_EQ(w(10), 0.0);
+  EXPECT_DOUBLE_EQ(w(100), 0.0);
 }
 
 // The head phantom: the vessels, skin patches at the sides and bright specks in the tissue.
@@ -70,8 +91,11 @@ TEST(MraMask, HeadPhantomKeepsTheArteriesAndDropsSkinAndSpecks) {
       if (std::hypot(ex, ey) > 0.9) skin += m.arteries[static_cast<std::size_t>(x + n[0] * (y + n[1] * (n[2] / 2)))];
     }
   EXPECT_EQ(skin, 0u) << "no skin in the arteries";
-  EXPECT_FLOAT_EQ(m.weight[indexOf(s.volume, *settings.focusMm)], 1.0f);
-  for (float w : m.weight) ASSERT_TRUE(w >= 0.0f && w <= 1.0f);
+  const WeightMask w = mraWeights(s.volume, m.arteries, settings);
+  EXPECT_EQ(w[indexOf(s.volume, *settings.focusMm)], 255) << "the focus weighs 1";
+  const Volume shown = weightVolume(s.volume, w);
+  EXPECT_DOUBLE_EQ(shown.valueMax(), 1.0) << "the mask's file holds weights 0..1";
+  EXPECT_DOUBLE_EQ(shown.valueMin(), 0.0);
 }
 
 TEST(MraMask, ExtractsTheHeadPhantomsTrees) {
@@ -86,7 +110,10 @@ TEST(MraMask, ExtractsTheHeadPhantomsTrees) {
   RecordProperty("evaluation", e.toString());
   EXPECT_GE(e.overlap, 0.85) << e.toString();
   EXPECT_GE(r.tree.vesselCount(), 40u);
-  EXPECT_EQ(r.mraWeight.size(), s.volume.voxelCount());
+  const WeightMask w = mraWeights(s.volume, r.mask, settings.mra);
+  std::size_t inside = 0;
+  for (const TubePoint& p : r.tree.points()) inside += w[indexOf(s.volume, p.positionMm)] == 255;
+  EXPECT_GE(static_cast<double>(inside), 0.99 * static_cast<double>(r.tree.pointCount())) << "the tree lies in the mask";
 }
 
 TEST(BoneRemoval, AClickOnTheBoneTakesItOutOfTheRegionAndTheVolume) {

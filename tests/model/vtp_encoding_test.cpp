@@ -1,5 +1,6 @@
 // The .vtp reader on every encoding VTK writes: ascii, inline base64 ("binary") with and
 // without zlib, appended raw and appended base64, UInt32 and UInt64 headers, both byte orders.
+#include <algorithm>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -101,6 +102,15 @@ void expectLine(const VesselTree& t, const std::string& what) {
     EXPECT_EQ(t.points()[static_cast<std::size_t>(i)].positionMm, glm::dvec3(i, 0, 0)) << what;
     EXPECT_EQ(t.points()[static_cast<std::size_t>(i)].radiusMm, i + 1.0) << what;
   }
+}
+
+TEST(Zlib, ADeflaterFedInPiecesInflatesToTheWhole) {
+  std::vector<std::uint8_t> data(300000);
+  for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<std::uint8_t>((i * 2654435761u) >> 13);
+  Deflater d;
+  for (std::size_t at = 0; at < data.size(); at += 70001) d.add(data.data() + at, std::min<std::size_t>(70001, data.size() - at));
+  const std::string z = d.finish();
+  EXPECT_EQ(inflateExactly(reinterpret_cast<const std::uint8_t*>(z.data()), z.size(), data.size(), "test"), data);
 }
 
 TEST(VtpEncodings, EveryLayoutVtkWritesReadsTheSameLine) {
