@@ -1,7 +1,10 @@
 #include "image_filters.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <functional>
 #include <limits>
 
 #include <cctype>
@@ -17,6 +20,7 @@
 #include <itkSignedMaurerDistanceMapImageFilter.h>
 #include <itkSymmetricSecondRankTensor.h>
 
+#include "../load_limits.h"
 #include "itk_grid.h"
 
 namespace tc {
@@ -38,42 +42,158 @@ FloatImage::Pointer valuesOf(const Volume& v) {
 
 namespace {
 
-// The measure of `input` (on `volume`'s grid) as a volume.
-Volume vesselnessOf(const FloatImage::Pointer& input, const Volume& volume, const VesselnessSettings& s, const ExtractionControl& control) {
-  using Hessian = itk::SymmetricSecondRankTensor<double, 3>;
-  using HessianImage = itk::Image<Hessian, 3>;
-  using Objectness = itk::HessianToObjectnessMeasureImageFilter<HessianImage, FloatImage>;
-  using MultiScale = itk::MultiScaleHessianBasedMeasureImageFilter<FloatImage, HessianImage, FloatImage>;
-  std::vector<float> best(volume.voxelCount(), 0.0f);
-  for (std::size_t k = 0; k < s.scalesMm.size(); ++k) {
-    control.checkCancel();
-    control.report("vesselness", static_cast<double>(k) / static_cast<double>(s.scalesMm.size()));
-    auto objectness = Objectness::New();
-    objectness->SetAlpha(s.alpha);
-    objectness->SetBeta(s.beta);
-    objectness->SetGamma(s.gamma);
-    objectness->SetScaleObjectnessMeasure(s.scaled);
-    objectness->SetBrightObject(true);
-    objectness->SetObjectDimension(1);
-    auto multi = MultiScale::New();
-    multi->SetInput(input);
-    multi->SetHessianToMeasureFilter(objectness);
-    multi->SetSigmaMinimum(s.scalesMm[k]);
-    multi->SetSigmaMaximum(s.scalesMm[k]);
-    multi->SetNumberOfSigmaSteps(1);
-    multi->SetNonNegativeHessianBasedMeasure(true);
-    multi->Update();
-    const float* v = multi->GetOutput()->GetBufferPointer();
-    for (std::size_t i = 0; i < best.size(); ++i) best[i] = std::max(best[i], std::isfinite(v[i]) ? v[i] : 0.0f);
+using Hessian = itk::SymmetricSecondRankTensor<double, 3>;
+using HessianImage = itk::Image<Hessian, 3>;
+using Objectness = itk::HessianToObjectnessMeasureImageFilter<HessianImage, FloatImage>;
+using MultiScale = itk::MultiScaleHessianBasedMeasureImageFilter<FloatImage, HessianImage, FloatImage>;
+using Index3 = std::array<std::int64_t, 3>;
+
+struct Box {
+  Index3 lo{}, hi{};  // voxel index ranges [lo, hi) per axis
+  std::int64_t voxels() const { return (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]); }
+};
+struct PaddedBox {
+  Box core, padded;
+};
+
+// Cores that tile the volume, each with its padding of kVesselnessPaddingSigmas scales (clipped at
+// the volume's faces, where the whole volume's filter meets the same boundary). The core is the
+// whole volume, halved along its longest axis while the padded box exceeds `budget` voxels and
+// the padding would not outweigh the core eightfold.
+std::vector<PaddedBox> vesselnessBoxes(const Volume& v, double sigmaMm, std::int64_t budget) {
+  Index3 pad{}, core = v.dims;
+  for (int a = 0; a < 3; ++a)
+    pad[a] = std::min<std::int64_t>(v.dims[a], static_cast<std::int64_t>(std::ceil(kVesselnessPaddingSigmas * sigmaMm / v.spacingMm[a])));
+  const auto paddedVoxels = [&](const Index3& c) {
+    std::int64_t n = 1;
+    for (int a = 0; a < 3; ++a) n *= c[a] == v.dims[a] ? v.dims[a] : std::min(v.dims[a], c[a] + 2 * pad[a]);
+    return n;
+  };
+  for (;;) {
+    if (paddedVoxels(core) <= budget) break;
+    const int a = static_cast<int>(std::max_element(core.begin(), core.end()) - core.begin());
+    Index3 half = core;
+    half[a] = (core[a] + 1) / 2;
+    if (half[a] == core[a] || paddedVoxels(half) > 8 * half[0] * half[1] * half[2]) break;
+    core = half;
+  }
+  std::vector<PaddedBox> boxes;
+  for (std::int64_t z = 0; z < v.dims[2]; z += core[2])
+    for (std::int64_t y = 0; y < v.dims[1]; y += core[1])
+      for (std::int64_t x = 0; x < v.dims[0]; x += core[0]) {
+        PaddedBox b;
+        b.core.lo = {x, y, z};
+        for (int a = 0; a < 3; ++a) {
+          b.core.hi[a] = std::min(v.dims[a], b.core.lo[a] + core[a]);
+          b.padded.lo[a] = std::max<std::int64_t>(0, b.core.lo[a] - pad[a]);
+          b.padded.hi[a] = std::min(v.dims[a], b.core.hi[a] + pad[a]);
+        }
+        boxes.push_back(b);
+      }
+  return boxes;
+}
+
+// An empty image of `box`'s size at its place in `v`'s grid.
+FloatImage::Pointer imageOfBox(const Volume& v, const Box& box) {
+  auto image = FloatImage::New();
+  setItkGrid(*image, v);
+  FloatImage::IndexType at;
+  FloatImage::SizeType size;
+  for (unsigned a = 0; a < 3; ++a) {
+    at[a] = box.lo[a];
+    size[a] = static_cast<itk::SizeValueType>(box.hi[a] - box.lo[a]);
+  }
+  FloatImage::PointType origin;
+  image->TransformIndexToPhysicalPoint(at, origin);
+  image->SetOrigin(origin);
+  image->SetRegions(FloatImage::RegionType(size));
+  image->Allocate();
+  return image;
+}
+
+// Where a box's samples come from: a function called with each run of x in the box, filling it.
+using RowSource = std::function<void(std::int64_t x0, std::int64_t y, std::int64_t z, std::int64_t n, float* to)>;
+
+FloatImage::Pointer boxOf(const Volume& v, const Box& box, const RowSource& rows) {
+  FloatImage::Pointer image = imageOfBox(v, box);
+  float* to = image->GetBufferPointer();
+  const std::int64_t n = box.hi[0] - box.lo[0];
+  for (std::int64_t z = box.lo[2]; z < box.hi[2]; ++z)
+    for (std::int64_t y = box.lo[1]; y < box.hi[1]; ++y, to += n) rows(box.lo[0], y, z, n, to);
+  return image;
+}
+
+// The single-scale measure of `input` (ITK's filters, VMTK's settings).
+FloatImage::Pointer measureAtScale(const FloatImage::Pointer& input, const VesselnessSettings& s, double sigmaMm) {
+  auto objectness = Objectness::New();
+  objectness->SetAlpha(s.alpha);
+  objectness->SetBeta(s.beta);
+  objectness->SetGamma(s.gamma);
+  objectness->SetScaleObjectnessMeasure(s.scaled);
+  objectness->SetBrightObject(true);
+  objectness->SetObjectDimension(1);
+  auto multi = MultiScale::New();
+  multi->SetInput(input);
+  multi->SetHessianToMeasureFilter(objectness);
+  multi->SetSigmaMinimum(sigmaMm);
+  multi->SetSigmaMaximum(sigmaMm);
+  multi->SetNumberOfSigmaSteps(1);
+  multi->SetNonNegativeHessianBasedMeasure(true);
+  multi->Update();
+  return multi->GetOutput();
+}
+
+// The measure of `input` (on `volume`'s grid) as a volume: the largest over the scales, box by
+// box, into one float a voxel that becomes the volume's store in place.
+// `whole`, when given, holds the rows already (a box that is the whole volume uses it as it is).
+Volume vesselnessOf(const RowSource& rows, const FloatImage::Pointer& whole, const Volume& volume, const VesselnessSettings& s,
+                    const ExtractionControl& control) {
+  // The volume, the float samples and the result hold 10 bytes a voxel besides the boxes.
+  const auto held = static_cast<double>(volume.voxelCount()) * 10.0;
+  const double left = std::max(0.0, static_cast<double>(LoadLimits::defaultMaxBytes()) - held) / kVesselnessBytesPerVoxel;
+  const std::int64_t budget = s.boxVoxels > 0 ? s.boxVoxels : std::max<std::int64_t>(std::int64_t{1} << 20, static_cast<std::int64_t>(std::min(left, 4e18)));
+  auto* best = static_cast<float*>(allocateConversionBuffer(ElementType::Float32, volume.voxelCount()));
+  std::fill(best, best + volume.voxelCount(), 0.0f);
+  Volume out = withGridOf(volume);
+  try {
+    for (std::size_t k = 0; k < s.scalesMm.size(); ++k) {
+      const std::vector<PaddedBox> boxes = vesselnessBoxes(volume, s.scalesMm[k], budget);
+      for (std::size_t b = 0; b < boxes.size(); ++b) {
+        control.checkCancel();
+        control.report("vesselness", (static_cast<double>(k) + static_cast<double>(b) / static_cast<double>(boxes.size())) / static_cast<double>(s.scalesMm.size()));
+        const PaddedBox& box = boxes[b];
+        const bool all = box.padded.voxels() == static_cast<std::int64_t>(volume.voxelCount());
+        const FloatImage::Pointer measure = measureAtScale(all && whole ? whole : boxOf(volume, box.padded, rows), s, s.scalesMm[k]);
+        const float* m = measure->GetBufferPointer();
+        const Index3 n{box.padded.hi[0] - box.padded.lo[0], box.padded.hi[1] - box.padded.lo[1], box.padded.hi[2] - box.padded.lo[2]};
+        for (std::int64_t z = box.core.lo[2]; z < box.core.hi[2]; ++z)
+          for (std::int64_t y = box.core.lo[1]; y < box.core.hi[1]; ++y)
+            for (std::int64_t x = box.core.lo[0]; x < box.core.hi[0]; ++x) {
+              const float v = m[(x - box.padded.lo[0]) + n[0] * ((y - box.padded.lo[1]) + n[1] * (z - box.padded.lo[2]))];
+              float& into = best[static_cast<std::size_t>(x + volume.dims[0] * (y + volume.dims[1] * z))];
+              into = std::max(into, std::isfinite(v) ? v : 0.0f);
+            }
+      }
+    }
+  } catch (...) {
+    std::free(best);
+    throw;
   }
   control.report("vesselness", 1.0);
-  return volumeOnGrid(volume, std::span<const float>(best));
+  adoptAndQuantize(out, best, ElementType::Float32, volume.voxelCount());
+  return out;
 }
 
 }  // namespace
 
 Volume vesselness(const Volume& volume, const VesselnessSettings& s, const ExtractionControl& control) {
-  return vesselnessOf(valuesOf(volume), volume, s, control);
+  const auto stored = volume.stored();
+  return vesselnessOf(
+      [&](std::int64_t x0, std::int64_t y, std::int64_t z, std::int64_t n, float* to) {
+        const std::uint16_t* from = stored.data() + x0 + volume.dims[0] * (y + volume.dims[1] * z);
+        for (std::int64_t i = 0; i < n; ++i) to[i] = static_cast<float>(volume.toValue(from[i]));
+      },
+      nullptr, volume, s, control);
 }
 
 Volume vesselnessOfFile(const std::string& path, const Volume& volume, const VesselnessSettings& s, const ExtractionControl& control) {
@@ -96,7 +216,13 @@ Volume vesselnessOfFile(const std::string& path, const Volume& volume, const Ves
   const auto size = input->GetLargestPossibleRegion().GetSize();
   for (unsigned a = 0; a < 3; ++a)
     if (static_cast<std::int64_t>(size[a]) != volume.dims[a]) return vesselness(volume, s, control);
-  return vesselnessOf(input, volume, s, control);
+  const float* samples = input->GetBufferPointer();
+  return vesselnessOf(
+      [&](std::int64_t x0, std::int64_t y, std::int64_t z, std::int64_t n, float* to) {
+        const float* from = samples + x0 + volume.dims[0] * (y + volume.dims[1] * z);
+        std::copy(from, from + n, to);
+      },
+      input, volume, s, control);
 }
 
 namespace {

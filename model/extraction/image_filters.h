@@ -21,7 +21,17 @@ struct VesselnessSettings {
   std::vector<double> scalesMm{1.0};
   double alpha = 0.5, beta = 0.5, gamma = 5.0;
   bool scaled = true;
+  // ITK's Hessian pipeline holds some kVesselnessBytesPerVoxel bytes a voxel, so the measure is
+  // computed box by box, each padded by kVesselnessPaddingSigmas scales per side: a padded box
+  // holds at most this many voxels unless its padding would then outweigh its core eightfold.
+  // 0: what the memory cap (--memory-limit, else physical memory) leaves, at least 2^20.
+  std::int64_t boxVoxels = 0;
 };
+// ITK's recursive Gaussian reaches far: with 5 or 6 scales of padding, 12 to 415 of the aorta's
+// 2.1 million voxels differ from the whole volume's measure by over 1e-4 of its range (a
+// near-zero eigenvalue changes sign); with 7 or more, none.
+inline constexpr double kVesselnessPaddingSigmas = 10.0;
+inline constexpr std::int64_t kVesselnessBytesPerVoxel = 80;
 // The vesselness on the volume's grid (stored in 16 bits with a value map; unscaled values lie in
 // 0..1, scaled ones in value units per mm^2), from the volume's stored values.
 Volume vesselness(const Volume& volume, const VesselnessSettings& settings, const ExtractionControl& control = {});

@@ -185,6 +185,20 @@ TEST(Vesselness, EqualsVmtksFrangiOnTheAorta) {
   }
 }
 
+// Box by box (each padded by kVesselnessPaddingSigmas scales) equals the whole volume at once.
+TEST(Vesselness, BoxByBoxEqualsTheWholeVolumeAtOnce) {
+  const Volume aorta = readVolume(test::dataPath("vmtk-aorta-cta/aorta.mha"));
+  VesselnessSettings s{{1.0, 2.0}, 0.5, 0.5, 5.0, true};
+  s.boxVoxels = std::int64_t{1} << 62;
+  const Volume whole = vesselness(aorta, s);
+  s.boxVoxels = 400000;  // some eight boxes at 1 mm, four at 2 mm
+  const Volume boxed = vesselness(aorta, s);
+  const double range = whole.valueMax() - whole.valueMin();
+  double worst = 0;
+  for (std::size_t i = 0; i < whole.voxelCount(); ++i) worst = std::max(worst, std::abs(whole.toValue(whole.stored()[i]) - boxed.toValue(boxed.stored()[i])));
+  EXPECT_LE(worst, 1e-4 * range) << "largest difference " << worst << " of a range " << range;
+}
+
 // From the 16-bit store (the source's floats rounded by at most 0.02 HU), only voxels whose
 // Hessian eigenvalue is near zero can differ: a few in a million.
 TEST(Vesselness, FromTheStoredValuesDiffersOnlyWhereAnEigenvalueFlips) {
