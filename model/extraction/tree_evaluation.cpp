@@ -81,12 +81,18 @@ struct BranchPoint {
   double childRadiusMm;
 };
 
+// A root of a single point with two children is one vessel passing through the point where the
+// tree was rooted (an SWC's soma placed mid-vessel), not a branch point.
+bool passesThrough(const VesselTree& t, int vessel) {
+  return t.parentIndex(vessel) < 0 && t.pointsOf(vessel).size() == 1 && t.children(vessel).size() == 2;
+}
+
 std::vector<BranchPoint> branchPoints(const VesselTree& t) {
   std::vector<BranchPoint> out;
   for (std::size_t i = 0; i < t.vesselCount(); ++i) {
     const Vessel& v = t.vessels()[i];
     const int parent = t.parentIndex(static_cast<int>(i));
-    if (parent < 0 || v.pointCount == 0) continue;
+    if (parent < 0 || v.pointCount == 0 || passesThrough(t, parent)) continue;
     const auto pp = t.pointsOf(parent);
     const double r = v.parentPoint >= 0 && static_cast<std::size_t>(v.parentPoint) < pp.size() ? pp[static_cast<std::size_t>(v.parentPoint)].radiusMm
                                                                                                   : t.pointsOf(static_cast<int>(i))[0].radiusMm;

@@ -160,6 +160,30 @@ TEST(SkeletonTree, RadiusFromTheDistanceMap) {
   }
 }
 
+// A tree rooted mid-vessel (an SWC's soma) has a root of one point with two children: one vessel
+// passing through, not a branch point; with a third child it is one.
+TEST(TreeEvaluation, ARootMidVesselIsNoBranchPoint) {
+  const auto line = [](glm::dvec3 from, glm::dvec3 to) {
+    std::vector<TubePoint> pts;
+    for (int k = 0; k <= 20; ++k) pts.push_back({glm::mix(from, to, k / 20.0), 1.0});
+    return pts;
+  };
+  const auto rootedMidVessel = [&](bool third) {
+    VesselTreeBuilder b;
+    const std::vector<TubePoint> root{{glm::dvec3(0), 1.0}};
+    b.addVessel(1, Vessel::kNoParent, -1, root);
+    b.addVessel(2, 1, 0, line(glm::dvec3(0), glm::dvec3(10, 0, 0)));
+    b.addVessel(3, 1, 0, line(glm::dvec3(0), glm::dvec3(-10, 0, 0)));
+    if (third) b.addVessel(4, 1, 0, line(glm::dvec3(0), glm::dvec3(0, 10, 0)));
+    return std::move(b).build();
+  };
+  VesselTreeBuilder straight;
+  straight.addVessel(1, Vessel::kNoParent, -1, line(glm::dvec3(-10, 0, 0), glm::dvec3(10, 0, 0)));
+  const VesselTree extracted = std::move(straight).build();
+  EXPECT_EQ(evaluateTree(extracted, rootedMidVessel(false), 0.5, 0.25).truthBranchPoints, 0u);
+  EXPECT_EQ(evaluateTree(extracted, rootedMidVessel(true), 0.5, 0.25).truthBranchPoints, 3u);
+}
+
 TEST(Vesselness, EqualsVmtksFrangiOnTheAorta) {
   const Volume aorta = readVolume(test::dataPath("vmtk-aorta-cta/aorta.mha"));
   for (double gamma : {5.0, 8.0}) {
