@@ -48,7 +48,7 @@ class RandomUser {
   // the selective view at the starting size, after a second's rest; false if it did not load.
   bool checkpoint() {
     bool loaded = false;
-    for (int attempt = 0; attempt < 3 && !loaded; ++attempt) {  // a load in flight refuses another
+    for (int attempt = 0; attempt < 5 && !loaded; ++attempt) {  // a load in flight refuses another
       x("key --window " + win_ + " Escape mousemove --window " + win_ + " 3 3 click 1 sleep 1");
       std::size_t from = w_.log().size();
       x("keydown --window " + win_ + " ctrl key --window " + win_ + " o keyup --window " + win_ + " ctrl");
@@ -56,7 +56,10 @@ class RandomUser {
       // Both fields cleared (random keys may have typed into the tubes field too).
       // Each selected whole with Ctrl+A first: the volume field selects its text when it takes
       // focus, but not when it already had it.
-      const std::string clear = " keydown --window " + win_ + " ctrl key --window " + win_ + " a keyup --window " + win_ + " ctrl key --window " + win_ + " BackSpace";
+      // A pause after each key: the window reads keys once a frame, and a busy frame (the machine
+      // shared) can merge Ctrl's press, A and Ctrl's release into one.
+      const std::string clear = " keydown --window " + win_ + " ctrl sleep 0.3 key --window " + win_ + " a sleep 0.3 keyup --window " + win_ +
+                                " ctrl sleep 0.3 key --window " + win_ + " BackSpace sleep 0.3";
       x("sleep 0.15" + clear + " key --window " + win_ + " Tab sleep 0.15" + clear + " key --window " + win_ + " Return");
       loaded = !w_.waitFor("loaded built-in phantom", from, 30).empty();
     }
