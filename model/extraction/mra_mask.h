@@ -56,8 +56,8 @@ class ProximityRamp {
   double radiusMm_, c_, largestMm_ = 0.0;
 };
 
-// Throws InputError("no vessels found ...") when no component survives; ExtractionCancelled on
-// cancel.
+// Steps (1) and (2): the arteries. Throws InputError("no vessels found ...") when no component
+// survives; ExtractionCancelled on cancel.
 MraMask cerebralMraMask(const Volume& volume, const MraMaskSettings& settings, const ExtractionControl& control = {});
 
 // Steps (3) and (4), the final mask: the arteries dilated by a 3x3x3 box, max-combined with the

@@ -3,6 +3,7 @@
 #include <array>
 #include <algorithm>
 #include <climits>
+#include <memory>
 #include <stdexcept>
 
 #include <zlib.h>
@@ -124,30 +125,15 @@ std::vector<std::uint8_t> inflateExactly(const std::uint8_t* data, std::size_t s
   return out;
 }
 
-std::string deflate(const std::uint8_t* data, std::size_t size) {
-  uLongf bound = compressBound(static_cast<uLong>(size));
-  std::string out(bound, '\0');
-  if (compress2(reinterpret_cast<Bytef*>(out.data()), &bound, data, static_cast<uLong>(size), Z_BEST_SPEED) != Z_OK)
-    throw std::runtime_error("zlib compression failed");
-  out.resize(bound);
-  return out;
-}
-
 struct Deflater::Stream {
   z_stream z{};
 };
 
-Deflater::Deflater() : z_(new Stream) {
-  if (deflateInit(&z_->z, Z_BEST_SPEED) != Z_OK) {
-    delete z_;
-    throw std::runtime_error("zlib compression failed");
-  }
+Deflater::Deflater() : z_(std::make_unique<Stream>()) {
+  if (deflateInit(&z_->z, Z_BEST_SPEED) != Z_OK) throw std::runtime_error("zlib compression failed");
 }
 
-Deflater::~Deflater() {
-  deflateEnd(&z_->z);
-  delete z_;
-}
+Deflater::~Deflater() { deflateEnd(&z_->z); }
 
 void Deflater::run(const std::uint8_t* data, std::size_t size, int flush) {
   z_->z.next_in = const_cast<Bytef*>(data);
@@ -175,6 +161,12 @@ void Deflater::add(const std::uint8_t* data, std::size_t size) {
 std::string Deflater::finish() {
   run(nullptr, 0, Z_FINISH);
   return std::move(out_);
+}
+
+std::string deflate(const std::uint8_t* data, std::size_t size) {
+  Deflater d;
+  d.add(data, size);
+  return d.finish();
 }
 
 }  // namespace tc

@@ -3,6 +3,7 @@
 // Every decoder is bounded: it never produces more than the caller's limit.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +30,7 @@ void inflateInto(const std::uint8_t* data, std::size_t size, std::uint8_t* out,
 void inflateStreamInto(const std::function<std::size_t(const std::uint8_t*&)>& nextChunk, std::uint8_t* out,
                        std::uint64_t outBytes, const std::string& context);
 
+// The zlib stream of data[0..size) in one call (a Deflater fed once).
 std::string deflate(const std::uint8_t* data, std::size_t size);
 
 // A zlib stream built piece by piece, so that a large image is compressed a slice at a time
@@ -45,7 +47,7 @@ class Deflater {
  private:
   void run(const std::uint8_t* data, std::size_t size, int flush);
   struct Stream;
-  Stream* z_;
+  std::unique_ptr<Stream> z_;
   std::string out_;
 };
 

@@ -215,7 +215,7 @@ TEST(Vesselness, BoxByBoxEqualsTheWholeVolumeAtOnce) {
   VesselnessSettings s{{1.0, 2.0}, 0.5, 0.5, 5.0, true};
   s.boxVoxels = std::int64_t{1} << 62;
   const Volume whole = vesselness(aorta, s);
-  s.boxVoxels = 400000;  // some eight boxes at 1 mm, four at 2 mm
+  s.boxVoxels = 400000;  // a fifth of the volume: each scale is cut into many boxes
   const Volume boxed = vesselness(aorta, s);
   const double range = whole.valueMax() - whole.valueMin();
   double worst = 0;
