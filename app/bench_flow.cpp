@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <vector>
 
+#include "model/extraction/extract.h"
 #include "model/flow/flow_phantom.h"
+#include "model/io/volume_io.h"
 #include "model/flow/particles.h"
 #include "model/flow/tmip.h"
 #include "model/flow/velocity_io.h"
@@ -86,12 +88,13 @@ nlohmann::ordered_json lineRows(const std::string& name, const FlowLines& lines,
           {"merged_ms", median(mergedMs)}, {"merged_segments", sb.segments}, {"covered_differ_percent", differPct}, {"median_depth_gap_mm", gap}};
 }
 
-// The composited frame, turning: lines drawn, the block cast stopped at them, median ms.
+// The composited frame, turning: lines drawn, the cast (block, or selective when the scene has a
+// tree) stopped at them, median ms.
 nlohmann::ordered_json compositedFrame(const std::string& name, const Scene& s, const FlowLines& lines, int threads, int repeats) {
   TilePool pool(threads);
   FrameRenderer renderer(pool);
   ViewSettings view;
-  view.path = RenderPath::Block;
+  view.path = s.tree.empty() ? RenderPath::Block : RenderPath::Selective;
   view.mode.compositing = Compositing::Dvr;
   view.mode.loopback.enabled = true;
   view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
@@ -109,26 +112,40 @@ nlohmann::ordered_json compositedFrame(const std::string& name, const Scene& s, 
     cast.push_back(rs.cast.castMs);
     c.orbit(360.0 / repeats, 0);
   }
-  std::printf("flow     %-8s DVR+loopback+lines 500x500, %zu lines: median %.1f ms a frame (lines %.1f ms, cast %.1f ms), %d threads\n", name.c_str(),
-              lines.lineCount(), median(total), median(raster), median(cast), threads);
-  return {{"what", "composited frame"}, {"scene", name},           {"size", 500},           {"lines", lines.lineCount()},
-          {"median_ms", median(total)},  {"lines_ms", median(raster)}, {"cast_ms", median(cast)}, {"threads", threads}};
+  const char* path = s.tree.empty() ? "block" : "selective";
+  std::printf("flow     %-8s %-9s DVR+loopback+lines 500x500, %zu lines: median %.1f ms a frame (lines %.1f ms, cast %.1f ms), %d threads\n", name.c_str(),
+              path, lines.lineCount(), median(total), median(raster), median(cast), threads);
+  return {{"what", "composited frame"}, {"scene", name},           {"path", path},          {"size", 500},
+          {"lines", lines.lineCount()}, {"median_ms", median(total)}, {"lines_ms", median(raster)}, {"cast_ms", median(cast)},
+          {"threads", threads}};
 }
 
 // The scene's composited frame with `lines`, and with the first `fewer` of them (the window's
-// default particle count).
-void compositedRows(const std::string& name, const Scene& s, const FlowLines& lines, std::size_t fewer, int threads, int repeats,
+// default particle count); through the whole box, then through `tree` (extracted from the
+// anatomy: the selective path the window takes once a tree is given).
+void compositedRows(const std::string& name, Scene& s, VesselTree tree, const FlowLines& lines, std::size_t fewer, int threads, int repeats,
                     nlohmann::ordered_json& rows) {
   TilePool pool(threads);
   rows.push_back(lineRows(name, lines, defaultCamera(s, 0, 30, 1.0, 20, 500, 500), pool));
-  rows.push_back(compositedFrame(name, s, lines, threads, repeats));
   FlowLines some;
   for (std::size_t l = 0; l < std::min(fewer, lines.lineCount()); ++l) {
     some.beginLine(lines.lineClass[l]);
     for (std::uint32_t i = lines.lineStart[l]; i < lines.lineStart[l + 1]; ++i) some.addPoint(lines.points[i], lines.speedMmS[i], lines.timeMs[i]);
     some.endLine();
   }
-  if (some.lineCount() < lines.lineCount()) rows.push_back(compositedFrame(name, s, some, threads, repeats));
+  for (int withTree = 0; withTree < 2; ++withTree) {
+    if (withTree) s.tree = std::move(tree);
+    rows.push_back(compositedFrame(name, s, lines, threads, repeats));
+    if (some.lineCount() < lines.lineCount()) rows.push_back(compositedFrame(name, s, some, threads, repeats));
+  }
+}
+
+// A tree from a segmentation on the anatomy's grid: its voxels >= 0.5 grown from the largest
+// vesselness.
+VesselTree treeOfMask(const Volume& grid, const std::vector<std::uint8_t>& inside) {
+  ExtractSettings e;
+  e.threshold = std::pair(0.5, 1.0);
+  return extractTree(volumeOnGrid(grid, std::span<const std::uint8_t>(inside)), e).tree;
 }
 
 }  // namespace
@@ -161,20 +178,25 @@ nlohmann::ordered_json runFlowBench(const std::string& dataDir, int particles, i
                   {"cine_frame_ms", median(frame)}, {"threads", threads}});
   Scene phantom;
   phantom.volume = temporalMaximum(ph.field.grid, ph.magnitude);
-  compositedRows("phantom", phantom, lines, FlowSetup{}.particles, threads, repeats, rows);
+  compositedRows("phantom", phantom, treeOfMask(phantom.volume, ph.lumen), lines, FlowSetup{}.particles, threads, repeats, rows);
   FlowSetup carotid;
   carotid.sources.fields = {dataDir + "/vtk-carotid-pcmra/carotid.vtk"};
   carotid.sources.unit = VelocityUnit::CentimetresPerSecond;
   carotid.particles = particles;
   const VelocityField cf = readVelocityField(carotid.sources);
-  const LoadedScene cs = flowAnatomyScene(carotid, cf);
+  LoadedScene cs = flowAnatomyScene(carotid, cf);
   std::string how;
   const FlowMask mask = particleMask(carotid, cs.scene, defaultTransferFunction(cs.scene.volume, cs.scene.tree), how);
   ParticleSystem cp(cf, mask, particleOptionsFor(carotid, mask), -4 * carotid.trailMs);
   cp.advanceTo(0);
   FlowLines clines;
   cp.trails(clines);
-  compositedRows("carotid", cs.scene, clines, FlowSetup{}.particles, threads, repeats, rows);
+  // The carotid's tree: the cerebral MRA mask of its intensities (the file's scalars). Its lines
+  // stay those seeded without the tree (the window reseeds them inside it).
+  ExtractSettings e;
+  e.method = ExtractMethod::MraMask;
+  VesselTree ctree = extractTree(readVolume(carotid.sources.fields.front()), e).tree;
+  compositedRows("carotid", cs.scene, std::move(ctree), clines, FlowSetup{}.particles, threads, repeats, rows);
   return rows;
 }
 

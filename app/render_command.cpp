@@ -220,7 +220,7 @@ int runRender(RenderOptions o, bool sizeGiven) {
   // A frame and a footprint hold about 40 bytes per pixel.
   checkAllocation(LoadLimits{}, std::uint64_t{40} * static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), "--size " + o.size, "the image");
   const std::optional<VelocityField> field = o.flow.given() ? std::optional(readFlowField(o.flow)) : std::nullopt;
-  const LoadedScene loaded = field && o.volume.empty() ? flowAnatomyScene(o.flow, *field) : loadSceneForCommand(o.volume, o.tubes, o.frame);
+  const LoadedScene loaded = loadCommandScene(o.volume, o.tubes, o.frame, o.flow, field ? &*field : nullptr);
   const Scene& s = loaded.scene;
   if (!o.session.empty()) fromSession = sessionView(o.session, s, w, h);
   ViewSettings view = fromSession ? fromSession->state.settings : o.view;

@@ -7,7 +7,9 @@
 
 namespace tc {
 
-LoadedScene loadSceneForCommand(const std::string& volumePath, const std::string& treePath, const std::string& frame) {
+namespace {
+
+SceneRequest commandRequest(const std::string& volumePath, const std::string& treePath, const std::string& frame) {
   SceneRequest req;
   req.volumePath = volumePath;
   req.treePath = treePath;
@@ -24,9 +26,33 @@ LoadedScene loadSceneForCommand(const std::string& volumePath, const std::string
     if (!f) throw InputError("--tubes-frame: '" + frame + "', expected lps, ras, vtk, index or auto");
     req.frame = f;
   }
-  LoadedScene loaded = loadScene(req);
+  return req;
+}
+
+void printNotes(const LoadedScene& loaded) {
   if (!loaded.frameNote.empty()) std::fprintf(stderr, "tubecast: %s\n", loaded.frameNote.c_str());
   for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "tubecast: warning: %s\n", warning.c_str());
+}
+
+}  // namespace
+
+LoadedScene loadSceneForCommand(const std::string& volumePath, const std::string& treePath, const std::string& frame) {
+  LoadedScene loaded = loadScene(commandRequest(volumePath, treePath, frame));
+  printNotes(loaded);
+  return loaded;
+}
+
+void addTreeForCommand(LoadedScene& loaded, const std::string& treePath, const std::string& frame) {
+  if (treePath.empty()) return;
+  addTree(loaded, commandRequest("", treePath, frame));
+  printNotes(loaded);
+}
+
+LoadedScene loadCommandScene(const std::string& volumePath, const std::string& treePath, const std::string& frame, const FlowSetup& flow,
+                             const VelocityField* field) {
+  if (!field || !volumePath.empty()) return loadSceneForCommand(volumePath, treePath, frame);
+  LoadedScene loaded = flowAnatomyScene(flow, *field);
+  addTreeForCommand(loaded, treePath, frame);
   return loaded;
 }
 

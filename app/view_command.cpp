@@ -56,7 +56,7 @@ void addViewOptions(CLI::App& app, ViewArgs& a) {
 // No display: the same scene, default view, rendered to a PNG.
 int renderHeadless(const ViewArgs& a, const std::string& why) {
   const std::optional<VelocityField> field = a.flow.given() ? std::optional(readFlowField(a.flow)) : std::nullopt;
-  const LoadedScene loaded = field && a.volume.empty() ? flowAnatomyScene(a.flow, *field) : loadSceneForCommand(a.volume, a.tubes, a.frame);
+  const LoadedScene loaded = loadCommandScene(a.volume, a.tubes, a.frame, a.flow, field ? &*field : nullptr);
   const Scene& s = loaded.scene;
   int w = 500, h = 500;
   std::sscanf(a.size.c_str(), "%dx%d", &w, &h);

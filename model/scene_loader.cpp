@@ -79,20 +79,9 @@ LoadedScene treeAlone(const SceneRequest& r) {
 
 }  // namespace
 
-LoadedScene loadScene(const SceneRequest& r) {
-  LoadedScene out;
-  if (r.volumePath.empty() && !r.treePath.empty()) return treeAlone(r);
-  if (r.volumePath.empty()) {
-    out.scene = makePhantom();
-    out.name = out.title = "built-in phantom";
-    return out;
-  }
-  out.scene.volume = r.dicomSeries.empty() ? readVolume(r.volumePath, r.limits, r.progress) : readDicomSeries(r.volumePath, r.dicomSeries, r.limits);
-  out.name = r.volumePath;
-  out.title = fileNameOf(r.volumePath);
-  if (r.treePath.empty()) return out;
+void addTree(LoadedScene& out, const SceneRequest& r) {
   const VesselTree raw = readTree(r.treePath, r.limits);
-  out.warnings = raw.warnings();
+  for (const std::string& w : raw.warnings()) out.warnings.push_back(w);
   out.frameUsed = r.frame.value_or(TubesFrame::Lps);
   if (r.chooseFrame || (!r.frame && !treeFormatDeclaresFrame(r.treePath))) {
     double fraction = 0.0;
@@ -110,15 +99,29 @@ LoadedScene loadScene(const SceneRequest& r) {
     char buf[512];
     if (best != out.frameUsed && bestFraction >= 0.9)
       std::snprintf(buf, sizeof buf, "%s: only %.0f%% of centerline points lie inside %s in frame %s; frame %s puts %.0f%% inside: pass --tubes-frame %s",
-                    r.treePath.c_str(), 100 * a.fractionInside, r.volumePath.c_str(), tubesFrameName(out.frameUsed), tubesFrameName(best),
+                    r.treePath.c_str(), 100 * a.fractionInside, out.name.c_str(), tubesFrameName(out.frameUsed), tubesFrameName(best),
                     100 * bestFraction, tubesFrameName(best));
     else
       std::snprintf(buf, sizeof buf, "%s: only %.0f%% of centerline points lie inside %s (frame %s): is it the tree of this image?",
-                    r.treePath.c_str(), 100 * a.fractionInside, r.volumePath.c_str(), tubesFrameName(out.frameUsed));
+                    r.treePath.c_str(), 100 * a.fractionInside, out.name.c_str(), tubesFrameName(out.frameUsed));
     out.warnings.emplace_back(buf);
   }
   out.name += " + " + r.treePath;
   out.title += " + " + fileNameOf(r.treePath);
+}
+
+LoadedScene loadScene(const SceneRequest& r) {
+  LoadedScene out;
+  if (r.volumePath.empty() && !r.treePath.empty()) return treeAlone(r);
+  if (r.volumePath.empty()) {
+    out.scene = makePhantom();
+    out.name = out.title = "built-in phantom";
+    return out;
+  }
+  out.scene.volume = r.dicomSeries.empty() ? readVolume(r.volumePath, r.limits, r.progress) : readDicomSeries(r.volumePath, r.dicomSeries, r.limits);
+  out.name = r.volumePath;
+  out.title = fileNameOf(r.volumePath);
+  if (!r.treePath.empty()) addTree(out, r);
   return out;
 }
 

@@ -34,6 +34,11 @@ struct LoadedScene {
 
 LoadedScene loadScene(const SceneRequest& request);
 
+// The tree of `request.treePath` placed in the frame of the scene's volume (an anatomy made
+// elsewhere, such as the TMIP of a flow study), with its frame chosen and its warnings as
+// loadScene gives them. Throws InputError.
+void addTree(LoadedScene& scene, const SceneRequest& request);
+
 // Whether a tree file's format says its frame: a .tre is in ITK's lps; .vtp, .swc and .vtk say
 // nothing, so their frame is chosen by how the tree lines up with the volume.
 bool treeFormatDeclaresFrame(const std::string& treePath);

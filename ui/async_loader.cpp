@@ -21,7 +21,10 @@ bool AsyncSceneLoader::start(SceneRequest request, std::string what, std::option
       if (flow) {
         auto field = std::make_shared<VelocityField>(readVelocityField(flow->sources, request.limits, [this](double f) { progress_ = 0.5 * f; }));
         r.field = field;
-        if (request.volumePath.empty()) r.scene = flowAnatomyScene(*flow, *field);
+        if (request.volumePath.empty()) {
+          r.scene = flowAnatomyScene(*flow, *field);
+          if (!request.treePath.empty()) addTree(*r.scene, request);
+        }
       }
       if (!r.scene) r.scene = loadScene(request);
     } catch (const std::bad_alloc&) {

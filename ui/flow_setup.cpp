@@ -6,6 +6,7 @@
 #include "model/flow/tmip.h"
 #include "model/input_error.h"
 #include "model/io/volume_io.h"
+#include "model/tree_rasterizer.h"
 
 namespace tc {
 
@@ -30,6 +31,24 @@ LoadedScene flowAnatomyScene(const FlowSetup& o, const VelocityField& field) {
 }
 
 namespace {
+
+// The voxels of `grid` inside the tree's solids (occupancy over half): with a tree, the
+// anatomy drawn is that inside its tubes, and the transfer function fitted to the vessels may
+// leave nothing transparent.
+std::vector<std::uint8_t> insideTubes(const Volume& grid, const VesselTree& tree) {
+  Volume tubes = withGridOf(grid);
+  AngiogramStyle plain;
+  plain.tissue = 0;
+  plain.blood = 1000;
+  plain.noiseSigma = 0;
+  plain.biasAmplitude = 0;
+  plain.blurVoxels = 0.25;
+  rasterizeAngiogram(tubes, tree, plain);
+  std::vector<std::uint8_t> in(tubes.voxelCount());
+  const auto v = tubes.stored();
+  for (std::size_t i = 0; i < in.size(); ++i) in[i] = v[i] >= 500;
+  return in;
+}
 
 // The lowest value a transfer function does not make wholly transparent.
 double firstVisibleValue(const TransferFunction& tf) {
@@ -58,6 +77,10 @@ FlowMask particleMask(const FlowSetup& o, const Scene& scene, const TransferFunc
     char text[96];
     std::snprintf(text, sizeof text, "the anatomy above %.6g", t);
     how = text;
+    if (!scene.tree.empty() && std::isnan(o.seedThreshold)) {
+      mask = mask.within(insideTubes(scene.volume, scene.tree));
+      how += " inside the vessel tree";
+    }
   }
   if (mask.empty()) throw InputError((o.seedMask.empty() ? std::string("--seed-threshold") : o.seedMask) + ": no voxel to seed particles in (" + how + ")");
   return mask;

@@ -20,6 +20,12 @@ FlowMask FlowMask::above(const Volume& v, double threshold) {
   return FlowMask(FieldGrid::of(v), std::move(in));
 }
 
+FlowMask FlowMask::within(const std::vector<std::uint8_t>& inside) const {
+  std::vector<std::uint8_t> both(inside_.size());
+  for (std::size_t i = 0; i < both.size() && i < inside.size(); ++i) both[i] = inside_[i] && inside[i];
+  return FlowMask(grid_, std::move(both));
+}
+
 double FlowMask::insideVolumeMm3() const {
   return static_cast<double>(insideVoxels_.size()) * std::abs(glm::determinant(grid_.worldFromIndexLinear()));
 }

@@ -19,6 +19,9 @@ class FlowMask {
   // Voxels whose value exceeds `threshold` (value units).
   static FlowMask above(const Volume& volume, double threshold);
 
+  // The voxels inside both this mask and `inside` (on this mask's grid).
+  FlowMask within(const std::vector<std::uint8_t>& inside) const;
+
   bool empty() const { return insideVoxels_.empty(); }
   std::size_t insideCount() const { return insideVoxels_.size(); }
   double insideVolumeMm3() const;

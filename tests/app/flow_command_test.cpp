@@ -59,6 +59,23 @@ TEST(FlowCommand, ThePhantomPlaysFromEachForm) {
   }
 }
 
+// The lumen mask made into a tree (`extract`) and given with the flow: the TMIP is cast through
+// the tree's tubes only (the selective path), and the particles start inside them.
+TEST(FlowCommand, ATreeOfTheLumenTakesTheFlowThroughTheSelectivePath) {
+  const auto dir = test::scratchDir("flow-phantom-tree");
+  const std::string p = (dir / "p").string();
+  auto r = runTubecast("phantom --flow -o " + p);
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = runTubecast("extract " + p + "/mask.mha --threshold 0.5,1 -o " + p + "/lumen.tre");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = runTubecast("render --flow " + p + "/velocity.nii.gz --tubes " + p + "/lumen.tre --mode dvr --loopback --phase 5 --particles 300 --gl none --size 120x120 "
+                  "--stats -o " + (dir / "s.png").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("selective dvr of TMIP of the speed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("inside the vessel tree"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("pixels covered 0,"), std::string::npos) << r.output;
+}
+
 TEST(FlowCommand, BadFlowInputGetsOneLineAndStatus2) {
   const auto dir = test::scratchDir("flow-bad");
   const std::string out = " --gl none --size 64x64 -o " + (dir / "x.png").string();
