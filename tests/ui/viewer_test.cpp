@@ -454,5 +454,32 @@ TEST(Viewer, PlaysFlow) {
   else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
 }
 
+// The flow phantom with a tree of its lumen (`extract`): the window casts through the tree's
+// tubes, seeds the particles inside them, and the cine plays.
+TEST(Viewer, PlaysFlowThroughATreeOfTheLumen) {
+  ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "no X display: run through xvfb-run (as ctest does)";
+  const fs::path dir = test::scratchDir("viewer-flow-tree");
+  const std::string p = (dir / "flow").string();
+  auto r = runTubecast("phantom --flow -o " + p);
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = runTubecast("extract " + p + "/mask.mha --threshold 0.5,1 -o " + p + "/lumen.tre");
+  ASSERT_EQ(r.status, 0) << r.output;
+  Window w("--size 400x400 --mode dvr --loopback --log-events --flow " + p + "/velocity.nii.gz --tubes " + p + "/lumen.tre --screenshots " +
+               (dir / "shots").string(),
+           dir);
+  std::size_t at = 0;
+  ASSERT_FALSE(w.waitFor("inside the vessel tree", at).empty()) << w.log();
+  const std::string win = w.ready(at, "loaded the TMIP of");
+  ASSERT_FALSE(win.empty()) << w.log();
+  ASSERT_FALSE(w.waitFor("flow phase", at, 60).empty()) << "the cine does not play\n" << w.log();
+  const Image a = w.screenshot(win, at);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const Image b = w.screenshot(win, at);
+  ASSERT_EQ(a.w, 400) << w.log();
+  EXPECT_GT(pixelsDiffering(a, b, 8), 200u) << "the particles did not move";
+  if (!HasFailure()) fs::remove_all(dir);
+  else std::printf("kept %s\n%s", dir.c_str(), w.log().c_str());
+}
+
 }  // namespace
 }  // namespace tc
