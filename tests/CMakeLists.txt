@@ -84,7 +84,7 @@ if(TARGET tubecast_viewer)
     TUBECAST_BINARY="$<TARGET_FILE:tubecast>"
     $<$<BOOL:${TUBECAST_SANITIZE}>:TUBECAST_SANITIZED>)
   add_dependencies(tubecast_viewer_tests tubecast)
-  foreach(name DrivenByXdotool KeepsGoingThroughFaults RenderingModes ExtractsATreeFromClicks VesselViewsFollowTheCursor RightClickMenuAndCtrlClick FileBrowserAndSessions PlaysFlow RandomInputSoak)
+  foreach(name DrivenByXdotool KeepsGoingThroughFaults RenderingModes ExtractsATreeFromClicks VesselViewsFollowTheCursor RightClickMenuAndCtrlClick FileBrowserAndSessions PlaysFlow PlaysFlowThroughATreeOfTheLumen RandomInputSoak)
     add_test(NAME Viewer.${name}
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tubecast_viewer_tests> --gtest_filter=Viewer.${name})
     set_tests_properties(Viewer.${name} PROPERTIES TIMEOUT 300)
