@@ -207,20 +207,23 @@ std::uint64_t drawSegment(const ScreenSegment& s, const Tile& tile, float half, 
   return written;
 }
 
-// The segments by tile, in line order within each (the nearest-first test then breaks ties the
-// same way in every tile): tile k's are order[start[k], start[k + 1]).
-void binSegments(const std::vector<ScreenSegment>& segs, int tileSize, int tilesY, std::size_t tiles, std::vector<std::uint32_t>& start,
-                 std::vector<std::uint32_t>& order) {
+// The segments (the chunks' in turn: line order) by tile, in line order within each (the
+// nearest-first test then breaks ties the same way in every tile): tile k's are
+// order[start[k], start[k + 1]). The chunks are read in place, not joined.
+void binSegments(const std::vector<std::vector<ScreenSegment>>& chunks, int tileSize, int tilesY, std::size_t tiles,
+                 std::vector<std::uint32_t>& start, std::vector<const ScreenSegment*>& order) {
   auto forTiles = [&](const ScreenSegment& s, auto&& f) {
     for (int tx = s.x0 / tileSize; tx <= s.x1 / tileSize; ++tx)
       for (int ty = s.y0 / tileSize; ty <= s.y1 / tileSize; ++ty) f(static_cast<std::size_t>(tx * tilesY + ty));
   };
   start.assign(tiles + 1, 0);
-  for (const ScreenSegment& s : segs) forTiles(s, [&](std::size_t t) { ++start[t + 1]; });
+  for (const auto& chunk : chunks)
+    for (const ScreenSegment& s : chunk) forTiles(s, [&](std::size_t t) { ++start[t + 1]; });
   for (std::size_t t = 0; t < tiles; ++t) start[t + 1] += start[t];
   order.resize(start[tiles]);
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t k = 0; k < segs.size(); ++k) forTiles(segs[k], [&](std::size_t t) { order[fill[t]++] = static_cast<std::uint32_t>(k); });
+  for (const auto& chunk : chunks)
+    for (const ScreenSegment& s : chunk) forTiles(s, [&](std::size_t t) { order[fill[t]++] = &s; });
 }
 
 // Per-frame buffers, kept per calling thread between frames (the render worker draws every
@@ -228,8 +231,8 @@ void binSegments(const std::vector<ScreenSegment>& segs, int tileSize, int tiles
 struct RasterBuffers {
   std::vector<std::vector<ScreenSegment>> chunks;
   std::vector<std::vector<ViewPoint>> points;  // per pool thread
-  std::vector<ScreenSegment> segs;
-  std::vector<std::uint32_t> binStart, binned;
+  std::vector<std::uint32_t> binStart;
+  std::vector<const ScreenSegment*> binned;
 };
 
 }  // namespace
@@ -252,20 +255,18 @@ LineStats rasterizeLines(const FlowLines& lines, const Camera& camera, const Lin
     projectLines(lines, l0, std::min(lines.lineCount(), l0 + chunk), pr, style, top, b.points[static_cast<std::size_t>(thread)],
                  b.chunks[static_cast<std::size_t>(c)]);
   });
-  b.segs.clear();
-  for (const auto& c : b.chunks) b.segs.insert(b.segs.end(), c.begin(), c.end());
   const int ts = pool.tileSize(), tilesX = (camera.width + ts - 1) / ts, tilesY = (camera.height + ts - 1) / ts;
-  binSegments(b.segs, ts, tilesY, static_cast<std::size_t>(tilesX * tilesY), b.binStart, b.binned);
+  binSegments(b.chunks, ts, tilesY, static_cast<std::size_t>(tilesX * tilesY), b.binStart, b.binned);
   const PixelWriter write{rays.parallel(), glm::vec3(rays.forward()), static_cast<float>(half * half), out};
   std::vector<std::uint64_t> written(static_cast<std::size_t>(pool.threads()), 0);
   pool.forEachTile(camera.width, camera.height, [&](const Tile& tile, int thread) {
     const std::size_t t = static_cast<std::size_t>((tile.x0 / ts) * tilesY + tile.y0 / ts);
     std::uint64_t n = 0;  // counted here: the threads' counters share a cache line
-    for (std::uint32_t k = b.binStart[t]; k < b.binStart[t + 1]; ++k) n += drawSegment(b.segs[b.binned[k]], tile, static_cast<float>(half), write);
+    for (std::uint32_t k = b.binStart[t]; k < b.binStart[t + 1]; ++k) n += drawSegment(*b.binned[k], tile, static_cast<float>(half), write);
     written[static_cast<std::size_t>(thread)] += n;
   });
   LineStats st;
-  st.segments = b.segs.size();
+  for (const auto& c : b.chunks) st.segments += c.size();
   for (auto w : written) st.pixelsWritten += w;
   st.rasterMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return st;
