@@ -1,8 +1,10 @@
 #include "render_worker.h"
 
-#include "renderer/lines/line_frame.h"
+#include <malloc.h>
 
 #include <chrono>
+
+#include "renderer/lines/line_frame.h"
 
 namespace tc {
 
@@ -75,6 +77,10 @@ void RenderWorker::loop() {
       selective_.forgetVolume();
       block_.forgetVolume();
       lastScene_ = job.scene;
+      // The scene replaced (its last owner is often this thread) and its caches were freed into
+      // this thread's glibc arena, after the window's trim at the load: give them back too, or
+      // the resident memory creeps up scene by scene although nothing leaks.
+      malloc_trim(0);
     }
     RenderedFrames out;
     out.id = job.id;
