@@ -49,6 +49,7 @@ add_executable(tubecast_tests
   ui/display_test.cpp
   ui/render_worker_test.cpp
   ui/input_actions_test.cpp
+  ui/held_key_releases_test.cpp
   ui/session_test.cpp
   ui/file_listing_test.cpp
   ui/vessel_view_state_test.cpp

@@ -14,7 +14,7 @@ target_link_libraries(tubecast_gl PUBLIC tubecast_renderer PRIVATE OpenGL::EGL $
 
 # The rest of ui/ without GL: picking, view state, image files, background loading, the render
 # worker thread (testable, and run under ThreadSanitizer, without a window).
-add_library(tubecast_ui_core STATIC pick.cpp viewer_state.cpp input_actions.cpp image_output.cpp async_loader.cpp render_worker.cpp extraction_job.cpp vessel_view_state.cpp screenshot_names.cpp session.cpp file_listing.cpp flow_setup.cpp flow_playback.cpp)
+add_library(tubecast_ui_core STATIC pick.cpp viewer_state.cpp input_actions.cpp image_output.cpp async_loader.cpp render_worker.cpp extraction_job.cpp vessel_view_state.cpp screenshot_names.cpp session.cpp file_listing.cpp held_key_releases.cpp flow_setup.cpp flow_playback.cpp)
 target_link_libraries(tubecast_ui_core PUBLIC tubecast_renderer Threads::Threads PRIVATE ${CMAKE_DL_LIBS} tubecast_warnings)
 
 # OpenImageIO behind a module loaded on the first image write (image_output.h says why). It is

@@ -70,6 +70,7 @@ void Viewer::openWindow() {
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini next to the user's data
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  holdEarlyKeyReleases();
   ImGui_ImplOpenGL3_Init("#version 330 core");
   imgui_ = true;
 }
@@ -92,6 +93,20 @@ void Viewer::installCallbacks() {
     auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
     if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_RELEASE) self->pointer_.releaseMods = mods;
   });
+}
+
+// Between GLFW and ImGui's key callback (which chains to ours above): see held_key_releases.h.
+void Viewer::holdEarlyKeyReleases() {
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+    HeldKeyReleases& held = static_cast<Viewer*>(glfwGetWindowUserPointer(w))->heldReleases_;
+    if (action == GLFW_PRESS) held.pressed(key);
+    if (action == GLFW_RELEASE && held.hold({key, scancode, mods})) return;
+    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+  });
+}
+
+void Viewer::releaseHeldKeys() {
+  for (const HeldKeyReleases::Release& r : heldReleases_.frameDrawn()) ImGui_ImplGlfw_KeyCallback(window_, r.key, r.scancode, GLFW_RELEASE, r.mods);
 }
 
 void Viewer::shutdown() {
@@ -486,6 +501,7 @@ int Viewer::run() {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     takeWindowShot();
     glfwSwapBuffers(window_);
+    releaseHeldKeys();
   }
   worker_.reset();
   logExitSummary();

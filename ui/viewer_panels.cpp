@@ -57,10 +57,16 @@ void Viewer::openSection() {
   if (focusFileField_) {
     ImGui::SetKeyboardFocusHere();
     focusFileField_ = false;
-    log("open field focused");  // tests type into it only after this
+    announceFieldFocus_ = true;
   }
   // Ctrl+O selects the field's text, so that a typed path replaces it rather than extending it.
   bool go = ImGui::InputText("volume", volumeField_, sizeof volumeField_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+  // The focus lands a frame or more after the request (later on a loaded machine): say so only
+  // once keys typed now go into the field, since tests type right after this line.
+  if (announceFieldFocus_ && ImGui::IsItemActive()) {
+    announceFieldFocus_ = false;
+    log("open field focused");
+  }
   go |= ImGui::InputText("tubes", tubesField_, sizeof tubesField_, ImGuiInputTextFlags_EnterReturnsTrue);
   // The tree's frame: the format's own (lps for .tre, chosen from the points for the others), or one named.
   static constexpr const char* kFrames[] = {"", "auto", "lps", "ras", "vtk", "index"};

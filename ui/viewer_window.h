@@ -17,6 +17,7 @@
 #include "flow_playback.h"
 #include "extraction_job.h"
 #include "file_listing.h"
+#include "held_key_releases.h"
 #include "model/io/volume_io.h"
 #include "gl_display.h"
 #include "input_actions.h"
@@ -127,6 +128,8 @@ class Viewer {
   // viewer.cpp: the window and the frame loop.
   void openWindow();
   void installCallbacks();
+  void holdEarlyKeyReleases();
+  void releaseHeldKeys();
   void shutdown();
   void log(const std::string& line) const;
   void requestLoad(const std::string& volume, const std::string& tubes);
@@ -249,7 +252,9 @@ class Viewer {
   bool annotate_ = true;         // orientation labels, marker, scale bar over the 3D view
   bool rasCoordinates_ = false;  // show positions in RAS (Slicer's) instead of LPS (ITK's, the files')
   std::string sceneVolume_, sceneTubes_, sceneFrame_, pendingVolume_, pendingTubes_, lastSession_;
-  bool focusFileField_ = false;
+  bool focusFileField_ = false;   // Ctrl+O: focus the volume field on the next panel pass
+  bool announceFieldFocus_ = false;  // log once the field really takes the keyboard
+  HeldKeyReleases heldReleases_;
   ScreenshotState shots_;
   TransferState tf_;
   ExtractPanelState extract_;

@@ -163,8 +163,7 @@ class Window {
   // `file` (unless empty) and presses Return.
   void openWithCtrlO(const std::string& win, const fs::path& file, std::size_t& at) {
     sh("xdotool keydown --window " + win + " ctrl key --window " + win + " o keyup --window " + win + " ctrl");
-    if (waitFor("open field focused", at).empty()) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(150));  // the focus lands on the next frame
+    if (waitFor("open field focused", at).empty()) return;  // logged once the field has the keyboard
     if (!file.empty()) sh("xdotool type --window " + win + " '" + file.string() + "'");
     sh("xdotool key --window " + win + " Return");
   }
