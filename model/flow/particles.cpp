@@ -174,18 +174,29 @@ FlowClass ParticleSystem::classOf(std::size_t i) const {
   return turned_[i] >= 2 * M_PI * options_.vortexTurns ? FlowClass::Vortex : FlowClass::Laminar;
 }
 
+// Sized first, then filled by index: the copy is memory-bound, and three push_backs a point
+// cost as much again.
 void ParticleSystem::trails(FlowLines& out, bool hideLaminar) const {
   out.clear();
+  const auto shown = [&](std::size_t i) { return trailSize_[i] >= 2 && !(hideLaminar && classOf(i) == FlowClass::Laminar); };
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < pos_.size(); ++i)
+    if (shown(i)) total += trailSize_[i];
+  out.points.resize(total);
+  out.speedMmS.resize(total);
+  out.timeMs.resize(total);
+  std::size_t at = 0;
   for (std::size_t i = 0; i < pos_.size(); ++i) {
-    const FlowClass c = classOf(i);
-    if (trailSize_[i] < 2 || (hideLaminar && c == FlowClass::Laminar)) continue;
-    out.beginLine(c);
-    const std::size_t first = (trailHead_[i] + trailCapacity_ + 1 - trailSize_[i]) % trailCapacity_;
-    for (std::size_t k = 0; k < trailSize_[i]; ++k) {
-      const TrailPoint& p = trail_[i * trailCapacity_ + (first + k) % trailCapacity_];
-      out.addPoint(p.p, p.speed, p.time);
+    if (!shown(i)) continue;
+    out.beginLine(classOf(i));
+    const TrailPoint* ring = &trail_[i * trailCapacity_];
+    std::size_t k = (trailHead_[i] + trailCapacity_ + 1 - trailSize_[i]) % trailCapacity_;
+    for (std::size_t n = 0; n < trailSize_[i]; ++n, ++at, k = k + 1 == trailCapacity_ ? 0 : k + 1) {
+      out.points[at] = ring[k].p;
+      out.speedMmS[at] = ring[k].speed;
+      out.timeMs[at] = ring[k].time;
     }
-    out.endLine();
+    out.lineStart.push_back(static_cast<std::uint32_t>(at));
   }
 }
 

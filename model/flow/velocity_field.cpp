@@ -52,27 +52,32 @@ bool inBox(const glm::dvec3& index, const std::array<std::int64_t, 3>& dims) {
 
 bool VelocitySampler::holds(const glm::dvec3& worldMm) const { return inBox(indexOf(worldMm), field_->grid.dims); }
 
-// Trilinear, the edge voxels repeated over the half-voxel rim of the box.
-glm::dvec3 VelocitySampler::phaseAt(std::size_t phase, const glm::dvec3& index) const {
+namespace {
+float lerp(float a, float b, float t) { return a + t * (b - a); }  // exactly a where b == a
+}  // namespace
+
+// Trilinear, the edge voxels repeated over the half-voxel rim of the box, in float (the field's
+// own precision) and as lerps along x, y then z, so that a uniform field is returned exactly.
+// Phases `a` and `b` share the weights and offsets; the blend between them by f is in double.
+glm::dvec3 VelocitySampler::blendAt(const float* a, const float* b, double f, const glm::dvec3& index) const {
   const auto& d = field_->grid.dims;
-  const float* v = field_->phases[phase].data();
   std::int64_t i0[3], step[3];
-  double f[3];
+  float t[3];
   const std::int64_t stride[3] = {1, d[0], d[0] * d[1]};
-  for (int a = 0; a < 3; ++a) {
-    const double c = std::clamp(index[a], 0.0, static_cast<double>(d[a] - 1));
-    i0[a] = static_cast<std::int64_t>(c);
-    step[a] = i0[a] + 1 < d[a] ? stride[a] : 0;
-    f[a] = c - static_cast<double>(i0[a]);
+  for (int k = 0; k < 3; ++k) {
+    const double c = std::clamp(index[k], 0.0, static_cast<double>(d[k] - 1));
+    i0[k] = static_cast<std::int64_t>(c);
+    step[k] = 3 * (i0[k] + 1 < d[k] ? stride[k] : 0);
+    t[k] = static_cast<float>(c - static_cast<double>(i0[k]));
   }
-  const std::int64_t base = i0[0] + stride[1] * i0[1] + stride[2] * i0[2];
-  glm::dvec3 out(0.0);
-  for (int corner = 0; corner < 8; ++corner) {
-    const int bx = corner & 1, by = (corner >> 1) & 1, bz = corner >> 2;
-    const double w = (bx ? f[0] : 1 - f[0]) * (by ? f[1] : 1 - f[1]) * (bz ? f[2] : 1 - f[2]);
-    if (w == 0) continue;
-    const float* c = v + 3 * (base + bx * step[0] + by * step[1] + bz * step[2]);
-    out += w * glm::dvec3(c[0], c[1], c[2]);
+  const std::int64_t o = 3 * (i0[0] + stride[1] * i0[1] + stride[2] * i0[2]), x = step[0], y = step[1], z = step[2];
+  const auto trilinear = [&](const float* v) {
+    return lerp(lerp(lerp(v[0], v[x], t[0]), lerp(v[y], v[x + y], t[0]), t[1]), lerp(lerp(v[z], v[x + z], t[0]), lerp(v[y + z], v[x + y + z], t[0]), t[1]), t[2]);
+  };
+  glm::dvec3 out;
+  for (int c = 0; c < 3; ++c) {
+    const double va = trilinear(a + o + c), vb = b == a ? va : trilinear(b + o + c);
+    out[c] = va + f * (vb - va);
   }
   return out;
 }
@@ -82,15 +87,13 @@ glm::dvec3 VelocitySampler::at(const glm::dvec3& worldMm, double timeMs, bool* i
   const bool in = inBox(index, field_->grid.dims);
   if (inside) *inside = in;
   if (!in || field_->phases.empty()) return glm::dvec3(0.0);
-  if (field_->steady()) return phaseAt(0, index);
-  const double n = static_cast<double>(field_->phases.size());
-  double u = std::fmod(timeMs / field_->phaseMs, n);
-  if (u < 0) u += n;
+  const float* first = field_->phases[0].data();
+  if (field_->steady()) return blendAt(first, first, 0, index);
+  // The phase position within the cycle (floor, not fmod: this runs four times a particle step).
+  const double n = static_cast<double>(field_->phases.size()), cycles = timeMs / field_->phaseMs / n;
+  const double u = std::max(0.0, (cycles - std::floor(cycles)) * n);
   const std::size_t k = std::min(static_cast<std::size_t>(u), field_->phases.size() - 1);
-  const double f = u - static_cast<double>(k);
-  const glm::dvec3 a = phaseAt(k, index);
-  if (f == 0) return a;
-  return a + f * (phaseAt((k + 1) % field_->phases.size(), index) - a);
+  return blendAt(field_->phases[k].data(), field_->phases[(k + 1) % field_->phases.size()].data(), u - static_cast<double>(k), index);
 }
 
 }  // namespace tc

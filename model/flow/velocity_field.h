@@ -60,7 +60,7 @@ class VelocitySampler {
   bool holds(const glm::dvec3& worldMm) const;
 
  private:
-  glm::dvec3 phaseAt(std::size_t phase, const glm::dvec3& index) const;
+  glm::dvec3 blendAt(const float* a, const float* b, double f, const glm::dvec3& index) const;
   const VelocityField* field_;
   glm::dmat3 indexFromWorld_;
 };

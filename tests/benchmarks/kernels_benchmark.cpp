@@ -6,7 +6,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include "model/flow/flow_phantom.h"
+#include "model/flow/particles.h"
 #include "render_fixtures.h"
+#include "test_paths.h"
 #include "renderer/projection/footprint.h"
 #include "renderer/projection/round_cone_x4.h"
 #include "renderer/frame_renderer.h"
@@ -145,6 +148,42 @@ void BM_CastOnly(benchmark::State& state) {
   state.counters["ns_per_sample"] = benchmark::Counter(static_cast<double>(st.samples), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_CastOnly)->Unit(benchmark::kMillisecond);
+
+// 10,000 particles in the flow phantom: one RK4 step each (reseeds included; with the path line
+// followed back for their class, 1, or not, 0), on one thread;
+// then their trails copied into lines.
+const FlowPhantom& flowPhantom() {
+  static const FlowPhantom ph = [] {
+    FlowPhantomOptions o;
+    o.inletMeanMS = readInletWaveform(test::dataPath("flow4d-inlet-profiles"));
+    return makeFlowPhantom(o);
+  }();
+  return ph;
+}
+
+ParticleSystem tenThousandParticles(bool history = true) {
+  ParticleOptions o;
+  o.count = 10000;
+  if (!history) o.historyMs = 0;  // reseeds then skip the path line followed back
+  o.threads = 1;
+  ParticleSystem ps(flowPhantom().field, FlowMask(flowPhantom().field.grid, flowPhantom().lumen), o, 150);
+  ps.advanceTo(250);
+  return ps;
+}
+
+void BM_ParticleStep(benchmark::State& state) {
+  ParticleSystem ps = tenThousandParticles(state.range(0) != 0);
+  for (auto _ : state) ps.advanceTo(ps.timeMs() + ps.stepMs());
+  state.counters["reseeds/step"] = benchmark::Counter(static_cast<double>(ps.reseeded()) / static_cast<double>(state.iterations()));
+}
+BENCHMARK(BM_ParticleStep)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
+void BM_ParticleTrails(benchmark::State& state) {
+  const ParticleSystem ps = tenThousandParticles();
+  FlowLines lines;
+  for (auto _ : state) ps.trails(lines);
+}
+BENCHMARK(BM_ParticleTrails)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace tc
