@@ -1,6 +1,7 @@
 #include "model/flow/particles.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
@@ -146,27 +147,30 @@ bool ParticleSystem::stepParticle(std::size_t i, double t, double dt) {
   return false;
 }
 
+// Particles go to the threads in chunks taken in turn: ages spread by index make the reseeds
+// (with their path lines followed back, several times a step's cost) come in runs of indices,
+// so equal halves would leave one thread waiting. Each thread counts its reseeds in a local:
+// counters side by side in one cache line would be written by both threads at every step.
 void ParticleSystem::advanceTo(double timeMs) {
   if (!(timeMs > now_)) return;
   const int steps = static_cast<int>(std::ceil((timeMs - now_) / step_ - 1e-9));
   const double dt = (timeMs - now_) / steps, t0 = now_;
-  const std::size_t n = pos_.size();
-  const int threads = std::clamp(options_.threads, 1, 64);
-  std::vector<std::uint64_t> reseeds(static_cast<std::size_t>(threads), 0);
-  auto work = [&](int k) {
-    const std::size_t share = static_cast<std::size_t>(threads);
-    for (std::size_t i = n * static_cast<std::size_t>(k) / share; i < n * static_cast<std::size_t>(k + 1) / share; ++i)
-      for (int s = 0; s < steps; ++s) reseeds[static_cast<std::size_t>(k)] += stepParticle(i, t0 + s * dt, dt);
+  const std::size_t n = pos_.size(), chunk = 256, chunks = (n + chunk - 1) / chunk;
+  const int threads = n < chunk ? 1 : std::clamp(options_.threads, 1, 64);
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::uint64_t> reseeds{0};
+  auto work = [&] {
+    std::uint64_t mine = 0;
+    for (std::size_t c; (c = next.fetch_add(1, std::memory_order_relaxed)) < chunks;)
+      for (std::size_t i = c * chunk; i < std::min(n, (c + 1) * chunk); ++i)
+        for (int s = 0; s < steps; ++s) mine += stepParticle(i, t0 + s * dt, dt);
+    reseeds += mine;
   };
-  if (n < 256) {
-    for (int k = 0; k < threads; ++k) work(k);
-  } else {
-    std::vector<std::thread> pool;
-    for (int k = 1; k < threads; ++k) pool.emplace_back(work, k);
-    work(0);
-    for (auto& t : pool) t.join();
-  }
-  for (std::uint64_t r : reseeds) reseeded_ += r;
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  reseeded_ += reseeds;
   now_ = timeMs;
 }
 
@@ -174,30 +178,50 @@ FlowClass ParticleSystem::classOf(std::size_t i) const {
   return turned_[i] >= 2 * M_PI * options_.vortexTurns ? FlowClass::Vortex : FlowClass::Laminar;
 }
 
-// Sized first, then filled by index: the copy is memory-bound, and three push_backs a point
-// cost as much again.
+// Sized first, then filled by index on the particles' threads: the copy is memory-bound, and
+// three push_backs a point cost as much again.
 void ParticleSystem::trails(FlowLines& out, bool hideLaminar) const {
-  out.clear();
-  const auto shown = [&](std::size_t i) { return trailSize_[i] >= 2 && !(hideLaminar && classOf(i) == FlowClass::Laminar); };
-  std::size_t total = 0;
-  for (std::size_t i = 0; i < pos_.size(); ++i)
-    if (shown(i)) total += trailSize_[i];
+  // The points are resized, not cleared: what they held is overwritten, and only growth is
+  // zero-filled.
+  out.lineStart.assign(1, 0);
+  out.lineClass.clear();
+  std::vector<std::uint32_t> shown;  // the particle of each line
+  for (std::size_t i = 0; i < pos_.size(); ++i) {
+    if (trailSize_[i] < 2) continue;
+    const FlowClass c = classOf(i);
+    if (hideLaminar && c == FlowClass::Laminar) continue;
+    shown.push_back(static_cast<std::uint32_t>(i));
+    out.beginLine(c);
+    out.lineStart.push_back(out.lineStart.back() + trailSize_[i]);
+  }
+  // Room for every trail full, once: a total that grows from frame to frame (trails filling,
+  // reseeds) would otherwise reallocate and fault in fresh pages every frame (4-11 ms).
+  const std::size_t most = pos_.size() * trailCapacity_, total = out.lineStart.back();
+  if (out.points.capacity() < most) {
+    out.points.reserve(most);
+    out.speedMmS.reserve(most);
+    out.timeMs.reserve(most);
+  }
   out.points.resize(total);
   out.speedMmS.resize(total);
   out.timeMs.resize(total);
-  std::size_t at = 0;
-  for (std::size_t i = 0; i < pos_.size(); ++i) {
-    if (!shown(i)) continue;
-    out.beginLine(classOf(i));
-    const TrailPoint* ring = &trail_[i * trailCapacity_];
-    std::size_t k = (trailHead_[i] + trailCapacity_ + 1 - trailSize_[i]) % trailCapacity_;
-    for (std::size_t n = 0; n < trailSize_[i]; ++n, ++at, k = k + 1 == trailCapacity_ ? 0 : k + 1) {
-      out.points[at] = ring[k].p;
-      out.speedMmS[at] = ring[k].speed;
-      out.timeMs[at] = ring[k].time;
+  auto copy = [&](std::size_t l0, std::size_t l1) {
+    for (std::size_t l = l0; l < l1; ++l) {
+      const std::size_t i = shown[l];
+      const TrailPoint* ring = &trail_[i * trailCapacity_];
+      std::size_t k = (trailHead_[i] + trailCapacity_ + 1 - trailSize_[i]) % trailCapacity_;
+      for (std::size_t at = out.lineStart[l]; at < out.lineStart[l + 1]; ++at, k = k + 1 == trailCapacity_ ? 0 : k + 1) {
+        out.points[at] = ring[k].p;
+        out.speedMmS[at] = ring[k].speed;
+        out.timeMs[at] = ring[k].time;
+      }
     }
-    out.lineStart.push_back(static_cast<std::uint32_t>(at));
-  }
+  };
+  const std::size_t lines = shown.size(), threads = lines < 256 ? 1 : static_cast<std::size_t>(std::clamp(options_.threads, 1, 64));
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < threads; ++k) pool.emplace_back(copy, lines * k / threads, lines * (k + 1) / threads);
+  copy(0, lines / threads);
+  for (auto& t : pool) t.join();
 }
 
 }  // namespace tc

@@ -150,7 +150,7 @@ void BM_CastOnly(benchmark::State& state) {
 BENCHMARK(BM_CastOnly)->Unit(benchmark::kMillisecond);
 
 // 10,000 particles in the flow phantom: one RK4 step each (reseeds included; with the path line
-// followed back for their class, 1, or not, 0), on one thread;
+// followed back for their class, 1, or not, 0), on one thread or two (the second argument);
 // then their trails copied into lines.
 const FlowPhantom& flowPhantom() {
   static const FlowPhantom ph = [] {
@@ -161,29 +161,39 @@ const FlowPhantom& flowPhantom() {
   return ph;
 }
 
-ParticleSystem tenThousandParticles(bool history = true) {
+ParticleSystem tenThousandParticles(bool history = true, int threads = 1) {
   ParticleOptions o;
   o.count = 10000;
   if (!history) o.historyMs = 0;  // reseeds then skip the path line followed back
-  o.threads = 1;
+  o.threads = threads;
   ParticleSystem ps(flowPhantom().field, FlowMask(flowPhantom().field.grid, flowPhantom().lumen), o, 150);
   ps.advanceTo(250);
   return ps;
 }
 
 void BM_ParticleStep(benchmark::State& state) {
-  ParticleSystem ps = tenThousandParticles(state.range(0) != 0);
+  ParticleSystem ps = tenThousandParticles(state.range(0) != 0, static_cast<int>(state.range(1)));
   for (auto _ : state) ps.advanceTo(ps.timeMs() + ps.stepMs());
   state.counters["reseeds/step"] = benchmark::Counter(static_cast<double>(ps.reseeded()) / static_cast<double>(state.iterations()));
 }
-BENCHMARK(BM_ParticleStep)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParticleStep)->Args({1, 1})->Args({0, 1})->Args({1, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_ParticleTrails(benchmark::State& state) {
-  const ParticleSystem ps = tenThousandParticles();
+  const ParticleSystem ps = tenThousandParticles(true, static_cast<int>(state.range(0)));
   FlowLines lines;
   for (auto _ : state) ps.trails(lines);
 }
-BENCHMARK(BM_ParticleTrails)->Unit(benchmark::kMillisecond);
+void BM_ParticleStepAndTrails(benchmark::State& state) {
+  ParticleSystem ps = tenThousandParticles(true, 2);
+  FlowLines lines;
+  for (auto _ : state) {
+    ps.advanceTo(ps.timeMs() + ps.stepMs());
+    ps.trails(lines);
+  }
+}
+BENCHMARK(BM_ParticleStepAndTrails)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK(BM_ParticleTrails)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace tc

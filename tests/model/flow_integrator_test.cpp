@@ -146,6 +146,14 @@ TEST(Particles, TheSameWhateverTheThreadCount) {
   two.advanceTo(300);
   for (std::size_t i = 0; i < one.count(); ++i) ASSERT_EQ(one.position(i), two.position(i)) << i;
   EXPECT_EQ(one.reseeded(), two.reseeded());
+  FlowLines a, b;
+  one.trails(a);
+  two.trails(b);  // copied on two threads
+  EXPECT_EQ(a.lineStart, b.lineStart);
+  EXPECT_EQ(a.lineClass, b.lineClass);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.speedMmS, b.speedMmS);
+  EXPECT_EQ(a.timeMs, b.timeMs);
 }
 
 TEST(Particles, AVortexWindsAndLaminarFlowDoesNot) {
