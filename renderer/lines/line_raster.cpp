@@ -32,12 +32,11 @@ struct ViewPoint {
 };
 
 // A segment on the screen, in float: ends in pixels (and 1 / the squared length), their view
-// depths, their positions relative to the eye, the colour at each end, and the pixel box.
+// depths, the colour at each end, and the pixel box.
 struct ScreenSegment {
   glm::vec2 a, b;
   float invLen2;
   float za, zb;
-  glm::vec3 pa, pb;
   float ca[3], cb[3];
   std::int32_t x0, y0, x1, y1;  // inclusive
 };
@@ -48,15 +47,22 @@ struct Projector {
   int width, height;
   double nearZ, mmPerPxAtUnitDepth;  // the pixel's size in mm is this times the view depth (perspective)
 
+  double pxPerUnitX, pxPerUnitY;  // pixels per unit of the image plane (at unit depth in perspective)
+
   Projector(const RayGenerator& r, double half, double simplify, int w, int h)
       : rays(r), halfWidthPx(half), simplifyPx(simplify), width(w), height(h), nearZ(r.nearMm() * 1.0001),
-        mmPerPxAtUnitDepth(2 * r.halfHeight() / h) {}
+        mmPerPxAtUnitDepth(2 * r.halfHeight() / h), pxPerUnitX(0.5 * w / r.halfWidth()), pxPerUnitY(0.5 * h / r.halfHeight()) {}
 
+  // RayGenerator::pixelOf without the distance along the ray, which no line needs.
   ViewPoint view(const glm::dvec3& p) const {
     ViewPoint v;
     v.rel = p - rays.eye();
     v.z = glm::dot(v.rel, rays.forward());
-    if (const auto px = rays.pixelOf(p)) v.px = glm::dvec2(px->x, px->y);
+    if (v.z > rays.nearMm()) {
+      const double perDepth = rays.parallel() ? 1.0 : 1.0 / v.z;
+      v.px = glm::dvec2(0.5 * width + glm::dot(v.rel, rays.right()) * perDepth * pxPerUnitX,
+                        0.5 * height - glm::dot(v.rel, rays.up()) * perDepth * pxPerUnitY);
+    }
     return v;
   }
   bool inFront(const ViewPoint& v) const { return v.z > nearZ; }
@@ -75,9 +81,12 @@ struct Projector {
     const double e2 = glm::dot(e, e);
     for (std::size_t m = i + 1; m < k; ++m) {
       const double u = len2 > 0 ? std::clamp(glm::dot(v[m].px - v[i].px, d) / len2, 0.0, 1.0) : 0.0;
-      if (glm::distance(v[m].px, v[i].px + u * d) > simplifyPx) return false;
+      const glm::dvec2 off = v[m].px - (v[i].px + u * d);
+      if (glm::dot(off, off) > simplifyPx * simplifyPx) return false;
       const double w = e2 > 0 ? std::clamp(glm::dot(v[m].rel - v[i].rel, e) / e2, 0.0, 1.0) : 0.0;
-      if (glm::distance(v[m].rel, v[i].rel + w * e) > simplifyPx * pixelMm(v[m].z)) return false;
+      const glm::dvec3 gap = v[m].rel - (v[i].rel + w * e);
+      const double tolerance = simplifyPx * pixelMm(v[m].z);
+      if (glm::dot(gap, gap) > tolerance * tolerance) return false;
     }
     return true;
   }
@@ -102,8 +111,7 @@ struct Projector {
     s.a = glm::vec2(a.px), s.b = glm::vec2(b.px);
     const float len2 = glm::dot(s.b - s.a, s.b - s.a);
     s.invLen2 = len2 > 0 ? 1.0f / len2 : 0.0f;
-    s.za = static_cast<float>(rays.parallel() ? 1.0 : a.z), s.zb = static_cast<float>(rays.parallel() ? 1.0 : b.z);
-    s.pa = glm::vec3(a.rel), s.pb = glm::vec3(b.rel);
+    s.za = static_cast<float>(a.z), s.zb = static_cast<float>(b.z);
     std::copy_n(a.rgb, 3, s.ca);
     std::copy_n(b.rgb, 3, s.cb);
     out.push_back(s);
@@ -152,9 +160,10 @@ void projectLines(const FlowLines& lines, std::size_t l0, std::size_t l1, const 
 }
 
 // Writes pixel (x, y) if it lies within the band about s and its point on s is the nearest yet.
+// The image holds view depths (along the forward axis) while the lines are drawn: on one
+// pixel's ray they order as distances do, and need one division a pixel instead of a root.
 struct PixelWriter {
   bool parallel;
-  glm::vec3 forward;
   float half2;
   LineImage& out;
 
@@ -163,25 +172,39 @@ struct PixelWriter {
     const float u = std::clamp(glm::dot(c - s.a, d) * s.invLen2, 0.0f, 1.0f);
     const glm::vec2 off = c - (s.a + u * d);
     if (glm::dot(off, off) > half2) return false;
-    // The screen parameter u to the segment's own: perspective divides by view depth.
-    const float w = u * s.za / ((1 - u) * s.zb + u * s.za);
-    const glm::vec3 p = s.pa + w * (s.pb - s.pa);
-    const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
-    const float nearest = out.depthMm[i];
+    // The screen parameter u to the segment's own, w: perspective makes 1 / depth linear in u.
+    float z, w = u;
     if (parallel) {
-      if (!(glm::dot(p, forward) < nearest)) return false;
-      out.depthMm[i] = glm::dot(p, forward);
+      z = s.za + u * (s.zb - s.za);
     } else {
-      const float t2 = glm::dot(p, p);  // most pixels lie behind a nearer line: no root for them
-      if (!(t2 < nearest * nearest)) return false;
-      const float t = std::sqrt(t2);
-      if (!(t < nearest)) return false;
-      out.depthMm[i] = t;
+      const float den = (1 - u) * s.zb + u * s.za;
+      z = s.za * s.zb / den;
+      w = u * s.za / den;
     }
+    const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
+    if (!(z < out.depthMm[i])) return false;
+    out.depthMm[i] = z;
     for (int k = 0; k < 3; ++k) out.rgb[3 * i + static_cast<std::size_t>(k)] = s.ca[k] + w * (s.cb[k] - s.ca[k]);
     return true;
   }
 };
+
+// A tile's view depths to distances along each pixel's ray (the Frame's depth): a perspective
+// ray's length per unit of view depth is sqrt(1 + sx^2 + sy^2), sx and sy its offsets on the
+// image plane at unit depth.
+void depthsAlongRays(const RayGenerator& rays, const Tile& tile, LineImage& out) {
+  if (rays.parallel()) return;
+  const double sx0 = -rays.halfWidth(), dsx = 2 * rays.halfWidth() / out.width, sy0 = rays.halfHeight(), dsy = -2 * rays.halfHeight() / out.height;
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    const double sy = sy0 + (y + 0.5) * dsy;
+    for (int x = tile.x0; x < tile.x1; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
+      if (!out.covered(i)) continue;
+      const double sx = sx0 + (x + 0.5) * dsx;
+      out.depthMm[i] = static_cast<float>(out.depthMm[i] * std::sqrt(1 + sx * sx + sy * sy));
+    }
+  }
+}
 
 // Draws segment s into the pixels of `tile`; returns the pixels written. Along its major axis,
 // each column (or row) visits only the pixels whose centres the band can cover there: the
@@ -207,31 +230,49 @@ std::uint64_t drawSegment(const ScreenSegment& s, const Tile& tile, float half, 
   return written;
 }
 
-// The segments (the chunks' in turn: line order) by tile, in line order within each (the
-// nearest-first test then breaks ties the same way in every tile): tile k's are
-// order[start[k], start[k + 1]). The chunks are read in place, not joined.
-void binSegments(const std::vector<std::vector<ScreenSegment>>& chunks, int tileSize, int tilesY, std::size_t tiles,
-                 std::vector<std::uint32_t>& start, std::vector<const ScreenSegment*>& order) {
-  auto forTiles = [&](const ScreenSegment& s, auto&& f) {
+// The segments binned by tile, in line order within each (the nearest-first test then breaks
+// ties the same way in every tile): tile t's are order[start[t], start[t + 1]). Each chunk
+// counts and places its own segments, on every thread, at offsets laid out tile by tile and
+// chunk by chunk within a tile; the chunks are read in place, not joined.
+struct TileBins {
+  int tileSize, tilesY;
+  std::size_t tiles;
+
+  template <class F>
+  void forTiles(const ScreenSegment& s, F&& f) const {
     for (int tx = s.x0 / tileSize; tx <= s.x1 / tileSize; ++tx)
       for (int ty = s.y0 / tileSize; ty <= s.y1 / tileSize; ++ty) f(static_cast<std::size_t>(tx * tilesY + ty));
-  };
-  start.assign(tiles + 1, 0);
-  for (const auto& chunk : chunks)
-    for (const ScreenSegment& s : chunk) forTiles(s, [&](std::size_t t) { ++start[t + 1]; });
-  for (std::size_t t = 0; t < tiles; ++t) start[t + 1] += start[t];
-  order.resize(start[tiles]);
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (const auto& chunk : chunks)
-    for (const ScreenSegment& s : chunk) forTiles(s, [&](std::size_t t) { order[fill[t]++] = &s; });
-}
+  }
+  // counts[c * tiles + t]: chunk c's segments in tile t.
+  void count(const std::vector<ScreenSegment>& chunk, std::uint32_t* counts) const {
+    std::fill(counts, counts + tiles, 0u);
+    for (const ScreenSegment& s : chunk) forTiles(s, [&](std::size_t t) { ++counts[t]; });
+  }
+  // The counts to each (chunk, tile)'s first slot, in place; start[t] is tile t's first.
+  void layOut(std::vector<std::uint32_t>& counts, std::size_t chunks, std::vector<std::uint32_t>& start) const {
+    start.assign(tiles + 1, 0);
+    std::uint32_t at = 0;
+    for (std::size_t t = 0; t < tiles; ++t) {
+      start[t] = at;
+      for (std::size_t c = 0; c < chunks; ++c) {
+        const std::uint32_t n = counts[c * tiles + t];
+        counts[c * tiles + t] = at;
+        at += n;
+      }
+    }
+    start[tiles] = at;
+  }
+  void place(const std::vector<ScreenSegment>& chunk, std::uint32_t* slots, const ScreenSegment** order) const {
+    for (const ScreenSegment& s : chunk) forTiles(s, [&](std::size_t t) { order[slots[t]++] = &s; });
+  }
+};
 
 // Per-frame buffers, kept per calling thread between frames (the render worker draws every
 // frame on one thread): fresh pages cost a fault each.
 struct RasterBuffers {
   std::vector<std::vector<ScreenSegment>> chunks;
   std::vector<std::vector<ViewPoint>> points;  // per pool thread
-  std::vector<std::uint32_t> binStart;
+  std::vector<std::uint32_t> tileCounts, binStart;  // per chunk and tile; per tile
   std::vector<const ScreenSegment*> binned;
 };
 
@@ -250,19 +291,30 @@ LineStats rasterizeLines(const FlowLines& lines, const Camera& camera, const Lin
   const std::size_t chunk = 256, chunks = (lines.lineCount() + chunk - 1) / chunk;
   b.chunks.resize(chunks);
   b.points.resize(static_cast<std::size_t>(pool.threads()));
+  const int ts = pool.tileSize(), tilesX = (camera.width + ts - 1) / ts, tilesY = (camera.height + ts - 1) / ts;
+  const TileBins bins{ts, tilesY, static_cast<std::size_t>(tilesX * tilesY)};
+  b.tileCounts.resize(chunks * bins.tiles);
   pool.run(static_cast<int>(chunks), [&](int c, int thread) {
     const std::size_t l0 = static_cast<std::size_t>(c) * chunk;
-    projectLines(lines, l0, std::min(lines.lineCount(), l0 + chunk), pr, style, top, b.points[static_cast<std::size_t>(thread)],
-                 b.chunks[static_cast<std::size_t>(c)]);
+    std::vector<ScreenSegment>& mine = b.chunks[static_cast<std::size_t>(c)];
+    projectLines(lines, l0, std::min(lines.lineCount(), l0 + chunk), pr, style, top, b.points[static_cast<std::size_t>(thread)], mine);
+    bins.count(mine, &b.tileCounts[static_cast<std::size_t>(c) * bins.tiles]);
   });
-  const int ts = pool.tileSize(), tilesX = (camera.width + ts - 1) / ts, tilesY = (camera.height + ts - 1) / ts;
-  binSegments(b.chunks, ts, tilesY, static_cast<std::size_t>(tilesX * tilesY), b.binStart, b.binned);
-  const PixelWriter write{rays.parallel(), glm::vec3(rays.forward()), static_cast<float>(half * half), out};
+  bins.layOut(b.tileCounts, chunks, b.binStart);
+  b.binned.resize(b.binStart[bins.tiles]);
+  pool.run(static_cast<int>(chunks), [&](int c, int) {
+    bins.place(b.chunks[static_cast<std::size_t>(c)], &b.tileCounts[static_cast<std::size_t>(c) * bins.tiles], b.binned.data());
+  });
+  const PixelWriter write{rays.parallel(), static_cast<float>(half * half), out};
   std::vector<std::uint64_t> written(static_cast<std::size_t>(pool.threads()), 0);
   pool.forEachTile(camera.width, camera.height, [&](const Tile& tile, int thread) {
     const std::size_t t = static_cast<std::size_t>((tile.x0 / ts) * tilesY + tile.y0 / ts);
     std::uint64_t n = 0;  // counted here: the threads' counters share a cache line
-    for (std::uint32_t k = b.binStart[t]; k < b.binStart[t + 1]; ++k) n += drawSegment(*b.binned[k], tile, static_cast<float>(half), write);
+    for (std::uint32_t k = b.binStart[t], end = b.binStart[t + 1]; k < end; ++k) {
+      if (k + 8 < end) __builtin_prefetch(b.binned[k + 8]);  // the segments lie scattered in the chunks
+      n += drawSegment(*b.binned[k], tile, static_cast<float>(half), write);
+    }
+    depthsAlongRays(rays, tile, out);
     written[static_cast<std::size_t>(thread)] += n;
   });
   LineStats st;

@@ -8,6 +8,9 @@
 
 #include "model/flow/flow_phantom.h"
 #include "model/flow/particles.h"
+#include "model/flow/tmip.h"
+#include "renderer/lines/line_raster.h"
+#include "renderer/view_defaults.h"
 #include "render_fixtures.h"
 #include "test_paths.h"
 #include "renderer/projection/footprint.h"
@@ -194,6 +197,24 @@ void BM_ParticleStepAndTrails(benchmark::State& state) {
 BENCHMARK(BM_ParticleStepAndTrails)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK(BM_ParticleTrails)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Those trails drawn at 500x500 (the flow bench's camera), merged as the window draws them, on
+// two threads.
+void BM_LineRaster(benchmark::State& state) {
+  ParticleSystem ps = tenThousandParticles(true, 2);
+  FlowLines lines;
+  ps.trails(lines);
+  Scene s;
+  s.volume = temporalMaximum(flowPhantom().field.grid, flowPhantom().magnitude);
+  const Camera c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
+  TilePool pool(2);
+  LineImage image;
+  LineStats st;
+  for (auto _ : state) st = rasterizeLines(lines, c, LineStyle{}, pool, image);
+  state.counters["segments"] = static_cast<double>(st.segments);
+  state.counters["pixels"] = static_cast<double>(st.pixelsWritten);
+}
+BENCHMARK(BM_LineRaster)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace tc
