@@ -79,11 +79,12 @@ struct Projector {
     if (len2 > 1.5 * 1.5) return false;
     const glm::dvec3 e = v[k].rel - v[i].rel;
     const double e2 = glm::dot(e, e);
+    const double invLen2 = len2 > 0 ? 1 / len2 : 0.0, invE2 = e2 > 0 ? 1 / e2 : 0.0;  // one division a test, not two a point
     for (std::size_t m = i + 1; m < k; ++m) {
-      const double u = len2 > 0 ? std::clamp(glm::dot(v[m].px - v[i].px, d) / len2, 0.0, 1.0) : 0.0;
+      const double u = std::clamp(glm::dot(v[m].px - v[i].px, d) * invLen2, 0.0, 1.0);
       const glm::dvec2 off = v[m].px - (v[i].px + u * d);
       if (glm::dot(off, off) > simplifyPx * simplifyPx) return false;
-      const double w = e2 > 0 ? std::clamp(glm::dot(v[m].rel - v[i].rel, e) / e2, 0.0, 1.0) : 0.0;
+      const double w = std::clamp(glm::dot(v[m].rel - v[i].rel, e) * invE2, 0.0, 1.0);
       const glm::dvec3 gap = v[m].rel - (v[i].rel + w * e);
       const double tolerance = simplifyPx * pixelMm(v[m].z);
       if (glm::dot(gap, gap) > tolerance * tolerance) return false;
