@@ -89,7 +89,8 @@ glm::dvec3 VelocitySampler::at(const glm::dvec3& worldMm, double timeMs, bool* i
   if (!in || field_->phases.empty()) return glm::dvec3(0.0);
   const float* first = field_->phases[0].data();
   if (field_->steady()) return blendAt(first, first, 0, index);
-  // The phase position within the cycle (floor, not fmod: this runs four times a particle step).
+  // The phase position within the cycle (floor, not fmod: this runs four times a particle step);
+  // max(0, NaN) is 0, so a NaN time reads the first phase instead of indexing with garbage.
   const double n = static_cast<double>(field_->phases.size()), cycles = timeMs / field_->phaseMs / n;
   const double u = std::max(0.0, (cycles - std::floor(cycles)) * n);
   const std::size_t k = std::min(static_cast<std::size_t>(u), field_->phases.size() - 1);

@@ -11,6 +11,7 @@
 #include "model/flow/tmip.h"
 #include "renderer/lines/line_raster.h"
 #include "renderer/view_defaults.h"
+#include "flow_fixtures.h"
 #include "render_fixtures.h"
 #include "test_paths.h"
 #include "renderer/projection/footprint.h"
@@ -155,14 +156,7 @@ BENCHMARK(BM_CastOnly)->Unit(benchmark::kMillisecond);
 // 10,000 particles in the flow phantom: one RK4 step each (reseeds included; with the path line
 // followed back for their class, 1, or not, 0), on one thread or two (the second argument);
 // then their trails copied into lines.
-const FlowPhantom& flowPhantom() {
-  static const FlowPhantom ph = [] {
-    FlowPhantomOptions o;
-    o.inletMeanMS = readInletWaveform(test::dataPath("flow4d-inlet-profiles"));
-    return makeFlowPhantom(o);
-  }();
-  return ph;
-}
+using test::flowPhantom;
 
 ParticleSystem tenThousandParticles(bool history = true, int threads = 1) {
   ParticleOptions o;

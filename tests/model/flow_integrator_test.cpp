@@ -2,6 +2,7 @@
 // uniform field that changes in time; the particles' mask and determinism.
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -90,6 +91,14 @@ TEST(FlowIntegrator, FollowsAUniformFieldThatChangesInTimeExactly) {
   }
   EXPECT_LT(glm::distance(x, truth), 1e-9) << "after 320 ms";
   EXPECT_GT(glm::distance(truth, start), 40.0);
+}
+
+TEST(FlowIntegrator, ATimeThatIsNotANumberReadsTheFirstPhase) {
+  const VelocityField f = fieldOf({8, 8, 8}, 3, 40.0, [](glm::dvec3, int k) { return glm::dvec3(10 + k, 0, 0); });
+  const VelocitySampler s(f);
+  const glm::dvec3 v = s.at(glm::dvec3(0.0), std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(v, glm::dvec3(10, 0, 0));
+  EXPECT_EQ(s.at(glm::dvec3(0.0), -1e300).x, s.at(glm::dvec3(0.0), -1e300).x) << "a time far before the cycle is still a number";
 }
 
 TEST(FlowIntegrator, OutsideTheGridTheFieldIsZero) {

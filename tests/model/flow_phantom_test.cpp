@@ -8,19 +8,13 @@
 #include "model/flow/flow_phantom.h"
 #include "model/flow/particles.h"
 #include "model/flow/velocity_io.h"
+#include "flow_fixtures.h"
 #include "test_paths.h"
 
 namespace tc {
 namespace {
 
-const FlowPhantom& phantom() {
-  static const FlowPhantom p = [] {
-    FlowPhantomOptions o;
-    o.inletMeanMS = readInletWaveform(test::dataPath("flow4d-inlet-profiles"));
-    return makeFlowPhantom(o);
-  }();
-  return p;
-}
+const FlowPhantom& phantom() { return test::flowPhantom(); }
 
 TEST(FlowPhantom, FollowsTheRealWaveformAndIsDivergenceFree) {
   const FlowPhantom& p = phantom();

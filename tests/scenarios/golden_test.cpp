@@ -23,6 +23,7 @@
 #include "model/lumen_section.h"
 #include "renderer/reformat/lumen_profile.h"
 #include "renderer/reformat/reformat_picture.h"
+#include "flow_fixtures.h"
 #include "test_paths.h"
 
 namespace tc {
@@ -210,11 +211,7 @@ struct FlowCase {
 };
 
 std::vector<std::uint8_t> renderFlow(const FlowCase& c) {
-  static const FlowPhantom ph = [] {
-    FlowPhantomOptions o;
-    o.inletMeanMS = readInletWaveform(test::dataPath("flow4d-inlet-profiles"));
-    return makeFlowPhantom(o);
-  }();
+  const FlowPhantom& ph = test::flowPhantom();
   Scene s;
   s.volume = temporalMaximum(ph.field.grid, ph.magnitude);
   ParticleOptions po;
