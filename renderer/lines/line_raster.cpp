@@ -81,6 +81,7 @@ struct Projector {
     const double e2 = glm::dot(e, e);
     const double invLen2 = len2 > 0 ? 1 / len2 : 0.0, invE2 = e2 > 0 ? 1 / e2 : 0.0;  // one division a test, not two a point
     for (std::size_t m = i + 1; m < k; ++m) {
+      if (!inFront(v[m])) return false;
       const double u = std::clamp(glm::dot(v[m].px - v[i].px, d) * invLen2, 0.0, 1.0);
       const glm::dvec2 off = v[m].px - (v[i].px + u * d);
       if (glm::dot(off, off) > simplifyPx * simplifyPx) return false;
@@ -135,8 +136,10 @@ double speedTop(const FlowLines& lines, const LineStyle& style) {
 }
 
 // The segments of lines [l0, l1), in line order, into `out` (cleared). Each point is projected
-// once; with simplification, runs of points that stay within it of their chord become one
-// segment (of at most kMaxMergedPoints steps: each step rechecks the points between).
+// once; with simplification, a run of points that stays within it of its chord becomes one
+// segment: the longest of at most kMaxMergedPoints steps, tried longest first (on dense lines
+// the first try holds, one pass over the points between, where growing the run a point at a
+// time rechecked them at every step).
 constexpr std::size_t kMaxMergedPoints = 12;
 
 void projectLines(const FlowLines& lines, std::size_t l0, std::size_t l1, const Projector& pr, const LineStyle& style, double top,
@@ -153,7 +156,11 @@ void projectLines(const FlowLines& lines, std::size_t l0, std::size_t l1, const 
     for (std::size_t i = 0; i + 1 < n;) {
       std::size_t j = i + 1;
       if (pr.simplifyPx > 0 && pr.inFront(v[i]))
-        while (j + 1 < n && j + 1 - i <= kMaxMergedPoints && pr.mergeable(v.data(), i, j + 1)) ++j;
+        for (std::size_t k = std::min<std::size_t>(n - 1, i + kMaxMergedPoints); k > j; --k)
+          if (pr.mergeable(v.data(), i, k)) {
+            j = k;
+            break;
+          }
       pr.segment(v[i], v[j], out);
       i = j;
     }
