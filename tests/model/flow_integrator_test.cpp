@@ -182,12 +182,30 @@ TEST(Particles, AVortexWindsAndLaminarFlowDoesNot) {
   std::size_t wound = 0;
   for (std::size_t i = 0; i < spinning.count(); ++i) wound += spinning.classOf(i) == FlowClass::Vortex;
   EXPECT_GE(wound, spinning.count() * 95 / 100) << "of " << spinning.count() << ", " << spinning.reseeded() << " reseeded";
+  // Hiding laminar lines keeps the vortex lines as they are, in order.
+  FlowLines every, vortices;
+  spinning.trails(every);
+  spinning.trails(vortices, true);
+  std::size_t k = 0;
+  for (std::size_t l = 0; l < every.lineCount(); ++l) {
+    if (every.lineClass[l] != FlowClass::Vortex) continue;
+    ASSERT_LT(k, vortices.lineCount());
+    ASSERT_EQ(vortices.lineClass[k], FlowClass::Vortex);
+    ASSERT_EQ(vortices.lineStart[k + 1] - vortices.lineStart[k], every.lineStart[l + 1] - every.lineStart[l]) << l;
+    EXPECT_EQ(vortices.points[vortices.lineStart[k]], every.points[every.lineStart[l]]) << l;
+    ++k;
+  }
+  EXPECT_EQ(k, vortices.lineCount());
   // Laminar: straight along a slowly bending course.
   const VelocityField bend = fieldOf({48, 48, 8}, 1, 0, [](glm::dvec3 p, int) { return glm::dvec3(150, 3 * p.x, 0); });
   std::vector<std::uint8_t> all(bend.grid.voxelCount(), 1);
   ParticleSystem straight(bend, FlowMask(bend.grid, all), o);
   straight.advanceTo(1000);
   for (std::size_t i = 0; i < straight.count(); ++i) ASSERT_EQ(straight.classOf(i), FlowClass::Laminar) << i;
+  FlowLines none;
+  straight.trails(none, true);
+  EXPECT_EQ(none.lineCount(), 0u);
+  EXPECT_TRUE(none.points.empty());
   EXPECT_GT(straight.reseeded(), 300u);
 }
 
