@@ -47,22 +47,15 @@ struct Projector {
   int width, height;
   double nearZ, mmPerPxAtUnitDepth;  // the pixel's size in mm is this times the view depth (perspective)
 
-  double pxPerUnitX, pxPerUnitY;  // pixels per unit of the image plane (at unit depth in perspective)
-
   Projector(const RayGenerator& r, double half, double simplify, int w, int h)
       : rays(r), halfWidthPx(half), simplifyPx(simplify), width(w), height(h), nearZ(r.nearMm() * 1.0001),
-        mmPerPxAtUnitDepth(2 * r.halfHeight() / h), pxPerUnitX(0.5 * w / r.halfWidth()), pxPerUnitY(0.5 * h / r.halfHeight()) {}
+        mmPerPxAtUnitDepth(2 * r.halfHeight() / h) {}
 
-  // RayGenerator::pixelOf without the distance along the ray, which no line needs.
   ViewPoint view(const glm::dvec3& p) const {
     ViewPoint v;
     v.rel = p - rays.eye();
     v.z = glm::dot(v.rel, rays.forward());
-    if (v.z > rays.nearMm()) {
-      const double perDepth = rays.parallel() ? 1.0 : 1.0 / v.z;
-      v.px = glm::dvec2(0.5 * width + glm::dot(v.rel, rays.right()) * perDepth * pxPerUnitX,
-                        0.5 * height - glm::dot(v.rel, rays.up()) * perDepth * pxPerUnitY);
-    }
+    if (const auto px = rays.pixelOf(p)) v.px = glm::dvec2(px->x, px->y);
     return v;
   }
   bool inFront(const ViewPoint& v) const { return v.z > nearZ; }
@@ -180,38 +173,27 @@ struct PixelWriter {
     const float u = std::clamp(glm::dot(c - s.a, d) * s.invLen2, 0.0f, 1.0f);
     const glm::vec2 off = c - (s.a + u * d);
     if (glm::dot(off, off) > half2) return false;
-    // The screen parameter u to the segment's own, w: perspective makes 1 / depth linear in u.
-    float z, w = u;
-    if (parallel) {
-      z = s.za + u * (s.zb - s.za);
-    } else {
-      const float den = (1 - u) * s.zb + u * s.za;
-      z = s.za * s.zb / den;
-      w = u * s.za / den;
-    }
+    // Perspective makes 1 / depth linear in the screen parameter u.
+    const float den = parallel ? 1.0f : (1 - u) * s.zb + u * s.za;
+    const float z = parallel ? s.za + u * (s.zb - s.za) : s.za * s.zb / den;
     const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
     if (!(z < out.depthMm[i])) return false;
     out.depthMm[i] = z;
+    const float w = parallel ? u : u * s.za / den;  // u to the segment's own parameter, for the colour
     for (int k = 0; k < 3; ++k) out.rgb[3 * i + static_cast<std::size_t>(k)] = s.ca[k] + w * (s.cb[k] - s.ca[k]);
     return true;
   }
 };
 
-// A tile's view depths to distances along each pixel's ray (the Frame's depth): a perspective
-// ray's length per unit of view depth is sqrt(1 + sx^2 + sy^2), sx and sy its offsets on the
-// image plane at unit depth.
+// A tile's view depths to distances along each pixel's ray (the Frame's depth): along a unit
+// ray, view depth grows by the cosine of its angle to the forward axis.
 void depthsAlongRays(const RayGenerator& rays, const Tile& tile, LineImage& out) {
   if (rays.parallel()) return;
-  const double sx0 = -rays.halfWidth(), dsx = 2 * rays.halfWidth() / out.width, sy0 = rays.halfHeight(), dsy = -2 * rays.halfHeight() / out.height;
-  for (int y = tile.y0; y < tile.y1; ++y) {
-    const double sy = sy0 + (y + 0.5) * dsy;
+  for (int y = tile.y0; y < tile.y1; ++y)
     for (int x = tile.x0; x < tile.x1; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
-      if (!out.covered(i)) continue;
-      const double sx = sx0 + (x + 0.5) * dsx;
-      out.depthMm[i] = static_cast<float>(out.depthMm[i] * std::sqrt(1 + sx * sx + sy * sy));
+      if (out.covered(i)) out.depthMm[i] = static_cast<float>(out.depthMm[i] / glm::dot(rays.ray(x, y).direction, rays.forward()));
     }
-  }
 }
 
 // Draws segment s into the pixels of `tile`; returns the pixels written. Along its major axis,
@@ -318,6 +300,7 @@ LineStats rasterizeLines(const FlowLines& lines, const Camera& camera, const Lin
   pool.forEachTile(camera.width, camera.height, [&](const Tile& tile, int thread) {
     const std::size_t t = static_cast<std::size_t>((tile.x0 / ts) * tilesY + tile.y0 / ts);
     std::uint64_t n = 0;  // counted here: the threads' counters share a cache line
+    if (b.binStart[t] == b.binStart[t + 1]) return;  // no line here
     for (std::uint32_t k = b.binStart[t], end = b.binStart[t + 1]; k < end; ++k) {
       if (k + 8 < end) __builtin_prefetch(b.binned[k + 8]);  // the segments lie scattered in the chunks
       n += drawSegment(*b.binned[k], tile, static_cast<float>(half), write);

@@ -1,6 +1,7 @@
 // Kernel microbenchmarks (Google Benchmark) to guide optimisation: one trilinear sample, one
 // ray's MIP, the exact ray / round-cone test, one pixel test of a projected primitive, one
-// projection tile, one whole selective frame. Run: build/tests/tubecast_kernels
+// projection tile, one whole selective frame; the flow's particles, their trails and their lines
+// drawn. Run: build/tests/tubecast_kernels
 #include <chrono>
 #include <random>
 
@@ -180,6 +181,9 @@ void BM_ParticleTrails(benchmark::State& state) {
   FlowLines lines;
   for (auto _ : state) ps.trails(lines);
 }
+BENCHMARK(BM_ParticleTrails)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A frame's particle work as the window does it on two threads: one step, then the trails.
 void BM_ParticleStepAndTrails(benchmark::State& state) {
   ParticleSystem ps = tenThousandParticles(true, 2);
   FlowLines lines;
@@ -189,8 +193,6 @@ void BM_ParticleStepAndTrails(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ParticleStepAndTrails)->Unit(benchmark::kMillisecond)->UseRealTime();
-
-BENCHMARK(BM_ParticleTrails)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Those trails drawn at 500x500 (the flow bench's camera), merged as the window draws them, on
 // two threads.

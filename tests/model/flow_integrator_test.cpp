@@ -98,7 +98,7 @@ TEST(FlowIntegrator, ATimeThatIsNotANumberReadsTheFirstPhase) {
   const VelocitySampler s(f);
   const glm::dvec3 v = s.at(glm::dvec3(0.0), std::numeric_limits<double>::quiet_NaN());
   EXPECT_EQ(v, glm::dvec3(10, 0, 0));
-  EXPECT_EQ(s.at(glm::dvec3(0.0), -1e300).x, s.at(glm::dvec3(0.0), -1e300).x) << "a time far before the cycle is still a number";
+  EXPECT_TRUE(std::isfinite(s.at(glm::dvec3(0.0), -1e300).x)) << "a time far before the cycle";
 }
 
 TEST(FlowIntegrator, OutsideTheGridTheFieldIsZero) {

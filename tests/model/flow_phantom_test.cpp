@@ -14,10 +14,10 @@
 namespace tc {
 namespace {
 
-const FlowPhantom& phantom() { return test::flowPhantom(); }
+using test::flowPhantom;
 
 TEST(FlowPhantom, FollowsTheRealWaveformAndIsDivergenceFree) {
-  const FlowPhantom& p = phantom();
+  const FlowPhantom& p = flowPhantom();
   ASSERT_EQ(p.field.phases.size(), 19u);
   EXPECT_DOUBLE_EQ(p.field.phaseMs, 50);
   // The waveform of flow4d-inlet-profiles' SOURCE.md: mean inlet speed 0.033 m/s at phase 0, 0.32 at 5.
@@ -31,7 +31,7 @@ TEST(FlowPhantom, FollowsTheRealWaveformAndIsDivergenceFree) {
 }
 
 TEST(FlowPhantom, ParticlesStayInTheLumenAndTheVortexIsToldFromTheTube) {
-  const FlowPhantom& p = phantom();
+  const FlowPhantom& p = flowPhantom();
   ParticleOptions o;
   o.count = 4000;
   ParticleSystem ps(p.field, FlowMask(p.field.grid, p.lumen), o, -2 * p.field.cycleMs());
@@ -52,7 +52,7 @@ TEST(FlowPhantom, ParticlesStayInTheLumenAndTheVortexIsToldFromTheTube) {
 }
 
 TEST(FlowPhantom, ItsFilesReadBackTheSameInEveryForm) {
-  const FlowPhantom& p = phantom();
+  const FlowPhantom& p = flowPhantom();
   const std::string dir = test::scratchDir("flow-phantom").string();
   writeFlowPhantom(dir, p);
   VelocitySources perPhase;
