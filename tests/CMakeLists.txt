@@ -46,6 +46,7 @@ add_executable(tubecast_tests
   renderer/reformat_test.cpp
   renderer/plaque_test.cpp
   renderer/line_compositing_test.cpp
+  renderer/segment_tile_test.cpp
   ui/display_test.cpp
   ui/render_worker_test.cpp
   ui/input_actions_test.cpp

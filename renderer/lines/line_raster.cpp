@@ -1,5 +1,7 @@
 #include "renderer/lines/line_raster.h"
 
+#include "renderer/lines/segment_tile.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,16 +31,6 @@ struct ViewPoint {
   double z;
   glm::dvec2 px;
   float rgb[3];
-};
-
-// A segment on the screen, in float: ends in pixels (and 1 / the squared length), their view
-// depths, the colour at each end, and the pixel box.
-struct ScreenSegment {
-  glm::vec2 a, b;
-  float invLen2;
-  float za, zb;
-  float ca[3], cb[3];
-  std::int32_t x0, y0, x1, y1;  // inclusive
 };
 
 struct Projector {
@@ -160,66 +152,6 @@ void projectLines(const FlowLines& lines, std::size_t l0, std::size_t l1, const 
   }
 }
 
-// Writes pixel (x, y) if it lies within the band about s and its point on s is the nearest yet.
-// The image holds view depths (along the forward axis) while the lines are drawn: on one
-// pixel's ray they order as distances do, and need one division a pixel instead of a root.
-struct PixelWriter {
-  bool parallel;
-  float half2;
-  LineImage& out;
-
-  bool operator()(const ScreenSegment& s, int x, int y) const {
-    const glm::vec2 d = s.b - s.a, c(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
-    const float u = std::clamp(glm::dot(c - s.a, d) * s.invLen2, 0.0f, 1.0f);
-    const glm::vec2 off = c - (s.a + u * d);
-    if (glm::dot(off, off) > half2) return false;
-    // Perspective makes 1 / depth linear in the screen parameter u.
-    const float den = parallel ? 1.0f : (1 - u) * s.zb + u * s.za;
-    const float z = parallel ? s.za + u * (s.zb - s.za) : s.za * s.zb / den;
-    const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
-    if (!(z < out.depthMm[i])) return false;
-    out.depthMm[i] = z;
-    const float w = parallel ? u : u * s.za / den;  // u to the segment's own parameter, for the colour
-    for (int k = 0; k < 3; ++k) out.rgb[3 * i + static_cast<std::size_t>(k)] = s.ca[k] + w * (s.cb[k] - s.ca[k]);
-    return true;
-  }
-};
-
-// A tile's view depths to distances along each pixel's ray (the Frame's depth): along a unit
-// ray, view depth grows by the cosine of its angle to the forward axis.
-void depthsAlongRays(const RayGenerator& rays, const Tile& tile, LineImage& out) {
-  if (rays.parallel()) return;
-  for (int y = tile.y0; y < tile.y1; ++y)
-    for (int x = tile.x0; x < tile.x1; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x);
-      if (out.covered(i)) out.depthMm[i] = static_cast<float>(out.depthMm[i] / glm::dot(rays.ray(x, y).direction, rays.forward()));
-    }
-}
-
-// Draws segment s into the pixels of `tile`; returns the pixels written. Along its major axis,
-// each column (or row) visits only the pixels whose centres the band can cover there: the
-// centre line's crossing (clamped to the segment) plus or minus half the width over the cosine,
-// which bounds the round ends too.
-std::uint64_t drawSegment(const ScreenSegment& s, const Tile& tile, float half, const PixelWriter& write) {
-  const int x0 = std::max(s.x0, tile.x0), x1 = std::min(s.x1, tile.x1 - 1), y0 = std::max(s.y0, tile.y0), y1 = std::min(s.y1, tile.y1 - 1);
-  if (x0 > x1 || y0 > y1) return 0;
-  const glm::vec2 d = s.b - s.a;
-  const bool xMajor = std::abs(d.x) >= std::abs(d.y);
-  const float dm = xMajor ? d.x : d.y, dn = xMajor ? d.y : d.x;
-  const float slope = dm != 0 ? dn / dm : 0.0f;
-  const float reach = half * std::sqrt(1 + slope * slope) + 1e-3f;
-  const float am = xMajor ? s.a.x : s.a.y, an = xMajor ? s.a.y : s.a.x;
-  const int n0 = xMajor ? y0 : x0, n1 = xMajor ? y1 : x1;
-  std::uint64_t written = 0;
-  for (int m = xMajor ? x0 : y0, m1 = xMajor ? x1 : y1; m <= m1; ++m) {
-    const float along = std::clamp(static_cast<float>(m) + 0.5f - am, std::min(0.0f, dm), std::max(0.0f, dm));
-    const float centre = an + along * slope - 0.5f;  // in the index of pixel centres
-    const int lo = std::max(n0, static_cast<int>(std::ceil(centre - reach))), hi = std::min(n1, static_cast<int>(std::floor(centre + reach)));
-    for (int n = lo; n <= hi; ++n) written += xMajor ? write(s, m, n) : write(s, n, m);
-  }
-  return written;
-}
-
 // The segments binned by tile, in line order within each (the nearest-first test then breaks
 // ties the same way in every tile): tile t's are order[start[t], start[t + 1]). Each chunk
 // counts and places its own segments, on every thread, at offsets laid out tile by tile and
@@ -264,6 +196,7 @@ struct RasterBuffers {
   std::vector<std::vector<ViewPoint>> points;  // per pool thread
   std::vector<std::uint32_t> tileCounts, binStart;  // per chunk and tile; per tile
   std::vector<const ScreenSegment*> binned;
+  std::vector<SegmentTile> tiles;  // per pool thread
 };
 
 }  // namespace
@@ -295,17 +228,20 @@ LineStats rasterizeLines(const FlowLines& lines, const Camera& camera, const Lin
   pool.run(static_cast<int>(chunks), [&](int c, int) {
     bins.place(b.chunks[static_cast<std::size_t>(c)], &b.tileCounts[static_cast<std::size_t>(c) * bins.tiles], b.binned.data());
   });
-  const PixelWriter write{rays.parallel(), static_cast<float>(half * half), out};
+  b.tiles.resize(static_cast<std::size_t>(pool.threads()));
+  for (SegmentTile& t : b.tiles) t.setStyle(static_cast<float>(half), rays.parallel());
   std::vector<std::uint64_t> written(static_cast<std::size_t>(pool.threads()), 0);
   pool.forEachTile(camera.width, camera.height, [&](const Tile& tile, int thread) {
     const std::size_t t = static_cast<std::size_t>((tile.x0 / ts) * tilesY + tile.y0 / ts);
-    std::uint64_t n = 0;  // counted here: the threads' counters share a cache line
     if (b.binStart[t] == b.binStart[t + 1]) return;  // no line here
+    SegmentTile& draw = b.tiles[static_cast<std::size_t>(thread)];
+    draw.begin(tile);
+    std::uint64_t n = 0;  // counted here: the threads' counters share a cache line
     for (std::uint32_t k = b.binStart[t], end = b.binStart[t + 1]; k < end; ++k) {
       if (k + 8 < end) __builtin_prefetch(b.binned[k + 8]);  // the segments lie scattered in the chunks
-      n += drawSegment(*b.binned[k], tile, static_cast<float>(half), write);
+      n += draw.draw(*b.binned[k], k);
     }
-    depthsAlongRays(rays, tile, out);
+    draw.resolve(b.binned.data(), rays, out);
     written[static_cast<std::size_t>(thread)] += n;
   });
   LineStats st;

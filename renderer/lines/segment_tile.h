@@ -1,0 +1,75 @@
+#pragma once
+// Drawing screen segments into one tile: each segment is a band of constant width with round
+// ends; a pixel within it takes the segment's point under its centre (perspective-correct view
+// depth), nearest first, ties to the segment drawn first. While a tile's segments are drawn, each
+// pixel keeps only its depth, the segment and the screen parameter; its colour is found once when
+// the tile is done. Eight pixels of a row at a time where the CPU has AVX; the scalar path makes
+// the same choices to the bit.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "renderer/camera.h"
+#include "renderer/lines/line_image.h"
+#include "renderer/tile_pool.h"
+
+namespace tc {
+
+// A segment on the screen, in float: ends in pixels (and 1 / the squared length), their view
+// depths, the colour at each end, and the pixel box.
+struct ScreenSegment {
+  glm::vec2 a, b;
+  float invLen2;
+  float za, zb;
+  float ca[3], cb[3];
+  std::int32_t x0, y0, x1, y1;  // inclusive
+};
+
+class SegmentTile {
+ public:
+  // The band's half width in pixels, and whether the camera is orthographic; then a tile at a
+  // time: begin, draw its segments, resolve.
+  void setStyle(float halfWidthPx, bool parallel) {
+    half2_ = halfWidthPx * halfWidthPx;
+    half_ = halfWidthPx;
+    parallel_ = parallel;
+  }
+  void begin(const Tile& tile);
+  // Draws s (its index in the caller's list: `id`); returns the pixels it won.
+  std::uint64_t draw(const ScreenSegment& s, std::uint32_t id);
+  // The colours and depths (distances along each pixel's ray) of the covered pixels into `out`;
+  // segments[id] is the segment drawn with that id.
+  void resolve(const ScreenSegment* const* segments, const RayGenerator& rays, LineImage& out) const;
+
+  // Whether the eight-wide kernel runs (where the CPU has it; the scalar one otherwise).
+  static bool haveEightWide();
+  void setEightWide(bool on) { eightWide_ = on && haveEightWide(); }
+
+ private:
+  // The rows of a segment's box in the tile, and in each the pixels whose centres its band can
+  // cover, conservatively: the band with its round ends lies within the infinite band about its
+  // line, which crosses a row over an interval.
+  struct Rows {
+    int x0, x1, y0, y1;
+    bool whole = true;  // every pixel of the box's rows (a segment along the rows)
+    float slope = 0, reach = 0;  // the line's x per row, and its half extent along a row
+    bool span(const ScreenSegment& s, int y, int& lo, int& hi) const;
+  };
+  Rows rowsOf(const ScreenSegment& s) const;
+  std::uint64_t drawScalar(const ScreenSegment& s, std::uint32_t id, const Rows& rows);
+  std::uint64_t drawX8(const ScreenSegment& s, std::uint32_t id, const Rows& rows);
+  std::size_t at(int x, int y) const {
+    return static_cast<std::size_t>(y - tile_.y0) * static_cast<std::size_t>(stride_) + static_cast<std::size_t>(x - tile_.x0);
+  }
+
+  float half_ = 1, half2_ = 1;
+  bool parallel_ = false;
+  bool eightWide_ = haveEightWide();
+  Tile tile_{0, 0, 0, 0};
+  int stride_ = 0;  // a row's pixels, padded to a multiple of 8 and 8 more (whole loads past its end)
+  std::vector<float> z_, u_;
+  std::vector<std::uint32_t> id_;
+};
+
+}  // namespace tc
