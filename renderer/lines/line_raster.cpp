@@ -33,6 +33,14 @@ struct ViewPoint {
   float rgb[3];
 };
 
+// floor, inline (std::floor is a library call without SSE4.1), and within int's range (an end
+// just in front of the near plane may lie far off the image).
+inline int floorPixel(double v) {
+  v = std::clamp(v, -1e9, 1e9);
+  const int i = static_cast<int>(v);
+  return i - (v < i);
+}
+
 struct Projector {
   const RayGenerator& rays;
   double halfWidthPx, simplifyPx;
@@ -90,10 +98,10 @@ struct Projector {
       (inFront(a) ? b : a) = c;
     }
     ScreenSegment s;
-    s.x0 = std::max(0, static_cast<int>(std::floor(std::min(a.px.x, b.px.x) - halfWidthPx)));
-    s.y0 = std::max(0, static_cast<int>(std::floor(std::min(a.px.y, b.px.y) - halfWidthPx)));
-    s.x1 = std::min(width - 1, static_cast<int>(std::floor(std::max(a.px.x, b.px.x) + halfWidthPx)));
-    s.y1 = std::min(height - 1, static_cast<int>(std::floor(std::max(a.px.y, b.px.y) + halfWidthPx)));
+    s.x0 = std::max(0, floorPixel(std::min(a.px.x, b.px.x) - halfWidthPx));
+    s.y0 = std::max(0, floorPixel(std::min(a.px.y, b.px.y) - halfWidthPx));
+    s.x1 = std::min(width - 1, floorPixel(std::max(a.px.x, b.px.x) + halfWidthPx));
+    s.y1 = std::min(height - 1, floorPixel(std::max(a.px.y, b.px.y) + halfWidthPx));
     if (s.x0 > s.x1 || s.y0 > s.y1) return;
     s.a = glm::vec2(a.px), s.b = glm::vec2(b.px);
     const float len2 = glm::dot(s.b - s.a, s.b - s.a);

@@ -75,6 +75,18 @@ TEST(LineRaster, ALineThroughTheNearPlaneIsClippedThere) {
     }
 }
 
+// A line from the centre to a point just in front of the near plane, so far to the side that
+// its pixel lies beyond int's range: it is drawn from the centre to the image's edge.
+TEST(LineRaster, ALineToAPointFarOffTheImageIsDrawnToTheEdge) {
+  TilePool pool(2);
+  LineImage img;
+  for (const float side : {-1e8f, 1e8f}) {  // world x runs to the left of this camera's image
+    rasterizeLines(oneLine(glm::vec3(0, 0, 0), glm::vec3(side, 0, -58.9f), 2), frontCamera(), LineStyle{}, pool, img);
+    for (int x = 0; x < 64; ++x)
+      if (std::abs(x - 32) > 1) EXPECT_EQ(img.covered(static_cast<std::size_t>(32 * 64 + x)), side < 0 ? x > 32 : x < 32) << side << " " << x;
+  }
+}
+
 TEST(LineRaster, TheSameForEveryThreadCountAndTileSize) {
   FlowLines many;
   for (int k = 0; k < 200; ++k) {
