@@ -83,7 +83,9 @@ TEST(LineRaster, ALineToAPointFarOffTheImageIsDrawnToTheEdge) {
   for (const float side : {-1e8f, 1e8f}) {  // world x runs to the left of this camera's image
     rasterizeLines(oneLine(glm::vec3(0, 0, 0), glm::vec3(side, 0, -58.9f), 2), frontCamera(), LineStyle{}, pool, img);
     for (int x = 0; x < 64; ++x)
-      if (std::abs(x - 32) > 1) EXPECT_EQ(img.covered(static_cast<std::size_t>(32 * 64 + x)), side < 0 ? x > 32 : x < 32) << side << " " << x;
+      if (std::abs(x - 32) > 1) {
+        EXPECT_EQ(img.covered(static_cast<std::size_t>(32 * 64 + x)), side < 0 ? x > 32 : x < 32) << side << " " << x;
+      }
   }
 }
 

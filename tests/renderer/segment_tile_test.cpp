@@ -103,7 +103,9 @@ TEST(SegmentTile, EightWideMatchesScalarAndTheBruteForceTest) {
       for (std::size_t i = 0; i < brute.size(); ++i) {
         ASSERT_EQ(wide.covered(i), brute[i] < std::numeric_limits<float>::infinity()) << "pixel " << i % 48 << "," << i / 48;
         covered += wide.covered(i);
-        if (parallel) EXPECT_EQ(wide.depthMm[i], brute[i]);
+        if (parallel) {
+          EXPECT_EQ(wide.depthMm[i], brute[i]);
+        }
       }
       EXPECT_GT(covered, 1000u);
     }
