@@ -86,10 +86,15 @@ if(TARGET tubecast_viewer)
     TUBECAST_BINARY="$<TARGET_FILE:tubecast>"
     $<$<BOOL:${TUBECAST_SANITIZE}>:TUBECAST_SANITIZED>)
   add_dependencies(tubecast_viewer_tests tubecast)
+  # Each test searches for a free display from its own number: two xvfb-run -a started at the
+  # same moment may otherwise take the same one, and each test's xdotool then finds the other's
+  # window.
+  set(display 140)
   foreach(name DrivenByXdotool KeepsGoingThroughFaults RenderingModes ExtractsATreeFromClicks VesselViewsFollowTheCursor RightClickMenuAndCtrlClick FileBrowserAndSessions PlaysFlow PlaysFlowThroughATreeOfTheLumen RandomInputSoak)
     add_test(NAME Viewer.${name}
-      COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:tubecast_viewer_tests> --gtest_filter=Viewer.${name})
+      COMMAND ${XVFB_RUN} -a -n ${display} -s "-screen 0 1280x1024x24" $<TARGET_FILE:tubecast_viewer_tests> --gtest_filter=Viewer.${name})
     set_tests_properties(Viewer.${name} PROPERTIES TIMEOUT 300)
+    math(EXPR display "${display} + 10")
   endforeach()
 endif()
 
