@@ -86,14 +86,14 @@ std::vector<float> bruteDepths(const std::vector<ScreenSegment>& segments, float
 }
 
 TEST(SegmentTile, EightWideMatchesScalarAndTheBruteForceTest) {
-  if (!SegmentTile::haveEightWide()) GTEST_SKIP() << "no AVX here";
+  const bool avx = SegmentTile::haveEightWide();  // without it both runs take the scalar kernel
   const Tile tile{5, 3, 45, 42};  // a tile whose rows are no multiple of eight
   for (const float half : {0.5f, 1.0f, 2.5f})
     for (const bool parallel : {false, true}) {
       const auto segments = randomSegments(7 + static_cast<std::uint32_t>(10 * half), half);
       std::uint64_t wonWide = 0, wonScalar = 0;
       const LineImage wide = drawn(segments, half, parallel, true, tile, wonWide), scalar = drawn(segments, half, parallel, false, tile, wonScalar);
-      EXPECT_EQ(wide.depthMm, scalar.depthMm) << half << (parallel ? " parallel" : " perspective");
+      EXPECT_EQ(wide.depthMm, scalar.depthMm) << half << (parallel ? " parallel" : " perspective") << (avx ? "" : " (no AVX)");
       EXPECT_EQ(wide.rgb, scalar.rgb);
       EXPECT_EQ(wonWide, wonScalar);
       // The image holds distances along the rays; the brute force, view depths: compare coverage
