@@ -24,42 +24,51 @@ void classColour(FlowClass c, float rgb[3]) {
 
 namespace {
 
-// One point of the lines as the camera sees it: relative to the eye (mm), its view depth along
-// the forward axis, where it appears (pixels; meaningful in front of the near plane), its colour.
+// One point of the lines as the camera sees it, in float (the segments are drawn in float):
+// relative to the eye (mm), its view depth along the forward axis, where it appears (pixels;
+// meaningful only in front of the near plane).
 struct ViewPoint {
-  glm::dvec3 rel;
-  double z;
-  glm::dvec2 px;
-  float rgb[3];
+  glm::vec3 rel;
+  float z;
+  glm::vec2 px;
 };
 
 // floor, inline (std::floor is a library call without SSE4.1), and within int's range (an end
 // just in front of the near plane may lie far off the image).
-inline int floorPixel(double v) {
-  v = std::clamp(v, -1e9, 1e9);
+inline int floorPixel(float v) {
+  v = std::clamp(v, -1e9f, 1e9f);
   const int i = static_cast<int>(v);
-  return i - (v < i);
+  return i - (v < static_cast<float>(i));
 }
 
 struct Projector {
   const RayGenerator& rays;
-  double halfWidthPx, simplifyPx;
+  float halfWidthPx, simplifyPx;
   int width, height;
-  double nearZ, mmPerPxAtUnitDepth;  // the pixel's size in mm is this times the view depth (perspective)
+  float nearZ, mmPerPxAtUnitDepth;  // the pixel's size in mm is this times the view depth (perspective)
+  bool parallel;
+  // RayGenerator::pixelOf's mapping in float, one division a point: pixel x = cx + kx * right / z.
+  glm::vec3 eye, forward, right, up;
+  float cx, cy, kx, ky;
 
   Projector(const RayGenerator& r, double half, double simplify, int w, int h)
-      : rays(r), halfWidthPx(half), simplifyPx(simplify), width(w), height(h), nearZ(r.nearMm() * 1.0001),
-        mmPerPxAtUnitDepth(2 * r.halfHeight() / h) {}
+      : rays(r), halfWidthPx(static_cast<float>(half)), simplifyPx(static_cast<float>(simplify)), width(w), height(h),
+        nearZ(static_cast<float>(r.nearMm() * 1.0001)), mmPerPxAtUnitDepth(static_cast<float>(2 * r.halfHeight() / h)),
+        parallel(r.parallel()), eye(r.eye()), forward(r.forward()), right(r.right()), up(r.up()),
+        cx(0.5f * static_cast<float>(w)), cy(0.5f * static_cast<float>(h)), kx(static_cast<float>(0.5 * w / r.halfWidth())),
+        ky(static_cast<float>(0.5 * h / r.halfHeight())) {}
 
-  ViewPoint view(const glm::dvec3& p) const {
+  ViewPoint fromEye(const glm::vec3& rel) const {
     ViewPoint v;
-    v.rel = p - rays.eye();
-    v.z = glm::dot(v.rel, rays.forward());
-    if (const auto px = rays.pixelOf(p)) v.px = glm::dvec2(px->x, px->y);
+    v.rel = rel;
+    v.z = glm::dot(rel, forward);
+    const float inv = parallel ? 1.0f : 1.0f / v.z;  // behind the eye: unused (not in front)
+    v.px = glm::vec2(cx + kx * glm::dot(rel, right) * inv, cy - ky * glm::dot(rel, up) * inv);
     return v;
   }
+  ViewPoint view(const glm::vec3& p) const { return fromEye(p - eye); }
   bool inFront(const ViewPoint& v) const { return v.z > nearZ; }
-  double pixelMm(double z) const { return rays.parallel() ? mmPerPxAtUnitDepth : z * mmPerPxAtUnitDepth; }
+  float pixelMm(float z) const { return parallel ? mmPerPxAtUnitDepth : z * mmPerPxAtUnitDepth; }
 
   // Whether points (i, k] of `v` may be drawn as one segment from i to k: a chord of at most
   // 1.5 pixels from which no point between strays more than simplifyPx, on the screen or in
@@ -67,48 +76,49 @@ struct Projector {
   // most that.
   bool mergeable(const ViewPoint* v, std::size_t i, std::size_t k) const {
     if (!inFront(v[k])) return false;
-    const glm::dvec2 d = v[k].px - v[i].px;
-    const double len2 = glm::dot(d, d);
-    if (len2 > 1.5 * 1.5) return false;
-    const glm::dvec3 e = v[k].rel - v[i].rel;
-    const double e2 = glm::dot(e, e);
-    const double invLen2 = len2 > 0 ? 1 / len2 : 0.0, invE2 = e2 > 0 ? 1 / e2 : 0.0;  // one division a test, not two a point
+    const glm::vec2 d = v[k].px - v[i].px;
+    const float len2 = glm::dot(d, d);
+    if (len2 > 1.5f * 1.5f) return false;
+    const glm::vec3 e = v[k].rel - v[i].rel;
+    const float e2 = glm::dot(e, e);
+    const float invLen2 = len2 > 0 ? 1 / len2 : 0.0f, invE2 = e2 > 0 ? 1 / e2 : 0.0f;  // one division a test, not two a point
     for (std::size_t m = i + 1; m < k; ++m) {
       if (!inFront(v[m])) return false;
-      const double u = std::clamp(glm::dot(v[m].px - v[i].px, d) * invLen2, 0.0, 1.0);
-      const glm::dvec2 off = v[m].px - (v[i].px + u * d);
+      const float u = std::clamp(glm::dot(v[m].px - v[i].px, d) * invLen2, 0.0f, 1.0f);
+      const glm::vec2 off = v[m].px - (v[i].px + u * d);
       if (glm::dot(off, off) > simplifyPx * simplifyPx) return false;
-      const double w = std::clamp(glm::dot(v[m].rel - v[i].rel, e) * invE2, 0.0, 1.0);
-      const glm::dvec3 gap = v[m].rel - (v[i].rel + w * e);
-      const double tolerance = simplifyPx * pixelMm(v[m].z);
+      const float w = std::clamp(glm::dot(v[m].rel - v[i].rel, e) * invE2, 0.0f, 1.0f);
+      const glm::vec3 gap = v[m].rel - (v[i].rel + w * e);
+      const float tolerance = simplifyPx * pixelMm(v[m].z);
       if (glm::dot(gap, gap) > tolerance * tolerance) return false;
     }
     return true;
   }
 
-  // The segment A-B clipped at the near plane and projected, appended to `out` if any of it lies
-  // in front of the near plane and on the image.
-  void segment(ViewPoint a, ViewPoint b, std::vector<ScreenSegment>& out) const {
+  // The segment A-B (colours ca, cb) clipped at the near plane and projected, appended to `out`
+  // if any of it lies in front of the near plane and on the image.
+  void segment(ViewPoint a, ViewPoint b, const float* ca, const float* cb, std::vector<ScreenSegment>& out) const {
     if (!inFront(a) && !inFront(b)) return;
+    ScreenSegment s;
+    std::copy_n(ca, 3, s.ca);
+    std::copy_n(cb, 3, s.cb);
     if (!inFront(a) || !inFront(b)) {  // through the near plane: the part in front
-      const double f = (nearZ - a.z) / (b.z - a.z);
-      ViewPoint c = view(rays.eye() + a.rel + f * (b.rel - a.rel));
-      if (!rays.pixelOf(rays.eye() + c.rel)) return;
-      for (int k = 0; k < 3; ++k) c.rgb[k] = a.rgb[k] + static_cast<float>(f) * (b.rgb[k] - a.rgb[k]);
+      const float f = (nearZ - a.z) / (b.z - a.z);
+      const ViewPoint c = fromEye(a.rel + f * (b.rel - a.rel));
+      if (!(c.z > static_cast<float>(rays.nearMm()))) return;
+      float* cc = inFront(a) ? s.cb : s.ca;
+      for (int k = 0; k < 3; ++k) cc[k] = ca[k] + f * (cb[k] - ca[k]);
       (inFront(a) ? b : a) = c;
     }
-    ScreenSegment s;
     s.x0 = std::max(0, floorPixel(std::min(a.px.x, b.px.x) - halfWidthPx));
     s.y0 = std::max(0, floorPixel(std::min(a.px.y, b.px.y) - halfWidthPx));
     s.x1 = std::min(width - 1, floorPixel(std::max(a.px.x, b.px.x) + halfWidthPx));
     s.y1 = std::min(height - 1, floorPixel(std::max(a.px.y, b.px.y) + halfWidthPx));
     if (s.x0 > s.x1 || s.y0 > s.y1) return;
-    s.a = glm::vec2(a.px), s.b = glm::vec2(b.px);
+    s.a = a.px, s.b = b.px;
     const float len2 = glm::dot(s.b - s.a, s.b - s.a);
     s.invLen2 = len2 > 0 ? 1.0f / len2 : 0.0f;
-    s.za = static_cast<float>(a.z), s.zb = static_cast<float>(b.z);
-    std::copy_n(a.rgb, 3, s.ca);
-    std::copy_n(b.rgb, 3, s.cb);
+    s.za = a.z, s.zb = b.z;
     out.push_back(s);
   }
 };
@@ -135,26 +145,45 @@ double speedTop(const FlowLines& lines, const LineStyle& style) {
 // time rechecked them at every step).
 constexpr std::size_t kMaxMergedPoints = 12;
 
+// The last point that may end a merged run from point i: a point m farther than 1.5 +
+// simplifyPx pixels from point i lies more than simplifyPx from any chord from i of at most 1.5
+// pixels, so no run through m can merge (nor through a point behind the near plane). Where
+// points lie a pixel apart, this leaves one or two runs to try instead of kMaxMergedPoints.
+std::size_t lastMergeCandidate(const Projector& pr, const ViewPoint* v, std::size_t i, std::size_t n) {
+  const float reach = 1.5f + pr.simplifyPx, reach2 = reach * reach;
+  const std::size_t last = std::min(n - 1, i + kMaxMergedPoints);
+  for (std::size_t m = i + 1; m <= last; ++m) {
+    const glm::vec2 d = v[m].px - v[i].px;
+    if (!pr.inFront(v[m]) || glm::dot(d, d) > reach2) return m > i + 1 ? m - 1 : i + 1;
+  }
+  return last;
+}
+
 void projectLines(const FlowLines& lines, std::size_t l0, std::size_t l1, const Projector& pr, const LineStyle& style, double top,
                   std::vector<ViewPoint>& v, std::vector<ScreenSegment>& out) {
   out.clear();
   for (std::size_t l = l0; l < l1; ++l) {
     const std::uint32_t p0 = lines.lineStart[l], n = lines.lineStart[l + 1] - p0;
-    v.resize(n);
-    for (std::uint32_t i = 0; i < n; ++i) {
-      v[i] = pr.view(glm::dvec3(lines.points[p0 + i]));
-      if (style.colour == LineColour::Class) classColour(lines.lineClass[l], v[i].rgb);
-      else speedColour(lines.speedMmS[p0 + i] / top, v[i].rgb);
-    }
+    if (v.size() < n) v.resize(n);  // scratch: grown, never shrunk (resize would clear what it regrows)
+    for (std::uint32_t i = 0; i < n; ++i) v[i] = pr.view(lines.points[p0 + i]);
+    // Colours only at the segments' ends: the points merged away need none.
+    const auto colour = [&](std::size_t i, float rgb[3]) {
+      if (style.colour == LineColour::Class) classColour(lines.lineClass[l], rgb);
+      else speedColour(lines.speedMmS[p0 + i] / top, rgb);
+    };
+    float ci[3], cj[3];
+    if (n > 0) colour(0, ci);
     for (std::size_t i = 0; i + 1 < n;) {
       std::size_t j = i + 1;
       if (pr.simplifyPx > 0 && pr.inFront(v[i]))
-        for (std::size_t k = std::min<std::size_t>(n - 1, i + kMaxMergedPoints); k > j; --k)
+        for (std::size_t k = lastMergeCandidate(pr, v.data(), i, n); k > j; --k)
           if (pr.mergeable(v.data(), i, k)) {
             j = k;
             break;
           }
-      pr.segment(v[i], v[j], out);
+      colour(j, cj);
+      pr.segment(v[i], v[j], ci, cj, out);
+      std::copy_n(cj, 3, ci);
       i = j;
     }
   }
