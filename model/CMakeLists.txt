@@ -9,7 +9,7 @@ tubecast_embed_text("${PRESETS_HEADER}"
   "kPresetBone=${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json")
 
 if(NOT TUBECAST_FUZZ)
-add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp extraction/image_filters.cpp extraction/mask_filters.cpp extraction/level_set.cpp flow/float_image_io.cpp)
+add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp extraction/image_filters.cpp extraction/streamed_vesselness.cpp extraction/mask_filters.cpp extraction/level_set.cpp flow/float_image_io.cpp)
 target_link_libraries(tubecast_model_itk PRIVATE ${ITK_LIBRARIES} glm::glm tubecast_warnings)
 target_include_directories(tubecast_model_itk SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_include_directories(tubecast_model_itk PRIVATE ${PROJECT_SOURCE_DIR})
@@ -19,7 +19,7 @@ set_target_properties(tubecast_model_itk PROPERTIES POSITION_INDEPENDENT_CODE ON
 # check stops there. That check is left out for these two files only: the rest of UBSan, and
 # ASan, still cover them.
 if(TUBECAST_SANITIZE)
-  set_source_files_properties(extraction/image_filters.cpp extraction/mask_filters.cpp extraction/level_set.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=pointer-overflow")
+  set_source_files_properties(extraction/image_filters.cpp extraction/streamed_vesselness.cpp extraction/mask_filters.cpp extraction/level_set.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=pointer-overflow")
 endif()
 endif()
 

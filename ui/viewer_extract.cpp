@@ -99,6 +99,12 @@ void Viewer::extractSection() {
   hintText("click: a vessel; Alt+ or Ctrl+click: a bone to remove; right-click: menu");
   int method = static_cast<int>(extract_.settings.method);
   if (tipped(ImGui::Combo("method", &method, "region growing\0vesselness\0cerebral MRA mask\0region growing + level set\0"), "Region growing from the clicks; the vesselness filter (tube-like structures); the cerebral MRA mask (no click needed); region growing smoothed by a level set where it leaks into noise")) extract_.settings.method = static_cast<ExtractMethod>(method);
+  if (extract_.settings.method == ExtractMethod::Vesselness) {
+    bool streamed = extract_.settings.vesselness.engine == VesselnessSettings::Engine::Streamed;
+    if (tipped(ImGui::Checkbox("vesselness a slice at a time", &streamed),
+               "In a float a voxel besides the volume (ITK's whole pipeline holds some 80 bytes a voxel); close to VMTK's output, not equal to it"))
+      extract_.settings.vesselness.engine = streamed ? VesselnessSettings::Engine::Streamed : VesselnessSettings::Engine::Itk;
+  }
   tipped(ImGui::Checkbox("centerline correction", &extract_.settings.correction), "Move each centreline point to the middle of the vessel's cross-section (the radii follow)");
   ImGui::Text("%zu seeds, %zu bones", extract_.settings.seedsMm.size(), extract_.settings.boneSeedsMm.size());
   ImGui::SameLine();

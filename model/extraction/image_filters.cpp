@@ -22,6 +22,7 @@
 
 #include "../load_limits.h"
 #include "itk_grid.h"
+#include "streamed_vesselness.h"
 
 namespace tc {
 
@@ -187,6 +188,7 @@ Volume vesselnessOf(const RowSource& rows, const FloatImage::Pointer& whole, con
 }  // namespace
 
 Volume vesselness(const Volume& volume, const VesselnessSettings& s, const ExtractionControl& control) {
+  if (s.engine == VesselnessSettings::Engine::Streamed) return streamedVesselness(volume, s, control);
   const auto stored = volume.stored();
   return vesselnessOf(
       [&](std::int64_t x0, std::int64_t y, std::int64_t z, std::int64_t n, float* to) {
@@ -197,6 +199,7 @@ Volume vesselness(const Volume& volume, const VesselnessSettings& s, const Extra
 }
 
 Volume vesselnessOfFile(const std::string& path, const Volume& volume, const VesselnessSettings& s, const ExtractionControl& control) {
+  if (s.engine == VesselnessSettings::Engine::Streamed) return streamedVesselness(volume, s, control);  // the stored samples: no float copy
   std::string ext = path.size() > 7 && path.substr(path.size() - 7) == ".nii.gz" ? ".nii.gz" : path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   itk::ImageIOBase::Pointer io;

@@ -26,6 +26,9 @@ struct VesselnessSettings {
   // holds at most this many voxels unless its padding would then outweigh its core eightfold.
   // 0: what the memory cap (--memory-limit, else physical memory) leaves, at least 2^20.
   std::int64_t boxVoxels = 0;
+  // ITK's whole pipeline (equal to VMTK's output), or a slice at a time in about 3 bytes a
+  // voxel more than the volume (streamed_vesselness.h).
+  enum class Engine { Itk, Streamed } engine = Engine::Itk;
 };
 // ITK's recursive Gaussian reaches far: with 5 or 6 scales of padding, 12 to 415 of the aorta's
 // 2.1 million voxels differ from the whole volume's measure by over 1e-4 of its range (a

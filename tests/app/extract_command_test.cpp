@@ -26,6 +26,10 @@ TEST(ExtractCommand, TreeFromThePhantomAndTheVesselnessAlone) {
   const test::RunResult v = runTubecast("extract " + volume + " --vesselness-out " + (dir / "v.mha").string() + " --scales 1");
   ASSERT_EQ(v.status, 0) << v.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "v.mha"));
+  const test::RunResult streamed =
+      runTubecast("extract " + volume + " --vesselness-out " + (dir / "vs.mha").string() + " --scales 1 --vesselness-engine streamed");
+  ASSERT_EQ(streamed.status, 0) << streamed.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "vs.mha"));
   EXPECT_FALSE(std::filesystem::exists(dir / "nothing.tre"));
 }
 

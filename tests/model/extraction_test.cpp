@@ -1,13 +1,20 @@
 // Vessel extraction: the simple-point test, thinning of known shapes, the skeleton made into a
 // tree, radii from the distance map, Frangi's vesselness against VMTK's own output, and the
 // phantom extracted end to end.
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <functional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "model/extraction/centerline_correction.h"
 #include "model/extraction/extract.h"
+#include "model/extraction/image_filters.h"
 #include "model/extraction/thinning.h"
 #include "model/extraction/tree_evaluation.h"
 #include "model/input_error.h"
@@ -235,6 +242,102 @@ TEST(Vesselness, FromTheStoredValuesDiffersOnlyWhereAnEigenvalueFlips) {
   EXPECT_LE(bad, v.voxelCount() / 10000) << bad << " voxels differ";
 }
 
+namespace {
+
+struct VolumeGap {
+  double worst = 0, share1e3 = 0, share1e2 = 0, ratio = 0;  // in the reference's range; ours / its by least squares
+};
+VolumeGap gapOf(const Volume& ours, const Volume& reference) {
+  const double range = reference.valueMax() - reference.valueMin();
+  VolumeGap g;
+  double dot = 0, rr = 0;
+  std::size_t over3 = 0, over2 = 0;
+  for (std::size_t i = 0; i < ours.voxelCount(); ++i) {
+    const double a = ours.toValue(ours.stored()[i]), b = reference.toValue(reference.stored()[i]), d = std::abs(a - b) / range;
+    g.worst = std::max(g.worst, d);
+    over3 += d > 1e-3, over2 += d > 1e-2;
+    dot += a * b, rr += b * b;
+  }
+  g.share1e3 = static_cast<double>(over3) / static_cast<double>(ours.voxelCount());
+  g.share1e2 = static_cast<double>(over2) / static_cast<double>(ours.voxelCount());
+  g.ratio = dot / rr;
+  return g;
+}
+
+}  // namespace
+
+// A slice at a time (a sampled Gaussian along z, ITK's recursive one in the slice) against
+// VMTK's own output and against ITK's whole pipeline at three scales: the two Gaussians differ
+// where a scale spans under a slice (1 mm here is 0.67 of the aorta's 1.5 mm slices).
+TEST(Vesselness, StreamedSliceBySliceStaysCloseToVmtksAndItks) {
+  const Volume aorta = readVolume(test::dataPath("vmtk-aorta-cta/aorta.mha"));
+  const Volume vmtk = readVolume(test::dataPath("vmtk-aorta-cta/vmtk-references/frangi-scaled-a0.5-b0.5-g5.mha"));
+  VesselnessSettings s{{1.0}, 0.5, 0.5, 5.0, true};
+  s.engine = VesselnessSettings::Engine::Streamed;
+  const VolumeGap one = gapOf(vesselness(aorta, s), vmtk);
+  s.scalesMm = {1.0, 2.0, 4.0};
+  const Volume streamed = vesselness(aorta, s);
+  s.engine = VesselnessSettings::Engine::Itk;
+  const VolumeGap three = gapOf(streamed, vesselness(aorta, s));
+  for (const auto& [name, g] : {std::pair{"VMTK's, 1 mm", one}, std::pair{"ITK's, 1, 2, 4 mm", three}}) {
+    const std::string what = std::string("against ") + name + ": worst " + std::to_string(g.worst) + " of the range, " +
+                             std::to_string(100 * g.share1e3) + " % of voxels over 1e-3, " + std::to_string(100 * g.share1e2) +
+                             " % over 1e-2, ours / theirs " + std::to_string(g.ratio);
+    RecordProperty(name, what);
+    EXPECT_LE(g.share1e2, 1e-3) << what;
+    EXPECT_LE(g.share1e3, 0.03) << what;
+    EXPECT_NEAR(g.ratio, 1.0, 0.01) << what;
+    EXPECT_LE(g.worst, 0.15) << what;
+  }
+}
+
+// Both engines against Frangi's measure computed by hand from a quadratic's exact Hessian, on
+// anisotropic voxels: an intensity 1000 - (a x^2 + b y^2 + c z^2) / 2 (mm) has the Hessian
+// diag(-a, -b, -c) at every scale, times sigma^2 normalised.
+TEST(Vesselness, BothEnginesGiveFrangisMeasureOfAQuadratic) {
+  const double alpha = 0.5, beta = 0.5, gamma = 5.0;
+  for (const glm::dvec3 c : {glm::dvec3(1, 10, 10), glm::dvec3(10, 1, 10), glm::dvec3(10, 10, 1), glm::dvec3(3, 5, 7)}) {
+    Volume grid;
+    grid.dims = {40, 36, 30};
+    grid.spacingMm = glm::dvec3(0.8, 0.9, 1.5);
+    std::vector<float> v(static_cast<std::size_t>(40 * 36 * 30));
+    for (int z = 0; z < 30; ++z)
+      for (int y = 0; y < 36; ++y)
+        for (int x = 0; x < 40; ++x) {
+          const glm::dvec3 p = (glm::dvec3(x, y, z) - glm::dvec3(20, 18, 15)) * grid.spacingMm;
+          v[static_cast<std::size_t>(x + 40 * (y + 36 * z))] = static_cast<float>(1000 - 0.5 * glm::dot(c, p * p));
+        }
+    const Volume volume = volumeOnGrid(grid, v);
+    // |l1| <= |l2| <= |l3|, all negative: a bright tube's signs.
+    std::array<double, 3> l{c.x, c.y, c.z};
+    std::sort(l.begin(), l.end());
+    const double ra = l[1] / l[2], rb = l[0] / std::sqrt(l[1] * l[2]), s2 = l[0] * l[0] + l[1] * l[1] + l[2] * l[2];
+    const double expected = (1 - std::exp(-ra * ra / (2 * alpha * alpha))) * std::exp(-rb * rb / (2 * beta * beta)) *
+                            (1 - std::exp(-s2 / (2 * gamma * gamma))) * l[2];
+    for (const auto engine : {VesselnessSettings::Engine::Itk, VesselnessSettings::Engine::Streamed}) {
+      VesselnessSettings s{{1.0}, alpha, beta, gamma, true};
+      s.engine = engine;
+      const Volume m = vesselness(volume, s);
+      const std::size_t centre = 20 + 40 * (18 + 36 * 15);
+      EXPECT_NEAR(m.toValue(m.stored()[centre]), expected, 2e-3 * expected)
+          << "c " << c.x << "," << c.y << "," << c.z << (engine == VesselnessSettings::Engine::Itk ? " ITK" : " streamed");
+    }
+  }
+}
+
+// The streamed engine stops between slices when asked.
+TEST(Vesselness, StreamedStopsWhenCancelled) {
+  PhantomOptions po;
+  po.size = 32;
+  const Scene s = makePhantom(po);
+  std::atomic<bool> cancel{true};
+  ExtractionControl control;
+  control.cancel = &cancel;
+  VesselnessSettings settings;
+  settings.engine = VesselnessSettings::Engine::Streamed;
+  EXPECT_THROW(vesselness(s.volume, settings, control), ExtractionCancelled);
+}
+
 // The phantom's own tree is the truth. The bounds are what the pipeline reaches today, as a guard
 // (the extraction's targets are higher: docs/extraction.md).
 TEST(Extract, PhantomEndToEnd) {
@@ -309,3 +412,4 @@ TEST(Extract, RefusesASeedOutsideAndAVolumeWithoutVessels) {
 
 }  // namespace
 }  // namespace tc
+
