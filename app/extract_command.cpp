@@ -47,9 +47,10 @@ void addExtractOptions(CLI::App& cmd, ExtractOptions& o) {
   cmd.add_option("--scaled", o.scaled, "Vesselness scaled by the largest eigenvalue (VMTK's ScaledVesselness)")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd.add_option("--vesselness-engine", o.settings.vesselness.engine,
-                 "Vesselness by ITK's whole pipeline (VMTK's output; some 80 bytes a voxel) or streamed a slice at a time (a float a voxel more than the volume)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, VesselnessSettings::Engine>{{"itk", VesselnessSettings::Engine::Itk}, {"streamed", VesselnessSettings::Engine::Streamed}}))
-      ->default_str("itk");
+                 "Vesselness by ITK's whole pipeline (VMTK's output; some 80 bytes a voxel), a slice at a time (a float a voxel besides the volume), or auto: ITK's where the memory cap holds it, else a slice at a time")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, VesselnessSettings::Engine>{
+          {"auto", VesselnessSettings::Engine::Auto}, {"itk", VesselnessSettings::Engine::Itk}, {"streamed", VesselnessSettings::Engine::Streamed}}))
+      ->default_str("auto");
   cmd.add_option("--threshold", o.threshold, "The interval the region grows over: auto (from the seeds' neighbourhood) or LO,HI")->capture_default_str();
   cmd.add_flag_callback("--no-correction", [&o] { o.settings.correction = false; }, "Keep the skeleton's points and radii (no centerline correction)");
   cmd.add_flag_callback("--keep-junctions", [&o] { o.settings.junctions = false; }, "Keep the skeleton's branch points (not moved back to where the branch's axis meets its parent's)");

@@ -102,8 +102,8 @@ void Viewer::extractSection() {
   if (extract_.settings.method == ExtractMethod::Vesselness) {
     bool streamed = extract_.settings.vesselness.engine == VesselnessSettings::Engine::Streamed;
     if (tipped(ImGui::Checkbox("vesselness a slice at a time", &streamed),
-               "In a float a voxel besides the volume (ITK's whole pipeline holds some 80 bytes a voxel); close to VMTK's output, not equal to it"))
-      extract_.settings.vesselness.engine = streamed ? VesselnessSettings::Engine::Streamed : VesselnessSettings::Engine::Itk;
+               "In a float a voxel besides the volume (ITK's whole pipeline holds some 80 bytes a voxel); close to VMTK's output, not equal to it. Off: ITK's pipeline where memory holds it, else a slice at a time"))
+      extract_.settings.vesselness.engine = streamed ? VesselnessSettings::Engine::Streamed : VesselnessSettings::Engine::Auto;
   }
   tipped(ImGui::Checkbox("centerline correction", &extract_.settings.correction), "Move each centreline point to the middle of the vessel's cross-section (the radii follow)");
   ImGui::Text("%zu seeds, %zu bones", extract_.settings.seedsMm.size(), extract_.settings.boneSeedsMm.size());

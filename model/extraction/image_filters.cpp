@@ -144,15 +144,20 @@ FloatImage::Pointer measureAtScale(const FloatImage::Pointer& input, const Vesse
   return multi->GetOutput();
 }
 
+// The voxels ITK's pipeline may hold at once under the memory cap: the volume, the float samples
+// and the result hold 10 bytes a voxel besides.
+std::int64_t boxBudget(const Volume& volume) {
+  const auto held = static_cast<double>(volume.voxelCount()) * 10.0;
+  const double left = std::max(0.0, static_cast<double>(LoadLimits::defaultMaxBytes()) - held) / kVesselnessBytesPerVoxel;
+  return static_cast<std::int64_t>(std::min(left, 4e18));
+}
+
 // The measure of `input` (on `volume`'s grid) as a volume: the largest over the scales, box by
 // box, into one float a voxel that becomes the volume's store in place.
 // `whole`, when given, holds the rows already (a box that is the whole volume uses it as it is).
 Volume vesselnessOf(const RowSource& rows, const FloatImage::Pointer& whole, const Volume& volume, const VesselnessSettings& s,
                     const ExtractionControl& control) {
-  // The volume, the float samples and the result hold 10 bytes a voxel besides the boxes.
-  const auto held = static_cast<double>(volume.voxelCount()) * 10.0;
-  const double left = std::max(0.0, static_cast<double>(LoadLimits::defaultMaxBytes()) - held) / kVesselnessBytesPerVoxel;
-  const std::int64_t budget = s.boxVoxels > 0 ? s.boxVoxels : std::max<std::int64_t>(std::int64_t{1} << 20, static_cast<std::int64_t>(std::min(left, 4e18)));
+  const std::int64_t budget = s.boxVoxels > 0 ? s.boxVoxels : std::max<std::int64_t>(std::int64_t{1} << 20, boxBudget(volume));
   auto* best = static_cast<float*>(allocateConversionBuffer(ElementType::Float32, volume.voxelCount()));
   std::fill(best, best + volume.voxelCount(), 0.0f);
   Volume out = withGridOf(volume);
@@ -187,8 +192,21 @@ Volume vesselnessOf(const RowSource& rows, const FloatImage::Pointer& whole, con
 
 }  // namespace
 
+bool autoStreamsVesselness(const Volume& volume, const VesselnessSettings& s) {
+  return s.boxVoxels <= 0 && boxBudget(volume) < static_cast<std::int64_t>(volume.voxelCount());
+}
+
+namespace {
+
+bool streams(const Volume& volume, const VesselnessSettings& s) {
+  using Engine = VesselnessSettings::Engine;
+  return s.engine == Engine::Streamed || (s.engine == Engine::Auto && autoStreamsVesselness(volume, s));
+}
+
+}  // namespace
+
 Volume vesselness(const Volume& volume, const VesselnessSettings& s, const ExtractionControl& control) {
-  if (s.engine == VesselnessSettings::Engine::Streamed) return streamedVesselness(volume, s, control);
+  if (streams(volume, s)) return streamedVesselness(volume, s, control);
   const auto stored = volume.stored();
   return vesselnessOf(
       [&](std::int64_t x0, std::int64_t y, std::int64_t z, std::int64_t n, float* to) {
@@ -199,7 +217,7 @@ Volume vesselness(const Volume& volume, const VesselnessSettings& s, const Extra
 }
 
 Volume vesselnessOfFile(const std::string& path, const Volume& volume, const VesselnessSettings& s, const ExtractionControl& control) {
-  if (s.engine == VesselnessSettings::Engine::Streamed) return streamedVesselness(volume, s, control);  // the stored samples: no float copy
+  if (streams(volume, s)) return streamedVesselness(volume, s, control);  // the stored samples: no float copy
   std::string ext = path.size() > 7 && path.substr(path.size() - 7) == ".nii.gz" ? ".nii.gz" : path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   itk::ImageIOBase::Pointer io;

@@ -26,15 +26,20 @@ struct VesselnessSettings {
   // holds at most this many voxels unless its padding would then outweigh its core eightfold.
   // 0: what the memory cap (--memory-limit, else physical memory) leaves, at least 2^20.
   std::int64_t boxVoxels = 0;
-  // ITK's whole pipeline (equal to VMTK's output), or a slice at a time in about 3 bytes a
-  // voxel more than the volume (streamed_vesselness.h).
-  enum class Engine { Itk, Streamed } engine = Engine::Itk;
+  // ITK's whole pipeline (equal to VMTK's output; box by box where the memory cap cannot hold
+  // it), a slice at a time in a float a voxel besides the volume (streamed_vesselness.h), or
+  // Auto: ITK's where the cap holds its pipeline for the whole volume (or boxVoxels is given),
+  // else a slice at a time, far faster and smaller than boxes.
+  enum class Engine { Auto, Itk, Streamed } engine = Engine::Auto;
 };
 // ITK's recursive Gaussian reaches far: with 5 or 6 scales of padding, 12 to 415 of the aorta's
 // 2.1 million voxels differ from the whole volume's measure by over 1e-4 of its range (a
 // near-zero eigenvalue changes sign); with 7 or more, none.
 inline constexpr double kVesselnessPaddingSigmas = 10.0;
 inline constexpr std::int64_t kVesselnessBytesPerVoxel = 80;
+// Whether Auto computes a slice at a time for `volume`: the memory cap, less what the volume and
+// its float copy hold, cannot hold ITK's pipeline for every voxel.
+bool autoStreamsVesselness(const Volume& volume, const VesselnessSettings& settings);
 // The vesselness on the volume's grid (stored in 16 bits with a value map; unscaled values lie in
 // 0..1, scaled ones in value units per mm^2), from the volume's stored values.
 Volume vesselness(const Volume& volume, const VesselnessSettings& settings, const ExtractionControl& control = {});

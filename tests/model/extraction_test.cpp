@@ -18,6 +18,7 @@
 #include "model/extraction/thinning.h"
 #include "model/extraction/tree_evaluation.h"
 #include "model/input_error.h"
+#include "model/load_limits.h"
 #include "model/io/volume_io.h"
 #include "model/phantom.h"
 #include "render_fixtures.h"
@@ -323,6 +324,29 @@ TEST(Vesselness, BothEnginesGiveFrangisMeasureOfAQuadratic) {
           << "c " << c.x << "," << c.y << "," << c.z << (engine == VesselnessSettings::Engine::Itk ? " ITK" : " streamed");
     }
   }
+}
+
+// Auto takes ITK's pipeline where the memory cap holds it for the whole volume, else a slice at a
+// time (given boxes, ITK's box by box).
+TEST(Vesselness, AutoStreamsWhereTheMemoryCapCannotHoldItksPipeline) {
+  PhantomOptions po;
+  po.size = 32;
+  const Scene s = makePhantom(po);
+  VesselnessSettings settings;
+  EXPECT_FALSE(autoStreamsVesselness(s.volume, settings));
+  const std::uint64_t cap = LoadLimits::defaultMaxBytes();
+  LoadLimits::setDefaultMaxBytes(s.volume.voxelCount() * 20);  // a quarter of what ITK's holds
+  const bool streams = autoStreamsVesselness(s.volume, settings);
+  settings.boxVoxels = 4096;
+  const bool boxed = !autoStreamsVesselness(s.volume, settings);
+  settings.boxVoxels = 0;
+  const Volume automatic = vesselness(s.volume, settings);
+  LoadLimits::setDefaultMaxBytes(cap);
+  EXPECT_TRUE(streams);
+  EXPECT_TRUE(boxed);
+  settings.engine = VesselnessSettings::Engine::Streamed;
+  const Volume streamed = vesselness(s.volume, settings);
+  EXPECT_TRUE(std::equal(automatic.stored().begin(), automatic.stored().end(), streamed.stored().begin()));
 }
 
 // The streamed engine stops between slices when asked.
