@@ -1,8 +1,8 @@
 // `tubecast extract`: from an angiogram alone to a vessel tree (.tre), with the vesselness and
 // the mask on request, and an evaluation against a known tree.
-#include <map>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <unistd.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The ITK filters extraction uses, behind plain types (ITK stays in image_filters.cpp). Masks
+// The ITK filters extraction uses, behind plain types (ITK stays in the .cpp files). Masks
 // are one byte per voxel on the volume's grid (x fastest), 1 inside.
 #include <cstdint>
 #include <string>

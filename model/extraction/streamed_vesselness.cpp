@@ -144,7 +144,7 @@ class ScaleSweep {
     float *a0 = z0_->GetBufferPointer(), *a1 = z1_->GetBufferPointer(), *a2 = z2_->GetBufferPointer();
     const float scale = static_cast<float>(v_.valueScale), offset = static_cast<float>(v_.valueOffset);
     const int r = kernels_.radius;
-    itk::MultiThreaderBase::New()->ParallelizeArray(
+    threads_->ParallelizeArray(
         0, v_.dims[1],
         [&](itk::SizeValueType y) {
           const std::size_t row = static_cast<std::size_t>(y) * w;
@@ -168,6 +168,7 @@ class ScaleSweep {
   }
 
   const Volume& v_;
+  itk::MultiThreaderBase::Pointer threads_ = itk::MultiThreaderBase::New();
   ZKernels kernels_;
   Slice::Pointer z0_, z1_, z2_;
   std::array<Gaussian::Pointer, 6> xPass_, yPass_;

@@ -42,18 +42,18 @@ inline int floorPixel(float v) {
 }
 
 struct Projector {
-  const RayGenerator& rays;
   float halfWidthPx, simplifyPx;
   int width, height;
-  float nearZ, mmPerPxAtUnitDepth;  // the pixel's size in mm is this times the view depth (perspective)
+  float nearPlane, nearZ;  // the camera's near plane, and the depth just in front of it where segments are cut
+  float mmPerPxAtUnitDepth;  // the pixel's size in mm is this times the view depth (perspective)
   bool parallel;
   // RayGenerator::pixelOf's mapping in float, one division a point: pixel x = cx + kx * right / z.
   glm::vec3 eye, forward, right, up;
   float cx, cy, kx, ky;
 
   Projector(const RayGenerator& r, double half, double simplify, int w, int h)
-      : rays(r), halfWidthPx(static_cast<float>(half)), simplifyPx(static_cast<float>(simplify)), width(w), height(h),
-        nearZ(static_cast<float>(r.nearMm() * 1.0001)), mmPerPxAtUnitDepth(static_cast<float>(2 * r.halfHeight() / h)),
+      : halfWidthPx(static_cast<float>(half)), simplifyPx(static_cast<float>(simplify)), width(w), height(h),
+        nearPlane(static_cast<float>(r.nearMm())), nearZ(static_cast<float>(r.nearMm() * 1.0001)), mmPerPxAtUnitDepth(static_cast<float>(2 * r.halfHeight() / h)),
         parallel(r.parallel()), eye(r.eye()), forward(r.forward()), right(r.right()), up(r.up()),
         cx(0.5f * static_cast<float>(w)), cy(0.5f * static_cast<float>(h)), kx(static_cast<float>(0.5 * w / r.halfWidth())),
         ky(static_cast<float>(0.5 * h / r.halfHeight())) {}
@@ -105,7 +105,7 @@ struct Projector {
     if (!inFront(a) || !inFront(b)) {  // through the near plane: the part in front
       const float f = (nearZ - a.z) / (b.z - a.z);
       const ViewPoint c = fromEye(a.rel + f * (b.rel - a.rel));
-      if (!(c.z > static_cast<float>(rays.nearMm()))) return;
+      if (!(c.z > nearPlane)) return;  // rounding put the cut behind the plane
       float* cc = inFront(a) ? s.cb : s.ca;
       for (int k = 0; k < 3; ++k) cc[k] = ca[k] + f * (cb[k] - ca[k]);
       (inFront(a) ? b : a) = c;
