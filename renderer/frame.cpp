@@ -13,6 +13,7 @@ void Frame::resize(int w, int h) {
   vesselId.assign(n, -1);
   pointId.assign(n, -1);
   if (!rgba.empty()) rgba.assign(4 * n, 0.0f);
+  backgroundTiles.forget();
 }
 
 void Frame::setColour(bool on) {

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "renderer/clean_tiles.h"
+
 namespace tc {
 
 struct Frame {
@@ -20,6 +22,9 @@ struct Frame {
   std::vector<float> rgba;
   std::vector<float> lines;
   bool linesInFront = false;
+  // The tiles the last selective cast left all background (CastPass keeps it; resize and the
+  // block casts, which write every pixel, forget it).
+  CleanTiles backgroundTiles;
 
   void resize(int w, int h);
   void setColour(bool on);  // allocates (zeroed) or frees rgba

@@ -26,6 +26,7 @@ struct CastPass {
   // pixel's value and depth to NaN; `stats` is the running thread's counters.
   template <class Body>
   void forEachPixel(TilePool& pool, Frame& frame, Body&& body) {
+    frame.backgroundTiles.forget();
     pool.forEachTile(frame.width, frame.height, [&](const Tile& tile, int thread) {
       CastStats& st = perThread[static_cast<std::size_t>(thread)];
       for (int y = tile.y0; y < tile.y1; ++y)
@@ -39,11 +40,17 @@ struct CastPass {
   // Runs body(x, y, i, stats) for the pixels the footprint covers, after clearing every pixel:
   // value and depth to NaN, the vessel id to -1 (the body names its covered pixel), the point to
   // the footprint's, the colour to zero. Rows are cleared whole: most of a frame is uncovered,
-  // and a pixel-by-pixel loop over it spends its time waiting on memory.
+  // and a pixel-by-pixel loop over it spends its time waiting on memory. A tile that the
+  // footprint leaves uncovered and that the last such pass left as background is skipped.
   template <class Body>
   void forEachCoveredPixel(TilePool& pool, Frame& frame, const Footprint& fp, Body&& body) {
     constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+    frame.backgroundTiles.begin(frame.width, frame.height, pool.tileSize());
+    const bool knowsUncovered = fp.uncoveredTiles.holdsFor(frame.width, frame.height, pool.tileSize());
     pool.forEachTile(frame.width, frame.height, [&](const Tile& tile, int thread) {
+      const bool uncovered = knowsUncovered && fp.uncoveredTiles.clean(tile);
+      if (uncovered && frame.backgroundTiles.clean(tile)) return;
+      frame.backgroundTiles.set(tile, uncovered);
       CastStats& st = perThread[static_cast<std::size_t>(thread)];
       const std::size_t w = static_cast<std::size_t>(tile.x1 - tile.x0);
       for (int y = tile.y0; y < tile.y1; ++y) {

@@ -20,6 +20,7 @@ void Footprint::resize(int w, int h) {
   tOut.assign(n, std::numeric_limits<float>::quiet_NaN());
   vessel.assign(n, -1);
   point.assign(n, -1);
+  uncoveredTiles.forget();
   if (intervalsOn_) setIntervals(true);
 }
 
@@ -170,6 +171,7 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
   const int ts = pool.tileSize();
   const int tilesX = (W + ts - 1) / ts, tilesY = (H + ts - 1) / ts;
   stats.primitives = binPrimitives(tilesX, tilesY, ts);
+  out.uncoveredTiles.begin(W, H, ts);
 
   scratch_.resize(static_cast<std::size_t>(pool.threads()));
   for (std::size_t t = 0; t < scratch_.size(); ++t) {
@@ -180,7 +182,8 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
   pool.forEachTile(W, H, [&](const Tile& tile, int thread) {
     const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
     if (binStart_[bin] == binStart_[bin + 1]) {  // nothing projects here
-      clearTile(tile, intervals, out);
+      if (!out.uncoveredTiles.clean(tile)) clearTile(tile, intervals, out);
+      out.uncoveredTiles.set(tile, true);
       return;
     }
     resolveTile({tile, tile.x1 - tile.x0}, binStart_[bin], binStart_[bin + 1], rays, intervals, scratch_[static_cast<std::size_t>(thread)], out);
@@ -298,6 +301,7 @@ void TubeProjector::resolveTile(const TileView& t, std::uint32_t binBegin, std::
   s.tests += tests;
   s.hitCount += met;
   writeTile(t, intervals, s, out);
+  out.uncoveredTiles.set(t.tile, s.hits.empty());
 }
 
 // Tests one primitive on every pixel of its bound within the tile, a row at a time.

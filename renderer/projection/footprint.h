@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "renderer/camera.h"
+#include "renderer/clean_tiles.h"
 #include "model/vessel_tree.h"
 #include "renderer/projection/screen_primitive.h"
 #include "renderer/tile_pool.h"
@@ -33,6 +34,9 @@ struct Footprint {
   std::vector<float> tIn, tOut;      // mm along the ray from the eye; NaN where not covered
   std::vector<std::int32_t> vessel;  // vessel index, -1 where not covered
   std::vector<std::int32_t> point;   // point index within that vessel, -1 where not covered
+  // The tiles the last projection left uncovered (TubeProjector clears only the others, and the
+  // casts skip tiles uncovered in both frames). resize forgets it.
+  CleanTiles uncoveredTiles;
 
   // With intervals on (FootprintOptions::intervals): every vessel's intervals along each ray (a
   // vessel the ray meets twice has two), by entry (on a tie, the smaller vessel index), at most

@@ -15,6 +15,7 @@
 #include "renderer/cast/selective_mip.h"
 #include "renderer/cast/mip_kernels.h"
 #include "renderer/sampling/volume_sampler.h"
+#include "model/transfer_presets.h"
 #include "test_paths.h"
 
 namespace tc {
@@ -121,6 +122,48 @@ TEST(SelectiveMip, SameForAnyThreadCountAndTileSize) {
       EXPECT_EQ(f.vesselId, first.vesselId);
       EXPECT_EQ(f.pointId, first.pointId);
     }
+}
+
+// The projection and the casts skip the tiles that stay background from one frame to the next:
+// whatever came before (a closer camera, the block path, a colour mode, another tile size), a
+// frame equals one rendered afresh.
+TEST(SelectiveMip, AFrameEqualsAFreshOneWhateverCameBefore) {
+  const Scene& s = test::smallPhantom();
+  const Camera near = Camera::fitted(s.tree.bounds(true), 30, 10, 3.0, 30, 160, 120);
+  const Camera far = Camera::fitted(s.tree.bounds(true), 200, -30, 0.6, 30, 160, 120);
+  ViewSettings mip, block, dvr;
+  block.path = RenderPath::Block;
+  dvr.mode.compositing = Compositing::Dvr;
+  dvr.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
+  struct Step {
+    const Camera* camera;
+    const ViewSettings* view;
+    int tile;
+  };
+  const Step steps[] = {{&near, &mip, 32}, {&far, &mip, 32}, {&near, &block, 32}, {&far, &mip, 32}, {&near, &dvr, 32},
+                        {&far, &dvr, 32},  {&far, &mip, 16}, {&near, &mip, 16}, {&far, &mip, 16}};
+  TilePool pool(2);
+  FrameRenderer kept(pool);
+  Frame frame;
+  for (const Step& step : steps) {
+    pool.setTileSize(step.tile);
+    kept.render(s, {}, *step.camera, *step.view, frame);
+    TilePool freshPool(2, step.tile);
+    FrameRenderer fresh(freshPool);
+    Frame expected;
+    fresh.render(s, {}, *step.camera, *step.view, expected);
+    const auto at = &step - steps;
+    EXPECT_TRUE(sameBytes(frame.value, expected.value)) << "step " << at;
+    EXPECT_TRUE(sameBytes(frame.depthMm, expected.depthMm)) << "step " << at;
+    EXPECT_TRUE(sameBytes(frame.rgba, expected.rgba)) << "step " << at;
+    EXPECT_EQ(frame.vesselId, expected.vesselId) << "step " << at;
+    EXPECT_EQ(frame.pointId, expected.pointId) << "step " << at;
+    if (step.view->path != RenderPath::Selective) continue;  // the block path projects nothing
+    EXPECT_EQ(kept.footprint().vessel, fresh.footprint().vessel) << "step " << at;
+    EXPECT_TRUE(sameBytes(kept.footprint().tIn, fresh.footprint().tIn)) << "step " << at;
+    EXPECT_TRUE(sameBytes(kept.footprint().tOut, fresh.footprint().tOut)) << "step " << at;
+    EXPECT_EQ(kept.footprint().point, fresh.footprint().point) << "step " << at;
+  }
 }
 
 TEST(SelectiveMip, MarginCoveringTheVolumeGivesTheBlockMip) {
