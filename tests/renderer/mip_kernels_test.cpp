@@ -23,7 +23,8 @@ namespace {
 
 
 // The eight-wide kernels give the scalar fast path's bits: random runs through the real aorta
-// (anisotropic voxels), each sample and each run's maximum and its position.
+// (anisotropic voxels), each sample and each run's maximum and its position, from nothing or
+// after an earlier maximum.
 TEST(WideMip, SameBitsAsTheScalarFastPath) {
   SceneRequest req;
   req.volumePath = test::dataPath("vmtk-aorta-cta/aorta.mha");
@@ -47,7 +48,11 @@ TEST(WideMip, SameBitsAsTheScalarFastPath) {
     const SampleRun run = sampleRun(s, r, 0.0, len, step, -1e9, 1e9);
     if (run.fastEnd - run.fastBegin <= 0) continue;
     ++runs;
-    float wideBest = -1, scalarBest = -1;
+    // Every third run comes after a stretch that already found a maximum (one of this run's own
+    // samples, so that ties with it occur): only a strictly higher sample replaces it.
+    const int count = run.fastEnd - run.fastBegin;
+    const float before = i % 3 ? -1.0f : trilinearFast(s, fastPosition(run, run.fastBegin + static_cast<int>(u(rng) * count) % count));
+    float wideBest = before, scalarBest = before;
     int wideK = -1, bestK = -1;
     mipOfFastSpanWide(s, run, wideBest, wideK);
     for (int k = run.fastBegin; k < run.fastEnd; ++k) {
@@ -60,6 +65,7 @@ TEST(WideMip, SameBitsAsTheScalarFastPath) {
     MipSample wide, scalar;
     wide.value = wideBest, scalar.value = scalarBest;
     wide.t = run.t0 + wideK * run.step;
+    ASSERT_EQ(wideK, bestK) << "run " << i;
     ASSERT_EQ(std::memcmp(&wide.value, &scalar.value, sizeof(float)), 0) << "run " << i;
     ASSERT_EQ(wide.t, run.t0 + bestK * run.step) << "run " << i;
     float px[8], py[8], pz[8], out[8];
@@ -76,6 +82,30 @@ TEST(WideMip, SameBitsAsTheScalarFastPath) {
     }
   }
   EXPECT_GT(runs, 1000);
+}
+
+// Where equal maxima fall in different lanes, the first sample wins, as in the sequential scan:
+// a ray along x through voxel centres of a volume whose every third column is bright.
+TEST(WideMip, EqualMaximaKeepTheFirst) {
+  const Volume v = test::volumeOf({64, 4, 4}, glm::dvec3(1), glm::dvec3(0), glm::dmat3(1.0),
+                                  [](glm::dvec3 p) { return std::lround(p.x) % 3 == 0 ? 2000.0 : 100.0 + p.x; });
+  const VolumeSampler s(v);
+  if (!s.wideMip()) GTEST_SKIP() << "no eight-wide kernel here";
+  for (double start : {-0.5, 0.5, 1.5, 2.5}) {
+    const IndexRay r{glm::dvec3(start, 1, 1), glm::dvec3(1, 0, 0)};
+    const SampleRun run = sampleRun(s, r, 0.0, 62.0 - start, 1.0, -1e9, 1e9);
+    ASSERT_GT(run.fastEnd - run.fastBegin, 16);
+    float wideBest = -1, scalarBest = -1;
+    int wideK = -1, scalarK = -1;
+    mipOfFastSpanWide(s, run, wideBest, wideK);
+    for (int k = run.fastBegin; k < run.fastEnd; ++k) {
+      const float x = trilinearFast(s, fastPosition(run, k));
+      if (x > scalarBest) scalarBest = x, scalarK = k;
+    }
+    EXPECT_EQ(wideBest, scalarBest) << "start " << start;
+    EXPECT_EQ(wideK, scalarK) << "start " << start;
+    EXPECT_EQ(wideBest, 2000.0f) << "start " << start;
+  }
 }
 
 // Refining the peak between samples only ever raises a ray's maximum, keeps every pixel's ids and
