@@ -1,7 +1,7 @@
 #pragma once
 // Which tiles of an image the last pass left all background, so that the next pass need not
-// clear them again: a full-window frame is mostly background, and rewriting its buffers every
-// frame cost a tenth of the projection. The record holds for one tile grid; whatever writes the
+// clear them again: a full-window frame is mostly background, and rewriting all its buffers
+// every frame took about a tenth of a 1920x1080 frame's profile. The record holds for one tile grid; whatever writes the
 // image without keeping it must forget it.
 #include <cstddef>
 #include <cstdint>

@@ -90,7 +90,10 @@ TEST(WideMip, EqualMaximaKeepTheFirst) {
   const Volume v = test::volumeOf({64, 4, 4}, glm::dvec3(1), glm::dvec3(0), glm::dmat3(1.0),
                                   [](glm::dvec3 p) { return std::lround(p.x) % 3 == 0 ? 2000.0 : 100.0 + p.x; });
   const VolumeSampler s(v);
-  if (!s.wideMip()) GTEST_SKIP() << "no eight-wide kernel here";
+  if (!haveWideMip()) {  // no AVX2 here (or TC_SCALAR): the sampler must then keep to the scalar kernels
+    EXPECT_FALSE(s.wideMip());
+    return;
+  }
   for (double start : {-0.5, 0.5, 1.5, 2.5}) {
     const IndexRay r{glm::dvec3(start, 1, 1), glm::dvec3(1, 0, 0)};
     const SampleRun run = sampleRun(s, r, 0.0, 62.0 - start, 1.0, -1e9, 1e9);
