@@ -50,10 +50,11 @@ bool SegmentTile::Rows::span(const ScreenSegment& s, int y, int& lo, int& hi) co
   lo = x0, hi = x1;
   if (whole) return true;
   // Centres (px, cy) within half of the line: px within reach of the line's crossing of the row
-  // (less 0.5 from centre to index; a pixel's margin for rounding, as truncation may err by one).
+  // (less 0.5 from centre to index). `reach` holds half a pixel to spare, far more than float
+  // rounding here; truncation is floor for x >= 0, and lo and hi are clamped to the box (x0 >= 0).
   const float mid = std::clamp(s.a.x + slope * (static_cast<float>(y) + 0.5f - s.a.y), -1e6f, 1e6f) - 0.5f;
-  lo = std::max(x0, static_cast<int>(mid - reach) - 2);
-  hi = std::min(x1, static_cast<int>(mid + reach) + 2);
+  lo = std::max(x0, static_cast<int>(mid - reach));
+  hi = std::min(x1, static_cast<int>(mid + reach));
   return lo <= hi;
 }
 

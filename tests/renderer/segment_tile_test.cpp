@@ -2,6 +2,7 @@
 // and both find every pixel a brute-force test of the whole tile finds (the rows' spans only
 // skip pixels the band cannot reach): short and long segments, along rows and columns, dots,
 // ends far off the tile, perspective and orthographic depths.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -108,6 +109,30 @@ TEST(SegmentTile, EightWideMatchesScalarAndTheBruteForceTest) {
         }
       }
       EXPECT_GT(covered, 1000u);
+    }
+}
+
+// Each segment alone, in an empty tile, wins exactly the pixels whose centres its band holds:
+// a span that is too tight by a fraction of a pixel shows here, where overlapping segments
+// would hide it.
+TEST(SegmentTile, EachSegmentAloneWinsEveryPixelOfItsBand) {
+  const Tile tile{5, 3, 45, 42};
+  for (const float half : {0.5f, 1.0f, 2.5f})
+    for (const bool eightWide : {false, true}) {
+      SegmentTile t;
+      t.setStyle(half, false);
+      t.setEightWide(eightWide);
+      std::size_t mismatched = 0, pixels = 0;
+      for (const ScreenSegment& s : randomSegments(11 + static_cast<std::uint32_t>(10 * half), half)) {
+        t.begin(tile);
+        const std::uint64_t won = t.draw(s, 0);
+        const std::vector<float> brute = bruteDepths({s}, half, false, tile);
+        const auto inBand = static_cast<std::uint64_t>(std::count_if(brute.begin(), brute.end(), [](float z) { return z < std::numeric_limits<float>::infinity(); }));
+        mismatched += won != inBand;
+        pixels += inBand;
+      }
+      EXPECT_EQ(mismatched, 0u) << "half width " << half << (eightWide ? ", eight-wide" : ", scalar");
+      EXPECT_GT(pixels, 5000u);
     }
 }
 
