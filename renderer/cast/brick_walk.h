@@ -28,37 +28,47 @@ void walkBricks(const VolumeSampler& s, const MinMaxBricks* bricks, const IndexR
   }
   const std::int64_t* n = s.dims();
   const double maxPos[3] = {static_cast<double>(n[0] - 1), static_cast<double>(n[1] - 1), static_cast<double>(n[2] - 1)};
-  std::size_t current = static_cast<std::size_t>(-1);
-  for (int k = k0; k < run.count; ++k) {
-    std::int64_t b[3];
-    if (inFastSpan(run, k)) {  // the sample's own float position, as sampleOf takes it
-      const glm::vec3 p = fastPosition(run, k);
-      for (int a = 0; a < 3; ++a) b[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>(p[a]), 0, n[a] - 1) >> MinMaxBricks::kShift;
-    } else {
-      const glm::dvec3 p = r.origin + (run.t0 + k * run.step) * r.direction;
-      for (int a = 0; a < 3; ++a) b[a] = static_cast<std::int64_t>(std::clamp(p[a], 0.0, maxPos[a])) >> MinMaxBricks::kShift;
+  // The first sample at or past the far face of brick b: where a coordinate crosses it (edge
+  // bricks extend to infinity, as samples beyond the volume clamp into them).
+  const auto exitSample = [&](const std::int64_t* b) {
+    double exit = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      const double d = r.direction[a];
+      if (d > 0 && b[a] + 1 < bricks->bricks(a)) exit = std::min(exit, (static_cast<double>((b[a] + 1) << MinMaxBricks::kShift) - r.origin[a]) / d);
+      if (d < 0 && b[a] > 0) exit = std::min(exit, (static_cast<double>(b[a] << MinMaxBricks::kShift) - r.origin[a]) / d);
     }
-    const std::size_t bi = bricks->index(b[0], b[1], b[2]);
-    if (bi != current) {
-      current = bi;
-      if (skip(bi)) {
-        // Leave the brick: the first t where a coordinate crosses the brick's far face (edge
-        // bricks extend to infinity, as samples beyond the volume clamp into them). The bricks'
-        // widened range covers samples that rounding puts just past a face.
-        double exit = std::numeric_limits<double>::infinity();
-        for (int a = 0; a < 3; ++a) {
-          const double d = r.direction[a];
-          if (d > 0 && b[a] + 1 < bricks->bricks(a)) exit = std::min(exit, (static_cast<double>((b[a] + 1) << MinMaxBricks::kShift) - r.origin[a]) / d);
-          if (d < 0 && b[a] > 0) exit = std::min(exit, (static_cast<double>(b[a] << MinMaxBricks::kShift) - r.origin[a]) / d);
-        }
-        const double next = std::ceil((exit - run.t0) / run.step);
-        if (!(next < run.count)) return;
-        if (next > k) {
-          k = static_cast<int>(next) - 1;  // the loop's increment lands on `next`
-          current = static_cast<std::size_t>(-1);
-          continue;
+    return std::ceil((exit - run.t0) / run.step);
+  };
+  std::size_t current = static_cast<std::size_t>(-1);
+  int unchecked = k0;  // samples before this one lie in the current brick: no lookup
+  for (int k = k0; k < run.count; ++k) {
+    if (k >= unchecked) {
+      std::int64_t b[3];
+      if (inFastSpan(run, k)) {  // the sample's own float position, as sampleOf takes it
+        const glm::vec3 p = fastPosition(run, k);
+        for (int a = 0; a < 3; ++a) b[a] = std::clamp<std::int64_t>(static_cast<std::int64_t>(p[a]), 0, n[a] - 1) >> MinMaxBricks::kShift;
+      } else {
+        const glm::dvec3 p = r.origin + (run.t0 + k * run.step) * r.direction;
+        for (int a = 0; a < 3; ++a) b[a] = static_cast<std::int64_t>(std::clamp(p[a], 0.0, maxPos[a])) >> MinMaxBricks::kShift;
+      }
+      const std::size_t bi = bricks->index(b[0], b[1], b[2]);
+      const double next = exitSample(b);
+      if (bi != current) {
+        current = bi;
+        if (skip(bi)) {
+          // Leave the brick. The bricks' widened range covers samples that rounding puts just
+          // past a face.
+          if (!(next < run.count)) return;
+          if (next > k) {
+            k = static_cast<int>(next) - 1;  // the loop's increment lands on `next`
+            current = static_cast<std::size_t>(-1);
+            continue;
+          }
         }
       }
+      // The samples before `next` lie before the brick's far faces: visited without a lookup (a
+      // sample that rounding puts in the next brick is visited, never wrongly skipped).
+      unchecked = static_cast<int>(std::min(next, static_cast<double>(run.count)));
     }
     if (!visit(k)) return;
   }

@@ -8,6 +8,7 @@
 #include "model/volume.h"
 #include "renderer/cast/brick_walk.h"
 #include "renderer/cast/cast_pass.h"
+#include "renderer/cast/run_values.h"
 #include "renderer/sampling/volume_sampler.h"
 
 namespace tc {
@@ -50,11 +51,12 @@ bool walkInterval(const VolumeSampler& s, const IndexRay& r, double a, double b,
   // so that compositing sees the interval's true length, not a whole number of steps.
   const double end = std::min(b, boxT1);
   bool going = true;
+  RunValues values(s, run);
   walkBricks(s, skip.bricks, r, run, 0, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
     const double t = run.t0 + k * step;
     const double length = k + 1 < run.count ? step : std::clamp(end - t + 0.5 * step, 0.0, 1.5 * step);
     ++samples;
-    return going = acc.add(sampleOf(s, run, k), t, length, SamplePoint{&s, run.origin + t * run.direction});
+    return going = acc.add(values.at(k), t, length, SamplePoint{&s, run.origin + t * run.direction});
   });
   return going;
 }
@@ -86,12 +88,13 @@ template <class Acc>
 void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, double t1, double step, const BlockMask& mask,
                        int back, double minThicknessMm, bool cutShort, const BlockSkip& skip, Acc& acc, std::uint64_t& samples) {
   const SampleRun run = sampleRun(s, r, t0, t1, step, t0, t1);
+  RunValues values(s, run);
   bool b1 = false;
   int enter = 0, from = -1;
   const auto outside = [&](std::size_t brick) { return !b1 && !std::isnan(skip.structureStored) && skip.noStructure(brick); };
   walkBricks(s, skip.bricks, r, run, 0, outside, [&](int k) {
     const double t = run.t0 + k * step;
-    const bool in = mask.inside(sampleOf(s, run, k), run.origin + t * run.direction);
+    const bool in = mask.inside(values.at(k), run.origin + t * run.direction);
     ++samples;
     if (!b1) {
       if (in) b1 = true, enter = k;
@@ -109,7 +112,7 @@ void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, dou
   walkBricks(s, skip.bricks, r, run, from, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
     const double t = run.t0 + k * step;
     ++samples;
-    return acc.add(sampleOf(s, run, k), t, step, SamplePoint{&s, run.origin + t * run.direction});
+    return acc.add(values.at(k), t, step, SamplePoint{&s, run.origin + t * run.direction});
   });
   acc.gap();
 }

@@ -14,6 +14,7 @@
 #include "renderer/reference_renderer.h"
 #include "renderer/cast/selective_mip.h"
 #include "renderer/cast/mip_kernels.h"
+#include "renderer/cast/run_values.h"
 #include "renderer/sampling/volume_sampler.h"
 #include "test_paths.h"
 
@@ -86,6 +87,39 @@ TEST(WideMip, SameBitsAsTheScalarFastPath) {
 
 // Where equal maxima fall in different lanes, the first sample wins, as in the sequential scan:
 // a ray along x through voxel centres of a volume whose every third column is bright.
+// The values fetched eight at a time are sampleOf's to the bit, visited in order with jumps
+// forward and back (a brick skipped, a loopback restart), in and out of the fast span.
+TEST(RunValues, SameBitsAsSampleOfInAnyOrder) {
+  SceneRequest req;
+  req.volumePath = test::dataPath("vmtk-aorta-cta/aorta.mha");
+  const Volume v = loadScene(req).scene.volume;
+  const VolumeSampler s(v);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::int64_t* n = s.dims();
+  std::size_t compared = 0, mismatched = 0;
+  for (int i = 0; i < 500; ++i) {
+    // Rays from a little outside the volume to a little outside: runs with slow ends.
+    const glm::dvec3 a(u(rng) * (n[0] + 3) - 2, u(rng) * (n[1] + 3) - 2, u(rng) * (n[2] + 3) - 2);
+    const glm::dvec3 b(u(rng) * (n[0] + 3) - 2, u(rng) * (n[1] + 3) - 2, u(rng) * (n[2] + 3) - 2);
+    const double len = glm::length(b - a);
+    if (len < 1e-3) continue;
+    const IndexRay r{a, (b - a) / len};
+    const SampleRun run = sampleRun(s, r, 0.0, len, 0.1 + u(rng), -1e9, 1e9);
+    RunValues values(s, run);
+    for (int k = 0; k < run.count;) {
+      const float got = values.at(k), want = sampleOf(s, run, k);
+      mismatched += std::memcmp(&got, &want, sizeof(float)) != 0;
+      ++compared;
+      const double jump = u(rng);
+      k = jump < 0.1 ? std::max(0, k - 5) : jump < 0.2 ? k + 11 : k + 1;  // back a little, forward past the eight, or on
+      if (jump < 0.1 && i % 2) break;  // some runs stop early
+    }
+  }
+  EXPECT_EQ(mismatched, 0u);
+  EXPECT_GT(compared, 10000u);
+}
+
 TEST(WideMip, EqualMaximaKeepTheFirst) {
   const Volume v = test::volumeOf({64, 4, 4}, glm::dvec3(1), glm::dvec3(0), glm::dmat3(1.0),
                                   [](glm::dvec3 p) { return std::lround(p.x) % 3 == 0 ? 2000.0 : 100.0 + p.x; });
