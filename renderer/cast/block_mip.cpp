@@ -9,6 +9,7 @@
 #include "renderer/cast/brick_walk.h"
 #include "renderer/cast/cast_pass.h"
 #include "renderer/cast/mip_kernels.h"
+#include "renderer/cast/run_values.h"
 
 namespace tc {
 
@@ -23,10 +24,11 @@ void mipWithBricks(const VolumeSampler& s, const MinMaxBricks& bricks, const Ind
   int bestK = -1;
   float best = m.value;
   std::uint64_t taken = 0;
+  RunValues values(s, run);
   walkBricks(
       s, &bricks, r, run, 0, [&](std::size_t brick) { return static_cast<float>(bricks.max(brick)) + kBrickSlack <= best; },
       [&](int k) {
-        const float v = sampleOf(s, run, k);
+        const float v = values.at(k);
         ++taken;
         if (v > best) {
           best = v;
