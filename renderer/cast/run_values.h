@@ -13,7 +13,7 @@ class RunValues {
  public:
   RunValues(const VolumeSampler& s, const SampleRun& run) : s_(s), run_(run), wide_(s.wideMip()) {}
 
-  float at(int k) {
+  [[gnu::always_inline]] float at(int k) {
     if (!wide_ || !inFastSpan(run_, k)) return sampleOf(s_, run_, k);
     if (k < base_ || k >= base_ + 8) fetch(k);
     return v_[k - base_];
