@@ -1,8 +1,8 @@
 #pragma once
 // Which tiles of an image the last pass left all background, so that the next pass need not
 // clear them again: a full-window frame is mostly background, and rewriting all its buffers
-// every frame took about a tenth of a 1920x1080 frame's profile. The record holds for one tile grid; whatever writes the
-// image without keeping it must forget it.
+// every frame took about a tenth of a 1920x1080 frame's profile. The record holds for one tile
+// grid; whatever writes the image without keeping it must forget it.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

@@ -53,17 +53,16 @@ void walkBricks(const VolumeSampler& s, const MinMaxBricks* bricks, const IndexR
       }
       const std::size_t bi = bricks->index(b[0], b[1], b[2]);
       const double next = exitSample(b);
-      if (bi != current) {
-        current = bi;
-        if (skip(bi)) {
-          // Leave the brick. The bricks' widened range covers samples that rounding puts just
-          // past a face.
-          if (!(next < run.count)) return;
-          if (next > k) {
-            k = static_cast<int>(next) - 1;  // the loop's increment lands on `next`
-            current = static_cast<std::size_t>(-1);
-            continue;
-          }
+      const bool entered = bi != current;
+      current = bi;
+      if (entered && skip(bi)) {
+        // Leave the brick. The bricks' widened range covers samples that rounding puts just
+        // past a face.
+        if (!(next < run.count)) return;
+        if (next > k) {
+          k = static_cast<int>(next) - 1;  // the loop's increment lands on `next`
+          current = static_cast<std::size_t>(-1);
+          continue;
         }
       }
       // The samples before `next` lie before the brick's far faces: visited without a lookup (a

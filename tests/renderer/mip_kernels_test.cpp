@@ -85,8 +85,6 @@ TEST(WideMip, SameBitsAsTheScalarFastPath) {
   EXPECT_GT(runs, 1000);
 }
 
-// Where equal maxima fall in different lanes, the first sample wins, as in the sequential scan:
-// a ray along x through voxel centres of a volume whose every third column is bright.
 // The values fetched eight at a time are sampleOf's to the bit, visited in order with jumps
 // forward and back (a brick skipped, a loopback restart), in and out of the fast span.
 TEST(RunValues, SameBitsAsSampleOfInAnyOrder) {
@@ -120,6 +118,8 @@ TEST(RunValues, SameBitsAsSampleOfInAnyOrder) {
   EXPECT_GT(compared, 10000u);
 }
 
+// Where equal maxima fall in different lanes, the first sample wins, as in the sequential scan:
+// a ray along x through voxel centres of a volume whose every third column is bright.
 TEST(WideMip, EqualMaximaKeepTheFirst) {
   const Volume v = test::volumeOf({64, 4, 4}, glm::dvec3(1), glm::dvec3(0), glm::dmat3(1.0),
                                   [](glm::dvec3 p) { return std::lround(p.x) % 3 == 0 ? 2000.0 : 100.0 + p.x; });
