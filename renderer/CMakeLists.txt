@@ -32,6 +32,7 @@ add_library(tubecast_renderer STATIC
   reformat/reformat_picture.cpp
   reformat/lumen_profile.cpp
   reformat/wall_profile.cpp
+  lines/line_colour.cpp
   lines/segment_tile.cpp
   lines/line_raster.cpp
   lines/line_frame.cpp)

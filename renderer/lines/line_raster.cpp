@@ -9,19 +9,6 @@
 
 namespace tc {
 
-void speedColour(double f, float rgb[3]) {
-  static const float stops[5][3] = {{0.05f, 0.1f, 0.6f}, {0.0f, 0.6f, 1.0f}, {0.2f, 0.9f, 0.4f}, {1.0f, 0.9f, 0.1f}, {0.95f, 0.15f, 0.1f}};
-  const double u = std::clamp(std::isnan(f) ? 0.0 : f, 0.0, 1.0) * 4.0;
-  const int k = std::min(3, static_cast<int>(u));
-  const float a = static_cast<float>(u - k);
-  for (int c = 0; c < 3; ++c) rgb[c] = stops[k][c] + a * (stops[k + 1][c] - stops[k][c]);
-}
-
-void classColour(FlowClass c, float rgb[3]) {
-  const float vortex[3] = {0.95f, 0.12f, 0.1f}, laminar[3] = {0.15f, 0.8f, 0.25f};
-  std::copy_n(c == FlowClass::Vortex ? vortex : laminar, 3, rgb);
-}
-
 namespace {
 
 // One point of the lines as the camera sees it, in float (the segments are drawn in float):
@@ -32,14 +19,6 @@ struct ViewPoint {
   float z;
   glm::vec2 px;
 };
-
-// floor, inline (std::floor is a library call without SSE4.1), and within int's range (an end
-// just in front of the near plane may lie far off the image).
-inline int floorPixel(float v) {
-  v = std::clamp(v, -1e9f, 1e9f);
-  const int i = static_cast<int>(v);
-  return i - (v < static_cast<float>(i));
-}
 
 struct Projector {
   float halfWidthPx, simplifyPx;
@@ -95,30 +74,19 @@ struct Projector {
     return true;
   }
 
-  // The segment A-B (colours ca, cb) clipped at the near plane and projected, appended to `out`
-  // if any of it lies in front of the near plane and on the image.
-  void segment(ViewPoint a, ViewPoint b, const float* ca, const float* cb, std::vector<ScreenSegment>& out) const {
+  // The segment A-B (coloured by values ca, cb) clipped at the near plane and projected,
+  // appended to `out` if any of it lies in front of the near plane and on the image.
+  void segment(ViewPoint a, ViewPoint b, float ca, float cb, std::vector<ScreenSegment>& out) const {
     if (!inFront(a) && !inFront(b)) return;
-    ScreenSegment s;
-    std::copy_n(ca, 3, s.ca);
-    std::copy_n(cb, 3, s.cb);
     if (!inFront(a) || !inFront(b)) {  // through the near plane: the part in front
       const float f = (nearZ - a.z) / (b.z - a.z);
       const ViewPoint c = fromEye(a.rel + f * (b.rel - a.rel));
       if (!(c.z > nearPlane)) return;  // rounding put the cut behind the plane
-      float* cc = inFront(a) ? s.cb : s.ca;
-      for (int k = 0; k < 3; ++k) cc[k] = ca[k] + f * (cb[k] - ca[k]);
+      (inFront(a) ? cb : ca) = ca + f * (cb - ca);
       (inFront(a) ? b : a) = c;
     }
-    s.x0 = std::max(0, floorPixel(std::min(a.px.x, b.px.x) - halfWidthPx));
-    s.y0 = std::max(0, floorPixel(std::min(a.px.y, b.px.y) - halfWidthPx));
-    s.x1 = std::min(width - 1, floorPixel(std::max(a.px.x, b.px.x) + halfWidthPx));
-    s.y1 = std::min(height - 1, floorPixel(std::max(a.px.y, b.px.y) + halfWidthPx));
-    if (s.x0 > s.x1 || s.y0 > s.y1) return;
-    s.a = a.px, s.b = b.px;
-    const float len2 = glm::dot(s.b - s.a, s.b - s.a);
-    s.invLen2 = len2 > 0 ? 1.0f / len2 : 0.0f;
-    s.za = a.z, s.zb = b.z;
+    const ScreenSegment s{a.px, b.px, a.z, b.z, ca, cb};
+    if (pixelBox(s, halfWidthPx, width, height).empty()) return;
     out.push_back(s);
   }
 };
@@ -159,20 +127,14 @@ std::size_t lastMergeCandidate(const Projector& pr, const ViewPoint* v, std::siz
   return last;
 }
 
-void projectLines(const FlowLines& lines, std::size_t l0, std::size_t l1, const Projector& pr, const LineStyle& style, double top,
+void projectLines(const FlowLines& lines, std::size_t l0, std::size_t l1, const Projector& pr, const LineColouring& colouring,
                   std::vector<ViewPoint>& v, std::vector<ScreenSegment>& out) {
   out.clear();
   for (std::size_t l = l0; l < l1; ++l) {
     const std::uint32_t p0 = lines.lineStart[l], n = lines.lineStart[l + 1] - p0;
     if (v.size() < n) v.resize(n);  // scratch: grown, never shrunk (resize would clear what it regrows)
     for (std::uint32_t i = 0; i < n; ++i) v[i] = pr.view(lines.points[p0 + i]);
-    // Colours only at the segments' ends: the points merged away need none.
-    const auto colour = [&](std::size_t i, float rgb[3]) {
-      if (style.colour == LineColour::Class) classColour(lines.lineClass[l], rgb);
-      else speedColour(lines.speedMmS[p0 + i] / top, rgb);
-    };
-    float ci[3], cj[3];
-    if (n > 0) colour(0, ci);
+    const auto colour = [&](std::size_t i) { return colouring.valueOf(lines, l, p0 + i); };
     for (std::size_t i = 0; i + 1 < n;) {
       std::size_t j = i + 1;
       if (pr.simplifyPx > 0 && pr.inFront(v[i]))
@@ -181,9 +143,7 @@ void projectLines(const FlowLines& lines, std::size_t l0, std::size_t l1, const 
             j = k;
             break;
           }
-      colour(j, cj);
-      pr.segment(v[i], v[j], ci, cj, out);
-      std::copy_n(cj, 3, ci);
+      pr.segment(v[i], v[j], colour(i), colour(j), out);
       i = j;
     }
   }
@@ -196,11 +156,14 @@ void projectLines(const FlowLines& lines, std::size_t l0, std::size_t l1, const 
 struct TileBins {
   int tileSize, tilesY;
   std::size_t tiles;
+  float halfWidthPx;
+  int width, height;
 
   template <class F>
   void forTiles(const ScreenSegment& s, F&& f) const {
-    for (int tx = s.x0 / tileSize; tx <= s.x1 / tileSize; ++tx)
-      for (int ty = s.y0 / tileSize; ty <= s.y1 / tileSize; ++ty) f(static_cast<std::size_t>(tx * tilesY + ty));
+    const PixelBox box = pixelBox(s, halfWidthPx, width, height);
+    for (int tx = box.x0 / tileSize; tx <= box.x1 / tileSize; ++tx)
+      for (int ty = box.y0 / tileSize; ty <= box.y1 / tileSize; ++ty) f(static_cast<std::size_t>(tx * tilesY + ty));
   }
   // counts[c * tiles + t]: chunk c's segments in tile t.
   void count(const std::vector<ScreenSegment>& chunk, std::uint32_t* counts) const {
@@ -247,17 +210,17 @@ LineStats rasterizeLines(const FlowLines& lines, const Camera& camera, const Lin
   thread_local RasterBuffers buffers;
   RasterBuffers& b = buffers;  // the pool's threads use this thread's
   // Projected in chunks of lines on every thread, then joined in line order.
-  const double top = speedTop(lines, style);
+  const LineColouring colouring{style.colour, speedTop(lines, style)};
   const std::size_t chunk = 256, chunks = (lines.lineCount() + chunk - 1) / chunk;
   b.chunks.resize(chunks);
   b.points.resize(static_cast<std::size_t>(pool.threads()));
   const int ts = pool.tileSize(), tilesX = (camera.width + ts - 1) / ts, tilesY = (camera.height + ts - 1) / ts;
-  const TileBins bins{ts, tilesY, static_cast<std::size_t>(tilesX * tilesY)};
+  const TileBins bins{ts, tilesY, static_cast<std::size_t>(tilesX * tilesY), pr.halfWidthPx, camera.width, camera.height};
   b.tileCounts.resize(chunks * bins.tiles);
   pool.run(static_cast<int>(chunks), [&](int c, int thread) {
     const std::size_t l0 = static_cast<std::size_t>(c) * chunk;
     std::vector<ScreenSegment>& mine = b.chunks[static_cast<std::size_t>(c)];
-    projectLines(lines, l0, std::min(lines.lineCount(), l0 + chunk), pr, style, top, b.points[static_cast<std::size_t>(thread)], mine);
+    projectLines(lines, l0, std::min(lines.lineCount(), l0 + chunk), pr, colouring, b.points[static_cast<std::size_t>(thread)], mine);
     bins.count(mine, &b.tileCounts[static_cast<std::size_t>(c) * bins.tiles]);
   });
   bins.layOut(b.tileCounts, chunks, b.binStart);
@@ -266,7 +229,7 @@ LineStats rasterizeLines(const FlowLines& lines, const Camera& camera, const Lin
     bins.place(b.chunks[static_cast<std::size_t>(c)], &b.tileCounts[static_cast<std::size_t>(c) * bins.tiles], b.binned.data());
   });
   b.tiles.resize(static_cast<std::size_t>(pool.threads()));
-  for (SegmentTile& t : b.tiles) t.setStyle(static_cast<float>(half), rays.parallel());
+  for (SegmentTile& t : b.tiles) t.setStyle(static_cast<float>(half), rays.parallel(), colouring);
   std::vector<std::uint64_t> written(static_cast<std::size_t>(pool.threads()), 0);
   pool.forEachTile(camera.width, camera.height, [&](const Tile& tile, int thread) {
     const std::size_t t = static_cast<std::size_t>((tile.x0 / ts) * tilesY + tile.y0 / ts);

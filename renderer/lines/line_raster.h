@@ -10,12 +10,11 @@
 
 #include "model/flow/flow_lines.h"
 #include "renderer/camera.h"
+#include "renderer/lines/line_colour.h"
 #include "renderer/lines/line_image.h"
 #include "renderer/tile_pool.h"
 
 namespace tc {
-
-enum class LineColour { Speed, Class };
 
 struct LineStyle {
   double widthPx = 2.0;
@@ -31,11 +30,6 @@ struct LineStats {
   std::uint64_t segments = 0, pixelsWritten = 0;
   double rasterMs = 0;
 };
-
-// The colour of a speed on the scale [0, top]: dark blue through cyan and yellow to red.
-void speedColour(double fraction, float rgb[3]);
-// Vortex red, laminar green (the paper's figure 2).
-void classColour(FlowClass c, float rgb[3]);
 
 LineStats rasterizeLines(const FlowLines& lines, const Camera& camera, const LineStyle& style, TilePool& pool, LineImage& out);
 

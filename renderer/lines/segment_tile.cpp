@@ -38,9 +38,11 @@ void SegmentTile::begin(const Tile& tile) {
 
 SegmentTile::Rows SegmentTile::rowsOf(const ScreenSegment& s) const {
   Rows r;
-  r.x0 = std::max(s.x0, tile_.x0), r.x1 = std::min(s.x1, tile_.x1 - 1), r.y0 = std::max(s.y0, tile_.y0), r.y1 = std::min(s.y1, tile_.y1 - 1);
+  const PixelBox box = pixelBox(s, half_, tile_.x1, tile_.y1);  // clamped to the tile's far edges, then to its near ones
+  r.x0 = std::max(box.x0, tile_.x0), r.x1 = box.x1, r.y0 = std::max(box.y0, tile_.y0), r.y1 = box.y1;
   const glm::vec2 d = s.b - s.a;
-  const float len = std::sqrt(glm::dot(d, d));
+  const float len2 = glm::dot(d, d), len = std::sqrt(len2);
+  r.invLen2 = len2 > 0 ? 1.0f / len2 : 0.0f;
   r.whole = !(std::abs(d.y) > 1e-3f * len);  // along the row (or a dot): every pixel of the box
   if (!r.whole) r.slope = d.x / d.y, r.reach = half_ * len / std::abs(d.y) + 0.5f;
   return r;
@@ -73,7 +75,7 @@ std::uint64_t SegmentTile::drawScalar(const ScreenSegment& s, std::uint32_t id, 
     const float cy = static_cast<float>(y) + 0.5f;
     for (int x = lo; x <= hi; ++x) {
       const glm::vec2 c(static_cast<float>(x) + 0.5f, cy);
-      const float u = std::clamp(glm::dot(c - s.a, d) * s.invLen2, 0.0f, 1.0f);
+      const float u = std::clamp(glm::dot(c - s.a, d) * rows.invLen2, 0.0f, 1.0f);
       const glm::vec2 off = c - (s.a + u * d);
       if (glm::dot(off, off) > half2_) continue;
       const float z = depthAt(s, u, parallel_);
@@ -92,7 +94,7 @@ TC_AVX std::uint64_t SegmentTile::drawX8(const ScreenSegment& s, std::uint32_t i
   const glm::vec2 d = s.b - s.a;
   const __m256 iota = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7), zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
   const __m256 ax = _mm256_set1_ps(s.a.x), ay = _mm256_set1_ps(s.a.y), dx = _mm256_set1_ps(d.x), dy = _mm256_set1_ps(d.y);
-  const __m256 inv = _mm256_set1_ps(s.invLen2), half2 = _mm256_set1_ps(half2_), za = _mm256_set1_ps(s.za), zb = _mm256_set1_ps(s.zb);
+  const __m256 inv = _mm256_set1_ps(rows.invLen2), half2 = _mm256_set1_ps(half2_), za = _mm256_set1_ps(s.za), zb = _mm256_set1_ps(s.zb);
   const __m256 zazb = _mm256_set1_ps(s.za * s.zb), dz = _mm256_set1_ps(s.zb - s.za), ids = _mm256_castsi256_ps(_mm256_set1_epi32(static_cast<int>(id)));
   std::uint64_t won = 0;
   for (int y = rows.y0, lo, hi; y <= rows.y1; ++y) {
@@ -135,7 +137,10 @@ void SegmentTile::resolve(const ScreenSegment* const* segments, const RayGenerat
       // View depth to distance along the pixel's ray: along a unit ray, view depth grows by the
       // cosine of its angle to the forward axis.
       out.depthMm[i] = parallel_ ? z_[k] : static_cast<float>(z_[k] / glm::dot(rays.ray(x, y).direction, rays.forward()));
-      for (int c = 0; c < 3; ++c) out.rgb[3 * i + static_cast<std::size_t>(c)] = s.ca[c] + w * (s.cb[c] - s.ca[c]);
+      float ca[3], cb[3];
+      colouring_.rgb(s.colourA, ca);
+      colouring_.rgb(s.colourB, cb);
+      for (int c = 0; c < 3; ++c) out.rgb[3 * i + static_cast<std::size_t>(c)] = ca[c] + w * (cb[c] - ca[c]);
     }
 }
 

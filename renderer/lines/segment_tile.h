@@ -5,35 +5,56 @@
 // pixel keeps only its depth, the segment and the screen parameter; its colour is found once when
 // the tile is done. Eight pixels of a row at a time where the CPU has AVX; the scalar path makes
 // the same choices to the bit.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "renderer/camera.h"
+#include "renderer/lines/line_colour.h"
 #include "renderer/lines/line_image.h"
 #include "renderer/tile_pool.h"
 
 namespace tc {
 
-// A segment on the screen, in float: ends in pixels (and 1 / the squared length), their view
-// depths, the colour at each end, and the pixel box.
+// A segment on the screen, in float: ends in pixels, their view depths, and the value each end
+// is coloured by (LineColouring). 32 bytes: a tile reads its segments scattered over the
+// projection's chunks, one cache line each.
 struct ScreenSegment {
   glm::vec2 a, b;
-  float invLen2;
   float za, zb;
-  float ca[3], cb[3];
-  std::int32_t x0, y0, x1, y1;  // inclusive
+  float colourA, colourB;
 };
+
+// floor, inline (std::floor is a library call without SSE4.1), and within int's range (an end
+// just in front of the near plane may lie far off the image).
+inline int floorPixel(float v) {
+  v = std::clamp(v, -1e9f, 1e9f);
+  const int i = static_cast<int>(v);
+  return i - (v < static_cast<float>(i));
+}
+
+// The pixels (inclusive) whose centres a segment's band of half width `half` may cover, within
+// the image [0, width) x [0, height); empty where x0 > x1 or y0 > y1.
+struct PixelBox {
+  int x0, y0, x1, y1;
+  bool empty() const { return x0 > x1 || y0 > y1; }
+};
+inline PixelBox pixelBox(const ScreenSegment& s, float half, int width, int height) {
+  return {std::max(0, floorPixel(std::min(s.a.x, s.b.x) - half)), std::max(0, floorPixel(std::min(s.a.y, s.b.y) - half)),
+          std::min(width - 1, floorPixel(std::max(s.a.x, s.b.x) + half)), std::min(height - 1, floorPixel(std::max(s.a.y, s.b.y) + half))};
+}
 
 class SegmentTile {
  public:
-  // The band's half width in pixels, and whether the camera is orthographic; then a tile at a
-  // time: begin, draw its segments, resolve.
-  void setStyle(float halfWidthPx, bool parallel) {
+  // The band's half width in pixels, whether the camera is orthographic, and the colours; then
+  // a tile at a time: begin, draw its segments, resolve.
+  void setStyle(float halfWidthPx, bool parallel, const LineColouring& colouring = {}) {
     half2_ = halfWidthPx * halfWidthPx;
     half_ = halfWidthPx;
     parallel_ = parallel;
+    colouring_ = colouring;
   }
   void begin(const Tile& tile);
   // Draws s (its index in the caller's list: `id`); returns the pixels it won.
@@ -52,6 +73,7 @@ class SegmentTile {
   // line, which crosses a row over an interval.
   struct Rows {
     int x0, x1, y0, y1;
+    float invLen2 = 0;  // 1 / the segment's squared length on the screen (0 for a dot)
     bool whole = true;  // every pixel of the box's rows (a segment along the rows)
     float slope = 0, reach = 0;  // the line's x per row, and its half extent along a row
     bool span(const ScreenSegment& s, int y, int& lo, int& hi) const;
@@ -65,6 +87,7 @@ class SegmentTile {
 
   float half_ = 1, half2_ = 1;
   bool parallel_ = false;
+  LineColouring colouring_;
   bool eightWide_ = haveEightWide();
   Tile tile_{0, 0, 0, 0};
   int stride_ = 0;  // a row's pixels, padded to a multiple of 8 and 8 more (whole loads past its end)

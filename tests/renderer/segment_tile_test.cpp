@@ -15,26 +15,16 @@
 namespace tc {
 namespace {
 
-ScreenSegment segmentOf(glm::vec2 a, glm::vec2 b, float za, float zb, float halfWidth) {
-  ScreenSegment s;
-  s.a = a, s.b = b;
-  const float len2 = glm::dot(b - a, b - a);
-  s.invLen2 = len2 > 0 ? 1.0f / len2 : 0.0f;
-  s.za = za, s.zb = zb;
-  for (int c = 0; c < 3; ++c) s.ca[c] = 0.1f * static_cast<float>(c), s.cb[c] = 1.0f - 0.2f * static_cast<float>(c);
-  s.x0 = static_cast<int>(std::floor(std::min(a.x, b.x) - halfWidth)), s.x1 = static_cast<int>(std::floor(std::max(a.x, b.x) + halfWidth));
-  s.y0 = static_cast<int>(std::floor(std::min(a.y, b.y) - halfWidth)), s.y1 = static_cast<int>(std::floor(std::max(a.y, b.y) + halfWidth));
-  return s;
-}
+ScreenSegment segmentOf(glm::vec2 a, glm::vec2 b, float za, float zb) { return {a, b, za, zb, 0.3f, 1.7f}; }
 
-std::vector<ScreenSegment> randomSegments(std::uint32_t seed, float halfWidth) {
+std::vector<ScreenSegment> randomSegments(std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> pos(-4, 44), len(0, 3), depth(20, 80), angle(0, 6.2831853f);
   std::vector<ScreenSegment> out;
   for (int k = 0; k < 3000; ++k) {
     const glm::vec2 a(pos(rng), pos(rng));
     const float l = k % 10 == 0 ? 60 * len(rng) : k % 10 == 1 ? 0.0f : len(rng), t = k % 7 == 0 ? 0.0f : k % 7 == 1 ? 1.5707963f : angle(rng);
-    out.push_back(segmentOf(a, a + l * glm::vec2(std::cos(t), std::sin(t)), depth(rng), depth(rng), halfWidth));
+    out.push_back(segmentOf(a, a + l * glm::vec2(std::cos(t), std::sin(t)), depth(rng), depth(rng)));
   }
   return out;
 }
@@ -71,18 +61,23 @@ LineImage drawn(const std::vector<ScreenSegment>& segments, float halfWidth, boo
 // Every pixel of the tile tested against every segment, nearest first, ties to the first.
 std::vector<float> bruteDepths(const std::vector<ScreenSegment>& segments, float halfWidth, bool parallel, const Tile& tile) {
   std::vector<float> z(48 * 48, std::numeric_limits<float>::infinity());
-  for (const ScreenSegment& s : segments)
+  for (const ScreenSegment& s : segments) {
+    const float x0 = std::floor(std::min(s.a.x, s.b.x) - halfWidth), x1 = std::floor(std::max(s.a.x, s.b.x) + halfWidth);
+    const float y0 = std::floor(std::min(s.a.y, s.b.y) - halfWidth), y1 = std::floor(std::max(s.a.y, s.b.y) + halfWidth);
+    const float len2 = glm::dot(s.b - s.a, s.b - s.a), invLen2 = len2 > 0 ? 1.0f / len2 : 0.0f;
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x) {
-        if (x < s.x0 || x > s.x1 || y < s.y0 || y > s.y1) continue;
-        const glm::vec2 d = s.b - s.a, c(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
-        const float u = std::clamp(glm::dot(c - s.a, d) * s.invLen2, 0.0f, 1.0f);
+        const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+        if (fx < x0 || fx > x1 || fy < y0 || fy > y1) continue;
+        const glm::vec2 d = s.b - s.a, c(fx + 0.5f, fy + 0.5f);
+        const float u = std::clamp(glm::dot(c - s.a, d) * invLen2, 0.0f, 1.0f);
         const glm::vec2 off = c - (s.a + u * d);
         if (glm::dot(off, off) > halfWidth * halfWidth) continue;
         const float depth = parallel ? s.za + u * (s.zb - s.za) : s.za * s.zb / ((1 - u) * s.zb + u * s.za);
         float& at = z[static_cast<std::size_t>(y * 48 + x)];
         if (depth < at) at = depth;
       }
+  }
   return z;
 }
 
@@ -91,7 +86,7 @@ TEST(SegmentTile, EightWideMatchesScalarAndTheBruteForceTest) {
   const Tile tile{5, 3, 45, 42};  // a tile whose rows are no multiple of eight
   for (const float half : {0.5f, 1.0f, 2.5f})
     for (const bool parallel : {false, true}) {
-      const auto segments = randomSegments(7 + static_cast<std::uint32_t>(10 * half), half);
+      const auto segments = randomSegments(7 + static_cast<std::uint32_t>(10 * half));
       std::uint64_t wonWide = 0, wonScalar = 0;
       const LineImage wide = drawn(segments, half, parallel, true, tile, wonWide), scalar = drawn(segments, half, parallel, false, tile, wonScalar);
       EXPECT_EQ(wide.depthMm, scalar.depthMm) << half << (parallel ? " parallel" : " perspective") << (avx ? "" : " (no AVX)");
@@ -123,7 +118,7 @@ TEST(SegmentTile, EachSegmentAloneWinsEveryPixelOfItsBand) {
       t.setStyle(half, false);
       t.setEightWide(eightWide);
       std::size_t mismatched = 0, pixels = 0;
-      for (const ScreenSegment& s : randomSegments(11 + static_cast<std::uint32_t>(10 * half), half)) {
+      for (const ScreenSegment& s : randomSegments(11 + static_cast<std::uint32_t>(10 * half))) {
         t.begin(tile);
         const std::uint64_t won = t.draw(s, 0);
         const std::vector<float> brute = bruteDepths({s}, half, false, tile);
