@@ -41,8 +41,10 @@ SegmentTile::Rows SegmentTile::rowsOf(const ScreenSegment& s) const {
   const PixelBox box = pixelBox(s, half_, tile_.x1, tile_.y1);  // clamped to the tile's far edges, then to its near ones
   r.x0 = std::max(box.x0, tile_.x0), r.x1 = box.x1, r.y0 = std::max(box.y0, tile_.y0), r.y1 = box.y1;
   const glm::vec2 d = s.b - s.a;
-  const float len2 = glm::dot(d, d), len = std::sqrt(len2);
+  const float len2 = glm::dot(d, d);
   r.invLen2 = len2 > 0 ? 1.0f / len2 : 0.0f;
+  if (r.x1 - r.x0 < 8) return r;  // a row of the box is one eight-wide step: no narrower span to find
+  const float len = std::sqrt(len2);
   r.whole = !(std::abs(d.y) > 1e-3f * len);  // along the row (or a dot): every pixel of the box
   if (!r.whole) r.slope = d.x / d.y, r.reach = half_ * len / std::abs(d.y) + 0.5f;
   return r;
@@ -90,35 +92,72 @@ std::uint64_t SegmentTile::drawScalar(const ScreenSegment& s, std::uint32_t id, 
 
 #define TC_AVX __attribute__((target("avx")))
 
-TC_AVX std::uint64_t SegmentTile::drawX8(const ScreenSegment& s, std::uint32_t id, const Rows& rows) {
-  const glm::vec2 d = s.b - s.a;
-  const __m256 iota = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7), zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-  const __m256 ax = _mm256_set1_ps(s.a.x), ay = _mm256_set1_ps(s.a.y), dx = _mm256_set1_ps(d.x), dy = _mm256_set1_ps(d.y);
-  const __m256 inv = _mm256_set1_ps(rows.invLen2), half2 = _mm256_set1_ps(half2_), za = _mm256_set1_ps(s.za), zb = _mm256_set1_ps(s.zb);
-  const __m256 zazb = _mm256_set1_ps(s.za * s.zb), dz = _mm256_set1_ps(s.zb - s.za), ids = _mm256_castsi256_ps(_mm256_set1_epi32(static_cast<int>(id)));
-  std::uint64_t won = 0;
-  for (int y = rows.y0, lo, hi; y <= rows.y1; ++y) {
-    if (!rows.span(s, y, lo, hi)) continue;
-    const __m256 ry = _mm256_set1_ps(static_cast<float>(y) + 0.5f - s.a.y), cy = _mm256_set1_ps(static_cast<float>(y) + 0.5f);
-    for (int x = lo; x <= hi; x += 8) {
-    const __m256 cx = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(static_cast<float>(x)), iota), _mm256_set1_ps(0.5f));
-    const __m256 t = _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(cx, ax), dx), _mm256_mul_ps(ry, dy));
-    const __m256 u = _mm256_min_ps(one, _mm256_max_ps(zero, _mm256_mul_ps(t, inv)));  // std::clamp's choices
+namespace {
+
+// A segment's constants in eight lanes, and the test of eight pixel centres against it: the
+// scalar kernel's operations, lane by lane.
+struct SegmentX8 {
+  __m256 ax, ay, dx, dy, inv, half2, za, zb, zazb, dz, ids;
+  bool parallel;
+
+  TC_AVX SegmentX8(const ScreenSegment& s, float invLen2, float half2, bool par, std::uint32_t id)
+      : ax(_mm256_set1_ps(s.a.x)), ay(_mm256_set1_ps(s.a.y)), dx(_mm256_set1_ps(s.b.x - s.a.x)), dy(_mm256_set1_ps(s.b.y - s.a.y)),
+        inv(_mm256_set1_ps(invLen2)), half2(_mm256_set1_ps(half2)), za(_mm256_set1_ps(s.za)), zb(_mm256_set1_ps(s.zb)),
+        zazb(_mm256_set1_ps(s.za * s.zb)), dz(_mm256_set1_ps(s.zb - s.za)), ids(_mm256_castsi256_ps(_mm256_set1_epi32(static_cast<int>(id)))),
+        parallel(par) {}
+
+  // The screen parameter u and view depth z at centres (cx, cy), and which lie within the band.
+  TC_AVX __m256 test(__m256 cx, __m256 cy, __m256& u, __m256& z) const {
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+    const __m256 t = _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(cx, ax), dx), _mm256_mul_ps(_mm256_sub_ps(cy, ay), dy));
+    u = _mm256_min_ps(one, _mm256_max_ps(zero, _mm256_mul_ps(t, inv)));  // std::clamp's choices
     const __m256 ox = _mm256_sub_ps(cx, _mm256_add_ps(ax, _mm256_mul_ps(u, dx))), oy = _mm256_sub_ps(cy, _mm256_add_ps(ay, _mm256_mul_ps(u, dy)));
-    const __m256 inBand = _mm256_cmp_ps(_mm256_add_ps(_mm256_mul_ps(ox, ox), _mm256_mul_ps(oy, oy)), half2, _CMP_NGT_UQ);
-    const __m256 z = parallel_ ? _mm256_add_ps(za, _mm256_mul_ps(u, dz))
-                               : _mm256_div_ps(zazb, _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(one, u), zb), _mm256_mul_ps(u, za)));
-    const __m256 inRow = _mm256_cmp_ps(iota, _mm256_set1_ps(static_cast<float>(hi - x)), _CMP_LE_OQ);
-    const std::size_t i = at(x, y);
-    const __m256 old = _mm256_loadu_ps(&z_[i]);
+    z = parallel ? _mm256_add_ps(za, _mm256_mul_ps(u, dz))
+                 : _mm256_div_ps(zazb, _mm256_add_ps(_mm256_mul_ps(_mm256_sub_ps(one, u), zb), _mm256_mul_ps(u, za)));
+    return _mm256_cmp_ps(_mm256_add_ps(_mm256_mul_ps(ox, ox), _mm256_mul_ps(oy, oy)), half2, _CMP_NGT_UQ);
+  }
+};
+
+}  // namespace
+
+// Eight pixels at once: a row's span in steps of eight, or, where the box is at most four
+// pixels wide, two rows in one step (lanes 0-3 row y, 4-7 row y + 1).
+TC_AVX std::uint64_t SegmentTile::drawX8(const ScreenSegment& s, std::uint32_t id, const Rows& rows) {
+  const SegmentX8 seg(s, rows.invLen2, half2_, parallel_, id);
+  std::uint64_t won = 0;
+  // The lanes' pixels at z_[i0 ...] (lanes 0-3) and z_[i1 ...] (lanes 4-7), i1 = i0 + 4 for one row.
+  const auto step = [&](__m256 cx, __m256 cy, __m256 inRow, std::size_t i0, std::size_t i1) TC_AVX {
+    __m256 u, z;
+    const __m256 inBand = seg.test(cx, cy, u, z);
+    const __m256 old = _mm256_loadu2_m128(&z_[i1], &z_[i0]);
     const __m256 win = _mm256_and_ps(_mm256_and_ps(inBand, inRow), _mm256_cmp_ps(z, old, _CMP_LT_OQ));
     const int bits = _mm256_movemask_ps(win);
-    if (!bits) continue;
-    _mm256_storeu_ps(&z_[i], _mm256_blendv_ps(old, z, win));
-    _mm256_storeu_ps(&u_[i], _mm256_blendv_ps(_mm256_loadu_ps(&u_[i]), u, win));
-    float* idAt = reinterpret_cast<float*>(&id_[i]);  // the ids move as bits through float lanes
-    _mm256_storeu_ps(idAt, _mm256_blendv_ps(_mm256_loadu_ps(idAt), ids, win));
+    if (!bits) return;
+    _mm256_storeu2_m128(&z_[i1], &z_[i0], _mm256_blendv_ps(old, z, win));
+    _mm256_storeu2_m128(&u_[i1], &u_[i0], _mm256_blendv_ps(_mm256_loadu2_m128(&u_[i1], &u_[i0]), u, win));
+    float* idAt0 = reinterpret_cast<float*>(&id_[i0]);  // the ids move as bits through float lanes
+    float* idAt1 = reinterpret_cast<float*>(&id_[i1]);
+    _mm256_storeu2_m128(idAt1, idAt0, _mm256_blendv_ps(_mm256_loadu2_m128(idAt1, idAt0), seg.ids, win));
     won += static_cast<std::uint64_t>(__builtin_popcount(static_cast<unsigned>(bits)));
+  };
+  const __m256 iota = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7), half = _mm256_set1_ps(0.5f);
+  int y = rows.y0;
+  if (rows.whole && rows.x1 - rows.x0 < 4) {
+    const __m256 iota4 = _mm256_setr_ps(0, 1, 2, 3, 0, 1, 2, 3), rowOf = _mm256_setr_ps(0, 0, 0, 0, 1, 1, 1, 1);
+    const __m256 cx = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(static_cast<float>(rows.x0)), iota4), half);
+    const __m256 inRow = _mm256_cmp_ps(iota4, _mm256_set1_ps(static_cast<float>(rows.x1 - rows.x0)), _CMP_LE_OQ);
+    for (; y < rows.y1; y += 2) {
+      const __m256 cy = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(static_cast<float>(y)), rowOf), half);
+      step(cx, cy, inRow, at(rows.x0, y), at(rows.x0, y + 1));
+    }
+  }
+  for (int lo, hi; y <= rows.y1; ++y) {
+    if (!rows.span(s, y, lo, hi)) continue;
+    const __m256 cy = _mm256_set1_ps(static_cast<float>(y) + 0.5f);
+    for (int x = lo; x <= hi; x += 8) {
+      const __m256 cx = _mm256_add_ps(_mm256_add_ps(_mm256_set1_ps(static_cast<float>(x)), iota), half);
+      const std::size_t i = at(x, y);
+      step(cx, cy, _mm256_cmp_ps(iota, _mm256_set1_ps(static_cast<float>(hi - x)), _CMP_LE_OQ), i, i + 4);
     }
   }
   return won;
