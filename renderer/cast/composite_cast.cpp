@@ -163,6 +163,7 @@ ColourContext colourContext(const Volume& volume, const CompositeSetup& c, doubl
   cc.valueScale = std::abs(volume.valueScale);
   cc.stepMm = stepMm;
   cc.shading = c.mode.shading;
+  cc.plain = c.classifier && !c.classifier->twoD() && !c.classifier->preIntegrated() && !cc.shading;
   cc.earlyTermination = c.mode.earlyTermination;
   cc.storedLo = volume.storedMin;
   cc.storedInvSpan = static_cast<float>(1.0 / std::max(1.0, static_cast<double>(volume.storedMax) - volume.storedMin));

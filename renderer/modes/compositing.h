@@ -28,6 +28,7 @@ struct ColourContext {
   double valueScale = 1;     // |value units per stored unit|, for gradient magnitudes
   double stepMm = 1;
   bool shading = false;
+  bool plain = false;  // post-classified 1D, unshaded: the table alone classifies a sample
   double earlyTermination = 0.99;
   glm::dvec3 towardsEye{0, 0, 1};  // world; set per ray
   float storedLo = 0, storedInvSpan = 1;  // MIDA's normalisation to [0, 1]
@@ -129,6 +130,12 @@ struct DvrAccumulator {
   }
 
   bool add(float v, double s, double lengthMm, const SamplePoint& p) {
+    if (c->plain) {  // the common case, inline: a table lookup
+      SampleColour col = c->classifier->at(v);
+      if (col.a <= 0.0f) return true;
+      if (lengthMm != c->stepMm) col.a = c->classifier->correctFor(col.a, lengthMm);
+      return composite(col, v, s);
+    }
     if (c->classifier->preIntegrated()) {
       const float w = previous < 0 ? addSegment(c->classifier->segment(v, v), 0.5 * lengthMm)
                                    : addSegment(c->classifier->segment(previous, v), 0.5 * (previousLength + lengthMm));
@@ -140,6 +147,9 @@ struct DvrAccumulator {
     }
     const SampleColour col = classifySample(*c, v, lengthMm, p, nullptr);
     if (col.a <= 0.0f) return true;
+    return composite(col, v, s);
+  }
+  bool composite(const SampleColour& col, float v, double s) {
     const float w = (1.0f - a) * col.a;
     r += w * col.r, g += w * col.g, b += w * col.b;
     a += w;

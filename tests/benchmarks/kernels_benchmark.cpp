@@ -10,6 +10,7 @@
 #include "model/flow/flow_phantom.h"
 #include "model/flow/particles.h"
 #include "model/flow/tmip.h"
+#include "model/transfer_presets.h"
 #include "renderer/lines/line_raster.h"
 #include "renderer/view_defaults.h"
 #include "flow_fixtures.h"
@@ -211,6 +212,32 @@ void BM_LineRaster(benchmark::State& state) {
   state.counters["pixels"] = static_cast<double>(st.pixelsWritten);
 }
 BENCHMARK(BM_LineRaster)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The flow bench's composited frame through the box, the cast alone: DVR with loopback of the
+// phantom's TMIP, each ray stopped at those lines' depth, on two threads.
+void BM_BoxDvrLoopbackCast(benchmark::State& state) {
+  ParticleSystem ps = tenThousandParticles(true, 2);
+  FlowLines lines;
+  ps.trails(lines);
+  Scene s;
+  s.volume = temporalMaximum(flowPhantom().field.grid, flowPhantom().magnitude);
+  const Camera c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
+  TilePool pool(2);
+  LineImage image;
+  rasterizeLines(lines, c, LineStyle{}, pool, image);
+  FrameRenderer renderer(pool);
+  ViewSettings view;
+  view.path = RenderPath::Block;
+  view.mode.compositing = Compositing::Dvr;
+  view.mode.loopback.enabled = true;
+  view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
+  Frame f;
+  RenderStats st;
+  for (auto _ : state) st = renderer.render(s, {}, c, view, f, image.depthMm);
+  state.counters["samples"] = static_cast<double>(st.cast.samples);
+  state.counters["rays"] = static_cast<double>(st.cast.raysCast);
+}
+BENCHMARK(BM_BoxDvrLoopbackCast)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace tc
