@@ -55,8 +55,7 @@ CastStats castBlockMip(const Volume& volume, const MinMaxBricks* bricks, const V
   glm::dvec3 lo = sampler.boxLo(), hi = sampler.boxHi();
   if (boxTree && !boxTree->empty()) clipToTreeBox(volume, *boxTree, lo, hi);
   const bool skip = bricks && !bricks->empty();
-  pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
-    frame.vesselId[i] = frame.pointId[i] = -1;
+  pass.forEachPixel(pool, frame, pass.pixelsMeeting(volume, lo, hi), [&](int x, int y, std::size_t i, CastStats& st) {
     if (stride > 1 && (x % stride || y % stride)) return;
     const Ray world = rays.ray(x, y);
     const IndexRay r = sampler.toIndex(world);

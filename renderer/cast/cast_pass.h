@@ -2,6 +2,7 @@
 // What every cast pass sets up: the frame at the camera's size, the rays, the sampler, the step
 // in mm, per-thread counters and the start time; and the walk over the frame's pixels by tiles.
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <limits>
 #include <span>
@@ -17,24 +18,49 @@
 namespace tc {
 
 struct CastPass {
+  static constexpr double kHuge = 1e9;  // pixels: a corner beyond this is taken as off to infinity
   CastPass(const Volume& volume, const Camera& camera, double stepVoxels, const TilePool& pool, Frame& frame)
       : start(std::chrono::steady_clock::now()), rays(camera), sampler(volume), perThread(static_cast<std::size_t>(pool.threads())) {
     if (frame.width != camera.width || frame.height != camera.height) frame.resize(camera.width, camera.height);
     stepMm = stepMmFor(sampler, stepVoxels);
   }
-  // Runs body(x, y, i, stats) for every pixel over the tiles of `pool`, after clearing the
-  // pixel's value and depth to NaN; `stats` is the running thread's counters.
+  // The pixels whose rays may meet the index-space box [lo, hi] of `volume`: the rectangle
+  // about its corners' projections, a pixel wider on each side (the box is convex, so its
+  // picture lies within its corners' hull); the whole frame where a corner lies behind the near
+  // plane.
+  Tile pixelsMeeting(const Volume& volume, const glm::dvec3& lo, const glm::dvec3& hi) const {
+    const Tile whole{0, 0, rays.width(), rays.height()};
+    double u0 = kHuge, v0 = kHuge, u1 = -kHuge, v1 = -kHuge;
+    for (int c = 0; c < 8; ++c) {
+      const glm::dvec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+      const auto px = rays.pixelOf(volume.worldFromIndex(corner));
+      if (!px || !(std::abs(px->x) < kHuge && std::abs(px->y) < kHuge)) return whole;
+      u0 = std::min(u0, px->x), u1 = std::max(u1, px->x), v0 = std::min(v0, px->y), v1 = std::max(v1, px->y);
+    }
+    return {std::clamp(static_cast<int>(std::floor(u0)) - 1, 0, whole.x1), std::clamp(static_cast<int>(std::floor(v0)) - 1, 0, whole.y1),
+            std::clamp(static_cast<int>(std::ceil(u1)) + 1, 0, whole.x1), std::clamp(static_cast<int>(std::ceil(v1)) + 1, 0, whole.y1)};
+  }
+  // Runs body(x, y, i, stats) for every pixel of `within` over the tiles of `pool`; every pixel
+  // is first cleared: value and depth to NaN, vessel and point to -1, colour to zero. `stats` is
+  // the running thread's counters.
   template <class Body>
-  void forEachPixel(TilePool& pool, Frame& frame, Body&& body) {
+  void forEachPixel(TilePool& pool, Frame& frame, const Tile& within, Body&& body) {
+    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
     frame.backgroundTiles.forget();
     pool.forEachTile(frame.width, frame.height, [&](const Tile& tile, int thread) {
       CastStats& st = perThread[static_cast<std::size_t>(thread)];
-      for (int y = tile.y0; y < tile.y1; ++y)
-        for (int x = tile.x0; x < tile.x1; ++x) {
-          const std::size_t i = frame.index(x, y);
-          frame.value[i] = frame.depthMm[i] = std::numeric_limits<float>::quiet_NaN();
-          body(x, y, i, st);
-        }
+      const std::size_t w = static_cast<std::size_t>(tile.x1 - tile.x0);
+      const int x0 = std::max(tile.x0, within.x0), x1 = std::min(tile.x1, within.x1);
+      for (int y = tile.y0; y < tile.y1; ++y) {
+        const std::size_t row = frame.index(tile.x0, y);
+        std::fill_n(frame.value.data() + row, w, kNaN);
+        std::fill_n(frame.depthMm.data() + row, w, kNaN);
+        std::fill_n(frame.vesselId.data() + row, w, -1);
+        std::fill_n(frame.pointId.data() + row, w, -1);
+        if (frame.hasColour()) std::fill_n(frame.rgba.data() + 4 * row, 4 * w, 0.0f);
+        if (y < within.y0 || y >= within.y1) continue;
+        for (int x = x0; x < x1; ++x) body(x, y, frame.index(x, y), st);
+      }
     });
   }
   // Runs body(x, y, i, stats) for the pixels the footprint covers, after clearing every pixel:

@@ -254,9 +254,7 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, co
   if (c.mode.compositing == Compositing::Dvr && !c.classifier->preIntegrated() && !c.classifier->twoD()) skip.transparent = c.classifier;
   if (!mask.mask) skip.structureStored = mask.thresholdStored;
   withAccumulator(setup, [&](auto make) {
-    pass.forEachPixel(pool, frame, [&](int x, int y, std::size_t i, CastStats& st) {
-      frame.vesselId[i] = frame.pointId[i] = -1;
-      if (frame.hasColour()) std::fill_n(&frame.rgba[4 * i], 4, 0.0f);
+    pass.forEachPixel(pool, frame, pass.pixelsMeeting(volume, lo, hi), [&](int x, int y, std::size_t i, CastStats& st) {
       if (stride > 1 && (x % stride || y % stride)) return;
       const Ray world = pass.rays.ray(x, y);
       const IndexRay r = pass.sampler.toIndex(world);
