@@ -164,6 +164,7 @@ ColourContext colourContext(const Volume& volume, const CompositeSetup& c, doubl
   cc.stepMm = stepMm;
   cc.shading = c.mode.shading;
   cc.plain = c.classifier && !c.classifier->twoD() && !c.classifier->preIntegrated() && !cc.shading;
+  if (cc.plain) cc.transparentBelow = c.classifier->transparentBelow();
   cc.earlyTermination = c.mode.earlyTermination;
   cc.storedLo = volume.storedMin;
   cc.storedInvSpan = static_cast<float>(1.0 / std::max(1.0, static_cast<double>(volume.storedMax) - volume.storedMin));

@@ -1,6 +1,7 @@
 #include "renderer/modes/classification.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 namespace tc {
@@ -38,6 +39,12 @@ Classifier::Classifier(const TransferFunction& tf, const Volume& volume, double 
   opaqueBefore_.assign(static_cast<std::size_t>(lutSize_) + 1, 0);
   for (int j = 0; j < lutSize_; ++j)
     opaqueBefore_[static_cast<std::size_t>(j) + 1] = opaqueBefore_[static_cast<std::size_t>(j)] + (lut_[static_cast<std::size_t>(j)].aStep != 0.0f);
+  // at() reads entries j and j + 1 for x in [j, j + 1): below x = first - 1 both are clear. A
+  // thousandth of an entry to spare covers the float rounding of x (under 1e-3 at 4096 entries).
+  int first = 0;
+  while (first < lutSize_ && lut_[static_cast<std::size_t>(first)].aStep == 0.0f) ++first;
+  if (first == lutSize_) transparentBelow_ = std::numeric_limits<float>::infinity();
+  else if (first >= 2) transparentBelow_ = static_cast<float>(lo_ + (first - 1 - 1e-3) / toEntry_);
   if (!preIntegrated) return;
   // Each segment runs linearly from front to back over one step: composite kSub sub-samples of
   // length step / kSub front to back. kSub grows with the value change (capped).

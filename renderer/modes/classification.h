@@ -11,6 +11,7 @@
 // Opacities in a transfer function are those of a slab one reference length thick (the
 // smallest voxel spacing), so a function looks the same at any step.
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "model/transfer_function.h"
@@ -57,6 +58,8 @@ class Classifier {
     const int a = entry(lo), b = entry(hi) + 1;  // at() reads entries j and j + 1
     return opaqueBefore_[static_cast<std::size_t>(b) + 1] == opaqueBefore_[static_cast<std::size_t>(a)];
   }
+  // 1D: every stored value below this classifies wholly transparent (-infinity: none is known to).
+  float transparentBelow() const { return transparentBelow_; }
   // 2D (or 1D, ignoring the gradient): colour and step-corrected opacity; raw opacity in `raw`.
   SampleColour at(float stored, float gradientValuePerMm, float* raw = nullptr) const;
 
@@ -75,6 +78,7 @@ class Classifier {
   std::vector<int> opaqueBefore_;  // entries j < i whose step opacity is not 0 (lutSize_ + 1 of them)
   int lutSize_ = 0;
   float lo_ = 0, toEntry_ = 0;
+  float transparentBelow_ = -std::numeric_limits<float>::infinity();
   bool twoD_ = false;
   TransferFunction tf_;  // kept for 2D
   double valueOffset_ = 0, valueScale_ = 1;

@@ -29,6 +29,7 @@ struct ColourContext {
   double stepMm = 1;
   bool shading = false;
   bool plain = false;  // post-classified 1D, unshaded: the table alone classifies a sample
+  float transparentBelow = -std::numeric_limits<float>::infinity();  // plain: samples below add nothing
   double earlyTermination = 0.99;
   glm::dvec3 towardsEye{0, 0, 1};  // world; set per ray
   float storedLo = 0, storedInvSpan = 1;  // MIDA's normalisation to [0, 1]
@@ -130,6 +131,7 @@ struct DvrAccumulator {
   }
 
   bool add(float v, double s, double lengthMm, const SamplePoint& p) {
+    if (v < c->transparentBelow) return true;  // most samples of a vessel scene: one comparison
     if (c->plain) {  // the common case, inline: a table lookup
       SampleColour col = c->classifier->at(v);
       if (col.a <= 0.0f) return true;

@@ -2,6 +2,8 @@
 // step (a slab of the reference length keeps its opacity at any step), and a constant segment
 // pre-integrates to the post-classified sample.
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -35,6 +37,29 @@ TEST(Classification, TableFollowsTheTransferFunction) {
     EXPECT_NEAR(got.a, want.a, 2e-3) << "value " << value;
     EXPECT_NEAR(c.rawOpacity(stored), want.a, 2e-3) << "value " << value;
   }
+}
+
+// Samples below transparentBelow() are skipped without a lookup: each must classify wholly
+// transparent, and the bound must sit within two entries of the first visible value.
+TEST(Classification, EverySampleBelowTheTransparentBoundIsTransparent) {
+  const Volume v = rampVolume();
+  TransferFunction tf;
+  tf.points = {{0, {0, 0, 0}, 0.0f}, {600, {1, 1, 1}, 0.0f}, {601, {1, 1, 1}, 0.5f}, {2000, {1, 1, 1}, 0.5f}};
+  const Classifier c(tf, v, 0.5, 0.5, false);
+  const float bound = c.transparentBelow(), firstVisible = static_cast<float>(v.toStored(600));
+  EXPECT_LE(bound, firstVisible);
+  const float entry = static_cast<float>((v.storedMax - v.storedMin) / 4095.0);
+  EXPECT_GE(bound, firstVisible - 2 * entry);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> near(bound - 4 * entry, bound);
+  for (int k = 0; k < 100000; ++k) {
+    const float s = k % 2 ? near(rng) : std::nextafter(bound, -1e30f) - static_cast<float>(k % 100) * 1e-3f;
+    if (s < bound) {
+      ASSERT_EQ(c.at(s).a, 0.0f) << "stored " << s;
+    }
+  }
+  EXPECT_EQ(Classifier(ramp(), v, 0.5, 0.5, false).transparentBelow(), -std::numeric_limits<float>::infinity())
+      << "opaque from the first entry on: no bound";
 }
 
 TEST(Classification, OpacityIsCorrectedForTheStep) {
