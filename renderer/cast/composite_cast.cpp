@@ -52,12 +52,14 @@ bool walkInterval(const VolumeSampler& s, const IndexRay& r, double a, double b,
   const double end = std::min(b, boxT1);
   bool going = true;
   RunValues values(s, run);
+  std::uint64_t visited = 0;  // counted here, in a register, not in the caller's counters
   walkBricks(s, skip.bricks, r, run, 0, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
     const double t = run.t0 + k * step;
     const double length = k + 1 < run.count ? step : std::clamp(end - t + 0.5 * step, 0.0, 1.5 * step);
-    ++samples;
+    ++visited;
     return going = acc.add(values.at(k), t, length, SamplePoint{&s, run.origin + t * run.direction});
   });
+  samples += visited;
   return going;
 }
 
@@ -89,13 +91,14 @@ void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, dou
                        int back, double minThicknessMm, bool cutShort, const BlockSkip& skip, Acc& acc, std::uint64_t& samples) {
   const SampleRun run = sampleRun(s, r, t0, t1, step, t0, t1);
   RunValues values(s, run);
+  std::uint64_t visited = 0;  // counted here, in a register, not in the caller's counters
   bool b1 = false;
   int enter = 0, from = -1;
   const auto outside = [&](std::size_t brick) { return !b1 && !std::isnan(skip.structureStored) && skip.noStructure(brick); };
   walkBricks(s, skip.bricks, r, run, 0, outside, [&](int k) {
     const double t = run.t0 + k * step;
     const bool in = mask.inside(values.at(k), run.origin + t * run.direction);
-    ++samples;
+    ++visited;
     if (!b1) {
       if (in) b1 = true, enter = k;
     } else if (!in) {
@@ -108,13 +111,14 @@ void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, dou
     return true;
   });
   if (from < 0 && b1 && !cutShort && (run.count - enter) * step >= minThicknessMm) from = std::max(enter, run.count - back);
-  if (from < 0) return;
-  walkBricks(s, skip.bricks, r, run, from, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
-    const double t = run.t0 + k * step;
-    ++samples;
-    return acc.add(values.at(k), t, step, SamplePoint{&s, run.origin + t * run.direction});
-  });
-  acc.gap();
+  if (from >= 0)
+    walkBricks(s, skip.bricks, r, run, from, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
+      const double t = run.t0 + k * step;
+      ++visited;
+      return acc.add(values.at(k), t, step, SamplePoint{&s, run.origin + t * run.direction});
+    });
+  samples += visited;
+  if (from >= 0) acc.gap();
 }
 
 struct CastSetup {
