@@ -61,14 +61,23 @@ void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions
 
 namespace {
 
+// Round half up by hand (the same as std::lround on [0, 255], without a libm call per channel).
+std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(255.0f * std::clamp(c, 0.0f, 1.0f) + 0.5f); }
+
 void displayRows(const Frame& f, const DisplayOptions& o, int y0, int y1, std::uint8_t* rgb) {
   const std::size_t begin = static_cast<std::size_t>(y0) * static_cast<std::size_t>(f.width), end = static_cast<std::size_t>(y1) * static_cast<std::size_t>(f.width);
+  const bool colour = f.hasColour(), lines = f.hasLines();
+  const std::uint8_t background[3] = {toByte(o.background[0]), toByte(o.background[1]), toByte(o.background[2])};
   for (std::size_t i = begin; i < end; ++i) {
+    std::uint8_t* out = rgb + 3 * i;
+    // Most of a full-window frame: nothing sampled, no line. displayPixel gives the background.
+    if (f.vesselId[i] < 0 && std::isnan(f.value[i]) && !(colour && f.rgba[4 * i + 3] > 0.0f) && !(lines && f.lines[4 * i + 3] > 0.0f)) {
+      out[0] = background[0], out[1] = background[1], out[2] = background[2];
+      continue;
+    }
     float c[3] = {0.0f, 0.0f, 0.0f};
-    displayPixel(f.value[i], f.depthMm[i], f.vesselId[i], o, c, f.hasColour() ? &f.rgba[4 * i] : nullptr, f.hasLines() ? &f.lines[4 * i] : nullptr,
-                 f.linesInFront);
-    // Round half up by hand (the same as std::lround on [0, 255], without a libm call per channel).
-    for (int k = 0; k < 3; ++k) rgb[3 * i + k] = static_cast<std::uint8_t>(255.0f * std::clamp(c[k], 0.0f, 1.0f) + 0.5f);
+    displayPixel(f.value[i], f.depthMm[i], f.vesselId[i], o, c, colour ? &f.rgba[4 * i] : nullptr, lines ? &f.lines[4 * i] : nullptr, f.linesInFront);
+    for (int k = 0; k < 3; ++k) out[k] = toByte(c[k]);
   }
 }
 

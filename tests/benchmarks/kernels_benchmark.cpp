@@ -18,6 +18,7 @@
 #include "test_paths.h"
 #include "renderer/projection/footprint.h"
 #include "renderer/projection/round_cone_x4.h"
+#include "renderer/display.h"
 #include "renderer/frame_renderer.h"
 #include "renderer/cast/selective_mip.h"
 #include "renderer/cast/mip_kernels.h"
@@ -124,6 +125,20 @@ void BM_SelectiveFramePhantom(benchmark::State& state) {
   state.counters["samples"] = static_cast<double>(st.cast.samples);
 }
 BENCHMARK(BM_SelectiveFramePhantom)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// The CPU display pass of a full-window selective MIP frame (1920x1080, mostly background), on
+// two threads, as `bench` and headless renders take it.
+void BM_DisplayFrame1080(benchmark::State& state) {
+  const Scene& s = phantom();
+  TilePool pool(2);
+  FrameRenderer r(pool);
+  Frame f;
+  r.render(s, {}, Camera::fitted(s.tree.bounds(true), 30, 20, 1.0, 20, 1920, 1080), ViewSettings{}, f);
+  DisplayOptions d;
+  d.window = 1000, d.level = 500;
+  for (auto _ : state) benchmark::DoNotOptimize(displayFrame(f, d, &pool).data());
+}
+BENCHMARK(BM_DisplayFrame1080)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One thread, the phantom seen at 500x500: what the projection and cast benchmarks share.
 struct PhantomView {
