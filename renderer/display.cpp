@@ -70,7 +70,9 @@ void displayRows(const Frame& f, const DisplayOptions& o, int y0, int y1, std::u
   const std::uint8_t background[3] = {toByte(o.background[0]), toByte(o.background[1]), toByte(o.background[2])};
   for (std::size_t i = begin; i < end; ++i) {
     std::uint8_t* out = rgb + 3 * i;
-    // Most of a full-window frame: nothing sampled, no line. displayPixel gives the background.
+    // Most of a full-window frame: nothing sampled, no line, where displayPixel's background
+    // branch gives the background (the same test, kept here without its pointers: a helper
+    // shared by both measured 10 % slower at 1920x1080).
     if (f.vesselId[i] < 0 && std::isnan(f.value[i]) && !(colour && f.rgba[4 * i + 3] > 0.0f) && !(lines && f.lines[4 * i + 3] > 0.0f)) {
       out[0] = background[0], out[1] = background[1], out[2] = background[2];
       continue;

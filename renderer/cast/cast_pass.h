@@ -45,7 +45,6 @@ struct CastPass {
   // the running thread's counters.
   template <class Body>
   void forEachPixel(TilePool& pool, Frame& frame, const Tile& within, Body&& body) {
-    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
     frame.backgroundTiles.forget();
     pool.forEachTile(frame.width, frame.height, [&](const Tile& tile, int thread) {
       CastStats& st = perThread[static_cast<std::size_t>(thread)];
@@ -53,11 +52,8 @@ struct CastPass {
       const int x0 = std::max(tile.x0, within.x0), x1 = std::min(tile.x1, within.x1);
       for (int y = tile.y0; y < tile.y1; ++y) {
         const std::size_t row = frame.index(tile.x0, y);
-        std::fill_n(frame.value.data() + row, w, kNaN);
-        std::fill_n(frame.depthMm.data() + row, w, kNaN);
-        std::fill_n(frame.vesselId.data() + row, w, -1);
+        clearRow(frame, row, w);
         std::fill_n(frame.pointId.data() + row, w, -1);
-        if (frame.hasColour()) std::fill_n(frame.rgba.data() + 4 * row, 4 * w, 0.0f);
         if (y < within.y0 || y >= within.y1) continue;
         for (int x = x0; x < x1; ++x) body(x, y, frame.index(x, y), st);
       }
@@ -70,7 +66,6 @@ struct CastPass {
   // footprint leaves uncovered and that the last such pass left as background is skipped.
   template <class Body>
   void forEachCoveredPixel(TilePool& pool, Frame& frame, const Footprint& fp, Body&& body) {
-    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
     frame.backgroundTiles.begin(frame.width, frame.height, pool.tileSize());
     const bool knowsUncovered = fp.uncoveredTiles.holdsFor(frame.width, frame.height, pool.tileSize());
     pool.forEachTile(frame.width, frame.height, [&](const Tile& tile, int thread) {
@@ -81,16 +76,22 @@ struct CastPass {
       const std::size_t w = static_cast<std::size_t>(tile.x1 - tile.x0);
       for (int y = tile.y0; y < tile.y1; ++y) {
         const std::size_t row = frame.index(tile.x0, y);
-        std::fill_n(frame.value.data() + row, w, kNaN);
-        std::fill_n(frame.depthMm.data() + row, w, kNaN);
-        std::fill_n(frame.vesselId.data() + row, w, -1);
+        clearRow(frame, row, w);
         std::copy_n(fp.point.data() + row, w, frame.pointId.data() + row);
-        if (frame.hasColour()) std::fill_n(frame.rgba.data() + 4 * row, 4 * w, 0.0f);
         const std::int32_t* vessel = fp.vessel.data() + row;
         for (std::size_t k = 0; k < w; ++k)
           if (vessel[k] >= 0) body(tile.x0 + static_cast<int>(k), y, row + k, st);
       }
     });
+  }
+  // The `w` pixels from `row` as no ray has touched them: value and depth NaN, no vessel, no
+  // colour (the point is the caller's). A row at a time: most of a frame is background.
+  static void clearRow(Frame& frame, std::size_t row, std::size_t w) {
+    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+    std::fill_n(frame.value.data() + row, w, kNaN);
+    std::fill_n(frame.depthMm.data() + row, w, kNaN);
+    std::fill_n(frame.vesselId.data() + row, w, -1);
+    if (frame.hasColour()) std::fill_n(frame.rgba.data() + 4 * row, 4 * w, 0.0f);
   }
   // Where each ray ends (mm along it: the depth of a flow line drawn first), or nowhere.
   double endOf(std::size_t i) const { return rayEnd.empty() ? std::numeric_limits<double>::infinity() : static_cast<double>(rayEnd[i]); }

@@ -111,14 +111,15 @@ void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, dou
     return true;
   });
   if (from < 0 && b1 && !cutShort && (run.count - enter) * step >= minThicknessMm) from = std::max(enter, run.count - back);
-  if (from >= 0)
+  if (from >= 0) {
     walkBricks(s, skip.bricks, r, run, from, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
       const double t = run.t0 + k * step;
       ++visited;
       return acc.add(values.at(k), t, step, SamplePoint{&s, run.origin + t * run.direction});
     });
+    acc.gap();
+  }
   samples += visited;
-  if (from >= 0) acc.gap();
 }
 
 struct CastSetup {

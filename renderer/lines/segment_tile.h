@@ -3,8 +3,9 @@
 // ends; a pixel within it takes the segment's point under its centre (perspective-correct view
 // depth), nearest first, ties to the segment drawn first. While a tile's segments are drawn, each
 // pixel keeps only its depth, the segment and the screen parameter; its colour is found once when
-// the tile is done. Eight pixels of a row at a time where the CPU has AVX; the scalar path makes
-// the same choices to the bit.
+// the tile is done. Eight pixels at a time where the CPU has AVX (of one row, or of two rows
+// where the segment's box is under four pixels wide); the scalar path makes the same choices to
+// the bit.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -19,13 +20,14 @@
 namespace tc {
 
 // A segment on the screen, in float: ends in pixels, their view depths, and the value each end
-// is coloured by (LineColouring). 32 bytes: a tile reads its segments scattered over the
-// projection's chunks, one cache line each.
-struct ScreenSegment {
+// is coloured by (LineColouring). 32 bytes, aligned: a tile reads its segments scattered over
+// the projection's chunks, each within one cache line.
+struct alignas(32) ScreenSegment {
   glm::vec2 a, b;
   float za, zb;
   float colourA, colourB;
 };
+static_assert(sizeof(ScreenSegment) == 32);
 
 // floor, inline (std::floor is a library call without SSE4.1), and within int's range (an end
 // just in front of the near plane may lie far off the image).

@@ -210,45 +210,46 @@ void BM_ParticleStepAndTrails(benchmark::State& state) {
 }
 BENCHMARK(BM_ParticleStepAndTrails)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// Those trails drawn at 500x500 (the flow bench's camera), merged as the window draws them, on
-// two threads.
-void BM_LineRaster(benchmark::State& state) {
-  ParticleSystem ps = tenThousandParticles(true, 2);
+// The 10,000 particles' trails, the phantom's TMIP and the flow bench's camera at 500x500, on
+// two threads: what the line and box-cast benchmarks share.
+struct FlowView {
   FlowLines lines;
-  ps.trails(lines);
   Scene s;
-  s.volume = temporalMaximum(flowPhantom().field.grid, flowPhantom().magnitude);
-  const Camera c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
-  TilePool pool(2);
+  Camera c;
+  TilePool pool{2};
+  FlowView() {
+    tenThousandParticles(true, 2).trails(lines);
+    s.volume = temporalMaximum(flowPhantom().field.grid, flowPhantom().magnitude);
+    c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
+  }
+};
+
+// Those trails drawn, merged as the window draws them.
+void BM_LineRaster(benchmark::State& state) {
+  FlowView v;
   LineImage image;
   LineStats st;
-  for (auto _ : state) st = rasterizeLines(lines, c, LineStyle{}, pool, image);
+  for (auto _ : state) st = rasterizeLines(v.lines, v.c, LineStyle{}, v.pool, image);
   state.counters["segments"] = static_cast<double>(st.segments);
   state.counters["pixels"] = static_cast<double>(st.pixelsWritten);
 }
 BENCHMARK(BM_LineRaster)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The flow bench's composited frame through the box, the cast alone: DVR with loopback of the
-// phantom's TMIP, each ray stopped at those lines' depth, on two threads.
+// TMIP, each ray stopped at those lines' depth.
 void BM_BoxDvrLoopbackCast(benchmark::State& state) {
-  ParticleSystem ps = tenThousandParticles(true, 2);
-  FlowLines lines;
-  ps.trails(lines);
-  Scene s;
-  s.volume = temporalMaximum(flowPhantom().field.grid, flowPhantom().magnitude);
-  const Camera c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
-  TilePool pool(2);
+  FlowView v;
   LineImage image;
-  rasterizeLines(lines, c, LineStyle{}, pool, image);
-  FrameRenderer renderer(pool);
+  rasterizeLines(v.lines, v.c, LineStyle{}, v.pool, image);
+  FrameRenderer renderer(v.pool);
   ViewSettings view;
   view.path = RenderPath::Block;
   view.mode.compositing = Compositing::Dvr;
   view.mode.loopback.enabled = true;
-  view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
+  view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(v.s.volume, v.s.tree));
   Frame f;
   RenderStats st;
-  for (auto _ : state) st = renderer.render(s, {}, c, view, f, image.depthMm);
+  for (auto _ : state) st = renderer.render(v.s, {}, v.c, view, f, image.depthMm);
   state.counters["samples"] = static_cast<double>(st.cast.samples);
   state.counters["rays"] = static_cast<double>(st.cast.raysCast);
 }
