@@ -54,10 +54,12 @@ bool walkInterval(const VolumeSampler& s, const IndexRay& r, double a, double b,
   RunValues values(s, run);
   std::uint64_t visited = 0;  // counted here, in a register, not in the caller's counters
   walkBricks(s, skip.bricks, r, run, 0, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
+    ++visited;
+    const float v = values.at(k);
+    if (ignoresSample(acc, v)) return true;
     const double t = run.t0 + k * step;
     const double length = k + 1 < run.count ? step : std::clamp(end - t + 0.5 * step, 0.0, 1.5 * step);
-    ++visited;
-    return going = acc.add(values.at(k), t, length, SamplePoint{&s, run.origin + t * run.direction});
+    return going = acc.add(v, t, length, SamplePoint{&s, run.origin + t * run.direction});
   });
   samples += visited;
   return going;
@@ -113,9 +115,11 @@ void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, dou
   if (from < 0 && b1 && !cutShort && (run.count - enter) * step >= minThicknessMm) from = std::max(enter, run.count - back);
   if (from >= 0) {
     walkBricks(s, skip.bricks, r, run, from, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
-      const double t = run.t0 + k * step;
       ++visited;
-      return acc.add(values.at(k), t, step, SamplePoint{&s, run.origin + t * run.direction});
+      const float v = values.at(k);
+      if (ignoresSample(acc, v)) return true;
+      const double t = run.t0 + k * step;
+      return acc.add(v, t, step, SamplePoint{&s, run.origin + t * run.direction});
     });
     acc.gap();
   }

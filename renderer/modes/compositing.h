@@ -41,6 +41,13 @@ inline void storeChosen(Frame& f, std::size_t i, float value, double t) {
   f.depthMm[i] = static_cast<float>(t);
 }
 
+// Whether `acc` takes nothing from a sample of value v, whatever its position and length.
+template <class Acc>
+bool ignoresSample(const Acc& acc, float v) {
+  if constexpr (requires { acc.ignores(v); }) return acc.ignores(v);
+  else return false;
+}
+
 // The global maximum (the first strict one).
 struct MipAccumulator {
   float best = -1;
@@ -130,8 +137,11 @@ struct DvrAccumulator {
     }
   }
 
+  // A sample below the table's first visible entry adds nothing: the walks test this before
+  // working out the sample's position and length (most samples of a vessel scene).
+  bool ignores(float v) const { return v < c->transparentBelow; }
   bool add(float v, double s, double lengthMm, const SamplePoint& p) {
-    if (v < c->transparentBelow) return true;  // most samples of a vessel scene: one comparison
+    if (ignores(v)) return true;
     if (c->plain) {  // the common case, inline: a table lookup
       SampleColour col = c->classifier->at(v);
       if (col.a <= 0.0f) return true;
