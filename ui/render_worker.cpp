@@ -3,6 +3,7 @@
 #include <malloc.h>
 
 #include <chrono>
+#include <utility>
 
 #include "renderer/lines/line_frame.h"
 
@@ -33,6 +34,12 @@ std::optional<RenderedFrames> RenderWorker::take() {
   std::optional<RenderedFrames> r = std::move(done_);
   done_.reset();
   return r;
+}
+
+void RenderWorker::recycle(Frame frame, Frame blockFrame) {
+  std::lock_guard lock(mutex_);
+  spareFrame_ = std::move(frame);
+  spareBlockFrame_ = std::move(blockFrame);
 }
 
 bool RenderWorker::idle() const {
@@ -73,6 +80,7 @@ void RenderWorker::loop() {
       pending_.reset();
       running_ = true;
     }
+    RenderedFrames out;
     if (job.scene != lastScene_) {
       selective_.forgetVolume();
       block_.forgetVolume();
@@ -82,7 +90,11 @@ void RenderWorker::loop() {
       // the resident memory creeps up scene by scene although nothing leaks.
       malloc_trim(0);
     }
-    RenderedFrames out;
+    {
+      std::lock_guard lock(mutex_);
+      out.frame = std::exchange(spareFrame_, Frame{});  // exchange: never a moved-from frame that still claims its size
+      out.blockFrame = std::exchange(spareBlockFrame_, Frame{});
+    }
     out.id = job.id;
     out.reduced = job.reduced;
     out.camera = job.camera;
@@ -95,6 +107,10 @@ void RenderWorker::loop() {
     out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     {
       std::lock_guard lock(mutex_);
+      if (done_ && done_->error.empty() && spareFrame_.width == 0) {  // never taken: its frames serve again
+        spareFrame_ = std::move(done_->frame);
+        spareBlockFrame_ = std::move(done_->blockFrame);
+      }
       done_ = std::move(out);
       running_ = false;
     }

@@ -57,6 +57,10 @@ class RenderWorker {
 
   void submit(RenderJob job);
   std::optional<RenderedFrames> take();
+  // Frames the window is done with, rendered into again: a frame of the same size keeps its pages
+  // and its record of background tiles, where a fresh one faults in and clears every buffer
+  // (some 70 MB at 1920x1080). Only frames whose render succeeded.
+  void recycle(Frame frame, Frame blockFrame);
   bool idle() const;  // nothing pending and nothing running
   int threads() const { return pool_.threads(); }
 
@@ -73,6 +77,7 @@ class RenderWorker {
   std::condition_variable cv_;
   std::optional<RenderJob> pending_;
   std::optional<RenderedFrames> done_;
+  Frame spareFrame_, spareBlockFrame_;  // recycled; empty (0 x 0) when none
   bool running_ = false, stop_ = false;
   std::thread thread_;
 };

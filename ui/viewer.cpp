@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <malloc.h>
+#include <utility>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -355,8 +356,8 @@ void Viewer::receiveFrames() {
     error_ = r->error;
     return;
   }
-  frame_ = std::move(r->frame);
-  blockFrame_ = std::move(r->blockFrame);
+  Frame shown = std::exchange(frame_, std::move(r->frame)), shownBlock = std::exchange(blockFrame_, std::move(r->blockFrame));
+  worker_->recycle(std::move(shown), std::move(shownBlock));
   displayedId_ = r->id;
   reduced_ = r->reduced;
   times_.received.push_back(ViewerClock::now());

@@ -1,7 +1,8 @@
 // The viewer's frame loop without a window: an "event loop" thread submits views faster than the
 // worker renders them and takes whatever is finished. The newest view must always be the one
 // rendered last, every finished frame must equal a direct render of its view, and the scene
-// may change under the worker. The scene loader and the extraction job on their threads. Also
+// may change under the worker, whose frames the loop hands back to be rendered into again. The
+// scene loader and the extraction job on their threads. Also
 // run under ThreadSanitizer (scripts/tsan).
 #include <atomic>
 #include <chrono>
@@ -47,7 +48,12 @@ TEST(RenderWorker, NewestViewWinsAndFramesMatchDirectRenders) {
     job.sideBySide = id % 7 == 0;
     job.id = last = id;
     worker.submit(job);
-    if (auto r = worker.take()) got.push_back(std::move(*r));
+    if (auto r = worker.take()) {
+      got.push_back(std::move(*r));
+      // As the window does: the frames shown before go back to the worker, which renders the
+      // next views into them (their pages and background-tile records kept, not fresh).
+      if (got.size() >= 2) worker.recycle(Frame(got[got.size() - 2].frame), Frame(got[got.size() - 2].blockFrame));
+    }
     if (id % 5 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   while (!worker.idle()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
