@@ -29,15 +29,22 @@ void walkBricks(const VolumeSampler& s, const MinMaxBricks* bricks, const IndexR
   const std::int64_t* n = s.dims();
   const double maxPos[3] = {static_cast<double>(n[0] - 1), static_cast<double>(n[1] - 1), static_cast<double>(n[2] - 1)};
   // The first sample at or past the far face of brick b: where a coordinate crosses it (edge
-  // bricks extend to infinity, as samples beyond the volume clamp into them).
+  // bricks extend to infinity, as samples beyond the volume clamp into them), counted in samples
+  // from sample 0 with one reciprocal per axis and walk, not a division per face and brick. Its
+  // rounding can put the answer one sample off only where a sample lies within rounding of the
+  // face: visited with a lookup, or taken as the brick's while reading at most a voxel past it,
+  // which the bricks' widening covers.
+  const glm::dvec3 p0 = run.origin + run.t0 * run.direction, perSample = run.step * run.direction;
+  double inverse[3];
+  for (int a = 0; a < 3; ++a) inverse[a] = perSample[a] != 0 ? 1.0 / perSample[a] : 0.0;
   const auto exitSample = [&](const std::int64_t* b) {
     double exit = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
-      const double d = r.direction[a];
-      if (d > 0 && b[a] + 1 < bricks->bricks(a)) exit = std::min(exit, (static_cast<double>((b[a] + 1) << MinMaxBricks::kShift) - r.origin[a]) / d);
-      if (d < 0 && b[a] > 0) exit = std::min(exit, (static_cast<double>(b[a] << MinMaxBricks::kShift) - r.origin[a]) / d);
+      const double d = perSample[a];
+      if (d > 0 && b[a] + 1 < bricks->bricks(a)) exit = std::min(exit, (static_cast<double>((b[a] + 1) << MinMaxBricks::kShift) - p0[a]) * inverse[a]);
+      if (d < 0 && b[a] > 0) exit = std::min(exit, (static_cast<double>(b[a] << MinMaxBricks::kShift) - p0[a]) * inverse[a]);
     }
-    return std::ceil((exit - run.t0) / run.step);
+    return std::ceil(exit);
   };
   std::size_t current = static_cast<std::size_t>(-1);
   int unchecked = k0;  // samples before this one lie in the current brick: no lookup
