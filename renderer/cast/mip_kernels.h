@@ -31,6 +31,9 @@ inline void storeMip(std::vector<float>& value, std::vector<float>& depthMm, std
 void mipOfFastSpanWide(const VolumeSampler& s, const SampleRun& run, float& best, int& bestK);
 // trilinearFast at eight positions (AVX2), the same bits.
 void trilinearFast8(const VolumeSampler& s, const float* px, const float* py, const float* pz, float* out);
+// Samples k, k + 1, ... k + 7 of a run's fast span into out (AVX2), each at fastPosition's float
+// arithmetic, so the same bits; lanes past the span's end repeat its last sample.
+void fastSamples8(const VolumeSampler& s, const SampleRun& run, int k, float* out);
 
 // The MIP of a run: the first strict maximum.
 inline void mipOfRun(const VolumeSampler& s, const SampleRun& run, MipSample& m) {

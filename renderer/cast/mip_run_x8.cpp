@@ -64,6 +64,18 @@ TC_AVX2 void mipOfFastSpanWide(const VolumeSampler& s, const SampleRun& run, flo
   }
 }
 
+TC_AVX2 void fastSamples8(const VolumeSampler& s, const SampleRun& run, int k, float* out) {
+  // m = min(k + lane, fastEnd - 1) - fastBegin; p = p0f + float(m) dpf, as fastPosition forms it.
+  const __m256i m = _mm256_sub_epi32(_mm256_min_epi32(_mm256_add_epi32(_mm256_set1_epi32(k), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)),
+                                                      _mm256_set1_epi32(run.fastEnd - 1)),
+                                     _mm256_set1_epi32(run.fastBegin));
+  const __m256 mf = _mm256_cvtepi32_ps(m);
+  const __m256 px = _mm256_add_ps(_mm256_set1_ps(run.p0f.x), _mm256_mul_ps(mf, _mm256_set1_ps(run.dpf.x)));
+  const __m256 py = _mm256_add_ps(_mm256_set1_ps(run.p0f.y), _mm256_mul_ps(mf, _mm256_set1_ps(run.dpf.y)));
+  const __m256 pz = _mm256_add_ps(_mm256_set1_ps(run.p0f.z), _mm256_mul_ps(mf, _mm256_set1_ps(run.dpf.z)));
+  _mm256_storeu_ps(out, trilinear8(s, px, py, pz));
+}
+
 TC_AVX2 void trilinearFast8(const VolumeSampler& s, const float* px, const float* py, const float* pz, float* out) {
   _mm256_storeu_ps(out, trilinear8(s, _mm256_loadu_ps(px), _mm256_loadu_ps(py), _mm256_loadu_ps(pz)));
 }

@@ -1,5 +1,5 @@
 #pragma once
-// A run's sample values fetched eight at a time where the CPU allows (trilinearFast8, the same
+// A run's sample values fetched eight at a time where the CPU allows (fastSamples8, the same
 // bits as sampleOf), for walks that visit samples one by one and may stop or jump at any: a
 // visit inside the fast span that misses the eight held fetches the eight from it.
 #include <climits>
@@ -22,19 +22,14 @@ class RunValues {
  private:
   void fetch(int k) {
     base_ = k;
-    const int last = run_.fastEnd - 1;  // past the span's end: its last sample again (unused)
-    for (int j = 0; j < 8; ++j) {
-      const glm::vec3 p = fastPosition(run_, std::min(k + j, last));
-      px_[j] = p.x, py_[j] = p.y, pz_[j] = p.z;
-    }
-    trilinearFast8(s_, px_, py_, pz_, v_);
+    fastSamples8(s_, run_, k, v_);  // past the span's end: its last sample again (unused)
   }
 
   const VolumeSampler& s_;
   const SampleRun& run_;
   bool wide_;
   int base_ = INT_MIN / 2;
-  alignas(32) float px_[8], py_[8], pz_[8], v_[8];
+  alignas(32) float v_[8];
 };
 
 }  // namespace tc

@@ -81,6 +81,13 @@ TEST(WideMip, SameBitsAsTheScalarFastPath) {
       const float x = trilinearFast(s, glm::vec3(px[j], py[j], pz[j]));
       ASSERT_EQ(std::memcmp(&x, &out[j], sizeof x), 0) << "run " << i << " lane " << j;
     }
+    // Eight samples of the run from any of its span's samples; past the span's end, its last.
+    const int k = run.fastBegin + static_cast<int>(u(rng) * count) % count;
+    fastSamples8(s, run, k, out);
+    for (int j = 0; j < 8; ++j) {
+      const float x = trilinearFast(s, fastPosition(run, std::min(k + j, run.fastEnd - 1)));
+      ASSERT_EQ(std::memcmp(&x, &out[j], sizeof x), 0) << "run " << i << " sample " << k + j;
+    }
   }
   EXPECT_GT(runs, 1000);
 }
