@@ -80,7 +80,6 @@ void RenderWorker::loop() {
       pending_.reset();
       running_ = true;
     }
-    RenderedFrames out;
     if (job.scene != lastScene_) {
       selective_.forgetVolume();
       block_.forgetVolume();
@@ -90,6 +89,7 @@ void RenderWorker::loop() {
       // the resident memory creeps up scene by scene although nothing leaks.
       malloc_trim(0);
     }
+    RenderedFrames out;
     {
       std::lock_guard lock(mutex_);
       out.frame = std::exchange(spareFrame_, Frame{});  // exchange: never a moved-from frame that still claims its size

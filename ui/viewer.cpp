@@ -356,7 +356,9 @@ void Viewer::receiveFrames() {
     error_ = r->error;
     return;
   }
-  Frame shown = std::exchange(frame_, std::move(r->frame)), shownBlock = std::exchange(blockFrame_, std::move(r->blockFrame));
+  // The frames shown until now go back to the worker, to be rendered into again.
+  Frame shown = std::exchange(frame_, std::move(r->frame));
+  Frame shownBlock = std::exchange(blockFrame_, std::move(r->blockFrame));
   worker_->recycle(std::move(shown), std::move(shownBlock));
   displayedId_ = r->id;
   reduced_ = r->reduced;

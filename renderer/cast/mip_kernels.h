@@ -29,7 +29,8 @@ inline void storeMip(std::vector<float>& value, std::vector<float>& depthMm, std
 // samples at a time (AVX2), updating best and bestK (run indices). Each sample is the scalar
 // fast path's float arithmetic in the same order, so the answer is the scalar loop's to the bit.
 void mipOfFastSpanWide(const VolumeSampler& s, const SampleRun& run, float& best, int& bestK);
-// trilinearFast at eight positions (AVX2), the same bits.
+// trilinearFast at eight arbitrary positions (AVX2), the same bits: the kernel fastSamples8
+// runs, open to tests at positions a run cannot aim at (cell edges, the last voxel centre).
 void trilinearFast8(const VolumeSampler& s, const float* px, const float* py, const float* pz, float* out);
 // Samples k, k + 1, ... k + 7 of a run's fast span into out (AVX2), each at fastPosition's float
 // arithmetic, so the same bits; lanes past the span's end repeat its last sample.
