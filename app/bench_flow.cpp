@@ -88,7 +88,7 @@ nlohmann::ordered_json lineRows(const std::string& name, const FlowLines& lines,
           {"merged_ms", median(mergedMs)}, {"merged_segments", sb.segments}, {"covered_differ_percent", differPct}, {"median_depth_gap_mm", gap}};
 }
 
-// The composited frame, turning: lines drawn, the cast (block, or selective when the scene has a
+// The composited frame, turning (a new view every frame, as while the camera is dragged): lines drawn, the cast (block, or selective when the scene has a
 // tree) stopped at them, median ms.
 nlohmann::ordered_json compositedFrame(const std::string& name, const Scene& s, const FlowLines& lines, int threads, int repeats) {
   TilePool pool(threads);
@@ -120,23 +120,73 @@ nlohmann::ordered_json compositedFrame(const std::string& name, const Scene& s, 
           {"threads", threads}};
 }
 
-// The scene's composited frame with `lines`, and with the first `fewer` of them (the window's
-// default particle count); through the whole box, then through `tree` (extracted from the
-// anatomy: the selective path the window takes once a tree is given).
-void compositedRows(const std::string& name, Scene& s, VesselTree tree, const FlowLines& lines, std::size_t fewer, int threads, int repeats,
-                    nlohmann::ordered_json& rows) {
-  TilePool pool(threads);
-  rows.push_back(lineRows(name, lines, defaultCamera(s, 0, 30, 1.0, 20, 500, 500), pool));
+// The first `count` of `lines`.
+FlowLines firstLines(const FlowLines& lines, std::size_t count) {
   FlowLines some;
-  for (std::size_t l = 0; l < std::min(fewer, lines.lineCount()); ++l) {
+  for (std::size_t l = 0; l < std::min(count, lines.lineCount()); ++l) {
     some.beginLine(lines.lineClass[l]);
     for (std::uint32_t i = lines.lineStart[l]; i < lines.lineStart[l + 1]; ++i) some.addPoint(lines.points[i], lines.speedMmS[i], lines.timeMs[i]);
     some.endLine();
   }
+  return some;
+}
+
+// The composited frame of cine playback through the box: the camera still, the particles moved
+// on by a cine frame (4 steps, untimed: the particle rows time them) before each frame, their
+// first `count` lines drawn and the cast stopped at them (replayed from the kept cast once the
+// view has stayed for two frames), median ms.
+nlohmann::ordered_json cineFrame(const std::string& name, const Scene& s, ParticleSystem& ps, std::size_t count, int threads, int repeats) {
+  TilePool pool(threads);
+  FrameRenderer renderer(pool);
+  ViewSettings view;
+  view.path = RenderPath::Block;
+  view.mode.compositing = Compositing::Dvr;
+  view.mode.loopback.enabled = true;
+  view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
+  const Camera c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
+  std::vector<double> raster, total, cast;
+  LineImage image;
+  Frame f;
+  FlowLines lines;
+  for (int k = 0; k < repeats + 2; ++k) {  // the first two cast afresh and record
+    ps.advanceTo(ps.timeMs() + 4 * ps.stepMs());
+    ps.trails(lines);
+    const FlowLines some = firstLines(lines, count);
+    const auto t0 = Clock::now();
+    const LineStats st = rasterizeLines(some, c, LineStyle{}, pool, image);
+    const RenderStats rs = renderer.render(s, {}, c, view, f, image.depthMm);
+    attachLines(image, false, f);
+    if (k < 2) continue;
+    total.push_back(msSince(t0));
+    raster.push_back(st.rasterMs);
+    cast.push_back(rs.cast.castMs);
+  }
+  const std::size_t drawn = std::min(count, lines.lineCount());
+  const double keptMb = static_cast<double>(renderer.replayBytes()) / (1 << 20);
+  std::printf("flow     %-8s block     DVR+loopback+lines 500x500, %zu lines, cine (camera still, particles moving): median %.1f ms a frame (lines %.1f ms, "
+              "cast %.1f ms; the kept cast %.1f MB), %d threads\n",
+              name.c_str(), drawn, median(total), median(raster), median(cast), keptMb, threads);
+  return {{"what", "composited cine frame"}, {"scene", name}, {"path", "block"}, {"size", 500}, {"lines", drawn}, {"median_ms", median(total)},
+          {"lines_ms", median(raster)}, {"cast_ms", median(cast)}, {"kept_cast_mb", keptMb}, {"threads", threads}};
+}
+
+// The scene's composited frame with `lines`, and with the first `fewer` of them (the window's
+// default particle count); through the whole box, then through `tree` (extracted from the
+// anatomy: the selective path the window takes once a tree is given).
+void compositedRows(const std::string& name, Scene& s, VesselTree tree, ParticleSystem& ps, std::size_t fewer, int threads, int repeats,
+                    nlohmann::ordered_json& rows) {
+  TilePool pool(threads);
+  FlowLines lines;
+  ps.trails(lines);
+  rows.push_back(lineRows(name, lines, defaultCamera(s, 0, 30, 1.0, 20, 500, 500), pool));
+  const FlowLines some = firstLines(lines, fewer);
   for (int withTree = 0; withTree < 2; ++withTree) {
     if (withTree) s.tree = std::move(tree);
     rows.push_back(compositedFrame(name, s, lines, threads, repeats));
     if (some.lineCount() < lines.lineCount()) rows.push_back(compositedFrame(name, s, some, threads, repeats));
+    if (withTree) continue;
+    rows.push_back(cineFrame(name, s, ps, lines.lineCount(), threads, repeats));
+    if (some.lineCount() < lines.lineCount()) rows.push_back(cineFrame(name, s, ps, fewer, threads, repeats));
   }
 }
 
@@ -178,7 +228,7 @@ nlohmann::ordered_json runFlowBench(const std::string& dataDir, int particles, i
                   {"cine_frame_ms", median(frame)}, {"threads", threads}});
   Scene phantom;
   phantom.volume = temporalMaximum(ph.field.grid, ph.magnitude);
-  compositedRows("phantom", phantom, treeOfMask(phantom.volume, ph.lumen), lines, FlowSetup{}.particles, threads, repeats, rows);
+  compositedRows("phantom", phantom, treeOfMask(phantom.volume, ph.lumen), ps, FlowSetup{}.particles, threads, repeats, rows);
   FlowSetup carotid;
   carotid.sources.fields = {dataDir + "/vtk-carotid-pcmra/carotid.vtk"};
   carotid.sources.unit = VelocityUnit::CentimetresPerSecond;
@@ -189,14 +239,12 @@ nlohmann::ordered_json runFlowBench(const std::string& dataDir, int particles, i
   const FlowMask mask = particleMask(carotid, cs.scene, defaultTransferFunction(cs.scene.volume, cs.scene.tree), how);
   ParticleSystem cp(cf, mask, particleOptionsFor(carotid, mask), -4 * carotid.trailMs);
   cp.advanceTo(0);
-  FlowLines clines;
-  cp.trails(clines);
   // The carotid's tree: the cerebral MRA mask of its intensities (the file's scalars). Its lines
   // stay those seeded without the tree (the window reseeds them inside it).
   ExtractSettings e;
   e.method = ExtractMethod::MraMask;
   VesselTree ctree = extractTree(readVolume(carotid.sources.fields.front()), e).tree;
-  compositedRows("carotid", cs.scene, std::move(ctree), clines, FlowSetup{}.particles, threads, repeats, rows);
+  compositedRows("carotid", cs.scene, std::move(ctree), cp, FlowSetup{}.particles, threads, repeats, rows);
   return rows;
 }
 

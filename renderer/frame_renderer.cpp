@@ -22,6 +22,7 @@ const Classifier* FrameRenderer::classifierFor(const Scene& scene, const ViewSet
     classifierVolume_ = scene.volume.voxels.get();
     classifierStep_ = stepMm;
     classifierPre_ = view.mode.preIntegrated;
+    replay_.forget();  // the classifier is rebuilt in place
   }
   return &classifier_;
 }
@@ -76,6 +77,7 @@ CastStats FrameRenderer::renderBlock(const Scene& scene, const Camera& camera, c
   if (!plainMip(view.mode)) {
     CompositeSetup setup{view.mode, modeConstantsFor(scene, view.mode), classifierFor(scene, view)};
     setup.bricks = &bricks_;
+    setup.replay = &replay_;
     return castBlockComposite(scene.volume, boxTree, camera, setup, view.sampling.stepVoxels, *pool_, frame, 1, rayEndMm);
   }
   frame.setColour(false);

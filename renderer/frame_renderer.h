@@ -6,6 +6,7 @@
 #include <span>
 
 #include "renderer/cast/block_mip.h"
+#include "renderer/cast/box_replay.h"
 #include "renderer/modes/classification.h"
 #include "renderer/modes/render_mode.h"
 #include "renderer/camera.h"
@@ -32,9 +33,13 @@ class FrameRenderer {
   // none) ends each ray there: the depth of flow lines drawn first (renderer/lines).
   RenderStats render(const Scene& scene, std::span<const std::uint8_t> visible, const Camera& camera, const ViewSettings& view,
                      Frame& frame, std::span<const float> rayEndMm = {});
-  void forgetVolume() { bricksFor_ = nullptr; }
+  void forgetVolume() {
+    bricksFor_ = nullptr;
+    replay_.forget();
+  }
 
   const Footprint& footprint() const { return footprint_; }
+  std::size_t replayBytes() const { return replay_.bytes(); }
   TilePool& pool() { return *pool_; }
 
  private:
@@ -42,6 +47,7 @@ class FrameRenderer {
   TubeProjector projector_;
   Footprint footprint_;
   MinMaxBricks bricks_;
+  BoxReplay replay_;  // the last block cast with loopback and ray ends (cine playback)
   const std::uint16_t* bricksFor_ = nullptr;
   // The classifier of the last colour frame, and what it was built from.
   Classifier classifier_;

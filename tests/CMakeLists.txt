@@ -40,6 +40,7 @@ add_executable(tubecast_tests
   renderer/block_mip_test.cpp
   renderer/classification_test.cpp
   renderer/composite_cast_test.cpp
+  renderer/box_replay_test.cpp
   renderer/rendering_modes_test.cpp
   renderer/vessel_path_test.cpp
   renderer/lumen_profile_test.cpp

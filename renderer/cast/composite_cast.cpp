@@ -6,6 +6,7 @@
 
 #include "renderer/modes/compositing.h"
 #include "model/volume.h"
+#include "renderer/cast/box_replay.h"
 #include "renderer/cast/brick_walk.h"
 #include "renderer/cast/cast_pass.h"
 #include "renderer/cast/run_values.h"
@@ -88,14 +89,23 @@ struct BlockMask {
 // samples (not before its entry) and render everything from there (b2). A ray that ends inside
 // the structure treats its end as the exit, unless it was cut short (at a flow line inside the
 // structure, whose back then lies behind the line).
-template <class Acc>
-void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, double t1, double step, const BlockMask& mask,
-                       int back, double minThicknessMm, bool cutShort, const BlockSkip& skip, Acc& acc, std::uint64_t& samples) {
+// How a loopback walk ended: where it left the structure (the sample that showed it left), or
+// that it ended inside it and rendered from near its end, or neither (nothing rendered).
+struct LoopbackEnd {
+  BoxReplay::Kind kind = BoxReplay::Kind::Nothing;
+  int exit = 0;
+};
+
+// `keep(k, acc)` sees the accumulator after each sample it took in (the replay's record).
+template <class Acc, class Keep>
+LoopbackEnd walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, double t1, double step, const BlockMask& mask,
+                              int back, double minThicknessMm, bool cutShort, const BlockSkip& skip, Acc& acc, std::uint64_t& samples, Keep&& keep) {
   const SampleRun run = sampleRun(s, r, t0, t1, step, t0, t1);
   RunValues values(s, run);
   std::uint64_t visited = 0;  // counted here, in a register, not in the caller's counters
   bool b1 = false;
   int enter = 0, from = -1;
+  LoopbackEnd end;
   const auto outside = [&](std::size_t brick) { return !b1 && !std::isnan(skip.structureStored) && skip.noStructure(brick); };
   walkBricks(s, skip.bricks, r, run, 0, outside, [&](int k) {
     const double t = run.t0 + k * step;
@@ -106,24 +116,31 @@ void walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, dou
     } else if (!in) {
       if ((k - enter) * step >= minThicknessMm) {
         from = std::max(enter, k - back);
+        end = {BoxReplay::Kind::Exit, k};
         return false;
       }
       b1 = false;  // too thin: culled
     }
     return true;
   });
-  if (from < 0 && b1 && !cutShort && (run.count - enter) * step >= minThicknessMm) from = std::max(enter, run.count - back);
+  if (from < 0 && b1 && !cutShort && (run.count - enter) * step >= minThicknessMm) {
+    from = std::max(enter, run.count - back);
+    end.kind = BoxReplay::Kind::EndInside;
+  }
   if (from >= 0) {
     walkBricks(s, skip.bricks, r, run, from, [&](std::size_t brick) { return skip.emptyFor(acc, brick); }, [&](int k) {
       ++visited;
       const float v = values.at(k);
       if (ignoresSample(acc, v)) return true;
       const double t = run.t0 + k * step;
-      return acc.add(v, t, step, SamplePoint{&s, run.origin + t * run.direction});
+      const bool going = acc.add(v, t, step, SamplePoint{&s, run.origin + t * run.direction});
+      keep(k, acc);
+      return going;
     });
     acc.gap();
   }
   samples += visited;
+  return end;
 }
 
 struct CastSetup {
@@ -240,6 +257,137 @@ CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, c
   return pass.finish();
 }
 
+namespace {
+
+// Everything a block cast reads but the rays' ends, for BoxReplay.
+BoxReplay::Key replayKey(const Volume& volume, const Camera& camera, const CompositeSetup& c, double stepVoxels, const glm::dvec3& lo,
+                         const glm::dvec3& hi, int tileSize) {
+  BoxReplay::Key k;
+  for (const glm::dvec3& v : {camera.position, camera.focalPoint, camera.viewUp, lo, hi})
+    for (int a = 0; a < 3; ++a) k.add(v[a]);
+  for (double v : {camera.viewAngleDeg, camera.parallelScale, camera.nearMm, camera.farMm, stepVoxels}) k.add(v);
+  for (std::int64_t v : {std::int64_t{camera.parallel}, std::int64_t{camera.width}, std::int64_t{camera.height}, std::int64_t{tileSize}}) k.add(v);
+  k.add(volume.voxels.get());
+  const ModeSettings& m = c.mode;
+  for (double v : {m.cvpThreshold, m.cvpFraction, m.earlyTermination, m.midaGamma, m.peelRise, m.peelFall, m.loopback.distanceMm,
+                   m.loopback.minThicknessMm, m.loopback.thresholdValue, c.constants.loopbackDistanceMm,
+                   static_cast<double>(c.constants.cvpThresholdStored), static_cast<double>(c.constants.loopbackThresholdStored)})
+    k.add(v);
+  for (std::int64_t v : {static_cast<std::int64_t>(m.compositing), std::int64_t{m.preIntegrated}, std::int64_t{m.shading},
+                         std::int64_t{m.peelLayers}, std::int64_t{m.loopback.enabled}})
+    k.add(v);
+  k.add(m.transferFunction.get());
+  k.add(m.loopback.mask.get());
+  k.add(c.classifier);
+  k.add(c.bricks);
+  k.pinned[0] = m.transferFunction;
+  k.pinned[1] = m.loopback.mask;
+  return k;
+}
+
+// An accumulator's colour context: the ray's own (its headlight follows the ray).
+template <class Acc>
+void pointAt(Acc& acc, const ColourContext* local) {
+  if constexpr (requires { acc.c; }) acc.c = local;
+  if constexpr (requires { acc.dvr; }) acc.dvr.c = local;
+}
+
+}  // namespace
+
+namespace {
+
+// The loopback structure of a block cast: the mask volume, or the threshold.
+BlockMask blockMaskFor(const Volume& volume, const CompositeSetup& c) {
+  BlockMask mask;
+  mask.thresholdStored = c.constants.loopbackThresholdStored;
+  if (const Volume* m = c.mode.loopback.mask.get()) {
+    mask.mask = m;
+    const glm::dmat3 toMask = glm::inverse(m->worldFromIndexLinear());
+    mask.linear = toMask * volume.worldFromIndexLinear();
+    mask.offset = toMask * (volume.originMm - m->originMm);
+  }
+  return mask;
+}
+
+BlockSkip blockSkipFor(const CompositeSetup& c, const BlockMask& mask) {
+  BlockSkip skip;
+  skip.bricks = c.bricks;
+  if (c.mode.compositing == Compositing::Dvr && !c.classifier->preIntegrated() && !c.classifier->twoD()) skip.transparent = c.classifier;
+  if (!mask.mask) skip.structureStored = mask.thresholdStored;
+  return skip;
+}
+
+// What every loopback ray of a block cast shares.
+struct LoopbackRays {
+  const CastPass& pass;
+  glm::dvec3 lo, hi;
+  BlockMask mask;
+  BlockSkip skip;
+  int back = 0;
+  double minThickMm = 0;
+
+  // The ray's stretch in the box from the near plane; false if none.
+  bool clip(const Ray& world, IndexRay& r, double& t0, double& t1) const {
+    r = pass.sampler.toIndex(world);
+    t0 = pass.rays.nearT(world), t1 = kInf;
+    return VolumeSampler::clipToBox(r, lo, hi, t0, t1);
+  }
+  template <class Acc, class Keep>
+  LoopbackEnd walk(const IndexRay& r, double t0, double t1, bool cutShort, Acc& acc, std::uint64_t& samples, Keep&& keep) const {
+    return walkLoopbackBlock(pass.sampler, r, t0, t1, pass.stepMm, mask, back, minThickMm, cutShort, skip, acc, samples, keep);
+  }
+};
+
+// Pixel i's uncut ray walked into the replay: its stretch, how it ended, its states. `acc`
+// starts the ray.
+template <class Acc>
+void recordRay(const LoopbackRays& w, BoxReplay& replay, Acc acc, const Ray& world, std::size_t tile, std::size_t i, CastStats& st) {
+  BoxReplay::Pixel& px = replay.pixel(i);
+  px = {};
+  IndexRay r;
+  double t0, t1;
+  if (!w.clip(world, r, t0, t1) || !(t1 > t0)) return;
+  px.t0 = t0, px.t1 = t1, px.first = replay.kept(tile);
+  const LoopbackEnd e = w.walk(r, t0, t1, false, acc, st.samples, [&](int k, const Acc& a) { replay.keep(tile, k, a); });
+  px.kind = e.kind, px.exit = e.exit, px.count = replay.kept(tile) - px.first;
+}
+
+// What the walk of pixel i stopped at `end` gives, from the replay: the same cases as
+// walkLoopbackBlock, decided by the uncut ray's record. `acc` starts the ray.
+template <class Acc>
+void replayRay(const LoopbackRays& w, const BoxReplay& replay, Acc acc, const ColourContext* local, std::size_t tile, std::size_t i,
+               double end, Frame& frame, CastStats& st) {
+  const BoxReplay::Pixel& px = replay.pixel(i);
+  if (px.kind == BoxReplay::Kind::Miss) return;
+  const double t1 = std::min(px.t1, end);
+  if (t1 <= px.t0) return;
+  ++st.raysCast;
+  int upTo = std::numeric_limits<int>::max();
+  bool shown = px.kind == BoxReplay::Kind::EndInside && !(end < px.t1);  // not cut short
+  if (px.kind == BoxReplay::Kind::Exit) {
+    double first;
+    upTo = sampleCount(px.t0, t1, w.pass.stepMm, px.t0, t1, first);
+    shown = upTo > px.exit;  // the cut walk still reaches the exit
+  }
+  if (shown) {
+    if (replay.stateBefore(tile, px, upTo, acc)) pointAt(acc, local);
+    acc.gap();
+  }
+  acc.store(frame, i);
+}
+
+// The replay for this cast, begun if the view has stayed for a second cast; null: cast plainly.
+BoxReplay* replayFor(BoxReplay* replay, BoxReplay::Key key, std::size_t pixels, std::size_t tiles, std::size_t stateBytes, bool& record) {
+  record = false;
+  if (!replay || replay->holds(key)) return replay;
+  if (!replay->worthRecording(key)) return nullptr;
+  replay->begin(std::move(key), pixels, tiles, stateBytes);
+  record = true;
+  return replay;
+}
+
+}  // namespace
+
 CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, const Camera& camera, const CompositeSetup& c,
                              double stepVoxels, TilePool& pool, Frame& frame, int stride, std::span<const float> rayEndMm) {
   checkClassifier(c);
@@ -249,41 +397,45 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, co
   CastSetup setup{c, colourContext(volume, c, pass.stepMm)};
   glm::dvec3 lo = pass.sampler.boxLo(), hi = pass.sampler.boxHi();
   if (boxTree && !boxTree->empty()) clipToTreeBox(volume, *boxTree, lo, hi);
-  BlockMask mask;
-  mask.thresholdStored = c.constants.loopbackThresholdStored;
-  if (const Volume* m = c.mode.loopback.mask.get()) {
-    mask.mask = m;
-    const glm::dmat3 toMask = glm::inverse(m->worldFromIndexLinear());
-    mask.linear = toMask * volume.worldFromIndexLinear();
-    mask.offset = toMask * (volume.originMm - m->originMm);
-  }
   const bool loop = c.mode.loopback.enabled;
-  const int back = static_cast<int>(std::ceil(c.constants.loopbackDistanceMm / pass.stepMm));
-  BlockSkip skip;
-  skip.bricks = c.bricks;
-  if (c.mode.compositing == Compositing::Dvr && !c.classifier->preIntegrated() && !c.classifier->twoD()) skip.transparent = c.classifier;
-  if (!mask.mask) skip.structureStored = mask.thresholdStored;
+  const BlockMask mask = blockMaskFor(volume, c);
+  const LoopbackRays w{pass, lo, hi, mask, blockSkipFor(c, mask), static_cast<int>(std::ceil(c.constants.loopbackDistanceMm / pass.stepMm)),
+                       c.mode.loopback.minThicknessMm};
+  // Replay only where ray ends are given (flow lines) and may change from frame to frame.
+  const bool mayReplay = loop && !rayEndMm.empty() && stride == 1 && c.replay;
+  const int ts = pool.tileSize();
+  const std::size_t tilesX = static_cast<std::size_t>((frame.width + ts - 1) / ts), tilesY = static_cast<std::size_t>((frame.height + ts - 1) / ts);
+  const auto tileOf = [&](int x, int y) { return static_cast<std::size_t>(y / ts) * tilesX + static_cast<std::size_t>(x / ts); };
+  bool record = false;
+  BoxReplay* replay = nullptr;
   withAccumulator(setup, [&](auto make) {
+    using Acc = decltype(make());
+    if (mayReplay) replay = replayFor(c.replay, replayKey(volume, camera, c, stepVoxels, lo, hi, ts), frame.value.size(), tilesX * tilesY, sizeof(Acc), record);
     pass.forEachPixel(pool, frame, pass.pixelsMeeting(volume, lo, hi), [&](int x, int y, std::size_t i, CastStats& st) {
       if (stride > 1 && (x % stride || y % stride)) return;
       const Ray world = pass.rays.ray(x, y);
-      const IndexRay r = pass.sampler.toIndex(world);
-      double t0 = pass.rays.nearT(world), t1 = kInf;
-      if (!VolumeSampler::clipToBox(r, lo, hi, t0, t1)) return;
+      ColourContext local = setup.colour;  // per ray: the headlight follows the ray
+      local.towardsEye = -world.direction;
+      auto acc = make();
+      pointAt(acc, &local);
+      if (replay) {
+        if (record) recordRay(w, *replay, acc, world, tileOf(x, y), i, st);
+        replayRay(w, *replay, acc, &local, tileOf(x, y), i, pass.endOf(i), frame, st);
+        return;
+      }
+      IndexRay r;
+      double t0, t1;
+      if (!w.clip(world, r, t0, t1)) return;
       const bool cutShort = pass.endOf(i) < t1;
       t1 = std::min(t1, pass.endOf(i));
       if (t1 <= t0) return;
       ++st.raysCast;
-      auto acc = make();
-      ColourContext local = setup.colour;
-      local.towardsEye = -world.direction;
-      if constexpr (requires { acc.c; }) acc.c = &local;
-      if constexpr (requires { acc.dvr; }) acc.dvr.c = &local;
-      if (loop) walkLoopbackBlock(pass.sampler, r, t0, t1, pass.stepMm, mask, back, c.mode.loopback.minThicknessMm, cutShort, skip, acc, st.samples);
-      else if (walkInterval(pass.sampler, r, t0, t1, pass.stepMm, t0, t1, false, acc, st.samples, skip)) acc.gap();
+      if (loop) w.walk(r, t0, t1, cutShort, acc, st.samples, [](int, const Acc&) {});
+      else if (walkInterval(pass.sampler, r, t0, t1, pass.stepMm, t0, t1, false, acc, st.samples, w.skip)) acc.gap();
       acc.store(frame, i);
     });
   });
+  if (record) replay->finish();
   return pass.finish();
 }
 

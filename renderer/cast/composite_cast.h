@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "renderer/camera.h"
+#include "renderer/cast/box_replay.h"
 #include "renderer/cast/min_max_bricks.h"
 #include "renderer/modes/classification.h"
 #include "renderer/projection/footprint.h"
@@ -38,6 +39,9 @@ struct CompositeSetup {
   RayVessels naming = RayVessels::Every;
   // Block path: the volume's min-max bricks, to jump over what cannot change a ray (null: none).
   const MinMaxBricks* bricks = nullptr;
+  // Block path with loopback and ray ends: the cast kept for replay while only the ends change
+  // (box_replay.h; null: none).
+  BoxReplay* replay = nullptr;
 };
 
 CastStats castSelectiveComposite(const Volume& volume, const VesselTree& tree, const Footprint& footprint, const Camera& camera,

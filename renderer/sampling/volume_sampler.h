@@ -147,16 +147,23 @@ inline void fastSpanOf(const std::int64_t* n, const glm::dvec3& p0, const glm::d
   while (end > begin && !inside(end - 1)) --end;
 }
 
+// How many samples s_k = tStart + (k + 1/2) step with s_k < tEnd lie in [boxT0, boxT1], and the
+// first one's k.
+inline int sampleCount(double tStart, double tEnd, double step, double boxT0, double boxT1, double& kFirst) {
+  const double end = std::min(tEnd, boxT1);
+  kFirst = std::max(0.0, std::ceil((boxT0 - tStart) / step - 0.5));
+  const double kEnd = std::max(kFirst, std::ceil((end - tStart) / step - 0.5));  // s_k < end for k < kEnd
+  return static_cast<int>(std::min(kEnd - kFirst, 1e9));
+}
+
 // The run of samples s_k = tStart + (k + 1/2) step with s_k < tEnd that lie in [boxT0, boxT1].
 inline SampleRun sampleRun(const VolumeSampler& s, const IndexRay& r, double tStart, double tEnd, double step, double boxT0, double boxT1) {
   SampleRun run;
   run.step = step;
   run.origin = r.origin;
   run.direction = r.direction;
-  const double end = std::min(tEnd, boxT1);
-  const double kFirst = std::max(0.0, std::ceil((boxT0 - tStart) / step - 0.5));
-  const double kEnd = std::max(kFirst, std::ceil((end - tStart) / step - 0.5));  // s_k < end for k < kEnd
-  run.count = static_cast<int>(std::min(kEnd - kFirst, 1e9));
+  double kFirst;
+  run.count = sampleCount(tStart, tEnd, step, boxT0, boxT1, kFirst);
   run.t0 = tStart + (kFirst + 0.5) * step;
   if (run.count <= 0) return run;
   const glm::dvec3 p0 = r.origin + run.t0 * r.direction, d = step * r.direction;
