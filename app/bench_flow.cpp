@@ -145,6 +145,7 @@ nlohmann::ordered_json cineFrame(const std::string& name, const Scene& s, Partic
   view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
   const Camera c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
   std::vector<double> raster, total, cast;
+  double recordMs = 0;  // the second frame: every ray walked to the box's end and kept
   LineImage image;
   Frame f;
   FlowLines lines;
@@ -156,6 +157,7 @@ nlohmann::ordered_json cineFrame(const std::string& name, const Scene& s, Partic
     const LineStats st = rasterizeLines(some, c, LineStyle{}, pool, image);
     const RenderStats rs = renderer.render(s, {}, c, view, f, image.depthMm);
     attachLines(image, false, f);
+    if (k == 1) recordMs = msSince(t0);
     if (k < 2) continue;
     total.push_back(msSince(t0));
     raster.push_back(st.rasterMs);
@@ -164,10 +166,10 @@ nlohmann::ordered_json cineFrame(const std::string& name, const Scene& s, Partic
   const std::size_t drawn = std::min(count, lines.lineCount());
   const double keptMb = static_cast<double>(renderer.replayBytes()) / (1 << 20);
   std::printf("flow     %-8s block     DVR+loopback+lines 500x500, %zu lines, cine (camera still, particles moving): median %.1f ms a frame (lines %.1f ms, "
-              "cast %.1f ms; the kept cast %.1f MB), %d threads\n",
-              name.c_str(), drawn, median(total), median(raster), median(cast), keptMb, threads);
+              "cast %.1f ms; the kept cast %.1f MB, kept in a frame of %.1f ms), %d threads\n",
+              name.c_str(), drawn, median(total), median(raster), median(cast), keptMb, recordMs, threads);
   return {{"what", "composited cine frame"}, {"scene", name}, {"path", "block"}, {"size", 500}, {"lines", drawn}, {"median_ms", median(total)},
-          {"lines_ms", median(raster)}, {"cast_ms", median(cast)}, {"kept_cast_mb", keptMb}, {"threads", threads}};
+          {"lines_ms", median(raster)}, {"cast_ms", median(cast)}, {"kept_cast_mb", keptMb}, {"recording_frame_ms", recordMs}, {"threads", threads}};
 }
 
 // The scene's composited frame with `lines`, and with the first `fewer` of them (the window's

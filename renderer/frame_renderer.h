@@ -39,7 +39,9 @@ class FrameRenderer {
   }
 
   const Footprint& footprint() const { return footprint_; }
+  // The block loopback cast kept for cine replay (box_replay.h): its memory, and its budget.
   std::size_t replayBytes() const { return replay_.bytes(); }
+  void setReplayBudget(std::size_t bytes) { replay_.setBudget(bytes); }
   TilePool& pool() { return *pool_; }
 
  private:

@@ -7,6 +7,8 @@
 // exactly the state a walk stopped there reaches (the same samples in the same order, each step
 // long), so a replayed frame has the same bits as one cast afresh. Any change to what the cast
 // reads besides the ray ends (the key) casts afresh.
+#include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -23,6 +25,7 @@ class BoxReplay {
     Nothing,    // no structure: nothing rendered whatever the end
     Exit,       // left the structure at sample `exit`: rendered from there, for ends past it
     EndInside,  // ended inside the structure: rendered only when the ray is not cut short
+    Uncached,   // not kept (the store was full): cast afresh every frame
   };
   struct Pixel {
     double t0 = 0, t1 = 0;  // the ray's stretch in the box, uncut
@@ -63,6 +66,7 @@ class BoxReplay {
     stores_.resize(tiles);
     for (auto& s : stores_) s.clear();
     entryBytes_ = 8 + (stateBytes + 7) / 8 * 8;
+    held_ = 0;
   }
   void finish() { valid_ = true; }
   void forget() { valid_ = false, key_ = {}, seen_ = {}; }
@@ -77,6 +81,15 @@ class BoxReplay {
   Pixel& pixel(std::size_t i) { return pixels_[i]; }
   const Pixel& pixel(std::size_t i) const { return pixels_[i]; }
 
+  // What the states may hold (a store may reserve up to twice what it holds; the pixels'
+  // records take 32 bytes each besides); the pixels after the budget is spent are cast afresh
+  // every frame. A 500x500
+  // cine of the flow phantom keeps some 28 MB of states, the carotid's 41 MB.
+  void setBudget(std::size_t bytes) { budgetBytes_ = bytes; }
+  // Whether the states have reached the budget: the next pixels are not kept.
+  bool full() const { return held_.load(std::memory_order_relaxed) >= budgetBytes_; }
+  // Counts a pixel's states, once it is walked (one atomic add a pixel, not a state).
+  void held(std::uint32_t states) { held_.fetch_add(states * entryBytes_, std::memory_order_relaxed); }
   // A state after sample k, appended to a tile's store (one thread per tile).
   template <class State>
   void keep(std::size_t tile, std::int32_t k, const State& s) {
@@ -109,6 +122,8 @@ class BoxReplay {
   std::vector<Pixel> pixels_;
   std::vector<std::vector<unsigned char>> stores_;
   std::size_t entryBytes_ = 8;
+  std::size_t budgetBytes_ = std::size_t{256} << 20;
+  std::atomic<std::size_t> held_{0};
 };
 
 }  // namespace tc

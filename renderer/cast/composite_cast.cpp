@@ -1,6 +1,7 @@
 #include "renderer/cast/composite_cast.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -348,20 +349,36 @@ void recordRay(const LoopbackRays& w, BoxReplay& replay, Acc acc, const Ray& wor
   double t0, t1;
   if (!w.clip(world, r, t0, t1) || !(t1 > t0)) return;
   px.t0 = t0, px.t1 = t1, px.first = replay.kept(tile);
-  const LoopbackEnd e = w.walk(r, t0, t1, false, acc, st.samples, [&](int k, const Acc& a) { replay.keep(tile, k, a); });
+  if (replay.full()) {
+    px.kind = BoxReplay::Kind::Uncached;
+    return;
+  }
+  // Only states that differ from the one before are kept (a sample may add nothing).
+  Acc last = acc;
+  const LoopbackEnd e = w.walk(r, t0, t1, false, acc, st.samples, [&](int k, const Acc& a) {
+    if (std::memcmp(&a, &last, sizeof a) == 0) return;
+    replay.keep(tile, k, a);
+    last = a;
+  });
   px.kind = e.kind, px.exit = e.exit, px.count = replay.kept(tile) - px.first;
+  replay.held(px.count);
 }
 
 // What the walk of pixel i stopped at `end` gives, from the replay: the same cases as
 // walkLoopbackBlock, decided by the uncut ray's record. `acc` starts the ray.
 template <class Acc>
-void replayRay(const LoopbackRays& w, const BoxReplay& replay, Acc acc, const ColourContext* local, std::size_t tile, std::size_t i,
-               double end, Frame& frame, CastStats& st) {
+void replayRay(const LoopbackRays& w, const BoxReplay& replay, Acc acc, const ColourContext* local, const Ray& world, std::size_t tile,
+               std::size_t i, double end, Frame& frame, CastStats& st) {
   const BoxReplay::Pixel& px = replay.pixel(i);
   if (px.kind == BoxReplay::Kind::Miss) return;
   const double t1 = std::min(px.t1, end);
   if (t1 <= px.t0) return;
   ++st.raysCast;
+  if (px.kind == BoxReplay::Kind::Uncached) {
+    w.walk(w.pass.sampler.toIndex(world), px.t0, t1, end < px.t1, acc, st.samples, [](int, const Acc&) {});
+    acc.store(frame, i);
+    return;
+  }
   int upTo = std::numeric_limits<int>::max();
   bool shown = px.kind == BoxReplay::Kind::EndInside && !(end < px.t1);  // not cut short
   if (px.kind == BoxReplay::Kind::Exit) {
@@ -420,7 +437,7 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, co
       pointAt(acc, &local);
       if (replay) {
         if (record) recordRay(w, *replay, acc, world, tileOf(x, y), i, st);
-        replayRay(w, *replay, acc, &local, tileOf(x, y), i, pass.endOf(i), frame, st);
+        replayRay(w, *replay, acc, &local, world, tileOf(x, y), i, pass.endOf(i), frame, st);
         return;
       }
       IndexRay r;

@@ -236,7 +236,8 @@ void BM_LineRaster(benchmark::State& state) {
 BENCHMARK(BM_LineRaster)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The flow bench's composited frame through the box, the cast alone: DVR with loopback of the
-// TMIP, each ray stopped at those lines' depth.
+// TMIP, each ray stopped at those lines' depth. Arg 0: the camera nudged every frame, so each is
+// cast afresh; arg 1: the camera still, so frames are replayed from the kept cast (box_replay.h).
 void BM_BoxDvrLoopbackCast(benchmark::State& state) {
   FlowView v;
   LineImage image;
@@ -247,13 +248,16 @@ void BM_BoxDvrLoopbackCast(benchmark::State& state) {
   view.mode.compositing = Compositing::Dvr;
   view.mode.loopback.enabled = true;
   view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(v.s.volume, v.s.tree));
+  Camera nudged[2] = {v.c, v.c};
+  if (state.range(0) == 0) nudged[1].orbit(1e-6, 0);
   Frame f;
   RenderStats st;
-  for (auto _ : state) st = renderer.render(v.s, {}, v.c, view, f, image.depthMm);
+  int k = 0;
+  for (auto _ : state) st = renderer.render(v.s, {}, nudged[k++ % 2], view, f, image.depthMm);
   state.counters["samples"] = static_cast<double>(st.cast.samples);
   state.counters["rays"] = static_cast<double>(st.cast.raysCast);
 }
-BENCHMARK(BM_BoxDvrLoopbackCast)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BoxDvrLoopbackCast)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace tc

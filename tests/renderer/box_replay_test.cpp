@@ -59,8 +59,9 @@ ViewSettings loopbackView(const Scene& s, Compositing mode) {
 
 // Frames of one still view with changing ray ends, from one renderer, against each cast by a
 // fresh one.
-void expectReplaysMatch(PlaybackScene& p, const ViewSettings& view, const char* what) {
+void expectReplaysMatch(PlaybackScene& p, const ViewSettings& view, const char* what, std::size_t budget = 0) {
   FrameRenderer kept(p.pool);
+  if (budget) kept.setReplayBudget(budget);
   for (unsigned seed = 1; seed <= 5; ++seed) {
     const std::vector<float> ends = p.rayEnds(seed);
     Frame replayed, fresh;
@@ -68,8 +69,14 @@ void expectReplaysMatch(PlaybackScene& p, const ViewSettings& view, const char* 
     FrameRenderer once(p.pool);
     once.render(p.s, {}, p.camera, view, fresh, ends);
     EXPECT_TRUE(sameFrames(replayed, fresh)) << what << ", frame " << seed;
-    if (seed >= 3) {
+    if (seed >= 3 && !budget) {
       EXPECT_EQ(st.cast.samples, 0u) << what << ", frame " << seed << " was replayed";
+    }
+    if (seed >= 3 && budget) {
+      EXPECT_GT(st.cast.samples, 0u) << what << ", frame " << seed << ": some pixels cast afresh";
+      // The states within twice the budget (a store may reserve up to twice what it holds), the
+      // pixels' records besides.
+      EXPECT_LE(kept.replayBytes(), 2 * budget + ends.size() * sizeof(BoxReplay::Pixel) + (std::size_t{64} << 10)) << what;
     }
   }
 }
@@ -85,6 +92,7 @@ TEST(BoxReplay, ReplayedFramesEqualFreshOnesWhateverTheRayEnds) {
   const FlowPhantom& ph = test::flowPhantom();
   masked.mode.loopback.mask = std::make_shared<const Volume>(temporalMaximum(ph.field.grid, {std::vector<float>(ph.lumen.begin(), ph.lumen.end())}));
   expectReplaysMatch(p, masked, "DVR, the lumen mask as the structure");
+  expectReplaysMatch(p, loopbackView(p.s, Compositing::Dvr), "DVR, a store too small for every pixel", 64 << 10);
 }
 
 TEST(BoxReplay, AChangedViewIsCastAfresh) {
