@@ -88,16 +88,22 @@ nlohmann::ordered_json lineRows(const std::string& name, const FlowLines& lines,
           {"merged_ms", median(mergedMs)}, {"merged_segments", sb.segments}, {"covered_differ_percent", differPct}, {"median_depth_gap_mm", gap}};
 }
 
-// The composited frame, turning (a new view every frame, as while the camera is dragged): lines drawn, the cast (block, or selective when the scene has a
-// tree) stopped at them, median ms.
-nlohmann::ordered_json compositedFrame(const std::string& name, const Scene& s, const FlowLines& lines, int threads, int repeats) {
-  TilePool pool(threads);
-  FrameRenderer renderer(pool);
+// The flow bench's view of the anatomy: DVR with loopback, through the box or the tree.
+ViewSettings flowView(const Scene& s, RenderPath path) {
   ViewSettings view;
-  view.path = s.tree.empty() ? RenderPath::Block : RenderPath::Selective;
+  view.path = path;
   view.mode.compositing = Compositing::Dvr;
   view.mode.loopback.enabled = true;
   view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
+  return view;
+}
+
+// The composited frame, turning (a new view every frame, as while the camera is dragged): lines
+// drawn, the cast (block, or selective when the scene has a tree) stopped at them, median ms.
+nlohmann::ordered_json compositedFrame(const std::string& name, const Scene& s, const FlowLines& lines, int threads, int repeats) {
+  TilePool pool(threads);
+  FrameRenderer renderer(pool);
+  const ViewSettings view = flowView(s, s.tree.empty() ? RenderPath::Block : RenderPath::Selective);
   Camera c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
   std::vector<double> raster, total, cast;
   LineImage image;
@@ -138,11 +144,7 @@ FlowLines firstLines(const FlowLines& lines, std::size_t count) {
 nlohmann::ordered_json cineFrame(const std::string& name, const Scene& s, ParticleSystem& ps, std::size_t count, int threads, int repeats) {
   TilePool pool(threads);
   FrameRenderer renderer(pool);
-  ViewSettings view;
-  view.path = RenderPath::Block;
-  view.mode.compositing = Compositing::Dvr;
-  view.mode.loopback.enabled = true;
-  view.mode.transferFunction = std::make_shared<const TransferFunction>(defaultTransferFunction(s.volume, s.tree));
+  const ViewSettings view = flowView(s, RenderPath::Block);
   const Camera c = defaultCamera(s, 0, 30, 1.0, 20, 500, 500);
   std::vector<double> raster, total, cast;
   double recordMs = 0;  // the second frame: every ray walked to the box's end and kept

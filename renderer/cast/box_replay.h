@@ -7,7 +7,6 @@
 // exactly the state a walk stopped there reaches (the same samples in the same order, each step
 // long), so a replayed frame has the same bits as one cast afresh. Any change to what the cast
 // reads besides the ray ends (the key) casts afresh.
-#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <cstring>
@@ -83,8 +82,7 @@ class BoxReplay {
 
   // What the states may hold (a store may reserve up to twice what it holds; the pixels'
   // records take 32 bytes each besides); the pixels after the budget is spent are cast afresh
-  // every frame. A 500x500
-  // cine of the flow phantom keeps some 28 MB of states, the carotid's 41 MB.
+  // every frame. A 500x500 cine of the flow phantom keeps some 40 MB of states, the carotid's 45.
   void setBudget(std::size_t bytes) { budgetBytes_ = bytes; }
   // Whether the states have reached the budget: the next pixels are not kept.
   bool full() const { return held_.load(std::memory_order_relaxed) >= budgetBytes_; }

@@ -86,10 +86,6 @@ struct BlockMask {
   }
 };
 
-// Loopback along the block's run: find the structure (b1), on leaving it jump back by `back`
-// samples (not before its entry) and render everything from there (b2). A ray that ends inside
-// the structure treats its end as the exit, unless it was cut short (at a flow line inside the
-// structure, whose back then lies behind the line).
 // How a loopback walk ended: where it left the structure (the sample that showed it left), or
 // that it ended inside it and rendered from near its end, or neither (nothing rendered).
 struct LoopbackEnd {
@@ -97,7 +93,11 @@ struct LoopbackEnd {
   int exit = 0;
 };
 
-// `keep(k, acc)` sees the accumulator after each sample it took in (the replay's record).
+// Loopback along the block's run: find the structure (b1), on leaving it jump back by `back`
+// samples (not before its entry) and render everything from there (b2). A ray that ends inside
+// the structure treats its end as the exit, unless it was cut short (at a flow line inside the
+// structure, whose back then lies behind the line). `keep(k, acc)` sees the accumulator after
+// each sample it took in (the replay's record).
 template <class Acc, class Keep>
 LoopbackEnd walkLoopbackBlock(const VolumeSampler& s, const IndexRay& r, double t0, double t1, double step, const BlockMask& mask,
                               int back, double minThicknessMm, bool cutShort, const BlockSkip& skip, Acc& acc, std::uint64_t& samples, Keep&& keep) {
@@ -293,10 +293,6 @@ void pointAt(Acc& acc, const ColourContext* local) {
   if constexpr (requires { acc.dvr; }) acc.dvr.c = local;
 }
 
-}  // namespace
-
-namespace {
-
 // The loopback structure of a block cast: the mask volume, or the threshold.
 BlockMask blockMaskFor(const Volume& volume, const CompositeSetup& c) {
   BlockMask mask;
@@ -433,11 +429,15 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, co
       const Ray world = pass.rays.ray(x, y);
       ColourContext local = setup.colour;  // per ray: the headlight follows the ray
       local.towardsEye = -world.direction;
-      auto acc = make();
-      pointAt(acc, &local);
+      const auto start = [&] {
+        auto acc = make();
+        pointAt(acc, &local);
+        return acc;
+      };
       if (replay) {
-        if (record) recordRay(w, *replay, acc, world, tileOf(x, y), i, st);
-        replayRay(w, *replay, acc, &local, world, tileOf(x, y), i, pass.endOf(i), frame, st);
+        const std::size_t tile = tileOf(x, y);
+        if (record) recordRay(w, *replay, start(), world, tile, i, st);
+        replayRay(w, *replay, start(), &local, world, tile, i, pass.endOf(i), frame, st);
         return;
       }
       IndexRay r;
@@ -447,6 +447,7 @@ CastStats castBlockComposite(const Volume& volume, const VesselTree* boxTree, co
       t1 = std::min(t1, pass.endOf(i));
       if (t1 <= t0) return;
       ++st.raysCast;
+      auto acc = start();
       if (loop) w.walk(r, t0, t1, cutShort, acc, st.samples, [](int, const Acc&) {});
       else if (walkInterval(pass.sampler, r, t0, t1, pass.stepMm, t0, t1, false, acc, st.samples, w.skip)) acc.gap();
       acc.store(frame, i);
