@@ -52,6 +52,7 @@ add_executable(tubecast_tests
   ui/render_worker_test.cpp
   ui/input_actions_test.cpp
   ui/held_key_releases_test.cpp
+  ui/redraw_gate_test.cpp
   ui/session_test.cpp
   ui/file_listing_test.cpp
   ui/vessel_view_state_test.cpp

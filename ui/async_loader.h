@@ -27,6 +27,11 @@ class AsyncSceneLoader {
   // field too, and with no volume asked for its TMIP is the volume.
   bool start(SceneRequest request, std::string what, std::optional<FlowSetup> flow = std::nullopt);
   bool busy() const { return busy_; }
+  // Loading, or finished with a result not yet taken.
+  bool pending() const {
+    std::lock_guard lock(mutex_);
+    return busy_ || result_.has_value();
+  }
   double progress() const { return progress_; }
   // The finished result, once.
   std::optional<Result> take();
@@ -35,7 +40,7 @@ class AsyncSceneLoader {
   std::thread worker_;
   std::atomic<bool> busy_{false};
   std::atomic<double> progress_{0.0};
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::optional<Result> result_;
 };
 

@@ -31,6 +31,11 @@ class ExtractionJob {
   // Starts on `scene`'s volume; ignored while one runs (returns false).
   bool start(std::shared_ptr<const Scene> scene, ExtractSettings settings);
   bool busy() const { return busy_; }
+  // Running, or finished with an outcome not yet taken.
+  bool pending() const {
+    std::lock_guard lock(mutex_);
+    return busy_ || outcome_.has_value();
+  }
   void cancel() { cancel_ = true; }
   Progress progress() const;
   // The finished outcome, once.

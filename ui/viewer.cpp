@@ -80,21 +80,36 @@ void Viewer::installCallbacks() {
   glfwSetWindowUserPointer(window_, this);
   glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
     auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+    self->redraw_.wake();
     for (int i = 0; i < count; ++i) self->dropped_.emplace_back(paths[i]);
   });
   // Keys and the left button are also queued with the modifiers GLFW reports for each event:
   // a fast Alt+click or Ctrl+Z can press and release everything within one frame, after which
   // ImGui's own modifier state no longer shows it. ImGui chains to these callbacks.
   glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+    static_cast<Viewer*>(glfwGetWindowUserPointer(w))->redraw_.wake();
     if (action != GLFW_PRESS) return;
     static_cast<Viewer*>(glfwGetWindowUserPointer(w))
         ->keys_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_ALT) != 0, (mods & GLFW_MOD_SHIFT) != 0});
   });
   glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
     auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+    self->redraw_.wake();
     if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_RELEASE) self->pointer_.releaseMods = mods;
   });
+  // Every other event only wakes the window to draw (ImGui chains to the input ones).
+  static constexpr auto wake = [](GLFWwindow* w) { static_cast<Viewer*>(glfwGetWindowUserPointer(w))->redraw_.wake(); };
+  glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { wake(w); });
+  glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double) { wake(w); });
+  glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { wake(w); });
+  glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { wake(w); });
+  glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { wake(w); });
+  glfwSetWindowIconifyCallback(window_, [](GLFWwindow* w, int) { wake(w); });
+  glfwSetWindowSizeCallback(window_, [](GLFWwindow* w, int, int) { wake(w); });
+  glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { wake(w); });
+  glfwSetWindowRefreshCallback(window_, wake);
 }
+
 
 // Between GLFW and ImGui's key callback (which chains to ours above): see held_key_releases.h.
 void Viewer::holdEarlyKeyReleases() {
@@ -464,19 +479,22 @@ void Viewer::logExitSummary() const {
 
 int Viewer::run() {
   openWindow();
-  worker_ = std::make_unique<RenderWorker>(options_.threads, [] { glfwPostEmptyEvent(); });
+  worker_ = std::make_unique<RenderWorker>(options_.threads, [this] {
+    redraw_.wake();
+    glfwPostEmptyEvent();
+  });
   requestLoad(options_.volume, options_.tubes);
   while (!glfwWindowShouldClose(window_)) {
     // Wait for input or for the worker's frame; the loop itself never waits for a render.
-    if (!dirty_ && !loader_.busy() && !extract_.job.busy() && !shots_.pending && !shots_.windowPending && !flow_.playing()) glfwWaitEventsTimeout(loader_.busy() ? 0.05 : 0.1);
-    else glfwWaitEventsTimeout(0.01);
+    const bool busy = dirty_ || loader_.pending() || extract_.job.pending() || shots_.pending || shots_.windowPending || flow_.playing();
+    glfwWaitEventsTimeout(busy ? 0.01 : 0.1);
     glfwGetWindowSize(window_, &winW_, &winH_);
     glfwGetFramebufferSize(window_, &fbW_, &fbH_);
     // Minimised or shrunk to nothing: nothing to draw; the loop goes on until it is back.
     const bool hidden = winW_ <= 0 || winH_ <= 0 || fbW_ <= 0 || fbH_ <= 0 || glfwGetWindowAttrib(window_, GLFW_ICONIFIED);
     if (hidden != hidden_) log(hidden ? "window hidden" : "window shown");
     hidden_ = hidden;
-    if (hidden) continue;
+    if (hidden || !redraw_.shouldDraw(busy, ImGui::GetIO().WantTextInput)) continue;
     pollLoad();
     pollExtraction();
     openDropped();

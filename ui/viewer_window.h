@@ -23,6 +23,7 @@
 #include "input_actions.h"
 #include "mode_panel.h"
 #include "pick.h"
+#include "redraw_gate.h"
 #include "render_worker.h"
 #include "viewer.h"
 #include "viewer_state.h"
@@ -266,6 +267,7 @@ class Viewer {
   bool helpOpen_ = false;
   int winW_ = 0, winH_ = 0, fbW_ = 0, fbH_ = 0;
   bool hidden_ = false;  // minimised or zero-sized
+  RedrawGate redraw_;  // the window is drawn only when something may have changed
   std::vector<std::string> dropped_;
   std::vector<KeyChord> keys_;  // queued by the key callback with GLFW's modifiers
 };
