@@ -1,7 +1,7 @@
 #pragma once
 // Whether the window needs drawing. Under a software OpenGL (llvmpipe under Xvfb, or a laptop
 // without a driver) each redraw of a large window takes tens of milliseconds of the cores the
-// renderer works on, and an idle window that drew ten times a second used half a core. So the
+// renderer works on, and an idle window that drew ten times a second used half a core (at a 1920x1080 image area). So the
 // window is drawn only when something may have changed: an input or window event, a finished
 // frame, or work in progress. After each change a few more frames are drawn, as ImGui settles
 // hovers, popups and focus over a frame or two.

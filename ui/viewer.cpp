@@ -87,10 +87,10 @@ void Viewer::installCallbacks() {
   // a fast Alt+click or Ctrl+Z can press and release everything within one frame, after which
   // ImGui's own modifier state no longer shows it. ImGui chains to these callbacks.
   glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
-    static_cast<Viewer*>(glfwGetWindowUserPointer(w))->redraw_.wake();
+    auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
+    self->redraw_.wake();
     if (action != GLFW_PRESS) return;
-    static_cast<Viewer*>(glfwGetWindowUserPointer(w))
-        ->keys_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_ALT) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+    self->keys_.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_ALT) != 0, (mods & GLFW_MOD_SHIFT) != 0});
   });
   glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
     auto* self = static_cast<Viewer*>(glfwGetWindowUserPointer(w));
@@ -109,7 +109,6 @@ void Viewer::installCallbacks() {
   glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { wake(w); });
   glfwSetWindowRefreshCallback(window_, wake);
 }
-
 
 // Between GLFW and ImGui's key callback (which chains to ours above): see held_key_releases.h.
 void Viewer::holdEarlyKeyReleases() {

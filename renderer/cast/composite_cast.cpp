@@ -383,6 +383,7 @@ void replayRay(const LoopbackRays& w, const BoxReplay& replay, Acc acc, const Co
     shown = upTo > px.exit;  // the cut walk still reaches the exit
   }
   if (shown) {
+    // A kept state points at the recording ray's colour context: point it at this ray's.
     if (replay.stateBefore(tile, px, upTo, acc)) pointAt(acc, local);
     acc.gap();
   }
