@@ -53,7 +53,7 @@ void addExtractOptions(CLI::App& cmd, ExtractOptions& o) {
       ->default_str("auto");
   cmd.add_option("--threshold", o.threshold, "The interval the region grows over: auto (from the seeds' neighbourhood) or LO,HI")->capture_default_str();
   cmd.add_flag_callback("--no-correction", [&o] { o.settings.correction = false; }, "Keep the skeleton's points and radii (no centerline correction)");
-  cmd.add_flag_callback("--keep-junctions", [&o] { o.settings.junctions = false; }, "Keep the skeleton's branch points (not moved back to where the branch's axis meets its parent's)");
+  cmd.add_flag_callback("--keep-junctions", [&o] { o.settings.junctions = false; }, "Keep the skeleton's branch points (not moved to where the straight parts of the branch's and its parent's axes cross)");
   cmd.add_option("--mask-out", o.maskOut, "Write the segmentation mask (e.g. .mha; mra-mask: its weights in 0..1), for render --mask");
   cmd.add_option("--vesselness-out", o.vesselnessOut, "Write the vesselness (e.g. .mha); without -o, only the vesselness");
   cmd.add_option("--evaluate", o.evaluate, "Compare the tree with this known tree (overlap, distances, radii, branch points)");
@@ -143,7 +143,7 @@ int runExtract(ExtractOptions o) {
     std::printf("centerline correction: moved %zu points (mean %.3f mm, max %.3f mm over all points), %zu kept\n", r.correction.corrected,
                 r.correction.meanMoveMm, r.correction.maxMoveMm, r.correction.kept);
   if (o.settings.junctions)
-    std::printf("branch points: %zu moved back to the parent's axis (mean %.3f mm), %zu kept\n", r.junctions.moved, r.junctions.meanMoveMm, r.junctions.kept);
+    std::printf("branch points: %zu moved to where the axes cross (mean %.3f mm), %zu kept\n", r.junctions.moved, r.junctions.meanMoveMm, r.junctions.kept);
   if (!o.evaluate.empty()) printEvaluation(o, volume, r.tree);
   return 0;
 }

@@ -57,6 +57,7 @@ add_library(tubecast_model STATIC
   extraction/extract.cpp
   extraction/mra_mask.cpp
   extraction/centerline_correction.cpp
+  extraction/axis_lines.cpp
   extraction/branch_junctions.cpp
   extraction/tree_evaluation.cpp
   flow/velocity_field.cpp

@@ -3,29 +3,81 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
 #include <vector>
+
+#include "axis_lines.h"
 
 namespace tc {
 
 namespace {
 
-// The nearest point of a vessel's axis (its polyline) to x, with the radius there.
+// The distance from x to a vessel's axis (its polyline), with the radius there.
 struct Foot {
   double distanceMm = std::numeric_limits<double>::infinity();
   double radiusMm = 0;
-  std::size_t nearestPoint = 0;  // the polyline's point nearest the foot
 };
 
 Foot footOn(std::span<const TubePoint> axis, const glm::dvec3& x) {
+  if (axis.size() == 1) return {glm::distance(axis[0].positionMm, x), axis[0].radiusMm};
   Foot best;
-  if (axis.size() == 1) return {glm::distance(axis[0].positionMm, x), axis[0].radiusMm, 0};
   for (std::size_t k = 0; k + 1 < axis.size(); ++k) {
     const glm::dvec3 a = axis[k].positionMm, ab = axis[k + 1].positionMm - a;
     const double len2 = glm::dot(ab, ab), t = len2 > 0 ? std::clamp(glm::dot(x - a, ab) / len2, 0.0, 1.0) : 0.0;
     const double d = glm::distance(a + t * ab, x);
-    if (d < best.distanceMm) best = {d, axis[k].radiusMm + t * (axis[k + 1].radiusMm - axis[k].radiusMm), t < 0.5 ? k : k + 1};
+    if (d < best.distanceMm) best = {d, axis[k].radiusMm + t * (axis[k + 1].radiusMm - axis[k].radiusMm)};
   }
   return best;
+}
+
+std::size_t nearestPoint(std::span<const TubePoint> axis, const glm::dvec3& x) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < axis.size(); ++k)
+    if (glm::distance(axis[k].positionMm, x) < glm::distance(axis[best].positionMm, x)) best = k;
+  return best;
+}
+
+// The branch's first point outside the parent's lumen (its size when there is none).
+std::size_t exitFromParent(std::span<const TubePoint> parent, std::span<const TubePoint> branch) {
+  std::size_t exit = 1;
+  while (exit < branch.size()) {
+    const Foot f = footOn(parent, branch[exit].positionMm);
+    if (f.distanceMm > f.radiusMm) break;
+    ++exit;
+  }
+  return exit;
+}
+
+// The positions of points [from, to) taken in order, or backwards from `from` when to < from.
+std::vector<glm::dvec3> positions(std::span<const TubePoint> pts, std::size_t from, std::ptrdiff_t step) {
+  std::vector<glm::dvec3> out;
+  for (auto k = static_cast<std::ptrdiff_t>(from); k >= 0 && k < static_cast<std::ptrdiff_t>(pts.size()); k += step)
+    out.push_back(pts[static_cast<std::size_t>(k)].positionMm);
+  return out;
+}
+
+// Where the straight parts of the branch, of the parent upstream and of the parent downstream of
+// the junction cross; none when the branch has no straight part or the crossing is out of reach.
+std::optional<glm::dvec3> crossingOfAxes(std::span<const TubePoint> parent, std::span<const TubePoint> branch, std::size_t attach,
+                                         std::size_t exit, double voxelMm, const JunctionSettings& s) {
+  const double r = std::max(parent[attach].radiusMm, 1e-3);
+  double exitArc = 0;
+  for (std::size_t k = 0; k + 1 <= exit && k + 1 < branch.size(); ++k) exitArc += glm::distance(branch[k].positionMm, branch[k + 1].positionMm);
+  StraightRunSettings run{std::max(s.skipRadii * r, exitArc), s.lengthRadii * r, s.straightVoxels * voxelMm};
+  const std::optional<AxisLine> own = straightRun(positions(branch, 0, 1), run);
+  if (!own) return std::nullopt;
+  std::vector<AxisLine> lines{*own};
+  run.skipMm = s.skipRadii * r;
+  for (const std::ptrdiff_t step : {-1, 1}) {
+    const std::vector<glm::dvec3> axis = positions(parent, attach, step);
+    if (axis.size() < 3) continue;
+    if (const std::optional<AxisLine> l = straightRun(axis, run)) lines.push_back(*l);
+  }
+  if (lines.size() < 2) return std::nullopt;
+  const std::optional<glm::dvec3> at = nearestToLines(lines);
+  if (!at || !(glm::distance(*at, branch[0].positionMm) <= s.reachRadii * r)) return std::nullopt;
+  return at;
 }
 
 // A branch's points from its new branch point on, and where it attaches (in the parent's points
@@ -37,42 +89,26 @@ struct Relocated {
   bool moved = false;
 };
 
-Relocated relocated(std::span<const TubePoint> parent, std::span<const TubePoint> branch, int parentPoint, const JunctionSettings& s) {
-  Relocated r{{branch.begin(), branch.end()}, parentPoint};
-  // The first point outside the parent's lumen.
-  std::size_t exit = 1;
-  while (exit < branch.size()) {
-    const Foot f = footOn(parent, branch[exit].positionMm);
-    if (f.distanceMm > f.radiusMm) break;
-    ++exit;
-  }
-  if (exit + 1 >= branch.size()) return r;
-  // The branch's direction over a few of its radii from there.
-  std::size_t far = exit;
-  for (double run = 0; far + 1 < branch.size() && run < s.directionLengthRadii * branch[exit].radiusMm; ++far)
-    run += glm::distance(branch[far].positionMm, branch[far + 1].positionMm);
-  const glm::dvec3 from = branch[exit].positionMm, back = from - branch[far].positionMm;
-  if (!(glm::length(back) > 0)) return r;
-  const glm::dvec3 dir = glm::normalize(back);
-  // Back along the line, the point nearest the parent's axis; it must lie in the parent's lumen.
-  const Foot atExit = footOn(parent, from);
-  const double step = std::max(1e-3, 0.1 * std::min(branch[exit].radiusMm, atExit.radiusMm)), reach = s.searchRadii * atExit.radiusMm;
-  Foot best;
-  for (double t = 0; t <= reach; t += step) {
-    const Foot f = footOn(parent, from + t * dir);
-    if (f.distanceMm < best.distanceMm) best = f;
-  }
-  if (!(best.distanceMm < best.radiusMm)) return r;
-  // The new branch point is the parent's point there; a straight run from it to the exit.
-  const TubePoint start = parent[best.nearestPoint];
-  const double spacing = glm::distance(branch[exit].positionMm, branch[exit - 1].positionMm);
-  const int runs = std::max(1, static_cast<int>(std::lround(glm::distance(start.positionMm, from) / std::max(1e-6, spacing))));
-  std::vector<TubePoint> pts{start};
-  for (int k = 1; k < runs; ++k) pts.push_back({glm::mix(start.positionMm, from, static_cast<double>(k) / runs), branch[exit].radiusMm});
-  r.prefix = pts.size();
-  pts.insert(pts.end(), branch.begin() + static_cast<std::ptrdiff_t>(exit), branch.end());
-  r.points = std::move(pts);
-  r.parentPoint = static_cast<int>(best.nearestPoint);
+Relocated kept(std::span<const TubePoint> branch, int parentPoint) { return {{branch.begin(), branch.end()}, parentPoint}; }
+
+Relocated relocated(std::span<const TubePoint> parent, std::span<const TubePoint> branch, int parentPoint, double voxelMm,
+                    const JunctionSettings& s) {
+  const std::size_t exit = exitFromParent(parent, branch);
+  if (exit + 1 >= branch.size() || static_cast<std::size_t>(parentPoint) >= parent.size()) return kept(branch, parentPoint);
+  const std::optional<glm::dvec3> at = crossingOfAxes(parent, branch, static_cast<std::size_t>(parentPoint), exit, voxelMm, s);
+  if (!at) return kept(branch, parentPoint);
+  // The branch point; a straight run from it to the exit.
+  const std::size_t onParent = nearestPoint(parent, *at);
+  const TubePoint start{*at, parent[onParent].radiusMm};
+  const glm::dvec3 to = branch[exit].positionMm;
+  const double spacing = glm::distance(to, branch[exit - 1].positionMm);
+  const int runs = std::max(1, static_cast<int>(std::lround(glm::distance(start.positionMm, to) / std::max(1e-6, spacing))));
+  Relocated r;
+  r.points.push_back(start);
+  for (int k = 1; k < runs; ++k) r.points.push_back({glm::mix(start.positionMm, to, static_cast<double>(k) / runs), branch[exit].radiusMm});
+  r.prefix = r.points.size();
+  r.points.insert(r.points.end(), branch.begin() + static_cast<std::ptrdiff_t>(exit), branch.end());
+  r.parentPoint = static_cast<int>(onParent);
   r.exit = exit;
   r.moved = true;
   return r;
@@ -88,23 +124,42 @@ int newIndex(const Relocated& r, int old) {
 
 }  // namespace
 
-VesselTree relocateJunctions(const VesselTree& tree, const JunctionSettings& s, JunctionReport* report) {
+VesselTree relocateJunctions(const VesselTree& tree, double voxelMm, const JunctionSettings& s, JunctionReport* report) {
   const std::size_t n = tree.vesselCount();
   std::vector<Relocated> out(n);
-  JunctionReport rep;
-  double moveSum = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const int parent = tree.parentIndex(static_cast<int>(i));
     const auto own = tree.pointsOf(static_cast<int>(i));
     const int attach = tree.vessels()[i].parentPoint;
-    if (parent < 0 || attach < 0 || own.size() < 3) {
-      out[i] = {{own.begin(), own.end()}, attach};
+    out[i] = parent < 0 || attach < 0 || own.size() < 3 ? kept(own, attach) : relocated(tree.pointsOf(parent), own, attach, voxelMm, s);
+  }
+  // Each parent point that branch points moved to goes to their mean. A parent's first point
+  // stays (it is its own parent's) and so does a point it replaced on leaving its parent.
+  std::map<std::pair<int, int>, std::pair<glm::dvec3, int>> moves;
+  JunctionReport rep;
+  double moveSum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int parent = tree.parentIndex(static_cast<int>(i));
+    Relocated& r = out[i];
+    if (!r.moved) {
+      rep.kept += parent >= 0;
       continue;
     }
-    out[i] = relocated(tree.pointsOf(parent), own, attach, s);
-    if (out[i].moved) ++rep.moved, moveSum += glm::distance(own[0].positionMm, out[i].points[0].positionMm);
-    else ++rep.kept;
+    const Relocated& p = out[static_cast<std::size_t>(parent)];
+    const int at = newIndex(p, r.parentPoint);
+    if ((at == 0 && tree.parentIndex(parent) >= 0) || (p.moved && static_cast<std::size_t>(r.parentPoint) < p.exit)) {
+      r = kept(tree.pointsOf(static_cast<int>(i)), tree.vessels()[i].parentPoint);
+      ++rep.kept;
+      continue;
+    }
+    auto& m = moves[{parent, at}];
+    m.first += r.points[0].positionMm;
+    ++m.second;
+    ++rep.moved;
+    moveSum += glm::distance(tree.pointsOf(static_cast<int>(i))[0].positionMm, r.points[0].positionMm);
   }
+  for (const auto& [where, sum] : moves)
+    out[static_cast<std::size_t>(where.first)].points[static_cast<std::size_t>(where.second)].positionMm = sum.first / static_cast<double>(sum.second);
   rep.meanMoveMm = rep.moved ? moveSum / static_cast<double>(rep.moved) : 0;
   VesselTreeBuilder builder;
   for (std::size_t i = 0; i < n; ++i) {

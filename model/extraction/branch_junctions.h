@@ -1,18 +1,22 @@
 #pragma once
-// Branch points moved back to where a branch's axis meets its parent's. The skeleton's junction
-// lies where the branch's own lumen leaves the parent's, up to a few parent radii downstream of
-// the true branch point when the branch leaves at a shallow angle. For each branch: its first
-// point outside the parent's lumen and its direction there give a line; followed back, where it
-// passes through the parent's lumen nearest the parent's axis is the branch point. The branch's
-// points inside the parent are replaced by that line's; a branch whose line never enters the
-// parent's lumen (it bends on leaving) keeps its junction.
+// Branch points moved to where the straight parts of the vessels that meet there cross. The
+// skeleton's junction lies where the branch's own lumen leaves the parent's: up to a few parent
+// radii downstream of the true branch point when the branch leaves at a shallow angle, and
+// wherever the thinning left it when the vessels are a voxel or two wide. Near the junction
+// every axis bends towards it, so each is fitted as a line only from a radius away (the branch
+// from where it leaves the parent's lumen) and only as far as it runs straight: the branch, the
+// parent upstream and the parent downstream. The point nearest those lines is the branch point:
+// the parent's nearest point moves there and the branch starts on it, straight out to where it
+// leaves the parent's lumen. A branch whose lines do not meet near its junction keeps it.
 #include "../vessel_tree.h"
 
 namespace tc {
 
 struct JunctionSettings {
-  double directionLengthRadii = 4.0;  // the branch's direction over this many of its radii from its exit
-  double searchRadii = 4.0;           // follow the line back at most this many parent radii
+  double skipRadii = 1.0;     // an axis is fitted from this many parent radii away from the junction
+  double lengthRadii = 6.0;   // over at most this many
+  double straightVoxels = 0.1;  // while every fitted point lies this close to its line
+  double reachRadii = 3.0;    // a branch point moves at most this many parent radii
 };
 
 struct JunctionReport {
@@ -20,6 +24,7 @@ struct JunctionReport {
   double meanMoveMm = 0;            // of the moved branch points
 };
 
-VesselTree relocateJunctions(const VesselTree& tree, const JunctionSettings& settings = {}, JunctionReport* report = nullptr);
+// voxelMm: the smallest spacing of the volume the tree was extracted from.
+VesselTree relocateJunctions(const VesselTree& tree, double voxelMm, const JunctionSettings& settings = {}, JunctionReport* report = nullptr);
 
 }  // namespace tc

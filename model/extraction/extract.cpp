@@ -153,7 +153,10 @@ ExtractResult extractTree(const Volume& volume, const ExtractSettings& s, const 
     control.report("centerline correction", 0.0);
     r.tree = correctCenterlines(r.tree, volume, s.correctionSettings, &r.correction);
   }
-  if (s.junctions) r.tree = relocateJunctions(r.tree, s.junctionSettings, &r.junctions);
+  if (s.junctions) {
+    const double voxel = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
+    r.tree = relocateJunctions(r.tree, voxel, s.junctionSettings, &r.junctions);
+  }
   control.report("tree", 1.0);
   return r;
 }

@@ -36,7 +36,7 @@ struct ExtractSettings {
   SkeletonTreeSettings tree;
   bool correction = true;  // centerline correction (equation 1) of the skeleton's points and radii
   CorrectionSettings correctionSettings;
-  bool junctions = true;  // branch points moved back to where the branch's axis meets its parent's
+  bool junctions = true;  // branch points moved to where the branch's and its parent's axes cross
   JunctionSettings junctionSettings;
   std::string sourcePath;  // the volume's file, if any: the vesselness from its own samples (vesselnessOfFile)
   double maxMaskFraction = 0.25;  // a region larger than this share of the volume has leaked
@@ -50,7 +50,7 @@ struct ExtractResult {
   std::pair<double, double> threshold;  // the interval used
   std::vector<std::array<std::int64_t, 3>> seeds;  // index positions used
   CorrectionReport correction;                     // how far the correction moved the points
-  JunctionReport junctions;                        // how many branch points moved back, how far
+  JunctionReport junctions;                        // how many branch points moved, how far
 };
 
 // Throws InputError for a seed outside the volume ("--seed X,Y,Z: outside the volume ...") and

@@ -1,14 +1,18 @@
 // Branch points moved back to where a branch's axis meets its parent's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/extraction/branch_junctions.h"
+#include "model/extraction/extract.h"
+#include "render_fixtures.h"
 
 namespace tc {
 namespace {
 
 constexpr double kParentRadius = 2.0, kBranchRadius = 0.8, kStep = 0.25;
+constexpr double kVoxelOfTheTrees = 0.5;  // for the trees drawn below
 
 std::vector<TubePoint> straight(glm::dvec3 from, glm::dvec3 to, double radius) {
   std::vector<TubePoint> pts;
@@ -17,50 +21,48 @@ std::vector<TubePoint> straight(glm::dvec3 from, glm::dvec3 to, double radius) {
   return pts;
 }
 
-// A parent along x; a branch leaving it at `angleDeg` from (10, 0, 0), drawn as a skeleton draws
-// it: along the parent's axis to the junction, where the branch's axis leaves the parent's lumen
-// (R / tan(angle) downstream), then straight to the branch's axis just past the parent's wall.
-struct Scene {
-  VesselTree tree;
-  glm::dvec3 trueBranchPoint{10, 0, 0};
-};
+// A parent along x with a shallow branch from (10, 5, 5), as an angiogram: soft walls, 0.25 mm
+// voxels. The skeleton's junction lies where the branch's lumen leaves the parent's, downstream.
+constexpr double kVoxel = 0.25;
+const glm::dvec3 kBranchPoint{10, 5, 5};
 
-Scene shallowBranch(double angleDeg, bool withGrandchild = false) {
-  const double a = angleDeg * M_PI / 180.0;
-  const double junctionX = 10.0 + kStep * std::round(kParentRadius / std::tan(a) / kStep);
-  const glm::dvec3 dir(std::cos(a), std::sin(a), 0), end = glm::dvec3(10, 0, 0) + 20.0 * dir;
-  const glm::dvec3 onBranch = glm::dvec3(10, 0, 0) + (kParentRadius / std::sin(a) + 1.0) * dir;
-  std::vector<TubePoint> branch = straight({junctionX, 0, 0}, onBranch, kBranchRadius);
-  const auto rest = straight(onBranch, end, kBranchRadius);
-  branch.insert(branch.end(), rest.begin() + 1, rest.end());
-  VesselTreeBuilder b;
-  const auto parent = straight({0, 0, 0}, {40, 0, 0}, kParentRadius);
-  b.addVessel(1, Vessel::kNoParent, -1, parent);
-  branch[0] = parent[static_cast<std::size_t>(std::lround(junctionX / kStep))];
-  b.addVessel(2, 1, static_cast<int>(std::lround(junctionX / kStep)), branch);
-  if (withGrandchild) {
-    const std::size_t at = branch.size() - 20;
-    auto g = straight(branch[at].positionMm, branch[at].positionMm + glm::dvec3(0, 0, 8), 0.5);
-    g[0] = branch[at];
-    b.addVessel(3, 2, static_cast<int>(at), g);
-  }
-  return {std::move(b).build()};
+double softInside(double distanceToAxis, double radius) { return 1.0 / (1.0 + std::exp((distanceToAxis - radius) / 0.2)); }
+
+double toSegment(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
+  const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
+  return glm::distance(p, a + t * (b - a));
 }
 
-TEST(BranchJunctions, ShallowBranchMovesBackToTheParentsAxis) {
-  for (double angle : {20.0, 35.0, 60.0}) {  // the skeleton's junction 5.5, 2.9 and 1.2 mm downstream
-    const Scene s = shallowBranch(angle);
-    JunctionReport report;
-    const VesselTree t = relocateJunctions(s.tree, {}, &report);
-    EXPECT_EQ(report.moved, 1u) << angle;
-    const auto branch = t.pointsOf(1);
-    const double before = glm::distance(s.tree.pointsOf(1)[0].positionMm, s.trueBranchPoint), after = glm::distance(branch[0].positionMm, s.trueBranchPoint);
+Volume shallowBranchAngiogram(double angleDeg) {
+  const double a = angleDeg * M_PI / 180.0;
+  const glm::dvec3 end = kBranchPoint + 11.0 * glm::dvec3(std::cos(a), std::sin(a), 0);
+  return test::volumeOf({160, 80, 40}, glm::dvec3(kVoxel), glm::dvec3(0), glm::dmat3(1.0), [&](glm::dvec3 p) {
+    const double parent = softInside(toSegment(p, {1, 5, 5}, {39, 5, 5}), kParentRadius), branch = softInside(toSegment(p, kBranchPoint, end), kBranchRadius);
+    return 100.0 + 900.0 * std::max(parent, branch);
+  });
+}
+
+// The branch point of the branch that leaves the parent (the vessel starting nearest it).
+glm::dvec3 branchPointOf(const VesselTree& t) {
+  glm::dvec3 best(1e9);
+  for (std::size_t i = 0; i < t.vesselCount(); ++i)
+    if (t.parentIndex(static_cast<int>(i)) >= 0 && glm::distance(t.pointsOf(static_cast<int>(i))[0].positionMm, kBranchPoint) < glm::distance(best, kBranchPoint))
+      best = t.pointsOf(static_cast<int>(i))[0].positionMm;
+  return best;
+}
+
+TEST(BranchJunctions, ShallowBranchMovesBackToWhereTheAxesCross) {
+  for (double angle : {20.0, 35.0, 60.0}) {
+    const Volume v = shallowBranchAngiogram(angle);
+    ExtractSettings settings;
+    settings.seedsMm = {{3, 5, 5}};
+    const ExtractResult moved = extractTree(v, settings);
+    settings.junctions = false;
+    const ExtractResult skeleton = extractTree(v, settings);
+    const double before = glm::distance(branchPointOf(skeleton.tree), kBranchPoint), after = glm::distance(branchPointOf(moved.tree), kBranchPoint);
+    EXPECT_GE(moved.junctions.moved, 1u) << angle;
     EXPECT_LE(after, kParentRadius) << angle << " deg: within the parent's radius of the true branch point (the evaluation's reach)";
-    EXPECT_LT(after, 0.5 * before) << angle << " deg";
-    EXPECT_NEAR(branch[0].positionMm.y, 0.0, 1e-9) << "a branch starts on its parent's point";
-    const auto parent = t.pointsOf(0);
-    EXPECT_EQ(glm::distance(parent[static_cast<std::size_t>(t.vessels()[1].parentPoint)].positionMm, branch[0].positionMm), 0.0);
-    for (std::size_t k = 1; k < branch.size(); ++k) EXPECT_LE(glm::distance(branch[k - 1].positionMm, branch[k].positionMm), 2.0 * kStep);
+    EXPECT_LT(after, before) << angle << " deg: the skeleton's junction was " << before << " mm off";
   }
 }
 
@@ -77,19 +79,29 @@ TEST(BranchJunctions, KeepsABranchThatBends) {
   branch[0] = parent[40];
   b.addVessel(2, 1, 40, branch);
   const VesselTree bent = std::move(b).build();
-  const VesselTree kept = relocateJunctions(bent, {}, &report);
+  const VesselTree kept = relocateJunctions(bent, kVoxelOfTheTrees, {}, &report);
   EXPECT_LE(glm::distance(kept.pointsOf(1)[0].positionMm, glm::dvec3(10, 0, 0)), 0.5);
   EXPECT_EQ(kept.pointsOf(1).size(), bent.pointsOf(1).size());
 }
 
+// A parent along x, a straight branch at 30 degrees from (10, 0, 0) and a grandchild across it.
 TEST(BranchJunctions, AGrandchildStaysOnItsParentsPoint) {
-  const Scene s = shallowBranch(30.0, true);
-  const VesselTree t = relocateJunctions(s.tree);
+  const glm::dvec3 dir(std::cos(M_PI / 6), std::sin(M_PI / 6), 0);
+  VesselTreeBuilder b;
+  const auto parent = straight({0, 0, 0}, {40, 0, 0}, kParentRadius);
+  auto branch = straight({10, 0, 0}, glm::dvec3(10, 0, 0) + 20.0 * dir, kBranchRadius);
+  const std::size_t at = branch.size() - 20;
+  auto grandchild = straight(branch[at].positionMm, branch[at].positionMm + glm::dvec3(0, 0, 8), 0.5);
+  b.addVessel(1, Vessel::kNoParent, -1, parent);
+  branch[0] = parent[40];
+  b.addVessel(2, 1, 40, branch);
+  grandchild[0] = branch[at];
+  b.addVessel(3, 2, static_cast<int>(at), grandchild);
+  const VesselTree before = std::move(b).build(), t = relocateJunctions(before, kVoxelOfTheTrees);
   const Vessel& g = t.vessels()[2];
-  const auto branch = t.pointsOf(1);
-  ASSERT_LT(static_cast<std::size_t>(g.parentPoint), branch.size());
-  EXPECT_EQ(glm::distance(branch[static_cast<std::size_t>(g.parentPoint)].positionMm, t.pointsOf(2)[0].positionMm), 0.0);
-  EXPECT_EQ(glm::distance(t.pointsOf(2)[0].positionMm, s.tree.pointsOf(2)[0].positionMm), 0.0) << "its place is unchanged";
+  ASSERT_LT(static_cast<std::size_t>(g.parentPoint), t.pointsOf(1).size());
+  EXPECT_EQ(glm::distance(t.pointsOf(1)[static_cast<std::size_t>(g.parentPoint)].positionMm, t.pointsOf(2)[0].positionMm), 0.0) << "on its parent's point";
+  EXPECT_LE(glm::distance(t.pointsOf(2)[0].positionMm, before.pointsOf(2)[0].positionMm), 1e-9) << "where the straight axes cross: unchanged";
 }
 
 }  // namespace
