@@ -21,6 +21,7 @@ add_executable(tubecast_tests
   model/resource_limits_test.cpp
   model/extraction_test.cpp
   model/mra_mask_test.cpp
+  model/axis_lines_test.cpp
   model/branch_junctions_test.cpp
   model/level_set_test.cpp
   model/flow_integrator_test.cpp
