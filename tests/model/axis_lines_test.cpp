@@ -1,6 +1,7 @@
 // Straight runs of an axis and the point nearest to lines: known shapes.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <vector>
 
 #include "model/extraction/axis_lines.h"
@@ -51,6 +52,13 @@ TEST(AxisLines, NearestToLinesIsWhereTheyCrossOrNoneWhenParallel) {
   ASSERT_TRUE(skew.has_value());
   EXPECT_LE(glm::distance(*skew, glm::dvec3(0, 0, 1)), 1e-9);
   EXPECT_FALSE(nearestToLines(std::vector<AxisLine>{{{0, 0, 0}, {1, 0, 0}}, {{0, 1, 0}, {1, 0, 0}}}).has_value());
+}
+
+TEST(AxisLines, NaNPointsGiveNoLineAndNaNLinesNoPoint) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<glm::dvec3> pts{{0, 0, 0}, {nan, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  EXPECT_FALSE(straightRun(pts, {0.0, 10.0, 0.01}).has_value());
+  EXPECT_FALSE(nearestToLines(std::vector<AxisLine>{{{0, 0, 0}, {1, 0, 0}}, {{0, 0, 0}, {nan, 1, 0}}}).has_value());
 }
 
 }  // namespace
