@@ -3,11 +3,12 @@
 // skeleton's junction lies where the branch's own lumen leaves the parent's: up to a few parent
 // radii downstream of the true branch point when the branch leaves at a shallow angle, and
 // wherever the thinning left it when the vessels are a voxel or two wide. Near the junction
-// every axis bends towards it, so each is fitted as a line only from a radius away (the branch
-// from where it leaves the parent's lumen) and only as far as it runs straight: the branch, the
-// parent upstream and the parent downstream. The point nearest those lines is the branch point:
-// the parent's nearest point moves there and the branch starts on it, straight out to where it
-// leaves the parent's lumen. A branch whose lines do not meet near its junction keeps it.
+// every axis bends towards it, so each is fitted as a line only from a parent radius away (the
+// branch from where it leaves the parent's lumen, if that is farther) and only as far as it runs
+// straight: the branch, the parent upstream and the parent downstream. The point nearest those
+// lines is the branch point: the parent's nearest point moves there and the branch starts on it,
+// straight out to where it leaves the parent's lumen. A branch whose lines do not meet near its
+// junction keeps it.
 #include "../vessel_tree.h"
 
 namespace tc {
