@@ -49,7 +49,7 @@ std::size_t exitFromParent(std::span<const TubePoint> parent, std::span<const Tu
   return exit;
 }
 
-// The positions of points [from, to) taken in order, or backwards from `from` when to < from.
+// The positions of the points from `from` to the end (step 1) or to the start (step -1).
 std::vector<glm::dvec3> positions(std::span<const TubePoint> pts, std::size_t from, std::ptrdiff_t step) {
   std::vector<glm::dvec3> out;
   for (auto k = static_cast<std::ptrdiff_t>(from); k >= 0 && k < static_cast<std::ptrdiff_t>(pts.size()); k += step)
@@ -63,7 +63,7 @@ std::optional<glm::dvec3> crossingOfAxes(std::span<const TubePoint> parent, std:
                                          std::size_t exit, double voxelMm, const JunctionSettings& s) {
   const double r = std::max(parent[attach].radiusMm, 1e-3);
   double exitArc = 0;
-  for (std::size_t k = 0; k + 1 <= exit && k + 1 < branch.size(); ++k) exitArc += glm::distance(branch[k].positionMm, branch[k + 1].positionMm);
+  for (std::size_t k = 0; k < exit && k + 1 < branch.size(); ++k) exitArc += glm::distance(branch[k].positionMm, branch[k + 1].positionMm);
   StraightRunSettings run{std::max(s.skipRadii * r, exitArc), s.lengthRadii * r, s.straightVoxels * voxelMm};
   const std::optional<AxisLine> own = straightRun(positions(branch, 0, 1), run);
   if (!own) return std::nullopt;

@@ -1,4 +1,4 @@
-// Branch points moved back to where a branch's axis meets its parent's.
+// Branch points moved to where the straight parts of the branch's and its parent's axes cross.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,12 +42,13 @@ Volume shallowBranchAngiogram(double angleDeg) {
   });
 }
 
-// The branch point of the branch that leaves the parent (the vessel starting nearest it).
-glm::dvec3 branchPointOf(const VesselTree& t) {
-  glm::dvec3 best(1e9);
-  for (std::size_t i = 0; i < t.vesselCount(); ++i)
-    if (t.parentIndex(static_cast<int>(i)) >= 0 && glm::distance(t.pointsOf(static_cast<int>(i))[0].positionMm, kBranchPoint) < glm::distance(best, kBranchPoint))
-      best = t.pointsOf(static_cast<int>(i))[0].positionMm;
+// The vessel that starts nearest the true branch point: the branch that leaves the parent.
+int branchOf(const VesselTree& t) {
+  int best = -1;
+  for (int i = 0; i < static_cast<int>(t.vesselCount()); ++i)
+    if (t.parentIndex(i) >= 0 &&
+        (best < 0 || glm::distance(t.pointsOf(i)[0].positionMm, kBranchPoint) < glm::distance(t.pointsOf(best)[0].positionMm, kBranchPoint)))
+      best = i;
   return best;
 }
 
@@ -59,10 +60,18 @@ TEST(BranchJunctions, ShallowBranchMovesBackToWhereTheAxesCross) {
     const ExtractResult moved = extractTree(v, settings);
     settings.junctions = false;
     const ExtractResult skeleton = extractTree(v, settings);
-    const double before = glm::distance(branchPointOf(skeleton.tree), kBranchPoint), after = glm::distance(branchPointOf(moved.tree), kBranchPoint);
-    EXPECT_GE(moved.junctions.moved, 1u) << angle;
+    const int b = branchOf(moved.tree);
+    ASSERT_GE(b, 0) << angle;
+    const auto branch = moved.tree.pointsOf(b);
+    const double before = glm::distance(skeleton.tree.pointsOf(branchOf(skeleton.tree))[0].positionMm, kBranchPoint);
+    const double after = glm::distance(branch[0].positionMm, kBranchPoint);
+    EXPECT_EQ(moved.junctions.moved, 1u) << angle;
     EXPECT_LE(after, kParentRadius) << angle << " deg: within the parent's radius of the true branch point (the evaluation's reach)";
-    EXPECT_LT(after, before) << angle << " deg: the skeleton's junction was " << before << " mm off";
+    EXPECT_LT(after, 0.5 * before) << angle << " deg: the skeleton's junction was " << before << " mm off";
+    const auto parent = moved.tree.pointsOf(moved.tree.parentIndex(b));
+    EXPECT_EQ(glm::distance(parent[static_cast<std::size_t>(moved.tree.vessels()[static_cast<std::size_t>(b)].parentPoint)].positionMm, branch[0].positionMm), 0.0)
+        << "a branch starts on its parent's point";
+    for (std::size_t k = 1; k < branch.size(); ++k) EXPECT_LE(glm::distance(branch[k - 1].positionMm, branch[k].positionMm), 2.0 * kVoxel) << angle;
   }
 }
 
