@@ -53,7 +53,8 @@ void addExtractOptions(CLI::App& cmd, ExtractOptions& o) {
       ->default_str("auto");
   cmd.add_option("--threshold", o.threshold, "The interval the region grows over: auto (from the seeds' neighbourhood) or LO,HI")->capture_default_str();
   cmd.add_flag_callback("--no-correction", [&o] { o.settings.correction = false; }, "Keep the skeleton's points and radii (no centerline correction)");
-  cmd.add_flag_callback("--keep-junctions", [&o] { o.settings.junctions = false; }, "Keep the skeleton's branch points (not moved to where the straight parts of the branch's and its parent's axes cross)");
+  cmd.add_flag_callback("--keep-junctions", [&o] { o.settings.junctions = false; }, "Keep the skeleton's branch points (not moved to where the straight parts of the branch's and its parent's axes cross, nor fitted to the image)");
+  cmd.add_flag_callback("--no-junction-fit", [&o] { o.settings.junctionFit = false; }, "Leave the branch points where the axes cross (not fitted to the image about them)");
   cmd.add_option("--mask-out", o.maskOut, "Write the segmentation mask (e.g. .mha; mra-mask: its weights in 0..1), for render --mask");
   cmd.add_option("--vesselness-out", o.vesselnessOut, "Write the vesselness (e.g. .mha); without -o, only the vesselness");
   cmd.add_option("--evaluate", o.evaluate, "Compare the tree with this known tree (overlap, distances, radii, branch points)");
@@ -144,6 +145,8 @@ int runExtract(ExtractOptions o) {
                 r.correction.meanMoveMm, r.correction.maxMoveMm, r.correction.kept);
   if (o.settings.junctions)
     std::printf("branch points: %zu moved to where the axes cross (mean %.3f mm), %zu kept\n", r.junctions.moved, r.junctions.meanMoveMm, r.junctions.kept);
+  if (o.settings.junctions && o.settings.junctionFit)
+    std::printf("branch points fitted to the image: %zu moved (mean %.3f mm), %zu kept\n", r.junctionFit.moved, r.junctionFit.meanMoveMm, r.junctionFit.kept);
   if (!o.evaluate.empty()) printEvaluation(o, volume, r.tree);
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "axis_lines.h"
@@ -91,11 +92,11 @@ struct Relocated {
 
 Relocated kept(std::span<const TubePoint> branch, int parentPoint) { return {{branch.begin(), branch.end()}, parentPoint}; }
 
-Relocated relocated(std::span<const TubePoint> parent, std::span<const TubePoint> branch, int parentPoint, double voxelMm,
-                    const JunctionSettings& s) {
-  const std::size_t exit = exitFromParent(parent, branch);
-  if (exit + 1 >= branch.size() || static_cast<std::size_t>(parentPoint) >= parent.size()) return kept(branch, parentPoint);
-  const std::optional<glm::dvec3> at = crossingOfAxes(parent, branch, static_cast<std::size_t>(parentPoint), exit, voxelMm, s);
+Relocated relocated(std::span<const TubePoint> parent, std::span<const TubePoint> branch, int parentPoint, const BranchPointRule& rule) {
+  // A branch that never leaves its parent's lumen runs straight to its last point.
+  const std::size_t exit = std::min(exitFromParent(parent, branch), branch.size() - 1);
+  if (branch.size() < 2 || static_cast<std::size_t>(parentPoint) >= parent.size()) return kept(branch, parentPoint);
+  const std::optional<glm::dvec3> at = rule(parent, branch, static_cast<std::size_t>(parentPoint), exit);
   if (!at) return kept(branch, parentPoint);
   // The branch point; a straight run from it to the exit.
   const std::size_t onParent = nearestPoint(parent, *at);
@@ -125,14 +126,28 @@ int newIndex(const Relocated& r, int old) {
 }  // namespace
 
 VesselTree relocateJunctions(const VesselTree& tree, double voxelMm, const JunctionSettings& s, JunctionReport* report) {
+  const BranchPointRule crossing = [&](std::span<const TubePoint> parent, std::span<const TubePoint> branch, std::size_t attach, std::size_t exit) {
+    return crossingOfAxes(parent, branch, attach, exit, voxelMm, s);
+  };
+  return moveBranchPoints(tree, crossing, report);
+}
+
+VesselTree moveBranchPoints(const VesselTree& tree, const BranchPointRule& rule, JunctionReport* report) {
   const std::size_t n = tree.vesselCount();
   std::vector<Relocated> out(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int parent = tree.parentIndex(static_cast<int>(i));
-    const auto own = tree.pointsOf(static_cast<int>(i));
-    const int attach = tree.vessels()[i].parentPoint;
-    out[i] = parent < 0 || attach < 0 || own.size() < 3 ? kept(own, attach) : relocated(tree.pointsOf(parent), own, attach, voxelMm, s);
-  }
+  // The rule runs for each branch on its own (the fit to the image takes milliseconds a branch).
+  const unsigned threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      for (std::size_t i = t; i < n; i += threads) {
+        const int parent = tree.parentIndex(static_cast<int>(i));
+        const auto own = tree.pointsOf(static_cast<int>(i));
+        const int attach = tree.vessels()[i].parentPoint;
+        out[i] = parent < 0 || attach < 0 || own.size() < 2 ? kept(own, attach) : relocated(tree.pointsOf(parent), own, attach, rule);
+      }
+    });
+  for (std::thread& th : pool) th.join();
   // Each parent point that branch points moved to goes to their mean. A parent's first point
   // stays (it is its own parent's) and so does a point it replaced on leaving its parent.
   std::map<std::pair<int, int>, std::pair<glm::dvec3, int>> moves;
@@ -175,6 +190,24 @@ VesselTree relocateJunctions(const VesselTree& tree, double voxelMm, const Junct
   }
   if (report) *report = rep;
   return std::move(builder).build();
+}
+
+JunctionReport branchPointMoves(const VesselTree& before, const VesselTree& after) {
+  JunctionReport rep;
+  double sum = 0;
+  for (std::size_t i = 0; i < before.vesselCount() && i < after.vesselCount(); ++i) {
+    if (before.parentIndex(static_cast<int>(i)) < 0) continue;
+    const auto a = before.pointsOf(static_cast<int>(i)), b = after.pointsOf(static_cast<int>(i));
+    const double d = a.empty() || b.empty() ? 0.0 : glm::distance(a[0].positionMm, b[0].positionMm);
+    if (d > 0) {
+      ++rep.moved;
+      sum += d;
+    } else {
+      ++rep.kept;
+    }
+  }
+  rep.meanMoveMm = rep.moved ? sum / static_cast<double>(rep.moved) : 0;
+  return rep;
 }
 
 }  // namespace tc

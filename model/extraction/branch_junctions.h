@@ -9,6 +9,10 @@
 // lines is the branch point: the parent's nearest point moves there and the branch starts on it,
 // straight out to where it leaves the parent's lumen. A branch whose lines do not meet near its
 // junction keeps it.
+#include <functional>
+#include <optional>
+#include <span>
+
 #include "../vessel_tree.h"
 
 namespace tc {
@@ -27,5 +31,16 @@ struct JunctionReport {
 
 // voxelMm: the smallest spacing of the volume the tree was extracted from.
 VesselTree relocateJunctions(const VesselTree& tree, double voxelMm, const JunctionSettings& settings = {}, JunctionReport* report = nullptr);
+
+// Where a branch's point goes, from its parent's points, its own, the parent's point it starts
+// on and its first point outside the parent's lumen; none: it stays. Called from several threads.
+using BranchPointRule = std::function<std::optional<glm::dvec3>(std::span<const TubePoint> parent, std::span<const TubePoint> branch,
+                                                                std::size_t attach, std::size_t exit)>;
+// Every branch point moved by `rule`, as above: the parent's nearest point moves there (to the
+// mean, where several branches share it) and the branch starts on it, straight out to where it
+// leaves the parent's lumen.
+VesselTree moveBranchPoints(const VesselTree& tree, const BranchPointRule& rule, JunctionReport* report = nullptr);
+// How far the branch points of `after` lie from those of `before` (the same vessels, in order).
+JunctionReport branchPointMoves(const VesselTree& before, const VesselTree& after);
 
 }  // namespace tc

@@ -156,6 +156,10 @@ ExtractResult extractTree(const Volume& volume, const ExtractSettings& s, const 
   if (s.junctions) {
     const double voxel = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
     r.tree = relocateJunctions(r.tree, voxel, s.junctionSettings, &r.junctions);
+    if (s.junctionFit) {
+      control.report("branch points", 0.0);
+      r.tree = fitJunctions(r.tree, volume, r.bone, s.junctionFitSettings, &r.junctionFit);
+    }
   }
   control.report("tree", 1.0);
   return r;

@@ -11,6 +11,7 @@
 #include "image_filters.h"
 #include "branch_junctions.h"
 #include "centerline_correction.h"
+#include "junction_fit.h"
 #include "level_set.h"
 #include "mra_mask.h"
 #include "skeleton_tree.h"
@@ -38,6 +39,8 @@ struct ExtractSettings {
   CorrectionSettings correctionSettings;
   bool junctions = true;  // branch points moved to where the branch's and its parent's axes cross
   JunctionSettings junctionSettings;
+  bool junctionFit = true;  // then each branch point fitted to the image about it (junction_fit.h)
+  JunctionFitSettings junctionFitSettings;
   std::string sourcePath;  // the volume's file, if any: the vesselness from its own samples (vesselnessOfFile)
   double maxMaskFraction = 0.25;  // a region larger than this share of the volume has leaked
 };
@@ -51,6 +54,7 @@ struct ExtractResult {
   std::vector<std::array<std::int64_t, 3>> seeds;  // index positions used
   CorrectionReport correction;                     // how far the correction moved the points
   JunctionReport junctions;                        // how many branch points moved, how far
+  JunctionReport junctionFit;                      // the same, for the fit to the image
 };
 
 // Throws InputError for a seed outside the volume ("--seed X,Y,Z: outside the volume ...") and
