@@ -202,6 +202,7 @@ std::optional<glm::dvec3> fittedBranchPoint(const Volume& volume, std::span<cons
   const glm::dvec3 start = branch[0].positionMm;
   if (!volume.containsIndex(volume.indexFromWorld(start))) return std::nullopt;  // also NaN
   const double r = std::max(parent[attach].radiusMm, 1e-3);
+  if (r > s.maxParentVoxels * voxel) return std::nullopt;
   const double armMm = std::max(s.armRadii * r, s.minArmVoxels * voxel);
   // The vessels' widths away from the junction, where a blob beside it does not widen them.
   const double far = s.widthRadii * armMm;

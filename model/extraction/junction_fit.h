@@ -32,6 +32,10 @@ struct JunctionFitSettings {
   // A branch thinner than this share of its parent keeps its point: it barely shapes the image
   // there, and the fit slides along the parent's axis.
   double minBranchShare = 0.5;
+  // Only parents up to this radius: a thicker one's geometry already places its branch points
+  // well within its radius (on the real aorta the fits moved them 2-7 mm, off VMTK's centreline),
+  // and fitting it takes thousands of voxels.
+  double maxParentVoxels = 4.0;
   int evaluations = 1000;          // of the model, at most, in each of the fit's two rounds
   std::size_t maxVoxels = 4000;    // fitted voxels at most (every k-th beyond that)
   // The fit again from its own answer, the arms measured afresh from the moved branch point (the

@@ -108,10 +108,13 @@ TEST(JunctionFit, ExcludedVoxelsAreLeftOut) {
   EXPECT_LE(glm::distance(fitted.pointsOf(1)[0].positionMm, kJunction), 0.5 * kVoxel);
 }
 
-TEST(JunctionFit, KeepsTheBranchPointOfABranchMuchThinnerThanItsParent) {
-  const VesselTree tree = yTree(kSkeletonJunction, 0.4 * kRadius);
-  const VesselTree fitted = fitJunctions(tree, yAngiogram(), {});
-  EXPECT_EQ(fitted.pointsOf(1)[0].positionMm, tree.pointsOf(1)[0].positionMm);
+TEST(JunctionFit, KeepsTheBranchPointsOfThinBranchesAndThickParents) {
+  const VesselTree thinBranch = yTree(kSkeletonJunction, 0.4 * kRadius);
+  EXPECT_EQ(fitJunctions(thinBranch, yAngiogram(), {}).pointsOf(1)[0].positionMm, thinBranch.pointsOf(1)[0].positionMm);
+  JunctionFitSettings thick;
+  thick.maxParentVoxels = 0.5 * kRadius / kVoxel;  // the parent, 1.2 voxels, counts as thick
+  const VesselTree y = yTree(kSkeletonJunction);
+  EXPECT_EQ(fitJunctions(y, yAngiogram(), {}, thick).pointsOf(1)[0].positionMm, y.pointsOf(1)[0].positionMm);
 }
 
 TEST(JunctionFit, AFlatImageOrABadTreeMovesNothing) {
