@@ -93,9 +93,9 @@ struct Relocated {
 Relocated kept(std::span<const TubePoint> branch, int parentPoint) { return {{branch.begin(), branch.end()}, parentPoint}; }
 
 Relocated relocated(std::span<const TubePoint> parent, std::span<const TubePoint> branch, int parentPoint, const BranchPointRule& rule) {
+  if (branch.size() < 2 || static_cast<std::size_t>(parentPoint) >= parent.size()) return kept(branch, parentPoint);
   // A branch that never leaves its parent's lumen runs straight to its last point.
   const std::size_t exit = std::min(exitFromParent(parent, branch), branch.size() - 1);
-  if (branch.size() < 2 || static_cast<std::size_t>(parentPoint) >= parent.size()) return kept(branch, parentPoint);
   const std::optional<glm::dvec3> at = rule(parent, branch, static_cast<std::size_t>(parentPoint), exit);
   if (!at) return kept(branch, parentPoint);
   // The branch point; a straight run from it to the exit.
