@@ -7,6 +7,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace tc {
 
@@ -242,6 +244,8 @@ std::optional<glm::dvec3> fittedBranchPoint(const Volume& volume, std::span<cons
 
 VesselTree fitJunctions(const VesselTree& tree, const Volume& volume, std::span<const std::uint8_t> exclude, const JunctionFitSettings& s,
                         JunctionReport* report) {
+  if (!exclude.empty() && exclude.size() != volume.voxelCount())
+    throw std::invalid_argument("fitJunctions: " + std::to_string(exclude.size()) + " exclusion flags for " + std::to_string(volume.voxelCount()) + " voxels");
   const BranchPointRule fit = [&](std::span<const TubePoint> parent, std::span<const TubePoint> branch, std::size_t attach, std::size_t) {
     return fittedBranchPoint(volume, exclude, parent, branch, attach, s);
   };

@@ -48,7 +48,8 @@ struct JunctionFitSettings {
 std::optional<glm::dvec3> fittedBranchPoint(const Volume& volume, std::span<const std::uint8_t> exclude, std::span<const TubePoint> parent,
                                             std::span<const TubePoint> branch, std::size_t attach, const JunctionFitSettings& settings = {});
 
-// Every branch point of `tree` fitted to `volume` (the tree in its LPS frame).
+// Every branch point of `tree` fitted to `volume` (the tree in its LPS frame). Throws
+// std::invalid_argument for an `exclude` that is neither empty nor one flag per voxel.
 VesselTree fitJunctions(const VesselTree& tree, const Volume& volume, std::span<const std::uint8_t> exclude,
                         const JunctionFitSettings& settings = {}, JunctionReport* report = nullptr);
 

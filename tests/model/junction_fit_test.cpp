@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "model/extraction/junction_fit.h"
 #include "render_fixtures.h"
@@ -106,6 +107,11 @@ TEST(JunctionFit, ExcludedVoxelsAreLeftOut) {
           exclude[static_cast<std::size_t>(x + v.dims[0] * (y + v.dims[1] * z))] = 1;
   const VesselTree fitted = fitJunctions(yTree(kSkeletonJunction), v, exclude);
   EXPECT_LE(glm::distance(fitted.pointsOf(1)[0].positionMm, kJunction), 0.5 * kVoxel);
+}
+
+TEST(JunctionFit, AnExclusionMaskOfTheWrongSizeIsRefused) {
+  const std::vector<std::uint8_t> wrong(10, 0);
+  EXPECT_THROW(fitJunctions(yTree(kJunction), yAngiogram(), wrong), std::invalid_argument);
 }
 
 TEST(JunctionFit, KeepsTheBranchPointsOfThinBranchesAndThickParents) {
