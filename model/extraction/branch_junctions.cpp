@@ -14,24 +14,6 @@ namespace tc {
 
 namespace {
 
-// The distance from x to a vessel's axis (its polyline), with the radius there.
-struct Foot {
-  double distanceMm = std::numeric_limits<double>::infinity();
-  double radiusMm = 0;
-};
-
-Foot footOn(std::span<const TubePoint> axis, const glm::dvec3& x) {
-  if (axis.size() == 1) return {glm::distance(axis[0].positionMm, x), axis[0].radiusMm};
-  Foot best;
-  for (std::size_t k = 0; k + 1 < axis.size(); ++k) {
-    const glm::dvec3 a = axis[k].positionMm, ab = axis[k + 1].positionMm - a;
-    const double len2 = glm::dot(ab, ab), t = len2 > 0 ? std::clamp(glm::dot(x - a, ab) / len2, 0.0, 1.0) : 0.0;
-    const double d = glm::distance(a + t * ab, x);
-    if (d < best.distanceMm) best = {d, axis[k].radiusMm + t * (axis[k + 1].radiusMm - axis[k].radiusMm)};
-  }
-  return best;
-}
-
 std::size_t nearestPoint(std::span<const TubePoint> axis, const glm::dvec3& x) {
   std::size_t best = 0;
   for (std::size_t k = 1; k < axis.size(); ++k)
@@ -43,7 +25,7 @@ std::size_t nearestPoint(std::span<const TubePoint> axis, const glm::dvec3& x) {
 std::size_t exitFromParent(std::span<const TubePoint> parent, std::span<const TubePoint> branch) {
   std::size_t exit = 1;
   while (exit < branch.size()) {
-    const Foot f = footOn(parent, branch[exit].positionMm);
+    const AxisFoot f = footOnAxis(parent, branch[exit].positionMm);
     if (f.distanceMm > f.radiusMm) break;
     ++exit;
   }
@@ -124,6 +106,18 @@ int newIndex(const Relocated& r, int old) {
 }
 
 }  // namespace
+
+AxisFoot footOnAxis(std::span<const TubePoint> axis, const glm::dvec3& x) {
+  if (axis.size() == 1) return {glm::distance(axis[0].positionMm, x), axis[0].radiusMm};
+  AxisFoot best;
+  for (std::size_t k = 0; k + 1 < axis.size(); ++k) {
+    const glm::dvec3 a = axis[k].positionMm, ab = axis[k + 1].positionMm - a;
+    const double len2 = glm::dot(ab, ab), t = len2 > 0 ? std::clamp(glm::dot(x - a, ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = glm::distance(a + t * ab, x);
+    if (d < best.distanceMm) best = {d, axis[k].radiusMm + t * (axis[k + 1].radiusMm - axis[k].radiusMm)};
+  }
+  return best;
+}
 
 VesselTree relocateJunctions(const VesselTree& tree, double voxelMm, const JunctionSettings& s, JunctionReport* report) {
   const BranchPointRule crossing = [&](std::span<const TubePoint> parent, std::span<const TubePoint> branch, std::size_t attach, std::size_t exit) {

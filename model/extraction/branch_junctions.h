@@ -10,6 +10,7 @@
 // straight out to where it leaves the parent's lumen. A branch whose lines do not meet near its
 // junction keeps it.
 #include <functional>
+#include <limits>
 #include <optional>
 #include <span>
 
@@ -31,6 +32,13 @@ struct JunctionReport {
 
 // voxelMm: the smallest spacing of the volume the tree was extracted from.
 VesselTree relocateJunctions(const VesselTree& tree, double voxelMm, const JunctionSettings& settings = {}, JunctionReport* report = nullptr);
+
+// The distance from x to a vessel's axis (its polyline), with the radius there.
+struct AxisFoot {
+  double distanceMm = std::numeric_limits<double>::infinity();
+  double radiusMm = 0;
+};
+AxisFoot footOnAxis(std::span<const TubePoint> axis, const glm::dvec3& x);
 
 // Where a branch's point goes, from its parent's points, its own, the parent's point it starts
 // on and its first point outside the parent's lumen; none: it stays. Called from several threads.

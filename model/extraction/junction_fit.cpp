@@ -81,17 +81,6 @@ double medianRadiusAlong(std::span<const TubePoint> pts, std::size_t from, int s
   return radii[radii.size() / 2];
 }
 
-// The distance from x to a polyline.
-double distanceToAxis(std::span<const TubePoint> axis, const glm::dvec3& x) {
-  double best = glm::distance(axis[0].positionMm, x);
-  for (std::size_t k = 0; k + 1 < axis.size(); ++k) {
-    const glm::dvec3 a = axis[k].positionMm, ab = axis[k + 1].positionMm - a;
-    const double len2 = glm::dot(ab, ab), t = len2 > 0 ? std::clamp(glm::dot(x - a, ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, glm::distance(a + t * ab, x));
-  }
-  return best;
-}
-
 Arm armThrough(const TubePoint& anchor, const glm::dvec3& from) {
   const glm::dvec3 d = glm::normalize(anchor.positionMm - from);
   const glm::dvec3 helper = std::abs(d.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
@@ -164,9 +153,9 @@ class JunctionCost : public vnl_cost_function {
     const Occupancy& occ = occupancy();
     double sm = 0, smm = 0, smy = 0, sy = 0, syy = 0;
     for (const Sample& s : samples_) {
+      const glm::dvec3 rel = s.p - m.meet;
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < arms_.size(); ++k) {
-        const glm::dvec3 rel = s.p - m.meet;
         const double t = std::clamp(glm::dot(rel, axis[k]) / len2[k], 0.0, 1.0);
         const double r = m.meetRadiusMm + (arms_[k].radiusMm - m.meetRadiusMm) * std::min(1.0, 2.0 * t);
         nearest = std::min(nearest, glm::length(rel - t * axis[k]) - r);
@@ -236,7 +225,7 @@ std::optional<glm::dvec3> fittedBranchPoint(const Volume& volume, std::span<cons
   }
   const double fitted = cost.f(x);
   const Model m = modelOf(x, arms.size());
-  if (!(fitted < 1e299) || !(cost.contrast() > 0) || !(cost.explained() >= s.minExplained) || distanceToAxis(parent, m.meet) > s.offAxisRadii * r)
+  if (!(fitted < 1e299) || !(cost.contrast() > 0) || !(cost.explained() >= s.minExplained) || footOnAxis(parent, m.meet).distanceMm > s.offAxisRadii * r)
     return std::nullopt;
   if (m.meetRadiusMm > s.maxMeetingRadius * std::max({upstream, downstream, own})) return std::nullopt;
   return m.meet;

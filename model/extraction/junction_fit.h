@@ -5,7 +5,7 @@
 // the parent downstream, the branch) that meet at one point, their walls blurred like the
 // image's, is fitted to the intensities by least squares (value = background + contrast x the
 // model's occupancy). The fit moves the meeting point, the tubes' radius there and where each
-// tube leaves the fitted ball (two offsets across it); each tube's radius at the ball's edge is
+// tube leaves the fitted ball (two offsets across it); each tube's radius at its far end is
 // the tree's. The fitted point becomes the branch point (moveBranchPoints). A fit that leaves
 // its reach or the parent's lumen, finds a dark tube, or a meeting point much wider than the
 // tubes (a blob beside the junction, such as an aneurysm) keeps the branch point where it was.
