@@ -9,7 +9,7 @@ tubecast_embed_text("${PRESETS_HEADER}"
   "kPresetBone=${PROJECT_SOURCE_DIR}/assets/transfer_functions/bone.json")
 
 if(NOT TUBECAST_FUZZ)
-add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp extraction/image_filters.cpp extraction/streamed_vesselness.cpp extraction/mask_filters.cpp extraction/level_set.cpp extraction/junction_fit.cpp flow/float_image_io.cpp)
+add_library(tubecast_model_itk OBJECT io/itk_volume_io.cpp extraction/image_filters.cpp extraction/streamed_vesselness.cpp extraction/mask_filters.cpp extraction/level_set.cpp extraction/junction_fit.cpp extraction/junction_model.cpp extraction/narrow_fork_fit.cpp flow/float_image_io.cpp)
 target_link_libraries(tubecast_model_itk PRIVATE ${ITK_LIBRARIES} glm::glm tubecast_warnings)
 target_include_directories(tubecast_model_itk SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 target_include_directories(tubecast_model_itk PRIVATE ${PROJECT_SOURCE_DIR})

@@ -24,6 +24,7 @@ add_executable(tubecast_tests
   model/axis_lines_test.cpp
   model/branch_junctions_test.cpp
   model/junction_fit_test.cpp
+  model/narrow_fork_fit_test.cpp
   model/level_set_test.cpp
   model/flow_integrator_test.cpp
   model/velocity_io_test.cpp

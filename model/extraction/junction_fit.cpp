@@ -1,5 +1,7 @@
 #include "junction_fit.h"
 
+#include "junction_model.h"
+
 #include <vnl/algo/vnl_amoeba.h>
 #include <vnl/vnl_cost_function.h>
 
@@ -14,37 +16,9 @@ namespace tc {
 
 namespace {
 
-// The occupancy of a blurred solid whose surface is x sigmas away (negative inside), 0.5 erfc(x /
-// sqrt 2), tabulated over [-6, 6] (beyond that it is 0 or 1 to 1e-9).
-class Occupancy {
- public:
-  Occupancy() {
-    for (std::size_t i = 0; i < kSize; ++i) table_[i] = 0.5 * std::erfc((-kRange + kStep * static_cast<double>(i)) / std::sqrt(2.0));
-  }
-  double operator()(double x) const {
-    const double u = (x + kRange) / kStep;
-    if (!(u > 0)) return 1.0;
-    if (u >= static_cast<double>(kSize - 1)) return 0.0;
-    const auto i = static_cast<std::size_t>(u);
-    const double f = u - static_cast<double>(i);
-    return table_[i] + f * (table_[i + 1] - table_[i]);
-  }
-
- private:
-  static constexpr std::size_t kSize = 4097;
-  static constexpr double kRange = 6.0, kStep = 2 * kRange / (kSize - 1);
-  std::array<double, kSize> table_{};
-};
-
-const Occupancy& occupancy() {
-  static const Occupancy table;
-  return table;
-}
-
-struct Sample {
-  glm::dvec3 p;
-  double value;
-};
+using junction_model::Sample;
+using junction_model::medianRadiusAlong;
+using junction_model::pointAlong;
 
 // A tube of the model: it leaves the ball through `anchor` (moved across the tube by two offsets
 // along u and w), radius `radiusMm` there.
@@ -53,67 +27,11 @@ struct Arm {
   double radiusMm;
 };
 
-// The point `distanceMm` along a polyline from point `from` (step +1 or -1), with its radius; none
-// when the line ends before half that distance.
-std::optional<TubePoint> pointAlong(std::span<const TubePoint> pts, std::size_t from, int step, double distanceMm) {
-  double arc = 0;
-  auto k = static_cast<std::ptrdiff_t>(from);
-  while (k + step >= 0 && k + step < static_cast<std::ptrdiff_t>(pts.size())) {
-    arc += glm::distance(pts[static_cast<std::size_t>(k + step)].positionMm, pts[static_cast<std::size_t>(k)].positionMm);
-    k += step;
-    if (arc >= distanceMm) return pts[static_cast<std::size_t>(k)];
-  }
-  if (arc < 0.5 * distanceMm) return std::nullopt;
-  return pts[static_cast<std::size_t>(k)];
-}
-
-// The median radius of a polyline's points between fromMm and toMm along it from point `from`
-// (0 when none lies there).
-double medianRadiusAlong(std::span<const TubePoint> pts, std::size_t from, int step, double fromMm, double toMm) {
-  std::vector<double> radii;
-  double arc = 0;
-  for (auto k = static_cast<std::ptrdiff_t>(from); k + step >= 0 && k + step < static_cast<std::ptrdiff_t>(pts.size()) && arc <= toMm; k += step) {
-    arc += glm::distance(pts[static_cast<std::size_t>(k + step)].positionMm, pts[static_cast<std::size_t>(k)].positionMm);
-    if (arc >= fromMm && arc <= toMm) radii.push_back(pts[static_cast<std::size_t>(k + step)].radiusMm);
-  }
-  if (radii.empty()) return 0;
-  std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2), radii.end());
-  return radii[radii.size() / 2];
-}
-
 Arm armThrough(const TubePoint& anchor, const glm::dvec3& from) {
   const glm::dvec3 d = glm::normalize(anchor.positionMm - from);
   const glm::dvec3 helper = std::abs(d.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   const glm::dvec3 u = glm::normalize(glm::cross(d, helper));
   return {anchor.positionMm, u, glm::cross(d, u), anchor.radiusMm};
-}
-
-// The voxels within radiusMm of `centre` (every k-th, to at most maxVoxels), skipping excluded ones.
-std::vector<Sample> samplesAbout(const Volume& v, std::span<const std::uint8_t> exclude, const glm::dvec3& centre, double radiusMm,
-                                 std::size_t maxVoxels) {
-  const glm::dvec3 c = v.indexFromWorld(centre);
-  std::array<std::int64_t, 3> lo{}, hi{};
-  for (int a = 0; a < 3; ++a) {
-    const double reach = radiusMm / v.spacingMm[a];
-    lo[static_cast<std::size_t>(a)] = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(c[a] - reach)));
-    hi[static_cast<std::size_t>(a)] = std::min<std::int64_t>(v.dims[static_cast<std::size_t>(a)] - 1, static_cast<std::int64_t>(std::ceil(c[a] + reach)));
-  }
-  std::vector<Sample> out;
-  for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
-    for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-      for (std::int64_t x = lo[0]; x <= hi[0]; ++x) {
-        const auto i = static_cast<std::size_t>(x + v.dims[0] * (y + v.dims[1] * z));
-        if (!exclude.empty() && exclude[i]) continue;
-        const glm::dvec3 p = v.worldFromIndex(glm::dvec3(x, y, z));
-        if (glm::distance(p, centre) <= radiusMm) out.push_back({p, static_cast<double>(v.voxels[i])});
-      }
-  if (out.size() > maxVoxels) {
-    const std::size_t stride = (out.size() + maxVoxels - 1) / maxVoxels;
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < out.size(); i += stride) out[kept++] = out[i];
-    out.resize(kept);
-  }
-  return out;
 }
 
 // The model's parameters: the meeting point (3), its radius, two offsets per arm.
@@ -150,9 +68,8 @@ class JunctionCost : public vnl_cost_function {
       axis[k] = 2.0 * (a - m.meet);  // the tube runs on past its anchor to the ball's edge
       len2[k] = std::max(glm::dot(axis[k], axis[k]), 1e-12);
     }
-    const Occupancy& occ = occupancy();
-    double sm = 0, smm = 0, smy = 0, sy = 0, syy = 0;
-    for (const Sample& s : samples_) {
+    const junction_model::Occupancy& occ = junction_model::occupancy();
+    const junction_model::LinearFit fit = junction_model::fitLinear(samples_, [&](const Sample& s) {
       const glm::dvec3 rel = s.p - m.meet;
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < arms_.size(); ++k) {
@@ -160,19 +77,11 @@ class JunctionCost : public vnl_cost_function {
         const double r = m.meetRadiusMm + (arms_[k].radiusMm - m.meetRadiusMm) * std::min(1.0, 2.0 * t);
         nearest = std::min(nearest, glm::length(rel - t * axis[k]) - r);
       }
-      const double o = occ(nearest / sigmaMm_);
-      sm += o;
-      smm += o * o;
-      smy += o * s.value;
-      sy += s.value;
-      syy += s.value * s.value;
-    }
-    const auto n = static_cast<double>(samples_.size());
-    const double var = smm - sm * sm / n, cov = smy - sm * sy / n, total = syy - sy * sy / n;
-    contrast_ = var > 1e-12 ? cov / var : 0.0;
-    const double residual = var > 1e-12 ? total - cov * cov / var : total;
-    explained_ = total > 0 ? 1.0 - residual / total : 0.0;
-    return residual;
+      return occ(nearest / sigmaMm_);
+    });
+    contrast_ = fit.contrast;
+    explained_ = fit.explained;
+    return fit.residual;
   }
   double contrast() const { return contrast_; }
   double explained() const { return explained_; }  // the share of the voxels' variance the model explains
@@ -206,7 +115,7 @@ std::optional<glm::dvec3> fittedBranchPoint(const Volume& volume, std::span<cons
   if (arms.size() < 2) return std::nullopt;
   double ballMm = 0;
   for (const Arm& a : arms) ballMm = std::max(ballMm, glm::distance(a.anchor, start));
-  const std::vector<Sample> samples = samplesAbout(volume, exclude, start, ballMm + 0.5 * r, s.maxVoxels);
+  const std::vector<Sample> samples = junction_model::samplesIn(volume, exclude, start, ballMm + 0.5 * r, s.maxVoxels, [](const glm::dvec3&) { return true; });
   if (samples.size() < 16) return std::nullopt;
   const double sigma = s.blurVoxels * voxel, reach = s.reachRadii * r + voxel;
   JunctionCost cost(samples, arms, start, reach, s.reachRadii * r + 2 * voxel, r + voxel, sigma);
@@ -240,6 +149,10 @@ VesselTree fitJunctions(const VesselTree& tree, const Volume& volume, std::span<
   };
   VesselTree out = tree;
   for (int pass = 0; pass < s.passes; ++pass) out = moveBranchPoints(out, fit);
+  if (s.narrowForks)
+    out = moveBranchPoints(out, [&](std::span<const TubePoint> parent, std::span<const TubePoint> branch, std::size_t attach, std::size_t) {
+      return narrowForkPoint(volume, exclude, parent, branch, attach, s.narrowFork);
+    });
   if (report) *report = branchPointMoves(tree, out);
   return out;
 }

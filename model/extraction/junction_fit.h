@@ -17,6 +17,7 @@
 #include "../vessel_tree.h"
 #include "../volume.h"
 #include "branch_junctions.h"
+#include "narrow_fork_fit.h"
 
 namespace tc {
 
@@ -41,6 +42,9 @@ struct JunctionFitSettings {
   // The fit again from its own answer, the arms measured afresh from the moved branch point (the
   // first pass starts where the axes cross, which is up to a voxel or two off).
   int passes = 2;
+  // Then narrow forks refitted with a branch that may bend (narrow_fork_fit.h).
+  bool narrowForks = true;
+  NarrowForkSettings narrowFork;
 };
 
 // The fitted branch point of one branch (as BranchPointRule), or none as above. `exclude` (empty

@@ -1,0 +1,40 @@
+#include "junction_model.h"
+
+#include <algorithm>
+
+namespace tc::junction_model {
+
+Occupancy::Occupancy() {
+  for (std::size_t i = 0; i < kSize; ++i) table_[i] = 0.5 * std::erfc((-kRange + kStep * static_cast<double>(i)) / std::sqrt(2.0));
+}
+
+const Occupancy& occupancy() {
+  static const Occupancy table;
+  return table;
+}
+
+std::optional<TubePoint> pointAlong(std::span<const TubePoint> pts, std::size_t from, int step, double distanceMm, double minShare) {
+  double arc = 0;
+  auto k = static_cast<std::ptrdiff_t>(from);
+  while (k + step >= 0 && k + step < static_cast<std::ptrdiff_t>(pts.size())) {
+    arc += glm::distance(pts[static_cast<std::size_t>(k + step)].positionMm, pts[static_cast<std::size_t>(k)].positionMm);
+    k += step;
+    if (arc >= distanceMm) return pts[static_cast<std::size_t>(k)];
+  }
+  if (arc < minShare * distanceMm) return std::nullopt;
+  return pts[static_cast<std::size_t>(k)];
+}
+
+double medianRadiusAlong(std::span<const TubePoint> pts, std::size_t from, int step, double fromMm, double toMm) {
+  std::vector<double> radii;
+  double arc = 0;
+  for (auto k = static_cast<std::ptrdiff_t>(from); k + step >= 0 && k + step < static_cast<std::ptrdiff_t>(pts.size()) && arc <= toMm; k += step) {
+    arc += glm::distance(pts[static_cast<std::size_t>(k + step)].positionMm, pts[static_cast<std::size_t>(k)].positionMm);
+    if (arc >= fromMm && arc <= toMm) radii.push_back(pts[static_cast<std::size_t>(k + step)].radiusMm);
+  }
+  if (radii.empty()) return 0;
+  std::nth_element(radii.begin(), radii.begin() + static_cast<std::ptrdiff_t>(radii.size() / 2), radii.end());
+  return radii[radii.size() / 2];
+}
+
+}  // namespace tc::junction_model
