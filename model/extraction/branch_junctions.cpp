@@ -21,6 +21,16 @@ std::size_t nearestPoint(std::span<const TubePoint> axis, const glm::dvec3& x) {
   return best;
 }
 
+// The branch's first point outside the parent's lumen (its size when there is none).
+std::size_t exitFromParent(std::span<const TubePoint> parent, std::span<const TubePoint> branch) {
+  std::size_t exit = 1;
+  while (exit < branch.size()) {
+    const AxisFoot f = footOnAxis(parent, branch[exit].positionMm);
+    if (f.distanceMm > f.radiusMm) break;
+    ++exit;
+  }
+  return exit;
+}
 
 // The positions of the points from `from` to the end (step 1) or to the start (step -1).
 std::vector<glm::dvec3> positions(std::span<const TubePoint> pts, std::size_t from, std::ptrdiff_t step) {
@@ -192,16 +202,6 @@ JunctionReport branchPointMoves(const VesselTree& before, const VesselTree& afte
   }
   rep.meanMoveMm = rep.moved ? sum / static_cast<double>(rep.moved) : 0;
   return rep;
-}
-
-std::size_t exitFromParent(std::span<const TubePoint> parent, std::span<const TubePoint> branch) {
-  std::size_t exit = 1;
-  while (exit < branch.size()) {
-    const AxisFoot f = footOnAxis(parent, branch[exit].positionMm);
-    if (f.distanceMm > f.radiusMm) break;
-    ++exit;
-  }
-  return exit;
 }
 
 }  // namespace tc

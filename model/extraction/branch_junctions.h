@@ -39,8 +39,6 @@ struct AxisFoot {
   double radiusMm = 0;
 };
 AxisFoot footOnAxis(std::span<const TubePoint> axis, const glm::dvec3& x);
-// The branch's first point outside the parent's lumen (branch.size() when there is none).
-std::size_t exitFromParent(std::span<const TubePoint> parent, std::span<const TubePoint> branch);
 
 // Where a branch's point goes, from its parent's points, its own, the parent's point it starts
 // on and its first point outside the parent's lumen; none: it stays. Called from several threads.

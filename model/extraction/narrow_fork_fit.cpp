@@ -14,6 +14,8 @@ namespace tc {
 
 namespace {
 
+using junction_model::medianRadiusAlong;
+using junction_model::pointAlong;
 using junction_model::Sample;
 
 // A tube from a to b whose radius runs linearly from ra to rb.
@@ -30,32 +32,41 @@ double outside(const Tube& t, const glm::dvec3& p) {
   return glm::distance(p, t.a + u * ab) - (t.ra + u * (t.rb - t.ra));
 }
 
-// The three arms' far ends (the parent upstream and downstream, the branch) and the branch's
-// radius where it starts.
+// The three arms (the parent upstream and downstream, the branch): their far ends, and their
+// radii where they start.
 struct Anchors {
   std::array<TubePoint, 3> end;
-  double branchStartRadiusMm;
+  std::array<double, 3> startRadiusMm;
 };
 
-// Parameters: the junction (3), the branch's bend (3), the junction's radius. Unbent, the bend is
-// ignored and the branch runs straight from the junction.
+// Parameters: the junction (3), the bend (3), the junction's radius. One arm (bentArm) runs from
+// the junction to the bend and on to its far end; the others, and every arm when bentArm is -1
+// (the bend then ignored), run straight from the junction.
 class ForkCost : public vnl_cost_function {
  public:
-  ForkCost(std::span<const Sample> samples, const Anchors& anchors, double maxRadiusMm, double sigmaMm, bool bent)
-      : vnl_cost_function(7), samples_(samples), anchors_(anchors), maxRadiusMm_(maxRadiusMm), sigmaMm_(sigmaMm), bent_(bent) {}
+  ForkCost(std::span<const Sample> samples, const Anchors& anchors, double maxRadiusMm, double sigmaMm, int bentArm)
+      : vnl_cost_function(7), samples_(samples), anchors_(anchors), maxRadiusMm_(maxRadiusMm), sigmaMm_(sigmaMm), bentArm_(bentArm) {}
 
   double f(const vnl_vector<double>& x) override {
-    const glm::dvec3 junction(x[0], x[1], x[2]), bend = bent_ ? glm::dvec3(x[3], x[4], x[5]) : junction;
+    const glm::dvec3 junction(x[0], x[1], x[2]), bend(x[3], x[4], x[5]);
     const double r = x[6];
     if (!(r > 0.2 * sigmaMm_ && r <= maxRadiusMm_)) return 1e300;
-    const auto& e = anchors_.end;
-    const std::array<Tube, 4> tubes{Tube{junction, e[0].positionMm, r, e[0].radiusMm}, Tube{junction, e[1].positionMm, r, e[1].radiusMm},
-                                    Tube{junction, bend, r, anchors_.branchStartRadiusMm},
-                                    Tube{bend, e[2].positionMm, anchors_.branchStartRadiusMm, e[2].radiusMm}};
+    std::array<Tube, 4> tubes{};
+    std::size_t n = 0;
+    for (int k = 0; k < 3; ++k) {
+      const TubePoint& e = anchors_.end[static_cast<std::size_t>(k)];
+      if (k != bentArm_) {  // the branch keeps its own radius at the junction
+        tubes[n++] = {junction, e.positionMm, k == 2 ? anchors_.startRadiusMm[2] : r, e.radiusMm};
+        continue;
+      }
+      const double atBend = anchors_.startRadiusMm[static_cast<std::size_t>(k)];
+      tubes[n++] = {junction, bend, r, atBend};
+      tubes[n++] = {bend, e.positionMm, atBend, e.radiusMm};
+    }
     const junction_model::Occupancy& occ = junction_model::occupancy();
     fit_ = junction_model::fitLinear(samples_, [&](const Sample& s) {
       double nearest = std::numeric_limits<double>::infinity();
-      for (const Tube& t : tubes) nearest = std::min(nearest, outside(t, s.p));
+      for (std::size_t t = 0; t < n; ++t) nearest = std::min(nearest, outside(tubes[t], s.p));
       return occ(nearest / sigmaMm_);
     });
     return fit_.contrast > 0 ? fit_.residual : 1e299;  // a dark tube is no vessel
@@ -66,7 +77,7 @@ class ForkCost : public vnl_cost_function {
   std::span<const Sample> samples_;
   Anchors anchors_;
   double maxRadiusMm_, sigmaMm_;
-  bool bent_;
+  int bentArm_;
   junction_model::LinearFit fit_;
 };
 
@@ -86,11 +97,65 @@ vnl_vector<double> minimise(ForkCost& cost, const glm::dvec3& junction, const gl
   return x;
 }
 
+// The first point along `pts` from `from` (step +1 or -1) outside the lumen of `other`, within
+// maxMm along; else the point `from`.
+glm::dvec3 partingAlong(std::span<const TubePoint> pts, std::size_t from, int step, std::span<const TubePoint> other, double maxMm) {
+  double arc = 0;
+  for (auto k = static_cast<std::ptrdiff_t>(from); k + step >= 0 && k + step < static_cast<std::ptrdiff_t>(pts.size()); k += step) {
+    const TubePoint& next = pts[static_cast<std::size_t>(k + step)];
+    arc += glm::distance(next.positionMm, pts[static_cast<std::size_t>(k)].positionMm);
+    if (arc > maxMm) break;
+    const AxisFoot f = footOnAxis(other, next.positionMm);
+    if (f.distanceMm > f.radiusMm) return next.positionMm;
+  }
+  return pts[from].positionMm;
+}
+
 std::optional<Anchors> anchorsOf(std::span<const TubePoint> parent, std::span<const TubePoint> branch, std::size_t attach, double armMm) {
-  const auto up = junction_model::pointAlong(parent, attach, -1, armMm, 1.0), down = junction_model::pointAlong(parent, attach, 1, armMm, 1.0);
-  const auto own = junction_model::pointAlong(branch, 0, 1, armMm, 1.0);
+  const auto up = pointAlong(parent, attach, -1, armMm, 1.0), down = pointAlong(parent, attach, 1, armMm, 1.0);
+  const auto own = pointAlong(branch, 0, 1, armMm, 1.0);
   if (!up || !down || !own) return std::nullopt;
-  return Anchors{{*up, *down, *own}, branch[0].radiusMm};
+  return Anchors{{*up, *down, *own}, {parent[attach].radiusMm, parent[attach].radiusMm, branch[0].radiusMm}};
+}
+
+// The voxels along the arms as the tree has them, up to their far ends: within `pad` of a tube
+// of each far end's radius.
+std::vector<Sample> samplesAlongArms(const Volume& volume, std::span<const std::uint8_t> exclude, const glm::dvec3& start, const Anchors& anchors,
+                                     double pad, std::size_t maxVoxels) {
+  double ballMm = 0;
+  for (const TubePoint& e : anchors.end) ballMm = std::max(ballMm, glm::distance(e.positionMm, start) + e.radiusMm + pad);
+  return junction_model::samplesIn(volume, exclude, start, ballMm, maxVoxels, [&](const glm::dvec3& p) {
+    for (const TubePoint& e : anchors.end) {
+      const Tube t{start, e.positionMm, e.radiusMm, e.radiusMm};
+      const glm::dvec3 ab = t.b - t.a;
+      if (glm::dot(p - t.a, ab) <= glm::dot(ab, ab) && outside(t, p) < pad) return true;
+    }
+    return false;
+  });
+}
+
+struct BentFit {
+  vnl_vector<double> x;
+  double residual = 1e300, runnerUp = 1e300;  // the best bent arm's, and the next best's
+  double explained = 0;
+};
+
+// The bend on each arm in turn, each from its own start.
+BentFit bestBend(std::span<const Sample> samples, const Anchors& anchors, const std::array<glm::dvec3, 3>& bendStart, const glm::dvec3& start,
+                 double radiusMm, double voxel, double sigma, double maxRadius, int evaluations) {
+  BentFit best;
+  for (int arm = 2; arm >= 0; --arm) {
+    ForkCost bent(samples, anchors, maxRadius, sigma, arm);
+    const vnl_vector<double> y = minimise(bent, start, bendStart[static_cast<std::size_t>(arm)], radiusMm, voxel, evaluations);
+    const double f = bent.f(y);
+    if (f < best.residual) {
+      best.runnerUp = best.residual;
+      best.x = y, best.residual = f, best.explained = bent.lastFit().explained;
+    } else {
+      best.runnerUp = std::min(best.runnerUp, f);
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -103,34 +168,24 @@ std::optional<glm::dvec3> narrowForkPoint(const Volume& volume, std::span<const 
   const double r = std::max(parent[attach].radiusMm, 1e-3);
   if (r > s.maxParentVoxels * voxel) return std::nullopt;
   const double armMm = std::max(s.armRadii * r, s.minArmVoxels * voxel);
-  const double widest = std::max(junction_model::medianRadiusAlong(parent, attach, -1, armMm, 4 * armMm), junction_model::medianRadiusAlong(parent, attach, 1, armMm, 4 * armMm));
-  if (junction_model::medianRadiusAlong(branch, 0, 1, armMm, 4 * armMm) < s.minBranchShare * widest) return std::nullopt;
+  const double widest = std::max(medianRadiusAlong(parent, attach, -1, armMm, 4 * armMm), medianRadiusAlong(parent, attach, 1, armMm, 4 * armMm));
+  if (medianRadiusAlong(branch, 0, 1, armMm, 4 * armMm) < s.minBranchShare * widest) return std::nullopt;
   const std::optional<Anchors> anchors = anchorsOf(parent, branch, attach, armMm);
   if (!anchors) return std::nullopt;
-  // The voxels along the arms as the tree has them, up to their far ends.
-  const double pad = s.padVoxels * voxel;
-  double ballMm = 0;
-  for (const TubePoint& e : anchors->end) ballMm = std::max(ballMm, glm::distance(e.positionMm, start) + e.radiusMm + pad);
-  const std::vector<Sample> samples = junction_model::samplesIn(volume, exclude, start, ballMm, s.maxVoxels, [&](const glm::dvec3& p) {
-    for (const TubePoint& e : anchors->end) {
-      const Tube t{start, e.positionMm, e.radiusMm, e.radiusMm};
-      const glm::dvec3 ab = t.b - t.a;
-      if (glm::dot(p - t.a, ab) <= glm::dot(ab, ab) && outside(t, p) < pad) return true;
-    }
-    return false;
-  });
+  const std::vector<Sample> samples = samplesAlongArms(volume, exclude, start, *anchors, s.padVoxels * voxel, s.maxVoxels);
   if (samples.size() < 16) return std::nullopt;
   const double sigma = s.blurVoxels * voxel, maxRadius = 3 * r + 2 * voxel;
-  ForkCost straight(samples, *anchors, maxRadius, sigma, false), bent(samples, *anchors, maxRadius, sigma, true);
+  ForkCost straight(samples, *anchors, maxRadius, sigma, -1);
   const double straightResidual = straight.f(minimise(straight, start, start, r, voxel, s.evaluations));
-  // The bend starts where the branch leaves the parent's lumen (the skeleton's parting).
-  const std::size_t exit = exitFromParent(parent, branch);
-  const glm::dvec3 bendStart = exit < branch.size() && glm::distance(branch[exit].positionMm, start) < armMm ? branch[exit].positionMm : start;
-  const vnl_vector<double> x = minimise(bent, start, bendStart, r, voxel, s.evaluations);
-  const double bentResidual = bent.f(x);  // and lastFit() is this one's
-  const glm::dvec3 junction(x[0], x[1], x[2]);
-  if (!(bentResidual < 1e299) || !(bentResidual * s.minGain < straightResidual) || !(bent.lastFit().explained >= s.minExplained)) return std::nullopt;
-  if (!(glm::distance(junction, start) <= s.reachRadii * r + voxel) || footOnAxis(parent, junction).distanceMm > s.offAxisRadii * r) return std::nullopt;
+  // Each arm's bend starts where it leaves the other vessel's lumen (the skeleton's parting).
+  const std::array<glm::dvec3, 3> bendStart{partingAlong(parent, attach, -1, branch, armMm), partingAlong(parent, attach, 1, branch, armMm),
+                                            partingAlong(branch, 0, 1, parent, armMm)};
+  const BentFit fit = bestBend(samples, *anchors, bendStart, start, r, voxel, sigma, maxRadius, s.evaluations);
+  if (!(fit.residual < 1e299) || !(fit.residual * s.minMargin < fit.runnerUp)) return std::nullopt;  // the best must stand out
+  if (!(fit.residual * s.minGain < straightResidual) || !(fit.explained >= s.minExplained)) return std::nullopt;
+  const glm::dvec3 junction(fit.x[0], fit.x[1], fit.x[2]);
+  const double offAxis = std::min(footOnAxis(parent, junction).distanceMm, footOnAxis(branch, junction).distanceMm);
+  if (!(glm::distance(junction, start) <= s.reachRadii * r + voxel) || offAxis > s.offAxisRadii * r) return std::nullopt;
   return junction;
 }
 

@@ -1,12 +1,13 @@
 #pragma once
-// Branch points of narrow forks fitted to the image. Where a branch leaves its parent at a small
-// angle the two run merged in the mask for a few radii, and the skeleton (and the fit of three
+// Branch points of narrow forks fitted to the image. Where two vessels leave a junction at a
+// small angle they run merged in the mask for a few radii, and the skeleton (and the fit of three
 // straight tubes after it, junction_fit.h) puts the branch point where they part, often at the
-// branch's first bend. Here the model is the parent's two arms and a branch that may bend once,
-// at a free point, each out to a point 2.5 parent radii along the tree's axis; the voxels fitted
-// are those along the arms (not a ball, which would take in the vessels beside them). The bent
-// model's branch point is taken only where it explains the voxels much better than the same
-// model with the branch straight from the junction, and it stays within the parent's lumen.
+// first bend of one of them. Here the model is three arms (the parent upstream and downstream,
+// the branch), each out to a point 2.5 parent radii along the tree's axis, one of them allowed a
+// bend at a free point; each arm in turn. The voxels fitted are those along the arms (not a ball,
+// which would take in the vessels beside them). The best bent model's branch point is taken only
+// where it explains the voxels much better than the straight arms and clearly better than a
+// bend on any other arm, and it stays within the vessels' lumen.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -21,9 +22,10 @@ struct NarrowForkSettings {
   double minArmVoxels = 2.0;   // and at least this many voxels
   double padVoxels = 1.0;      // the voxels fitted: within this of a tube of the anchor's radius
   double blurVoxels = 0.6;     // the model's walls: a Gaussian point-spread of this sigma
-  double minGain = 1 / 0.3;    // the straight branch's residual over the bent one's, at least
+  double minGain = 1 / 0.3;    // the straight arms' residual over the best bent model's, at least
+  double minMargin = 1.1;      // the next best bent model's residual over the best one's, at least
   double reachRadii = 2.0;     // the branch point moves at most this many parent radii (and a voxel)
-  double offAxisRadii = 1.0;   // and ends at most this many from the parent's axis
+  double offAxisRadii = 1.0;   // and ends at most this many from the parent's or the branch's axis
   double minExplained = 0.5;   // of the fitted voxels' variance
   double minBranchShare = 0.5; // as in JunctionFitSettings
   double maxParentVoxels = 4.0;

@@ -95,6 +95,29 @@ TEST(NarrowForkFit, AnisotropicAndFlippedAxesFindTheSamePoint) {
   }
 }
 
+// The skeleton can run the other way: the tree's parent comes down the bent vessel, cuts the
+// corner at the bend and runs on downstream; the true parent is its branch, from the bend. Past
+// the merged part both follow the vessels' axes, as centreline correction leaves them.
+std::vector<TubePoint> joined(std::initializer_list<glm::dvec3> corners) {
+  std::vector<TubePoint> pts;
+  for (auto c = corners.begin(); c + 1 != corners.end(); ++c) {
+    const auto piece = polyline(*c, *(c + 1));
+    pts.insert(pts.end(), pts.empty() ? piece.begin() : piece.begin() + 1, piece.end());
+  }
+  return pts;
+}
+
+TEST(NarrowForkFit, ABendOnTheParentsArmIsFoundToo) {
+  const Volume v = forkAngiogram(true);
+  Fork f;
+  f.parent = joined({kBranchEnd, kBend, kJunction + glm::dvec3(2, 0, 0), kDownstream});
+  f.attach = polyline(kBranchEnd, kBend).size() - 1;
+  f.branch = joined({kBend, kJunction - glm::dvec3(1, 0, 0), kUpstream});
+  const VesselTree fitted = fitJunctions(treeOf(f), v, {});
+  EXPECT_LE(glm::distance(fitted.pointsOf(1)[0].positionMm, kJunction), 0.5 * kVoxel)
+      << "it started " << glm::distance(kBend, kJunction) << " mm off";
+}
+
 TEST(NarrowForkFit, AStraightBranchGainsNothingFromABend) {
   const Volume v = forkAngiogram(false);
   const Fork f = skeletonFork(kJunction);
