@@ -81,7 +81,8 @@ class ForkCost : public vnl_cost_function {
   junction_model::LinearFit fit_;
 };
 
-// Nelder-Mead from the branch point, in two rounds (the second with a simplex half the size).
+// Nelder-Mead from the given junction and bend, in two rounds (the second with a simplex half
+// the size).
 vnl_vector<double> minimise(ForkCost& cost, const glm::dvec3& junction, const glm::dvec3& bend, double radiusMm, double voxel, int evaluations) {
   vnl_vector<double> x(7), step(7, 0.6 * voxel);
   for (unsigned k = 0; k < 3; ++k) x[k] = junction[static_cast<int>(k)], x[k + 3] = bend[static_cast<int>(k)];
