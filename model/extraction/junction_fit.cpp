@@ -17,7 +17,6 @@ namespace tc {
 namespace {
 
 using junction_model::Sample;
-using junction_model::medianRadiusAlong;
 using junction_model::pointAlong;
 
 // A tube of the model: it leaves the ball through `anchor` (moved across the tube by two offsets
@@ -98,17 +97,11 @@ class JunctionCost : public vnl_cost_function {
 
 std::optional<glm::dvec3> fittedBranchPoint(const Volume& volume, std::span<const std::uint8_t> exclude, std::span<const TubePoint> parent,
                                             std::span<const TubePoint> branch, std::size_t attach, const JunctionFitSettings& s) {
-  const double voxel = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
-  const glm::dvec3 start = branch[0].positionMm;
-  if (!volume.containsIndex(volume.indexFromWorld(start))) return std::nullopt;  // also NaN
-  const double r = std::max(parent[attach].radiusMm, 1e-3);
-  if (r > s.maxParentVoxels * voxel) return std::nullopt;
-  const double armMm = std::max(s.armRadii * r, s.minArmVoxels * voxel);
-  // The vessels' widths away from the junction, where a blob beside it does not widen them.
-  const double far = s.widthRadii * armMm;
-  const double upstream = medianRadiusAlong(parent, attach, -1, armMm, far), downstream = medianRadiusAlong(parent, attach, 1, armMm, far);
-  const double own = medianRadiusAlong(branch, 0, 1, armMm, far);
-  if (own < s.minBranchShare * std::max(upstream, downstream)) return std::nullopt;
+  const auto site = junction_model::junctionSite(volume, parent, branch, attach,
+                                                 {s.maxParentVoxels, s.armRadii, s.minArmVoxels, s.widthRadii, s.minBranchShare});
+  if (!site) return std::nullopt;
+  const double voxel = site->voxelMm, r = site->radiusMm, armMm = site->armMm;
+  const glm::dvec3 start = site->start;
   std::vector<Arm> arms;
   for (const std::optional<TubePoint>& a : {pointAlong(parent, attach, -1, armMm), pointAlong(parent, attach, 1, armMm), pointAlong(branch, 0, 1, armMm)})
     if (a && glm::distance(a->positionMm, start) > 0.5 * voxel) arms.push_back(armThrough(*a, start));
@@ -136,7 +129,7 @@ std::optional<glm::dvec3> fittedBranchPoint(const Volume& volume, std::span<cons
   const Model m = modelOf(x, arms.size());
   if (!(fitted < 1e299) || !(cost.contrast() > 0) || !(cost.explained() >= s.minExplained) || footOnAxis(parent, m.meet).distanceMm > s.offAxisRadii * r)
     return std::nullopt;
-  if (m.meetRadiusMm > s.maxMeetingRadius * std::max({upstream, downstream, own})) return std::nullopt;
+  if (m.meetRadiusMm > s.maxMeetingRadius * std::max({site->upstream, site->downstream, site->own})) return std::nullopt;
   return m.meet;
 }
 

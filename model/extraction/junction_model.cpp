@@ -37,4 +37,21 @@ double medianRadiusAlong(std::span<const TubePoint> pts, std::size_t from, int s
   return radii[radii.size() / 2];
 }
 
+std::optional<JunctionSite> junctionSite(const Volume& volume, std::span<const TubePoint> parent, std::span<const TubePoint> branch, std::size_t attach,
+                                         const SiteRules& rules) {
+  JunctionSite j;
+  j.voxelMm = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
+  j.start = branch[0].positionMm;
+  if (!volume.containsIndex(volume.indexFromWorld(j.start))) return std::nullopt;  // also NaN
+  j.radiusMm = std::max(parent[attach].radiusMm, 1e-3);
+  if (j.radiusMm > rules.maxParentVoxels * j.voxelMm) return std::nullopt;
+  j.armMm = std::max(rules.armRadii * j.radiusMm, rules.minArmVoxels * j.voxelMm);
+  const double far = rules.farRadii * j.armMm;
+  j.upstream = medianRadiusAlong(parent, attach, -1, j.armMm, far);
+  j.downstream = medianRadiusAlong(parent, attach, 1, j.armMm, far);
+  j.own = medianRadiusAlong(branch, 0, 1, j.armMm, far);
+  if (j.own < rules.minBranchShare * std::max(j.upstream, j.downstream)) return std::nullopt;
+  return j;
+}
+
 }  // namespace tc::junction_model

@@ -1,7 +1,7 @@
 #pragma once
 // What the two fits of branch points to the image share (junction_fit.cpp, narrow_fork_fit.cpp):
-// the voxels about a junction, the blurred walls' occupancy, points along a vessel's axis, and
-// the closed-form fit of background + contrast x occupancy to the voxels.
+// the junction and the guards both apply, the voxels about it, the blurred walls' occupancy,
+// points along a vessel's axis, and the closed-form fit of background + contrast x occupancy.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -48,11 +48,23 @@ std::optional<TubePoint> pointAlong(std::span<const TubePoint> pts, std::size_t 
 // (0 when none lies there).
 double medianRadiusAlong(std::span<const TubePoint> pts, std::size_t from, int step, double fromMm, double toMm);
 
-// The voxels within radiusMm of `centre` that `keep` accepts (every k-th, to at most maxVoxels),
-// skipping excluded ones.
-template <class Keep>
-std::vector<Sample> samplesIn(const Volume& v, std::span<const std::uint8_t> exclude, const glm::dvec3& centre, double radiusMm, std::size_t maxVoxels,
-                              Keep keep);
+// A branch's junction as both fits see it, with the vessels' widths away from it (median radii
+// from one arm's length to farRadii arm lengths out), where a blob beside the junction does not
+// widen them.
+struct JunctionSite {
+  double voxelMm;    // the smallest spacing
+  glm::dvec3 start;  // the branch point
+  double radiusMm;   // the parent's there
+  double armMm;      // armRadii parent radii, at least minArmVoxels
+  double upstream, downstream, own;
+};
+struct SiteRules {
+  double maxParentVoxels, armRadii, minArmVoxels, farRadii, minBranchShare;
+};
+// None when the branch point lies outside the volume (or is NaN), the parent is thicker than
+// maxParentVoxels, or the branch is thinner than minBranchShare of the parent's wider side.
+std::optional<JunctionSite> junctionSite(const Volume& volume, std::span<const TubePoint> parent, std::span<const TubePoint> branch, std::size_t attach,
+                                         const SiteRules& rules);
 
 struct LinearFit {
   double residual = 0;   // sum of squares
@@ -82,6 +94,8 @@ LinearFit fitLinear(std::span<const Sample> samples, OccupancyOf occupancyOf) {
   return fit;
 }
 
+// The voxels within radiusMm of `centre` that `keep` accepts (every k-th, to at most maxVoxels),
+// skipping excluded ones.
 template <class Keep>
 std::vector<Sample> samplesIn(const Volume& v, std::span<const std::uint8_t> exclude, const glm::dvec3& centre, double radiusMm, std::size_t maxVoxels,
                               Keep keep) {

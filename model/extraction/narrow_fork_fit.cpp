@@ -14,22 +14,25 @@ namespace tc {
 
 namespace {
 
-using junction_model::medianRadiusAlong;
 using junction_model::pointAlong;
 using junction_model::Sample;
 
-// A tube from a to b whose radius runs linearly from ra to rb.
+// A tube from a to b whose radius runs linearly from ra to rb (its axis and length squared kept,
+// for the per-voxel test).
 struct Tube {
-  glm::dvec3 a, b;
-  double ra, rb;
+  Tube() = default;
+  Tube(const glm::dvec3& from, const glm::dvec3& to, double r0, double r1) : a(from), ab(to - from), len2(glm::dot(ab, ab)), ra(r0), rb(r1) {}
+  glm::dvec3 a{0.0}, ab{0.0};
+  double len2 = 0, ra = 0, rb = 0;
 };
+
+// Where p falls along the tube (0 at a, 1 at b; unclamped).
+double along(const Tube& t, const glm::dvec3& p) { return t.len2 > 1e-12 ? glm::dot(p - t.a, t.ab) / t.len2 : 0.0; }
 
 // How far p lies outside the tube (negative inside).
 double outside(const Tube& t, const glm::dvec3& p) {
-  const glm::dvec3 ab = t.b - t.a;
-  const double len2 = glm::dot(ab, ab);
-  const double u = len2 > 1e-12 ? std::clamp(glm::dot(p - t.a, ab) / len2, 0.0, 1.0) : 0.0;
-  return glm::distance(p, t.a + u * ab) - (t.ra + u * (t.rb - t.ra));
+  const double u = std::clamp(along(t, p), 0.0, 1.0);
+  return glm::distance(p, t.a + u * t.ab) - (t.ra + u * (t.rb - t.ra));
 }
 
 // The three arms (the parent upstream and downstream, the branch): their far ends, and their
@@ -56,12 +59,12 @@ class ForkCost : public vnl_cost_function {
     for (int k = 0; k < 3; ++k) {
       const TubePoint& e = anchors_.end[static_cast<std::size_t>(k)];
       if (k != bentArm_) {  // the branch keeps its own radius at the junction
-        tubes[n++] = {junction, e.positionMm, k == 2 ? anchors_.startRadiusMm[2] : r, e.radiusMm};
+        tubes[n++] = Tube(junction, e.positionMm, k == 2 ? anchors_.startRadiusMm[2] : r, e.radiusMm);
         continue;
       }
       const double atBend = anchors_.startRadiusMm[static_cast<std::size_t>(k)];
-      tubes[n++] = {junction, bend, r, atBend};
-      tubes[n++] = {bend, e.positionMm, atBend, e.radiusMm};
+      tubes[n++] = Tube(junction, bend, r, atBend);
+      tubes[n++] = Tube(bend, e.positionMm, atBend, e.radiusMm);
     }
     const junction_model::Occupancy& occ = junction_model::occupancy();
     fit_ = junction_model::fitLinear(samples_, [&](const Sample& s) {
@@ -124,13 +127,15 @@ std::optional<Anchors> anchorsOf(std::span<const TubePoint> parent, std::span<co
 std::vector<Sample> samplesAlongArms(const Volume& volume, std::span<const std::uint8_t> exclude, const glm::dvec3& start, const Anchors& anchors,
                                      double pad, std::size_t maxVoxels) {
   double ballMm = 0;
-  for (const TubePoint& e : anchors.end) ballMm = std::max(ballMm, glm::distance(e.positionMm, start) + e.radiusMm + pad);
+  std::array<Tube, 3> tubes{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const TubePoint& e = anchors.end[k];
+    ballMm = std::max(ballMm, glm::distance(e.positionMm, start) + e.radiusMm + pad);
+    tubes[k] = Tube(start, e.positionMm, e.radiusMm, e.radiusMm);
+  }
   return junction_model::samplesIn(volume, exclude, start, ballMm, maxVoxels, [&](const glm::dvec3& p) {
-    for (const TubePoint& e : anchors.end) {
-      const Tube t{start, e.positionMm, e.radiusMm, e.radiusMm};
-      const glm::dvec3 ab = t.b - t.a;
-      if (glm::dot(p - t.a, ab) <= glm::dot(ab, ab) && outside(t, p) < pad) return true;
-    }
+    for (const Tube& t : tubes)
+      if (along(t, p) <= 1.0 && outside(t, p) < pad) return true;
     return false;
   });
 }
@@ -163,14 +168,11 @@ BentFit bestBend(std::span<const Sample> samples, const Anchors& anchors, const 
 
 std::optional<glm::dvec3> narrowForkPoint(const Volume& volume, std::span<const std::uint8_t> exclude, std::span<const TubePoint> parent,
                                           std::span<const TubePoint> branch, std::size_t attach, const NarrowForkSettings& s) {
-  const double voxel = std::min({volume.spacingMm.x, volume.spacingMm.y, volume.spacingMm.z});
-  const glm::dvec3 start = branch[0].positionMm;
-  if (!volume.containsIndex(volume.indexFromWorld(start))) return std::nullopt;  // also NaN
-  const double r = std::max(parent[attach].radiusMm, 1e-3);
-  if (r > s.maxParentVoxels * voxel) return std::nullopt;
-  const double armMm = std::max(s.armRadii * r, s.minArmVoxels * voxel);
-  const double widest = std::max(medianRadiusAlong(parent, attach, -1, armMm, 4 * armMm), medianRadiusAlong(parent, attach, 1, armMm, 4 * armMm));
-  if (medianRadiusAlong(branch, 0, 1, armMm, 4 * armMm) < s.minBranchShare * widest) return std::nullopt;
+  const auto site = junction_model::junctionSite(volume, parent, branch, attach,
+                                                 {s.maxParentVoxels, s.armRadii, s.minArmVoxels, s.widthRadii, s.minBranchShare});
+  if (!site) return std::nullopt;
+  const double voxel = site->voxelMm, r = site->radiusMm, armMm = site->armMm;
+  const glm::dvec3 start = site->start;
   const std::optional<Anchors> anchors = anchorsOf(parent, branch, attach, armMm);
   if (!anchors) return std::nullopt;
   const std::vector<Sample> samples = samplesAlongArms(volume, exclude, start, *anchors, s.padVoxels * voxel, s.maxVoxels);

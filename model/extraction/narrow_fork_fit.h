@@ -28,6 +28,7 @@ struct NarrowForkSettings {
   double offAxisRadii = 1.0;   // and ends at most this many from the parent's or the branch's axis
   double minExplained = 0.5;   // of the fitted voxels' variance
   double minBranchShare = 0.5; // as in JunctionFitSettings
+  double widthRadii = 4.0;     // as in JunctionFitSettings
   double maxParentVoxels = 4.0;
   int evaluations = 1000;      // of the model, at most, in each of the fit's two rounds
   std::size_t maxVoxels = 4000;
