@@ -28,16 +28,11 @@ const glm::dvec3 kBranchPoint{10, 5, 5};
 
 double softInside(double distanceToAxis, double radius) { return 1.0 / (1.0 + std::exp((distanceToAxis - radius) / 0.2)); }
 
-double toSegment(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
-  const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
-  return glm::distance(p, a + t * (b - a));
-}
-
 Volume shallowBranchAngiogram(double angleDeg) {
   const double a = angleDeg * M_PI / 180.0;
   const glm::dvec3 end = kBranchPoint + 11.0 * glm::dvec3(std::cos(a), std::sin(a), 0);
   return test::volumeOf({160, 80, 40}, glm::dvec3(kVoxel), glm::dvec3(0), glm::dmat3(1.0), [&](glm::dvec3 p) {
-    const double parent = softInside(toSegment(p, {1, 5, 5}, {39, 5, 5}), kParentRadius), branch = softInside(toSegment(p, kBranchPoint, end), kBranchRadius);
+    const double parent = softInside(test::distanceToSegment(p, {1, 5, 5}, {39, 5, 5}), kParentRadius), branch = softInside(test::distanceToSegment(p, kBranchPoint, end), kBranchRadius);
     return 100.0 + 900.0 * std::max(parent, branch);
   });
 }

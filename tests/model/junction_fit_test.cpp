@@ -16,27 +16,16 @@ const glm::dvec3 kJunction{12, 10, 10}, kUpstream{2, 10, 10};
 const glm::dvec3 kAlong = kJunction + 8.0 * glm::dvec3(std::cos(M_PI / 6), std::sin(M_PI / 6), 0);
 const glm::dvec3 kBranchEnd = kJunction + 8.0 * glm::dvec3(std::cos(M_PI / 6), -std::sin(M_PI / 6), 0);
 
-double toSegment(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
-  const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
-  return glm::distance(p, a + t * (b - a));
-}
-
 // Blood 1100, tissue 100, the walls' partial volume a Gaussian of sigma 0.3 mm; optionally a
 // bright ball beside the junction (an aneurysm).
 double yValue(glm::dvec3 p, double blobRadius) {
-  double d = std::min({toSegment(p, kUpstream, kJunction), toSegment(p, kJunction, kAlong), toSegment(p, kJunction, kBranchEnd)}) - kRadius;
+  double d = std::min({test::distanceToSegment(p, kUpstream, kJunction), test::distanceToSegment(p, kJunction, kAlong), test::distanceToSegment(p, kJunction, kBranchEnd)}) - kRadius;
   if (blobRadius > 0) d = std::min(d, glm::distance(p, kJunction + glm::dvec3(-0.5, 0, blobRadius + 0.3)) - blobRadius);
   return 100.0 + 1000.0 * 0.5 * std::erfc(d / (std::sqrt(2.0) * kSigma));
 }
 
 Volume yAngiogram(glm::dvec3 spacing = glm::dvec3(kVoxel), glm::dmat3 direction = glm::dmat3(1.0), double blobRadius = 0) {
-  // The box [0, 24] x [0, 20] x [0, 20] mm whichever way the axes run.
-  glm::dvec3 origin(0);
-  for (int a = 0; a < 3; ++a)
-    if (direction[a][a] < 0) origin[a] = (a == 0 ? 24.0 : 20.0);
-  const std::array<std::int64_t, 3> n{static_cast<std::int64_t>(24 / spacing.x) + 1, static_cast<std::int64_t>(20 / spacing.y) + 1,
-                                      static_cast<std::int64_t>(20 / spacing.z) + 1};
-  return test::volumeOf(n, spacing, origin, direction, [&](glm::dvec3 p) { return yValue(p, blobRadius); });
+  return test::boxVolumeOf({24, 20, 20}, spacing, direction, [&](glm::dvec3 p) { return yValue(p, blobRadius); });
 }
 
 std::vector<TubePoint> polyline(std::initializer_list<glm::dvec3> corners, double radius) {

@@ -17,27 +17,16 @@ const glm::dvec3 kUpstream{2, 10, 10}, kJunction{10, 10, 10}, kDownstream{22, 10
 const glm::dvec3 kBend = kJunction + glm::dvec3(1.2, -0.45, 0);  // 21 degrees off the parent
 const glm::dvec3 kBranchEnd = kJunction + glm::dvec3(6, -6, 0);
 
-double toSegment(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
-  const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
-  return glm::distance(p, a + t * (b - a));
-}
-
 // Blood 1100, tissue 100, the walls' partial volume a Gaussian of sigma 0.3 mm. `bent`: the branch
 // runs via kBend; otherwise straight from the junction to its end.
 double forkValue(glm::dvec3 p, bool bent) {
-  double d = std::min(toSegment(p, kUpstream, kJunction), toSegment(p, kJunction, kDownstream));
-  d = std::min(d, bent ? std::min(toSegment(p, kJunction, kBend), toSegment(p, kBend, kBranchEnd)) : toSegment(p, kJunction, kBranchEnd));
+  double d = std::min(test::distanceToSegment(p, kUpstream, kJunction), test::distanceToSegment(p, kJunction, kDownstream));
+  d = std::min(d, bent ? std::min(test::distanceToSegment(p, kJunction, kBend), test::distanceToSegment(p, kBend, kBranchEnd)) : test::distanceToSegment(p, kJunction, kBranchEnd));
   return 100.0 + 1000.0 * 0.5 * std::erfc((d - kRadius) / (std::sqrt(2.0) * kSigma));
 }
 
 Volume forkAngiogram(bool bent, glm::dvec3 spacing = glm::dvec3(kVoxel), glm::dmat3 direction = glm::dmat3(1.0)) {
-  // The box [0, 24] x [0, 20] x [0, 20] mm whichever way the axes run.
-  glm::dvec3 origin(0);
-  for (int a = 0; a < 3; ++a)
-    if (direction[a][a] < 0) origin[a] = (a == 0 ? 24.0 : 20.0);
-  const std::array<std::int64_t, 3> n{static_cast<std::int64_t>(24 / spacing.x) + 1, static_cast<std::int64_t>(20 / spacing.y) + 1,
-                                      static_cast<std::int64_t>(20 / spacing.z) + 1};
-  return test::volumeOf(n, spacing, origin, direction, [&](glm::dvec3 p) { return forkValue(p, bent); });
+  return test::boxVolumeOf({24, 20, 20}, spacing, direction, [&](glm::dvec3 p) { return forkValue(p, bent); });
 }
 
 std::vector<TubePoint> polyline(glm::dvec3 a, glm::dvec3 b) {

@@ -1,5 +1,7 @@
 #pragma once
-// Small scenes for renderer tests: trees from polylines, random trees, volumes from a function.
+// Small scenes for tests: trees from polylines, random trees, volumes from a function.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -78,6 +80,23 @@ inline Volume volumeOf(std::array<std::int64_t, 3> n, glm::dvec3 spacing, glm::d
         *p++ = static_cast<std::uint16_t>(std::clamp(f(v.worldFromIndex(glm::dvec3(x, y, z))), 0.0, 65535.0));
   adoptAndQuantize(v, buffer, ElementType::UInt16, v.voxelCount());
   return v;
+}
+
+// The box [0, extentMm] of world space whichever way the axes run (a flipped axis starts at the
+// box's far side), sampled at `spacing`, voxels from f(world) as in volumeOf.
+inline Volume boxVolumeOf(glm::dvec3 extentMm, glm::dvec3 spacing, glm::dmat3 direction, const std::function<double(glm::dvec3 world)>& f) {
+  glm::dvec3 origin(0);
+  for (int a = 0; a < 3; ++a)
+    if (direction[a][a] < 0) origin[a] = extentMm[a];
+  const std::array<std::int64_t, 3> n{static_cast<std::int64_t>(extentMm.x / spacing.x) + 1, static_cast<std::int64_t>(extentMm.y / spacing.y) + 1,
+                                      static_cast<std::int64_t>(extentMm.z / spacing.z) + 1};
+  return volumeOf(n, spacing, origin, direction, f);
+}
+
+// The distance from p to the segment ab.
+inline double distanceToSegment(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
+  const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
+  return glm::distance(p, a + t * (b - a));
 }
 
 // The built-in phantom at test size, built once.
