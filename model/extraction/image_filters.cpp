@@ -364,7 +364,7 @@ DistanceMap insideDistanceMm(const Volume& grid, const VoxelMask& mask, std::int
   // padding grows until the slab's distances are exact and the slab's own slices shrink to keep
   // it within `slabSlices`: thin vessels need little padding, a thick trunk more. The next slab
   // starts from the padding that sufficed (a trunk runs through many slabs).
-  DistanceMap out(mask.size(), std::min({grid.spacingMm.x, grid.spacingMm.y, grid.spacingMm.z}));
+  DistanceMap out(mask, std::min({grid.spacingMm.x, grid.spacingMm.y, grid.spacingMm.z}));
   constexpr std::int64_t kPadStep = 4;
   std::int64_t pad = kPadStep;
   for (std::int64_t c0 = 0, c1 = 0; c0 < grid.dims[2]; c0 = c1)

@@ -151,6 +151,19 @@ TEST(InsideDistance, SlabsEqualTheWholeVolume) {
   EXPECT_GT(largest, 5.0) << "the thick tube's axis is deeper than a 4-slice slab and its first padding";
 }
 
+TEST(InsideDistance, KeepsOnlyTheMaskVoxelsAndReadsZeroElsewhere) {
+  // Two mask voxels far apart in a long line: most of the line holds no mask voxel.
+  std::vector<std::uint8_t> mask(100000, 0);
+  mask[10] = mask[90000] = 1;
+  DistanceMap map(mask, 0.5);
+  map.set(10, 1.25), map.set(90000, 0.75), map.set(50000, 3.0);
+  EXPECT_NEAR(map[10], 1.25, 0.5 / 256);
+  EXPECT_NEAR(map[90000], 0.75, 0.5 / 256);
+  EXPECT_EQ(map[50000], 0.0f) << "a voxel whose run holds no mask voxel keeps nothing";
+  EXPECT_EQ(map[11], 0.0f) << "an unset voxel beside a mask voxel reads 0";
+  EXPECT_EQ(map.size(), mask.size());
+}
+
 TEST(SkeletonTree, RadiusFromTheDistanceMap) {
   for (glm::dvec3 spacing : {glm::dvec3(0.25), glm::dvec3(0.25, 0.25, 0.75)}) {
     const double r = 2.0;
