@@ -108,6 +108,7 @@ std::optional<glm::dvec3> fittedBranchPoint(const Volume& volume, std::span<cons
   if (arms.size() < 2) return std::nullopt;
   double ballMm = 0;
   for (const Arm& a : arms) ballMm = std::max(ballMm, glm::distance(a.anchor, start));
+  if (glm::distance(parent.front().positionMm, start) < ballMm + s.parentStartClearRadii * r) return std::nullopt;
   const std::vector<Sample> samples = junction_model::samplesIn(volume, exclude, start, ballMm + 0.5 * r, s.maxVoxels, [](const glm::dvec3&) { return true; });
   if (samples.size() < 16) return std::nullopt;
   const double sigma = s.blurVoxels * voxel, reach = s.reachRadii * r + voxel;

@@ -8,7 +8,8 @@
 // tube leaves the fitted ball (two offsets across it); each tube's radius at its far end is
 // the tree's. The fitted point becomes the branch point (moveBranchPoints). A fit that leaves
 // its reach or the parent's lumen, finds a dark tube, or a meeting point much wider than the
-// tubes (a blob beside the junction, such as an aneurysm) keeps the branch point where it was.
+// tubes (a blob beside the junction, such as an aneurysm) keeps the branch point where it was,
+// and so does a junction whose parent starts (at its own branch point) within the fitted ball.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -37,6 +38,10 @@ struct JunctionFitSettings {
   // well within its radius (on the real aorta the fits moved them 2-7 mm, off VMTK's centreline),
   // and fitting it takes thousands of voxels.
   double maxParentVoxels = 4.0;
+  // The parent's first point is a branch point too (or the root): where it lies within the
+  // fitted ball, or this many parent radii beyond its arms, the vessels meeting there fill the
+  // ball and three tubes cannot explain it (on BraVa such a fit moved a junction 1 mm off).
+  double parentStartClearRadii = 1.0;
   int evaluations = 1000;          // of the model, at most, in each of the fit's two rounds
   std::size_t maxVoxels = 4000;    // fitted voxels at most (every k-th beyond that)
   // The fit again from its own answer, the arms measured afresh from the moved branch point (the

@@ -98,6 +98,29 @@ TEST(JunctionFit, ExcludedVoxelsAreLeftOut) {
   EXPECT_LE(glm::distance(fitted.pointsOf(1)[0].positionMm, kJunction), 0.5 * kVoxel);
 }
 
+TEST(JunctionFit, KeepsTheBranchPointWhereItsParentStartsWithinTheBall) {
+  // The parent leaves a vessel of its own 1.2 mm upstream of the branch point (the ball fitted
+  // about it reaches 1 mm): that second junction's vessels would fill the ball, so the branch
+  // point stays where the skeleton left it.
+  VesselTreeBuilder b;
+  const glm::dvec3 parentStart = kSkeletonJunction - glm::dvec3(1.2, 0, 0);
+  b.addVessel(1, Vessel::kNoParent, -1, polyline({parentStart - glm::dvec3(0, 6, 0), parentStart + glm::dvec3(0, 6, 0)}, kRadius));
+  const auto parent = polyline({parentStart, kSkeletonJunction, kAlong}, kRadius);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    if (glm::distance(parent[i].positionMm, kSkeletonJunction) < glm::distance(parent[k].positionMm, kSkeletonJunction)) k = i;
+  auto branch = polyline({kSkeletonJunction, kBranchEnd}, kRadius);
+  branch[0] = parent[k];
+  b.addVessel(2, 1, 24, parent);
+  b.addVessel(3, 2, static_cast<int>(k), branch);
+  const VesselTree tree = std::move(b).build();
+  JunctionFitSettings noNarrow;
+  noNarrow.narrowForks = false;
+  EXPECT_EQ(fitJunctions(tree, yAngiogram(), {}, noNarrow).pointsOf(2)[0].positionMm, tree.pointsOf(2)[0].positionMm);
+  noNarrow.parentStartClearRadii = -1e9;  // the guard off: the same fit moves the point
+  EXPECT_NE(fitJunctions(tree, yAngiogram(), {}, noNarrow).pointsOf(2)[0].positionMm, tree.pointsOf(2)[0].positionMm);
+}
+
 TEST(JunctionFit, AnExclusionMaskOfTheWrongSizeIsRefused) {
   const std::vector<std::uint8_t> wrong(10, 0);
   EXPECT_THROW(fitJunctions(yTree(kJunction), yAngiogram(), wrong), std::invalid_argument);
