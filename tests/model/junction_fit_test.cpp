@@ -99,9 +99,9 @@ TEST(JunctionFit, ExcludedVoxelsAreLeftOut) {
 }
 
 TEST(JunctionFit, KeepsTheBranchPointWhereItsParentStartsWithinTheBall) {
-  // The parent leaves a vessel of its own 1.2 mm upstream of the branch point (the ball fitted
-  // about it reaches 1 mm): that second junction's vessels would fill the ball, so the branch
-  // point stays where the skeleton left it.
+  // The parent leaves a vessel of its own 1.2 mm upstream of the branch point, within the fit's
+  // arms (1 mm) and a parent radius (0.6 mm): that second junction's vessels would fill the
+  // fitted ball, so the branch point stays where the skeleton left it.
   VesselTreeBuilder b;
   const glm::dvec3 parentStart = kSkeletonJunction - glm::dvec3(1.2, 0, 0);
   b.addVessel(1, Vessel::kNoParent, -1, polyline({parentStart - glm::dvec3(0, 6, 0), parentStart + glm::dvec3(0, 6, 0)}, kRadius));
