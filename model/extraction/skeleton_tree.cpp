@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <utility>
 #include <unordered_map>
 
 #include "../input_error.h"
@@ -119,6 +120,89 @@ double stepMm(const SkeletonGraph& g, int a, int b) {
   return glm::distance(g.position[static_cast<std::size_t>(a)], g.position[static_cast<std::size_t>(b)]);
 }
 
+// Where widths tie along a cycle (a thin vessel a voxel wide, whose distance map is the same
+// half voxel at every node), the widest-first growth breaks the cycle wherever the voxel order
+// lets one front sweep through the tie, often beside a junction, leaving it a stub too short to
+// place. The tie says nothing about where the vessels part, so each such cut moves to the
+// middle of its run of tied edges (by length): each side keeps half of the thin stretch.
+double widthOf(const SkeletonGraph& g, int a, int b) { return std::min(g.radius[static_cast<std::size_t>(a)], g.radius[static_cast<std::size_t>(b)]); }
+
+// The nodes from `a` up to `stop` (stop included; every ancestor and -1 when stop is not one),
+// at most `limit` of them.
+std::vector<int> pathUp(const Spanning& s, int a, int stop, std::size_t limit = std::numeric_limits<std::size_t>::max()) {
+  std::vector<int> out;
+  for (int x = a; x >= 0 && out.size() < limit; x = s.parent[static_cast<std::size_t>(x)]) {
+    out.push_back(x);
+    if (x == stop) break;
+  }
+  return out;
+}
+
+// The lowest common ancestor of a and b, or -1 (different trees); only within `steps` parents of
+// each when `steps` is given. `mark` holds a stamp per node, `stamp` new for each call.
+int commonAncestor(const Spanning& s, int a, int b, std::vector<int>& mark, int stamp, std::size_t steps = std::numeric_limits<std::size_t>::max()) {
+  for (int x : pathUp(s, a, -1, steps)) mark[static_cast<std::size_t>(x)] = stamp;
+  for (int x : pathUp(s, b, -1, steps))
+    if (mark[static_cast<std::size_t>(x)] == stamp) return x;
+  return -1;
+}
+
+void detach(Spanning& s, int child) {
+  auto& siblings = s.children[static_cast<std::size_t>(s.parent[static_cast<std::size_t>(child)])];
+  siblings.erase(std::find(siblings.begin(), siblings.end(), child));
+  s.parent[static_cast<std::size_t>(child)] = -1;
+}
+
+void attach(Spanning& s, int child, int parent) {
+  s.parent[static_cast<std::size_t>(child)] = parent;
+  s.children[static_cast<std::size_t>(parent)].push_back(child);
+}
+
+// Cuts the tree edge (path[k], path[k + 1]) and joins path[0] to `other` instead: path[0..k]
+// turn over, so that what hung from path[k] now hangs from `other` through path[0].
+void moveCut(Spanning& s, const std::vector<int>& path, std::size_t k, int other) {
+  detach(s, path[k]);
+  for (std::size_t i = k; i > 0; --i) {
+    detach(s, path[i - 1]);
+    attach(s, path[i], path[i - 1]);
+  }
+  attach(s, path[0], other);
+}
+
+// The length of the run of edges of width w from path[0] up `path`, and their number.
+std::pair<double, std::size_t> tiedRun(const SkeletonGraph& g, const std::vector<int>& path, double w) {
+  double length = 0;
+  std::size_t n = 0;
+  for (; n + 1 < path.size() && widthOf(g, path[n], path[n + 1]) == w; ++n) length += stepMm(g, path[n], path[n + 1]);
+  return {length, n};
+}
+
+// Each edge (a, b) outside the tree closes a cycle. Cycles of at most 2 x smallLoopSteps + 1
+// edges are the 26-neighbourhood's own and stay as they are.
+void centreTiedCuts(const SkeletonGraph& g, Spanning& s, std::size_t smallLoopSteps) {
+  std::vector<int> mark(g.position.size(), -1);
+  int stamp = 0;
+  for (int a = 0; a < static_cast<int>(g.position.size()); ++a)
+    for (int b : g.neighbours[static_cast<std::size_t>(a)]) {
+      if (b < a || s.parent[static_cast<std::size_t>(a)] == b || s.parent[static_cast<std::size_t>(b)] == a) continue;
+      if (commonAncestor(s, a, b, mark, stamp++, smallLoopSteps + 1) >= 0) continue;
+      const int top = commonAncestor(s, a, b, mark, stamp++);
+      if (top < 0) continue;
+      const double w = widthOf(g, a, b);
+      const std::vector<int> upA = pathUp(s, a, top), upB = pathUp(s, b, top);
+      const auto [lengthA, edgesA] = tiedRun(g, upA, w);
+      const auto [lengthB, edgesB] = tiedRun(g, upB, w);
+      const double half = 0.5 * (lengthA + stepMm(g, a, b) + lengthB);
+      if (lengthA <= half && lengthB <= half) continue;  // the cut holds the run's middle
+      const bool onA = lengthA > half;
+      const std::vector<int>& side = onA ? upA : upB;
+      // From that side's far end towards the cut, the edge (side[k], side[k + 1]) holding the middle.
+      std::size_t k = (onA ? edgesA : edgesB) - 1;
+      for (double walked = 0; k > 0 && walked + stepMm(g, side[k], side[k + 1]) < half; --k) walked += stepMm(g, side[k], side[k + 1]);
+      moveCut(s, side, k, onA ? b : a);
+    }
+}
+
 // Removes end branches shorter than spurFactor x the radius of the node they leave from; repeated
 // until none is left, so that a frayed end goes too.
 void pruneSpurs(const SkeletonGraph& g, Spanning& s, double spurFactor) {
@@ -188,6 +272,7 @@ VesselTree skeletonToTree(const Volume& grid, const std::vector<std::uint8_t>& s
   const SkeletonGraph g = graphOf(grid, skeleton, distanceMm);
   if (g.position.empty()) throw InputError("no vessels found");
   Spanning s = spanForest(g, rootsMm);
+  if (settings.centreTiedCuts) centreTiedCuts(g, s, settings.smallLoopSteps);
   pruneSpurs(g, s, settings.spurFactor);
   const std::vector<double> down = longestDown(g, s);
   VesselTreeBuilder builder;

@@ -139,6 +139,45 @@ TEST(SkeletonTree, YGivesOneBranchPointAndTorusLoopIsBroken) {
   EXPECT_GE(tt.pointCount(), 40u);
 }
 
+// A thick vessel along x and a thin one, a voxel wide, that leaves it, runs beside it and comes
+// back (two vessels touching): the skeleton's cycle, all its thin edges the same width.
+Shape thickAndThinLoop(bool flipped, double zSpacing) {
+  return shapeOf({64, 44, static_cast<std::int64_t>(3.0 / zSpacing)}, glm::dvec3(0.25, 0.25, zSpacing), [flipped](glm::dvec3 p) {
+    if (flipped) p.x = 15.75 - p.x;
+    const bool thick = std::hypot(p.y - 3.0, p.z - 1.5) < 1.0;
+    const auto on = [](double v, double at) { return std::abs(v - at) < 0.126; };
+    const bool leftLeg = on(p.x, 4.0) && p.y >= 3.0 && p.y <= 9.0, top = on(p.y, 9.0) && p.x >= 4.0 && p.x <= 13.0;
+    const bool rightLeg = on(p.x, 13.0) && p.y >= 3.0 && p.y <= 9.0;
+    return thick || ((leftLeg || top || rightLeg) && on(p.z, 1.5));
+  });
+}
+
+TEST(SkeletonTree, ATiedCycleIsCutInTheMiddleOfItsThinStretch) {
+  for (const auto& [flipped, zSpacing] : {std::pair{false, 0.25}, std::pair{true, 0.25}, std::pair{false, 0.5}}) {
+    const Shape loop = thickAndThinLoop(flipped, zSpacing);
+    const VoxelMask skel = thinned(loop);
+    const DistanceMap d = insideDistanceMm(loop.grid, loop.mask);
+    // Where the cycle was cut: the x of the vessels' ends on the thin vessel's top (y = 9).
+    const auto cutEnds = [&](const SkeletonTreeSettings& settings) {
+      const VesselTree t = skeletonToTree(loop.grid, skel, d, {glm::dvec3(0.5, 3.0, 1.5)}, settings);
+      std::vector<double> xs;
+      for (std::size_t v = 0; v < t.vesselCount(); ++v)
+        if (const glm::dvec3 end = t.pointsOf(static_cast<int>(v)).back().positionMm; end.y > 8.5) xs.push_back(end.x);
+      return xs;
+    };
+    // The tied run: both legs from where they leave the thick vessel's wall, and the top.
+    const double middle = flipped ? 15.75 - 8.5 : 8.5;
+    const std::vector<double> centred = cutEnds({});
+    ASSERT_EQ(centred.size(), 2u) << "the cycle is cut once, on the top";
+    for (double x : centred) EXPECT_NEAR(x, middle, 0.75) << "flipped " << flipped << ", z spacing " << zSpacing;
+    SkeletonTreeSettings voxelOrder;
+    voxelOrder.centreTiedCuts = false;
+    const std::vector<double> swept = cutEnds(voxelOrder);
+    ASSERT_EQ(swept.size(), 2u);
+    EXPECT_GT(std::abs(swept[0] - middle), 2.0) << "without it one side's growth sweeps through the tie";
+  }
+}
+
 TEST(InsideDistance, SlabsEqualTheWholeVolume) {
   // Thick and thin tubes along and across z, so that slabs cut them and need their padding.
   const Shape s = shapeOf({40, 40, 70}, glm::dvec3(0.5, 0.5, 0.4), [](glm::dvec3 p) {
