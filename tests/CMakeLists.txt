@@ -20,6 +20,7 @@ add_executable(tubecast_tests
   model/transfer_function_test.cpp
   model/resource_limits_test.cpp
   model/extraction_test.cpp
+  model/brava_extraction_test.cpp
   model/mra_mask_test.cpp
   model/axis_lines_test.cpp
   model/branch_junctions_test.cpp

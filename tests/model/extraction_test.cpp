@@ -436,9 +436,9 @@ TEST(Extract, PhantomEndToEnd) {
 }
 
 // The default phantom against the targets of docs/extraction.md for vessels of at least a voxel:
-// overlap >= 90 %, mean centreline distance <= 0.5 voxel, radius error <= 20 % (the branch-point
-// target is not met yet).
-TEST(Extract, DefaultPhantomMeetsTheOverlapDistanceAndRadiusTargets) {
+// overlap >= 90 %, mean centreline distance <= 0.5 voxel, radius error <= 20 %, branch points
+// found >= 90 % (BraVa's angiogram: brava_extraction_test.cpp).
+TEST(Extract, DefaultPhantomMeetsTheOverlapDistanceRadiusAndBranchPointTargets) {
   const Scene s = makePhantom();
   ExtractSettings settings;
   settings.seedsMm = {s.tree.pointsOf(s.tree.roots().front())[2].positionMm};
@@ -448,6 +448,7 @@ TEST(Extract, DefaultPhantomMeetsTheOverlapDistanceAndRadiusTargets) {
   EXPECT_GE(e.overlap, 0.9) << e.toString();
   EXPECT_LE(e.meanDistanceMm, 0.5 * voxel) << e.toString();
   EXPECT_LE(e.meanRadiusError, 0.2) << e.toString();
+  EXPECT_GE(e.branchPointsFound, 0.9 * e.truthBranchPoints) << e.toString();
 }
 
 // Equation 1 on a cylinder whose centreline was given 1 mm off its axis: the points move back
