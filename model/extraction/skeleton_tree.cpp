@@ -21,6 +21,9 @@ struct SkeletonGraph {
   std::vector<std::vector<int>> neighbours;
 };
 
+// An edge's width: its thinner end's radius (the growth's order, and what ties along a cycle).
+double widthOf(const SkeletonGraph& g, int a, int b) { return std::min(g.radius[static_cast<std::size_t>(a)], g.radius[static_cast<std::size_t>(b)]); }
+
 SkeletonGraph graphOf(const Volume& grid, const std::vector<std::uint8_t>& skeleton, const DistanceMap& distanceMm) {
   SkeletonGraph g;
   std::unordered_map<std::int64_t, int> node;
@@ -70,7 +73,7 @@ void spanFrom(const SkeletonGraph& g, Spanning& s, int root) {
   if (s.reached[static_cast<std::size_t>(root)]) return;
   s.roots.push_back(root);
   struct Edge {
-    double width;  // the thinner end's radius
+    double width;  // widthOf(from, to)
     int from, to;
     bool operator<(const Edge& o) const { return width < o.width || (width == o.width && to > o.to); }
   };
@@ -78,7 +81,7 @@ void spanFrom(const SkeletonGraph& g, Spanning& s, int root) {
   const auto reach = [&](int a) {
     s.reached[static_cast<std::size_t>(a)] = 1;
     for (int b : g.neighbours[static_cast<std::size_t>(a)])
-      if (!s.reached[static_cast<std::size_t>(b)]) q.push({std::min(g.radius[static_cast<std::size_t>(a)], g.radius[static_cast<std::size_t>(b)]), a, b});
+      if (!s.reached[static_cast<std::size_t>(b)]) q.push({widthOf(g, a, b), a, b});
   };
   reach(root);
   while (!q.empty()) {
@@ -120,15 +123,8 @@ double stepMm(const SkeletonGraph& g, int a, int b) {
   return glm::distance(g.position[static_cast<std::size_t>(a)], g.position[static_cast<std::size_t>(b)]);
 }
 
-// Where widths tie along a cycle (a thin vessel a voxel wide, whose distance map is the same
-// half voxel at every node), the widest-first growth breaks the cycle wherever the voxel order
-// lets one front sweep through the tie, often beside a junction, leaving it a stub too short to
-// place. The tie says nothing about where the vessels part, so each such cut moves to the
-// middle of its run of tied edges (by length): each side keeps half of the thin stretch.
-double widthOf(const SkeletonGraph& g, int a, int b) { return std::min(g.radius[static_cast<std::size_t>(a)], g.radius[static_cast<std::size_t>(b)]); }
-
-// The nodes from `a` up to `stop` (stop included; every ancestor and -1 when stop is not one),
-// at most `limit` of them.
+// The nodes from `a` up to and including `stop` (up to the root when `stop` is not an
+// ancestor), at most `limit` of them.
 std::vector<int> pathUp(const Spanning& s, int a, int stop, std::size_t limit = std::numeric_limits<std::size_t>::max()) {
   std::vector<int> out;
   for (int x = a; x >= 0 && out.size() < limit; x = s.parent[static_cast<std::size_t>(x)]) {
@@ -177,6 +173,11 @@ std::pair<double, std::size_t> tiedRun(const SkeletonGraph& g, const std::vector
   return {length, n};
 }
 
+// Where widths tie along a cycle (a thin vessel a voxel wide, whose distance map is the same
+// half voxel at every node), the widest-first growth breaks the cycle wherever the voxel order
+// lets one front sweep through the tie, often beside a junction, leaving it a stub too short to
+// place. The tie says nothing about where the vessels part, so each such cut moves to the
+// middle of its run of tied edges (by length): each side keeps half of the thin stretch.
 // Each edge (a, b) outside the tree closes a cycle. Cycles of at most 2 x smallLoopSteps + 1
 // edges are the 26-neighbourhood's own and stay as they are.
 void centreTiedCuts(const SkeletonGraph& g, Spanning& s, std::size_t smallLoopSteps) {

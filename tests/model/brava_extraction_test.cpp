@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "model/extraction/extract.h"
-#include "model/extraction/tree_evaluation.h"
 #include "model/io/tree_io.h"
 #include "model/phantom.h"
+#include "extraction_targets.h"
 #include "test_paths.h"
 
 namespace tc {
@@ -20,10 +20,7 @@ TEST(ExtractBraVa, MeetsTheOverlapDistanceRadiusAndBranchPointTargets) {
   const double voxel = s.volume.spacingMm.x;
   const TreeEvaluation e = evaluateTree(extractTree(s.volume, settings).tree, s.tree, voxel, 0.25 * voxel);
   RecordProperty("evaluation", e.toString());
-  EXPECT_GE(e.overlap, 0.9) << e.toString();
-  EXPECT_LE(e.meanDistanceMm, 0.5 * voxel) << e.toString();
-  EXPECT_LE(e.meanRadiusError, 0.2) << e.toString();
-  EXPECT_GE(e.branchPointsFound, 0.9 * e.truthBranchPoints) << e.toString();
+  test::expectExtractionTargets(e, voxel);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "model/load_limits.h"
 #include "model/io/volume_io.h"
 #include "model/phantom.h"
+#include "extraction_targets.h"
 #include "render_fixtures.h"
 #include "test_paths.h"
 
@@ -435,9 +436,8 @@ TEST(Extract, PhantomEndToEnd) {
   EXPECT_GT(corrected.correction.corrected, corrected.correction.kept);
 }
 
-// The default phantom against the targets of docs/extraction.md for vessels of at least a voxel:
-// overlap >= 90 %, mean centreline distance <= 0.5 voxel, radius error <= 20 %, branch points
-// found >= 90 % (BraVa's angiogram: brava_extraction_test.cpp).
+// The default phantom against the targets of docs/extraction.md (extraction_targets.h; BraVa's
+// angiogram: brava_extraction_test.cpp).
 TEST(Extract, DefaultPhantomMeetsTheOverlapDistanceRadiusAndBranchPointTargets) {
   const Scene s = makePhantom();
   ExtractSettings settings;
@@ -445,10 +445,7 @@ TEST(Extract, DefaultPhantomMeetsTheOverlapDistanceRadiusAndBranchPointTargets) 
   const double voxel = s.volume.spacingMm.x;
   const TreeEvaluation e = evaluateTree(extractTree(s.volume, settings).tree, s.tree, voxel, 0.25 * voxel);
   RecordProperty("evaluation", e.toString());
-  EXPECT_GE(e.overlap, 0.9) << e.toString();
-  EXPECT_LE(e.meanDistanceMm, 0.5 * voxel) << e.toString();
-  EXPECT_LE(e.meanRadiusError, 0.2) << e.toString();
-  EXPECT_GE(e.branchPointsFound, 0.9 * e.truthBranchPoints) << e.toString();
+  test::expectExtractionTargets(e, voxel);
 }
 
 // Equation 1 on a cylinder whose centreline was given 1 mm off its axis: the points move back

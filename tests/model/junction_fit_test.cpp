@@ -41,17 +41,25 @@ std::vector<TubePoint> polyline(std::initializer_list<glm::dvec3> corners, doubl
   return pts;
 }
 
+// Adds the parent through `corners` (vessel `id`, leaving `grandparent` at its point
+// `grandparentPoint`) and the branch (vessel id + 1) from the parent's point nearest `from` to
+// kBranchEnd.
+void addParentAndBranch(VesselTreeBuilder& b, int id, int grandparent, int grandparentPoint, std::initializer_list<glm::dvec3> corners, glm::dvec3 from,
+                        double branchRadius) {
+  const auto parent = polyline(corners, kRadius);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    if (glm::distance(parent[i].positionMm, from) < glm::distance(parent[k].positionMm, from)) k = i;
+  auto branch = polyline({from, kBranchEnd}, branchRadius);
+  branch[0] = parent[k];
+  b.addVessel(id, grandparent, grandparentPoint, parent);
+  b.addVessel(id + 1, id, static_cast<int>(k), branch);
+}
+
 // The parent runs up the stem and on down one arm through `at`; the branch leaves from `at`.
 VesselTree yTree(glm::dvec3 at, double branchRadius = kRadius) {
   VesselTreeBuilder b;
-  const auto parent = polyline({kUpstream, at, kAlong}, kRadius);
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < parent.size(); ++i)
-    if (glm::distance(parent[i].positionMm, at) < glm::distance(parent[k].positionMm, at)) k = i;
-  auto branch = polyline({at, kBranchEnd}, branchRadius);
-  branch[0] = parent[k];
-  b.addVessel(1, Vessel::kNoParent, -1, parent);
-  b.addVessel(2, 1, static_cast<int>(k), branch);
+  addParentAndBranch(b, 1, Vessel::kNoParent, -1, {kUpstream, at, kAlong}, at, branchRadius);
   return std::move(b).build();
 }
 
@@ -105,20 +113,14 @@ TEST(JunctionFit, KeepsTheBranchPointWhereItsParentStartsWithinTheBall) {
   VesselTreeBuilder b;
   const glm::dvec3 parentStart = kSkeletonJunction - glm::dvec3(1.2, 0, 0);
   b.addVessel(1, Vessel::kNoParent, -1, polyline({parentStart - glm::dvec3(0, 6, 0), parentStart + glm::dvec3(0, 6, 0)}, kRadius));
-  const auto parent = polyline({parentStart, kSkeletonJunction, kAlong}, kRadius);
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < parent.size(); ++i)
-    if (glm::distance(parent[i].positionMm, kSkeletonJunction) < glm::distance(parent[k].positionMm, kSkeletonJunction)) k = i;
-  auto branch = polyline({kSkeletonJunction, kBranchEnd}, kRadius);
-  branch[0] = parent[k];
-  b.addVessel(2, 1, 24, parent);
-  b.addVessel(3, 2, static_cast<int>(k), branch);
+  addParentAndBranch(b, 2, 1, 24, {parentStart, kSkeletonJunction, kAlong}, kSkeletonJunction, kRadius);  // point 24: parentStart
   const VesselTree tree = std::move(b).build();
+  const Volume v = yAngiogram();
   JunctionFitSettings noNarrow;
   noNarrow.narrowForks = false;
-  EXPECT_EQ(fitJunctions(tree, yAngiogram(), {}, noNarrow).pointsOf(2)[0].positionMm, tree.pointsOf(2)[0].positionMm);
+  EXPECT_EQ(fitJunctions(tree, v, {}, noNarrow).pointsOf(2)[0].positionMm, tree.pointsOf(2)[0].positionMm);
   noNarrow.parentStartClearRadii = -1e9;  // the guard off: the same fit moves the point
-  EXPECT_NE(fitJunctions(tree, yAngiogram(), {}, noNarrow).pointsOf(2)[0].positionMm, tree.pointsOf(2)[0].positionMm);
+  EXPECT_NE(fitJunctions(tree, v, {}, noNarrow).pointsOf(2)[0].positionMm, tree.pointsOf(2)[0].positionMm);
 }
 
 TEST(JunctionFit, AnExclusionMaskOfTheWrongSizeIsRefused) {
