@@ -130,6 +130,7 @@ Reference makeReference(const BenchScene& scene, const BenchConfig& c, const std
     ViewSettings v = benchView(c, tf);
     v.sampling.stepVoxels = 1.0 / 16.0;
     v.tubes.simplifyTolerance = 0;
+    v.tubes.coarseToFine = false;
     FrameRenderer renderer(pool);
     renderer.render(scene.scene, {}, camera, v, ref.frame);
   } else if (c.path == BenchPath::Selective) {
@@ -241,7 +242,7 @@ struct BenchOptions {
               paths = "selective,block-vessels,block-volume";
   int frames = 36, modeFrames = 12, reformatSize = 512, flowParticles = 10000;
   double simplify = kDefaultSimplifyTolerance;
-  bool quick = false, noRefine = false;
+  bool quick = false, noRefine = false, noCoarse = false;
 };
 
 void addBenchOptions(CLI::App& cmd, BenchOptions& o) {
@@ -262,6 +263,7 @@ void addBenchOptions(CLI::App& cmd, BenchOptions& o) {
   cmd.add_option("--data", o.data, "Folder of the shared data (for the aorta, BraVa and neuron scenes)")->capture_default_str();
   cmd.add_option("--simplify", o.simplify, "The selective projection's simplification tolerance (fraction of the radius; 0 exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
+  cmd.add_flag("--no-coarse", o.noCoarse, "The selective projection resolves every pixel (no interpolating between the pixels of even x and y)");
   cmd.add_flag("--no-refine-peak", o.noRefine, "MIP: keep the maximum of the samples at the step (no refinement about it)");
   cmd.add_option("--paths", o.paths, "MIP paths to sweep: selective, block-vessels, block-volume")->capture_default_str();
   cmd.add_option("--render-modes", o.renderModes, "Rendering modes to time against their step-1/16 reference (none: skip)")->capture_default_str();
@@ -308,6 +310,7 @@ std::vector<BenchConfig> benchConfigs(const BenchOptions& o, int defaultSize, in
   std::erase_if(configs, [&](const BenchConfig& c) { return std::find(paths.begin(), paths.end(), c.path) == paths.end(); });
   for (BenchConfig& c : configs) {
     c.tubes.simplifyTolerance = o.simplify;
+    c.tubes.coarseToFine = !o.noCoarse;
     c.sampling.refinePeak = !o.noRefine;
   }
   if (o.renderModes == "none") return configs;
@@ -319,6 +322,7 @@ std::vector<BenchConfig> benchConfigs(const BenchOptions& o, int defaultSize, in
         BenchConfig c = BenchConfig::make(path, {defaultSize, defaultSize}, st, 1.0, defaultThreads);
         c.rendering = mode;
         c.tubes.simplifyTolerance = o.simplify;
+        c.tubes.coarseToFine = !o.noCoarse;
         configs.push_back(c);
       }
   }

@@ -35,7 +35,7 @@ struct BenchConfig {
   BenchView view = BenchView::Turn;
   int width = 500, height = 500;
   int threads = 2;
-  TubeSettings tubes{1.0, 0.0, kDefaultSimplifyTolerance};
+  TubeSettings tubes{1.0, 0.0, kDefaultSimplifyTolerance, true};
   SampleSettings sampling;
 
   static BenchConfig make(BenchPath path, ImageSize size, double stepVoxels, double margin, int threads);

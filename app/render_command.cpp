@@ -76,6 +76,10 @@ CLI::Option* addRenderOptions(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--extra-margin", o.view.tubes.extraMarginMm, "Extra margin in mm added to every radius")->check(CLI::Range(0.0, 1000.0))->capture_default_str();
   cmd.add_option("--simplify", o.view.tubes.simplifyTolerance, "Projection: drop centreline points within this fraction of their radius of the simplified tube (0: exact)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str();
+  cmd.add_flag_callback("--no-coarse", [&o] { o.view.tubes.coarseToFine = false; },
+                        "Projection: resolve every pixel (no interpolating between the pixels of even x and y)");
+  cmd.add_flag_callback("--exact", [&o] { o.view.tubes.coarseToFine = false; o.view.tubes.simplifyTolerance = 0; },
+                        "Projection: the exact definition at every pixel (--simplify 0 --no-coarse)");
   addEnumOption(cmd, "--vessels", o.view.sampling.vessels, {{"every", RayVessels::Every}, {"nearest", RayVessels::Nearest}},
                 "Selective path: sample every vessel on a ray (no dark seams where vessels cross) or only the nearest one (the paper's rule)");
   cmd.add_flag_callback("--no-refine-peak", [&o] { o.view.sampling.refinePeak = false; },

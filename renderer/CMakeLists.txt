@@ -11,6 +11,7 @@ add_library(tubecast_renderer STATIC
   projection/screen_primitive.cpp
   projection/tube_simplify.cpp
   projection/footprint.cpp
+  projection/coarse_to_fine.cpp
   sampling/volume_sampler.cpp
   cast/mip_run_x8.cpp
   cast/selective_mip.cpp

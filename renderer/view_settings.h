@@ -27,7 +27,7 @@ inline constexpr double kDefaultSimplifyTolerance = 0.002;
 
 struct ViewSettings {
   RenderPath path = RenderPath::Selective;
-  TubeSettings tubes{1.0, 0.0, kDefaultSimplifyTolerance};
+  TubeSettings tubes{1.0, 0.0, kDefaultSimplifyTolerance, true};
   SampleSettings sampling;
   BlockBox blockBox = BlockBox::Volume;  // block path
   ModeSettings mode;                     // MIP unless set; colour modes need mode.transferFunction

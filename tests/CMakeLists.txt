@@ -36,6 +36,7 @@ add_executable(tubecast_tests
   renderer/screen_primitive_test.cpp
   renderer/tube_simplify_test.cpp
   renderer/footprint_test.cpp
+  renderer/coarse_to_fine_test.cpp
   renderer/volume_sampler_test.cpp
   renderer/mip_kernels_test.cpp
   renderer/selective_mip_test.cpp

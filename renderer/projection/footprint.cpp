@@ -30,7 +30,7 @@ void Footprint::setIntervals(bool on) {
   if (!on) {
     std::vector<std::uint32_t>().swap(intervalFirst_);
     std::vector<std::uint8_t>().swap(intervalCount_);
-    std::vector<std::uint8_t>().swap(intervalStore_);
+    std::vector<std::uint16_t>().swap(intervalStore_);
     std::vector<std::vector<RayInterval>>().swap(stores_);
     return;
   }
@@ -40,7 +40,7 @@ void Footprint::setIntervals(bool on) {
 }
 
 void Footprint::beginIntervals(int threads) {
-  if (threads > 256) throw std::invalid_argument("Footprint: at most 256 threads fill the intervals");
+  if (threads > kMaxStores) throw std::invalid_argument("Footprint: at most 65536 stores hold the intervals");
   stores_.resize(static_cast<std::size_t>(threads));
   for (auto& s : stores_) s.clear();
 }
@@ -158,9 +158,12 @@ std::size_t resolveIntervals(std::span<VesselHit> hits, std::vector<RayInterval>
 }
 
 ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std::uint8_t> visible, const Camera& camera,
-                                    const TubeSettings& tubes, bool intervals, TilePool& pool, Footprint& out) {
+                                    const TubeSettings& tubes, bool wantIntervals, TilePool& pool, Footprint& out) {
   const auto start = std::chrono::steady_clock::now();
   ProjectStats stats;
+  // Coarse to fine decides from every interval, with or without the caller's asking, so that
+  // the nearest interval of a pixel is the same whether or not the others are kept.
+  const bool intervals = wantIntervals || tubes.coarseToFine;
   const int W = camera.width, H = camera.height;
   if (out.width != W || out.height != H) out.resize(W, H);
   if (out.hasIntervals() != intervals) out.setIntervals(intervals);
@@ -179,15 +182,19 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
     s.tests = s.hitCount = s.dropped = 0;
     s.thread = static_cast<int>(t);
   }
-  pool.forEachTile(W, H, [&](const Tile& tile, int thread) {
-    const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
-    if (binStart_[bin] == binStart_[bin + 1]) {  // nothing projects here
-      if (!out.uncoveredTiles.clean(tile)) clearTile(tile, intervals, out);
-      out.uncoveredTiles.set(tile, true);
-      return;
-    }
-    resolveTile({tile, tile.x1 - tile.x0}, binStart_[bin], binStart_[bin + 1], rays, intervals, scratch_[static_cast<std::size_t>(thread)], out);
-  });
+  if (tubes.coarseToFine) {
+    projectCoarseToFine(rays, intervals, tilesX, pool, out);
+  } else {
+    pool.forEachTile(W, H, [&](const Tile& tile, int thread) {
+      const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
+      if (binStart_[bin] == binStart_[bin + 1]) {  // nothing projects here
+        if (!out.uncoveredTiles.clean(tile)) clearTile(tile, intervals, out);
+        out.uncoveredTiles.set(tile, true);
+        return;
+      }
+      resolveTile(TileView::all(tile), binStart_[bin], binStart_[bin + 1], rays, intervals, scratch_[static_cast<std::size_t>(thread)], out);
+    });
+  }
   for (const Scratch& s : scratch_) {
     stats.pixelTests += s.tests;
     stats.pixelHits += s.hitCount;
@@ -262,88 +269,112 @@ void TubeProjector::clearTile(const Tile& tile, bool intervals, Footprint& out) 
   }
 }
 
-// The tile's rays, once; their directions also as three arrays, padded by three lanes, for the
-// four-ray test.
-void TubeProjector::setUpRays(const TileView& t, const RayGenerator& rays, Scratch& s) {
-  const std::size_t tilePixels = static_cast<std::size_t>(t.width) * (t.tile.y1 - t.tile.y0);
-  s.rays.resize(tilePixels);
-  s.tNear.assign(tilePixels + 3, 0.0);  // padded like dx
-  for (std::vector<double>* d : {&s.dx, &s.dy, &s.dz}) d->assign(tilePixels + 3, 0.0);
-  for (std::size_t k = tilePixels; k < tilePixels + 3; ++k) s.dz[k] = 1.0;
-  for (int y = t.tile.y0; y < t.tile.y1; ++y)
-    for (int x = t.tile.x0; x < t.tile.x1; ++x) {
-      const std::size_t k = t.pixel(x, y);
-      s.rays[k] = rays.ray(x, y);
-      s.tNear[k] = rays.nearT(s.rays[k]);
-      s.dx[k] = s.rays[k].direction.x;
-      s.dy[k] = s.rays[k].direction.y;
-      s.dz[k] = s.rays[k].direction.z;
-    }
+TubeProjector::TileView TubeProjector::TileView::coarse(const Tile& t) {
+  const int x0 = t.x0 + (t.x0 & 1), y0 = t.y0 + (t.y0 & 1);
+  return {t, x0, y0, std::max(0, (t.x1 - x0 + 1) / 2), std::max(0, (t.y1 - y0 + 1) / 2), 1};
+}
+
+// The per-pixel arrays for `count` pixels, padded by three lanes for the four-ray test and the
+// four-pixel merge at a row's end; no pixel has a ray or an open piece yet.
+void TubeProjector::resetPixels(std::size_t count, Scratch& s) {
+  s.rays.resize(count);
+  s.tNear.assign(count + 3, 0.0);
+  for (std::vector<double>* d : {&s.dx, &s.dy, &s.dz}) d->assign(count + 3, 0.0);
+  for (std::size_t k = count; k < count + 3; ++k) s.dz[k] = 1.0;
   s.hits.clear();
   s.pixelOf.clear();
   s.entryPrim.clear();
-  // Padded by three like dx, for the four-pixel merge at a row's end.
-  s.openIn.assign(tilePixels + 3, 0.0);
-  s.openOut.assign(tilePixels + 3, 0.0);
-  s.openPoint.assign(tilePixels + 3, -1);
-  s.openEntry.assign(tilePixels + 3, kNoPrimitive);
-  s.openVessel.assign(tilePixels + 3, -1);
+  s.openIn.assign(count + 3, 0.0);
+  s.openOut.assign(count + 3, 0.0);
+  s.openPoint.assign(count + 3, -1);
+  s.openEntry.assign(count + 3, kNoPrimitive);
+  s.openVessel.assign(count + 3, -1);
+}
+
+// The rays of the view's pixels, once per tile; their directions also as three arrays, for the
+// four-ray test.
+void TubeProjector::setUpRays(const TileView& t, const RayGenerator& rays, Scratch& s) {
+  resetPixels(t.count(), s);
+  t.forEachPixel([&](int x, int y, std::size_t k) {
+    s.rays[k] = rays.ray(x, y);
+    s.tNear[k] = rays.nearT(s.rays[k]);
+    s.dx[k] = s.rays[k].direction.x;
+    s.dy[k] = s.rays[k].direction.y;
+    s.dz[k] = s.rays[k].direction.z;
+  });
 }
 
 void TubeProjector::resolveTile(const TileView& t, std::uint32_t binBegin, std::uint32_t binEnd, const RayGenerator& rays,
                                 bool intervals, Scratch& s, Footprint& out) {
   setUpRays(t, rays, s);
+  testTilePrimitives(t, binBegin, binEnd, s);
+  writeTile(t, intervals, true, s, out);
+  out.uncoveredTiles.set(t.tile, s.hits.empty());
+}
+
+// Every primitive of the tile's bin on the view's pixels, then the pieces closed and named.
+void TubeProjector::testTilePrimitives(const TileView& t, std::uint32_t binBegin, std::uint32_t binEnd, Scratch& s) {
   std::uint64_t tests = 0, met = 0;  // counted locally: the scratch of another thread may share a cache line
   const bool wide = haveWideConeTest();
-  for (std::uint32_t b = binBegin; b < binEnd; ++b) testPrimitive(t, binItems_[b], wide, s, tests, met);
+  for (std::uint32_t b = binBegin; b < binEnd; ++b) {
+    if (t.isListed()) testListed(t, binItems_[b], wide, s, tests, met);
+    else testPrimitive(t, binItems_[b], wide, s, tests, met);
+  }
   for (std::size_t k = 0; k < s.rays.size(); ++k) closePiece(s, k);
   for (std::size_t li = 0; li < s.hits.size(); ++li) nameEntryPoint(s, li, s.pixelOf[li]);
   s.tests += tests;
   s.hitCount += met;
-  writeTile(t, intervals, s, out);
-  out.uncoveredTiles.set(t.tile, s.hits.empty());
 }
 
-// Tests one primitive on every pixel of its bound within the tile, a row at a time.
+// Four pixels of the view, k0 to k0 + 3, at xs in row y, against one primitive; the same answers
+// as testPixelInterval, lane by lane. Hits that merge into their pixel's open piece are merged
+// four at once; the rest one by one.
+[[gnu::always_inline]] inline void TubeProjector::testFour(const ScreenPrimitive& p, std::uint32_t primIndex, std::size_t k0, unsigned lanes, const int (&xs)[4], int y,
+                             Scratch& s, std::uint64_t& met) {
+  double t0[4], t1[4];
+  const unsigned metMask = intersect4(*p.cone, p.fromEye, &s.dx[k0], &s.dy[k0], &s.dz[k0], t0, t1);
+  const OpenPieces4 open{&s.openIn[k0], &s.openOut[k0], &s.openVessel[k0], &s.openPoint[k0], &s.openEntry[k0]};
+  const MergeResult4 merged = mergeSolidHits4(t0, t1, metMask, &s.tNear[k0], lanes, p.vessel, primIndex, open);
+  met += static_cast<std::uint64_t>(kLaneCount[merged.solid]);
+  for (unsigned rest = (p.mayBeThin ? lanes : merged.solid) & ~merged.merged; rest; rest &= rest - 1) {
+    const int j = __builtin_ctz(rest);
+    const std::size_t k = k0 + static_cast<std::size_t>(j);
+    PixelHit h;
+    if (merged.solid >> j & 1u) {
+      h.tIn = std::max(t0[j], s.tNear[k]);
+      h.tOut = t1[j];
+      h.point = -1;
+      addHit(p, primIndex, k, h, true, s);
+    } else if (thinRuleHit(p, s.rays[k], s.tNear[k], xs[j], y, h)) {
+      ++met;
+      addHit(p, primIndex, k, h, false, s);
+    }
+  }
+}
+
+// Tests one primitive on every pixel of a dense view within its bound, a row at a time.
 void TubeProjector::testPrimitive(const TileView& t, std::uint32_t primIndex, bool wide, Scratch& s, std::uint64_t& tests,
                                   std::uint64_t& met) {
   const ScreenPrimitive& p = prims_[primIndex];
   const Tile& tile = t.tile;
-  const int x0 = std::max(p.x0, tile.x0), x1 = std::min(p.x1, tile.x1 - 1);
-  const int y0 = std::max(p.y0, tile.y0), y1 = std::min(p.y1, tile.y1 - 1);
-  tests += static_cast<std::uint64_t>(x1 - x0 + 1) * static_cast<std::uint64_t>(y1 - y0 + 1);
+  const int step = t.step();
+  const int x0 = t.alignX(std::max(p.x0, tile.x0)), x1 = std::min(p.x1, tile.x1 - 1);
+  const int y0 = t.alignY(std::max(p.y0, tile.y0)), y1 = std::min(p.y1, tile.y1 - 1);
+  if (x0 > x1 || y0 > y1) return;
+  const int columns = ((x1 - x0) >> t.shift) + 1;
+  tests += static_cast<std::uint64_t>(columns) * static_cast<std::uint64_t>(((y1 - y0) >> t.shift) + 1);
   // The four-ray test costs about three scalar ones: worth it from three pixels a row.
-  if (wide && p.perspective && !p.cone->sphereOnly && x1 - x0 >= 2) {
-    // Four pixels of a row at a time; the same answers as testPixelInterval, lane by lane. Hits
-    // that merge into their pixel's open piece are merged four at once; the rest one by one.
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; x += 4) {
-        const std::size_t k0 = t.pixel(x, y);
-        double t0[4], t1[4];
-        const unsigned metMask = intersect4(*p.cone, p.fromEye, &s.dx[k0], &s.dy[k0], &s.dz[k0], t0, t1);
-        const unsigned lanes = (1u << std::min(4, x1 - x + 1)) - 1u;
-        const OpenPieces4 open{&s.openIn[k0], &s.openOut[k0], &s.openVessel[k0], &s.openPoint[k0], &s.openEntry[k0]};
-        const MergeResult4 merged = mergeSolidHits4(t0, t1, metMask, &s.tNear[k0], lanes, p.vessel, primIndex, open);
-        met += static_cast<std::uint64_t>(kLaneCount[merged.solid]);
-        for (unsigned rest = (p.mayBeThin ? lanes : merged.solid) & ~merged.merged; rest; rest &= rest - 1) {
-          const int j = __builtin_ctz(rest);
-          const std::size_t k = k0 + static_cast<std::size_t>(j);
-          PixelHit h;
-          if (merged.solid >> j & 1u) {
-            h.tIn = std::max(t0[j], s.tNear[k]);
-            h.tOut = t1[j];
-            h.point = -1;
-            addHit(p, primIndex, k, h, true, s);
-          } else if (thinRuleHit(p, s.rays[k], s.tNear[k], x + j, y, h)) {
-            ++met;
-            addHit(p, primIndex, k, h, false, s);
-          }
-        }
+  if (wide && p.perspective && !p.cone->sphereOnly && columns >= 3) {
+    for (int y = y0; y <= y1; y += step)
+      for (int x = x0; x <= x1; x += 4 * step) {
+        const unsigned lanes = (1u << std::min(4, ((x1 - x) >> t.shift) + 1)) - 1u;
+        const int xs[4] = {x, x + step, x + 2 * step, x + 3 * step};
+        testFour(p, primIndex, t.pixel(x, y), lanes, xs, y, s, met);
       }
     return;
   }
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
+  for (int y = y0; y <= y1; y += step)
+    for (int x = x0; x <= x1; x += step) {
       const std::size_t k = t.pixel(x, y);
       PixelHit h;
       bool solid;
@@ -351,6 +382,35 @@ void TubeProjector::testPrimitive(const TileView& t, std::uint32_t primIndex, bo
       ++met;
       addHit(p, primIndex, k, h, solid, s);
     }
+}
+
+// The same on a listed view: each row's listed pixels within the bound, four at a time.
+void TubeProjector::testListed(const TileView& t, std::uint32_t primIndex, bool wide, Scratch& s, std::uint64_t& tests,
+                               std::uint64_t& met) {
+  const ScreenPrimitive& p = prims_[primIndex];
+  const Tile& tile = t.tile;
+  const int x0 = std::max(p.x0, tile.x0), x1 = std::min(p.x1, tile.x1 - 1);
+  if (x0 > x1) return;
+  const bool wideOk = wide && p.perspective && !p.cone->sphereOnly;
+  for (int y = std::max(p.y0, tile.y0); y <= std::min(p.y1, tile.y1 - 1); ++y) {
+    const std::size_t kb = t.listedBefore(x0, y), ke = t.listedBefore(x1 + 1, y);
+    tests += ke - kb;
+    if (wideOk && ke - kb >= 3) {
+      for (std::size_t k0 = kb; k0 < ke; k0 += 4) {
+        const unsigned lanes = (1u << std::min<std::size_t>(4, ke - k0)) - 1u;
+        const int xs[4] = {t.listX[k0], t.listX[k0 + 1], t.listX[k0 + 2], t.listX[k0 + 3]};  // (padded)
+        testFour(p, primIndex, k0, lanes, xs, y, s, met);
+      }
+      continue;
+    }
+    for (std::size_t k = kb; k < ke; ++k) {
+      PixelHit h;
+      bool solid;
+      if (!testPixelInterval(p, s.rays[k], s.tNear[k], t.listX[k], y, p.mayBeThin, h, solid)) continue;
+      ++met;
+      addHit(p, primIndex, k, h, solid, s);
+    }
+  }
 }
 
 // Consecutive cones of a vessel overlap along most rays: a hit merges into the pixel's open piece
@@ -409,7 +469,9 @@ void TubeProjector::nameEntryPoint(Scratch& s, std::size_t piece, std::size_t pi
 }
 
 // Groups the tile's hits by pixel (counting sort), then resolves each pixel into the footprint.
-void TubeProjector::writeTile(const TileView& t, bool intervals, Scratch& s, Footprint& out) {
+// With clearFirst the tile is cleared whole (most of its pixels have no hit) before the pixels
+// with hits are written; without, only those are written.
+void TubeProjector::writeTile(const TileView& t, bool intervals, bool clearFirst, Scratch& s, Footprint& out) {
   const std::size_t tilePixels = s.rays.size();
   s.start.assign(tilePixels + 1, 0);
   for (std::uint32_t k : s.pixelOf) ++s.start[k + 1];
@@ -418,15 +480,12 @@ void TubeProjector::writeTile(const TileView& t, bool intervals, Scratch& s, Foo
   std::vector<VesselHit>& sorted = s.grouped;
   sorted.resize(s.hits.size());
   for (std::size_t h = 0; h < s.hits.size(); ++h) sorted[s.order[s.pixelOf[h]]++] = s.hits[h];
-  // The tile is cleared whole (most of its pixels have no hit), then the pixels with hits written.
-  clearTile(t.tile, intervals, out);
-  for (int y = t.tile.y0; y < t.tile.y1; ++y)
-    for (int x = t.tile.x0; x < t.tile.x1; ++x) {
-      const std::size_t k = t.pixel(x, y);
-      if (s.start[k + 1] == s.start[k]) continue;
-      const std::span<VesselHit> pixelHits(sorted.data() + s.start[k], s.start[k + 1] - s.start[k]);
-      writePixel(pixelHits, out.index(x, y), intervals, s.thread, out, s.dropped);
-    }
+  if (clearFirst) clearTile(t.tile, intervals, out);
+  t.forEachPixel([&](int x, int y, std::size_t k) {
+    if (s.start[k + 1] == s.start[k]) return;
+    const std::span<VesselHit> pixelHits(sorted.data() + s.start[k], s.start[k + 1] - s.start[k]);
+    writePixel(pixelHits, out.index(x, y), intervals, s.thread, out, s.dropped);
+  });
 }
 
 void writePixel(std::span<VesselHit> hits, std::size_t i, bool intervals, int thread, Footprint& out, std::uint64_t& dropped) {

@@ -45,6 +45,7 @@ struct Footprint {
   // are kept per thread of the pass that resolved them, so a frame's tiles write without sharing
   // and memory follows the covered pixels, not the window.
   static constexpr int kMaxIntervals = 32;
+  static constexpr int kMaxStores = 65536;
   bool hasIntervals() const { return intervalsOn_; }
   void setIntervals(bool on);
   std::span<const RayInterval> intervals(std::size_t i) const {
@@ -55,7 +56,7 @@ struct Footprint {
   void beginIntervals(int threads);
   std::vector<RayInterval>& store(int thread) { return stores_[static_cast<std::size_t>(thread)]; }
   void setIntervalsOf(std::size_t i, int thread, std::size_t first, std::size_t count) {
-    intervalStore_[i] = static_cast<std::uint8_t>(thread);
+    intervalStore_[i] = static_cast<std::uint16_t>(thread);
     intervalFirst_[i] = static_cast<std::uint32_t>(first);
     intervalCount_[i] = static_cast<std::uint8_t>(count);
   }
@@ -68,7 +69,8 @@ struct Footprint {
  private:
   bool intervalsOn_ = false;
   std::vector<std::uint32_t> intervalFirst_;
-  std::vector<std::uint8_t> intervalCount_, intervalStore_;
+  std::vector<std::uint8_t> intervalCount_;
+  std::vector<std::uint16_t> intervalStore_;
   std::vector<std::vector<RayInterval>> stores_;
 };
 
@@ -100,7 +102,14 @@ struct TubeSettings {
   // Projection only: drop centreline points whose sphere lies within this fraction of its
   // radius of the simplified tube (tube_simplify.h); 0 projects the exact definition.
   double simplifyTolerance = 0.0;
+  // Projection only: resolve the pixels of even x and y exactly, and each pixel between them
+  // from those about it where they agree (coarse_to_fine.h); false resolves every pixel. The
+  // footprint then always keeps every interval (the rule looks at them all).
+  bool coarseToFine = false;
 };
+
+// Coarse to fine's blocks (coarse_to_fine.h): pixels square, fixed by the frame.
+inline constexpr int kCoarseBlockPx = 16;
 
 struct ProjectStats {
   std::uint64_t primitives = 0;    // round cones in front of the eye and in view
@@ -165,13 +174,55 @@ class TubeProjector {
     std::vector<double> openIn, openOut;
     std::vector<std::int32_t> openVessel, openPoint;
     std::vector<std::uint32_t> openEntry;
+    // Coarse to fine: per tile pixel, whether its exact test is still to be made; those pixels as
+    // a listed view's lists.
+    std::vector<std::uint8_t> need;
+    std::vector<std::int32_t> listX;
+    std::vector<std::uint32_t> before;
     std::uint64_t tests = 0, hitCount = 0, dropped = 0;
-    int thread = 0;
+    int thread = 0;  // also the interval store it fills
   };
+  // The pixels of a tile that one pass resolves, which the scratch arrays hold row by row:
+  //  - dense: all of them (shift 0), or those of even x and y (shift 1, the coarse grid, the
+  //    same pixels for any tiling);
+  //  - listed: only those in a list (by row, then x), whatever their places.
   struct TileView {
     Tile tile;
-    int width;  // pixels of the tile's row
-    std::size_t pixel(int x, int y) const { return static_cast<std::size_t>(y - tile.y0) * width + (x - tile.x0); }
+    int x0 = 0, y0 = 0;       // dense: the tile's first pixel on the grid
+    int width = 0, rows = 0;  // dense: grid pixels per row, and rows
+    int shift = 0;
+    // Listed: pixel k is (listX[k], its row); before[(y - tile.y0) * (tile width + 1) + x - tile.x0]
+    // counts the listed pixels before (x, y), rows first.
+    const std::int32_t* listX = nullptr;
+    const std::uint32_t* before = nullptr;
+    std::size_t listed = 0;
+
+    bool isListed() const { return listX != nullptr; }
+    int step() const { return 1 << shift; }
+    std::size_t count() const { return isListed() ? listed : static_cast<std::size_t>(width) * static_cast<std::size_t>(rows); }
+    std::size_t pixel(int x, int y) const {
+      return static_cast<std::size_t>((y - y0) >> shift) * width + static_cast<std::size_t>((x - x0) >> shift);
+    }
+    // Listed: the pixels of row y from x on (x within the tile or its end).
+    std::size_t listedBefore(int x, int y) const {
+      return before[static_cast<std::size_t>(y - tile.y0) * static_cast<std::size_t>(tile.x1 - tile.x0 + 1) + static_cast<std::size_t>(x - tile.x0)];
+    }
+    // The first pixel on the grid at or after x (x >= x0), and likewise for a row.
+    int alignX(int x) const { return x + ((x - x0) & (step() - 1)); }
+    int alignY(int y) const { return y + ((y - y0) & (step() - 1)); }
+    // f(x, y, k) for every pixel of the view, rows first.
+    template <class F>
+    void forEachPixel(F&& f) const {
+      if (isListed()) {
+        for (int y = tile.y0; y < tile.y1; ++y)
+          for (std::size_t k = listedBefore(tile.x0, y), e = listedBefore(tile.x1, y); k < e; ++k) f(listX[k], y, k);
+        return;
+      }
+      for (int y = y0; y < tile.y1; y += step())
+        for (int x = x0; x < tile.x1; x += step()) f(x, y, pixel(x, y));
+    }
+    static TileView all(const Tile& t) { return {t, t.x0, t.y0, t.x1 - t.x0, t.y1 - t.y0, 0}; }
+    static TileView coarse(const Tile& t);
   };
 
   void updateSolids(const VesselTree& tree, std::span<const std::uint8_t> visible, const TubeSettings& tubes);
@@ -181,12 +232,25 @@ class TubeProjector {
                    Scratch& s, Footprint& out);
   static void clearTile(const Tile& tile, bool intervals, Footprint& out);
   static void setUpRays(const TileView& t, const RayGenerator& rays, Scratch& s);
+  static void resetPixels(std::size_t count, Scratch& s);
   void testPrimitive(const TileView& t, std::uint32_t primIndex, bool wide, Scratch& s, std::uint64_t& tests, std::uint64_t& met);
+  void testListed(const TileView& t, std::uint32_t primIndex, bool wide, Scratch& s, std::uint64_t& tests, std::uint64_t& met);
+  void testFour(const ScreenPrimitive& p, std::uint32_t primIndex, std::size_t k0, unsigned lanes, const int (&xs)[4], int y, Scratch& s,
+                std::uint64_t& met);
   void addHit(const ScreenPrimitive& p, std::uint32_t primIndex, std::size_t k, PixelHit h, bool solid, Scratch& s);
   void nameOpenPoint(Scratch& s, std::size_t pixel) const;
   static void closePiece(Scratch& s, std::size_t pixel);
   void nameEntryPoint(Scratch& s, std::size_t piece, std::size_t pixel) const;
-  static void writeTile(const TileView& t, bool intervals, Scratch& s, Footprint& out);
+  static void writeTile(const TileView& t, bool intervals, bool clearFirst, Scratch& s, Footprint& out);
+  // Coarse to fine (coarse_to_fine.cpp): the grid's pixels of every tile, then the rest.
+  void projectCoarseToFine(const RayGenerator& rays, bool intervals, int tilesX, TilePool& pool, Footprint& out);
+  void refineTile(const Tile& tile, std::uint32_t binBegin, std::uint32_t binEnd, const RayGenerator& rays, bool intervals,
+                  Scratch& s, Footprint& out);
+  void markThickBlocks(int width, int height);
+  bool thickBlock(int x, int y) const { return thickBlocks_[static_cast<std::size_t>(y / kCoarseBlockPx * blocksX_ + x / kCoarseBlockPx)] != 0; }
+  template <class Keep>
+  static TileView listPixels(const Tile& tile, Scratch& s, Keep keep);
+  void testTilePrimitives(const TileView& t, std::uint32_t binBegin, std::uint32_t binEnd, Scratch& s);
 
   TubeSolids solids_;
   // What solids_ was built from.
@@ -195,6 +259,10 @@ class TubeProjector {
   std::vector<std::uint8_t> solidsVisible_;
   std::vector<ScreenPrimitive> prims_;
   std::vector<std::uint32_t> binStart_, binItems_, binFill_;
+  // Coarse to fine: per tile, whether the first pass resolved it whole; per block of the frame,
+  // whether a thick primitive reaches it.
+  std::vector<std::uint8_t> resolvedWhole_, thickBlocks_;
+  int blocksX_ = 0;
   std::vector<Scratch> scratch_;
 };
 

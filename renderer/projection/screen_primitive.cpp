@@ -145,6 +145,7 @@ ScreenPrimitive projectPrimitive(const RoundCone& cone, const RayGenerator& rays
     pxRadius = minR / maxDist / (2.0 * rays.halfHeight() / H);
   }
   p.mayBeThin = !(pxRadius > 0.75);
+  p.pxRadius = pxRadius > 0 ? pxRadius : 0.0;  // (NaN reads as thin)
   return p;
 }
 

@@ -30,6 +30,7 @@ struct ScreenPrimitive {
   std::int32_t point1 = 0;
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive pixel bound (empty if x1 < x0)
   bool mayBeThin = true;      // the projected radius may be under a pixel: the thin rule can apply
+  double pxRadius = 0;        // a lower bound of its smallest sphere's projected radius, pixels
   bool hasAxis = false;       // part of the centreline lies in front of the near plane
   double s0 = 0, s1 = 1;      // that part, as parameters along a -> b
   double au = 0, av = 0, bu = 0, bv = 0;  // its projection in continuous pixel coordinates

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "footprint_tilings.h"
 #include "render_fixtures.h"
 #include "renderer/projection/footprint.h"
 #include "renderer/reference_renderer.h"
@@ -138,29 +139,9 @@ TEST(Footprint, CacheFollowsTheTreeNotItsAddress) {
 TEST(Footprint, SameForAnyThreadCountAndTileSize) {
   const Scene& s = test::smallPhantom();
   const Camera camera = Camera::fitted(s.tree.bounds(true), 30, 20, 1.3, 20, 97, 83);
-  Footprint first;
-  bool haveFirst = false;
-  for (int threads : {1, 2, 3}) {
-    TilePool pool(threads);
-    for (int tile : {7, 16, 32, 64}) {
-      TubeProjector projector;
-      TubeSettings o;
-      pool.setTileSize(tile);
-      o.margin = 2.0;
-      Footprint f;
-      projector.project(s.tree, {}, camera, o, false, pool, f);
-      if (!haveFirst) {
-        first = f;
-        haveFirst = true;
-        EXPECT_GT(first.coveredCount(), 500u);
-        continue;
-      }
-      EXPECT_EQ(f.vessel, first.vessel) << threads << " threads, tile " << tile;
-      EXPECT_EQ(f.point, first.point);
-      EXPECT_EQ(std::memcmp(f.tIn.data(), first.tIn.data(), f.tIn.size() * sizeof(float)), 0);
-      EXPECT_EQ(std::memcmp(f.tOut.data(), first.tOut.data(), f.tOut.size() * sizeof(float)), 0);
-    }
-  }
+  TubeSettings o;
+  o.margin = 2.0;
+  test::expectSameForAnyTiling(s.tree, camera, o, false, 500);
 }
 
 TEST(Footprint, HidingASubtreeRemovesExactlyItsVessels) {
