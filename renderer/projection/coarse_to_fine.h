@@ -29,7 +29,7 @@
 namespace tc {
 
 inline constexpr double kCoarseMinRadiusPx = 2.0;
-inline constexpr double kCoarseThickRadiusPx = 8.0;
+inline constexpr double kCoarseThickRadiusPx = 16.0;
 inline constexpr double kCoarseErrorPx = 0.25;
 inline constexpr std::int32_t kCoarsePointSpread = 8;
 

@@ -86,20 +86,27 @@ TEST(CoarseToFine, StaysWithinItsToleranceOfTheExactProjectionOn200RandomCameras
 }
 
 // A thick view of the small phantom, where most pixels are interpolated.
-Camera closeUp(const Scene& s, int w, int h) { return Camera::fitted(s.tree.bounds(true), 30, 20, 3.0, 20, w, h); }
+Camera closeUp(const Scene& s, int w, int h) { return Camera::fitted(s.tree.bounds(true), 30, 20, 6.0, 20, w, h); }
 
 TEST(CoarseToFine, SameForAnyThreadCountAndTileSize) {
   const Scene& s = test::smallPhantom();
   TubeSettings o;
   o.coarseToFine = true;
-  for (bool intervals : {false, true}) test::expectSameForAnyTiling(s.tree, closeUp(s, 161, 123), o, intervals, 2000);
+  const Camera camera = closeUp(s, 241, 203);
+  for (bool intervals : {false, true}) test::expectSameForAnyTiling(s.tree, camera, o, intervals, 2000);
+  TilePool pool(2);
+  TubeProjector projector;
+  Footprint f;
+  const std::uint64_t coarseTests = projector.project(s.tree, {}, camera, o, false, pool, f).pixelTests;
+  o.coarseToFine = false;
+  EXPECT_LT(coarseTests, projector.project(s.tree, {}, camera, o, false, pool, f).pixelTests) << "some pixels are interpolated";
 }
 
 // Sampling every vessel or only the nearest must not change the nearest: its first interval is
 // the footprint's own, and both decide alike.
 TEST(CoarseToFine, TheNearestIntervalIsTheSameWithOrWithoutTheOthers) {
   const Scene& s = test::smallPhantom();
-  const Camera camera = closeUp(s, 140, 140);
+  const Camera camera = closeUp(s, 240, 240);
   TilePool pool(2);
   TubeProjector projector;
   TubeSettings o;
@@ -123,10 +130,10 @@ TEST(CoarseToFine, TheNearestIntervalIsTheSameWithOrWithoutTheOthers) {
   }
 }
 
-// A sub-pixel vessel in front of a thick one, along a row between the grid's rows, is kept.
+// A sub-pixel vessel in front of a thick one, along an odd row (between the grid's rows), is kept.
 TEST(CoarseToFine, KeepsAThinVesselBetweenTheGridsPixels) {
   const VesselTree tree = test::treeOf({test::straight(1, {-30, 0, 0}, {30, 0, 0}, 31, 12.0),
-                                        test::straight(2, {-30, -14, 0.5}, {30, -14, 0.5}, 31, 0.05)});
+                                        test::straight(2, {-30, -14, 0.16}, {30, -14, 0.16}, 31, 0.05)});
   Camera c;
   c.position = {0, -200, 0};
   c.focalPoint = {0, 0, 0};
