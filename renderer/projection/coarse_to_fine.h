@@ -16,8 +16,8 @@
 // kCoarseThickRadiusPx reaches; every pixel of the other blocks is resolved exactly. The blocks
 // are the frame's, so the result is the same for any tiling and thread count.
 //
-// Against the exact projection (coarse_to_fine_test.cpp, 200 random trees and cameras): 7 in a
-// million covered pixels change vessel, 43 in a million entries or exits move by over a pixel's
+// Against the exact projection (coarse_to_fine_test.cpp, 200 random trees and cameras): 5 in a
+// million covered pixels change vessel, 39 in a million entries or exits move by over a pixel's
 // width (at most 2.2), and under one point in ten thousand lies more than kCoarsePointSpread
 // from the exact one (a pick names a point of the vessel a few points along).
 #include <cstddef>

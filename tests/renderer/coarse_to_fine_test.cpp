@@ -76,6 +76,9 @@ TEST(CoarseToFine, StaysWithinItsToleranceOfTheExactProjectionOn200RandomCameras
   RecordProperty("differ_per_million", std::to_string(differ * 1000000 / std::max<std::uint64_t>(1, covered)));
   RecordProperty("worst_depth_error_px", std::to_string(worstPx));
   RecordProperty("worst_point_error", std::to_string(worstPoint));
+  RecordProperty("over_one_pixel_per_million", std::to_string(overOnePixel * 1000000 / std::max<std::uint64_t>(1, compared)));
+  RecordProperty("points_over_spread", std::to_string(points));
+  RecordProperty("tests_per_thousand_exact", std::to_string(coarseTests * 1000 / std::max<std::uint64_t>(1, exactTests)));
   EXPECT_GT(covered, 200000u) << "the cameras should see the trees";
   EXPECT_LT(coarseTests * 10, exactTests * 9) << "coarse to fine should save tests on these views";
   EXPECT_LE(differ * 1000, covered) << differ << " of " << covered << " covered pixels change vessel";
