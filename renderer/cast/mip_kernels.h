@@ -36,6 +36,12 @@ void trilinearFast8(const VolumeSampler& s, const float* px, const float* py, co
 // arithmetic, so the same bits; lanes past the span's end repeat its last sample.
 void fastSamples8(const VolumeSampler& s, const SampleRun& run, int k, float* out);
 
+// refinePeak's offsets, in units of the step (ascending: the first strict maximum is the nearest).
+inline constexpr double kRefineOffsets[8] = {-0.375, -0.25, -0.125, -0.0625, 0.0625, 0.125, 0.25, 0.375};
+// mip_run_x8.cpp: refinePeak's eight samples at once (AVX2), the same bits; false, having
+// changed nothing, where a valid one lies outside the voxel centres (the scalar path clamps it).
+bool refinePeakWide(const VolumeSampler& s, const IndexRay& r, double lo, double hi, double step, MipSample& m);
+
 // The MIP of a run: the first strict maximum.
 inline void mipOfRun(const VolumeSampler& s, const SampleRun& run, MipSample& m) {
   int bestK = -1;
@@ -66,44 +72,34 @@ inline void mipOfRun(const VolumeSampler& s, const SampleRun& run, MipSample& m)
 // Refines a ray's maximum between the samples: the trilinear profile near a peak is smooth, so
 // eight more samples about the best one, at t* + {-3/8, -1/4, -1/8, -1/16, 1/16, 1/8, 1/4, 3/8}
 // of the step, place the maximum to about a sixteenth of the step; they lie next to the best
-// sample (in cache) and are taken eight at a time where the CPU allows. The sampling at the step
-// still finds which peak; this only sharpens its height and depth. Candidates stay within
-// [lo, hi) (the interval and the volume box along the ray); the first strict maximum wins.
-inline void refinePeak(const VolumeSampler& s, const IndexRay& r, double lo, double hi, double step, MipSample& m) {
+// sample (in cache). The sampling at the step still finds which peak; this only sharpens its
+// height and depth. Candidates stay within [lo, hi) (the interval and the volume box along the
+// ray); the first strict maximum wins.
+inline void refinePeakScalar(const VolumeSampler& s, const IndexRay& r, double lo, double hi, double step, MipSample& m) {
   if (m.value < 0.0f) return;
-  static constexpr double kOffsets[8] = {-0.375, -0.25, -0.125, -0.0625, 0.0625, 0.125, 0.25, 0.375};
   const std::int64_t* n = s.dims();
   const bool wideVolume = n[0] >= 2 && n[1] >= 2 && n[2] >= 2;
-  double t[8];
-  bool valid[8], inside[8];
-  alignas(32) float px[8], py[8], pz[8], v[8];
-  bool allInside = wideVolume;
-  for (int j = 0; j < 8; ++j) {
-    t[j] = m.t + kOffsets[j] * step;
-    valid[j] = t[j] >= lo && t[j] < hi;
-    const glm::dvec3 p = r.origin + t[j] * r.direction;
-    inside[j] = wideVolume && p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x <= static_cast<double>(n[0] - 1) &&
-                p.y <= static_cast<double>(n[1] - 1) && p.z <= static_cast<double>(n[2] - 1);
-    allInside = allInside && (inside[j] || !valid[j]);
-    px[j] = static_cast<float>(inside[j] ? p.x : 0.0);
-    py[j] = static_cast<float>(inside[j] ? p.y : 0.0);
-    pz[j] = static_cast<float>(inside[j] ? p.z : 0.0);
-  }
-  if (allInside && s.wideMip()) {
-    trilinearFast8(s, px, py, pz, v);
-  } else {
-    for (int j = 0; j < 8; ++j)
-      if (valid[j]) v[j] = inside[j] ? trilinearFast(s, glm::vec3(px[j], py[j], pz[j])) : s.sample(r.origin + t[j] * r.direction);
-  }
   const double centre = m.t;
-  for (int j = 0; j < 8; ++j) {
-    if (!valid[j]) continue;
+  for (const double offset : kRefineOffsets) {
+    const double t = centre + offset * step;
+    if (!(t >= lo && t < hi)) continue;
+    const glm::dvec3 p = r.origin + t * r.direction;
+    const bool inside = wideVolume && p.x >= 0 && p.y >= 0 && p.z >= 0 && p.x <= static_cast<double>(n[0] - 1) &&
+                        p.y <= static_cast<double>(n[1] - 1) && p.z <= static_cast<double>(n[2] - 1);
+    const float v = inside ? trilinearFast(s, glm::vec3(p)) : s.sample(p);
     ++m.samples;
-    if (v[j] > m.value) {
-      m.value = v[j];
-      m.t = centre + kOffsets[j] * step;
+    if (v > m.value) {
+      m.value = v;
+      m.t = centre + offset * step;
     }
   }
+}
+
+// refinePeakScalar's samples eight at a time where the CPU allows (the same bits).
+inline void refinePeak(const VolumeSampler& s, const IndexRay& r, double lo, double hi, double step, MipSample& m) {
+  if (m.value < 0.0f) return;
+  if (s.wideMip() && refinePeakWide(s, r, lo, hi, step, m)) return;
+  refinePeakScalar(s, r, lo, hi, step, m);
 }
 
 // Samples s_k = tStart + (k + 1/2) step for s_k < tEnd, keeping those in [boxT0, boxT1] (the

@@ -123,6 +123,18 @@ struct SampleRun {
 // centres, a thousandth of a voxel clear of them (float rounding stays inside); empty if none.
 inline void fastSpanOf(const std::int64_t* n, const glm::dvec3& p0, const glm::dvec3& d, int count, int& begin, int& end) {
   constexpr double kClear = 1e-3;
+  // Most runs lie wholly inside: when the first and last positions are clear of the faces, every
+  // position between them is (the box is convex), and the divisions below are not needed.
+  const auto clear = [&](const glm::dvec3& p) {
+    for (int a = 0; a < 3; ++a)
+      if (!(p[a] >= kClear && p[a] <= static_cast<double>(n[a] - 1) - kClear)) return false;
+    return true;
+  };
+  if (count > 0 && clear(p0) && clear(p0 + static_cast<double>(count - 1) * d)) {
+    begin = 0;
+    end = count;
+    return;
+  }
   double lo = 0, hi = count;  // k in [lo, hi)
   for (int a = 0; a < 3; ++a) {
     const double top = static_cast<double>(n[a] - 1) - kClear;

@@ -53,6 +53,32 @@ void BM_RayMip100Samples(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 100);
 }
 BENCHMARK(BM_RayMip100Samples);
+// Short rays as a frame casts them (8 to 24 samples, random places and directions, so that their
+// branches cannot be learnt), without and with the refinement of the peak (the argument).
+void BM_RayMipRandom(benchmark::State& state) {
+  const VolumeSampler s(phantom().volume);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  struct ShortRay {
+    IndexRay r;
+    double length;
+  };
+  std::vector<ShortRay> rays;
+  for (int k = 0; k < 4096; ++k) {
+    const glm::dvec3 origin(5 + 40 * u(rng), 5 + 40 * u(rng), 2 + 10 * u(rng));
+    const glm::dvec3 d = glm::normalize(glm::dvec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5)) / 0.8;
+    rays.push_back({{origin, d}, 0.2 * (8 + 16 * u(rng))});
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    MipSample m;
+    const ShortRay& r = rays[k++ & 4095];
+    mipAlong(s, r.r, 0.0, r.length, 0.2, -1e9, 1e9, true, m);
+    if (state.range(0)) refinePeak(s, r.r, 0.0, 1e9, 0.2, m);
+    benchmark::DoNotOptimize(m.value);
+  }
+}
+BENCHMARK(BM_RayMipRandom)->Arg(0)->Arg(1);
 
 void BM_RoundConeHit(benchmark::State& state) {
   const RoundCone c = RoundCone::make({0, 0, 0}, 2.0, {0.5, 0.1, 0}, 2.1);

@@ -152,6 +152,89 @@ TEST(WideMip, EqualMaximaKeepTheFirst) {
   }
 }
 
+// The eight refinement samples taken at once give the scalar refinement's bits: maximum, depth
+// and sample count, for peaks anywhere in the real aorta (near its faces too, where the wide path
+// hands over to the scalar one), with the interval's ends cutting some of the eight.
+TEST(PeakRefinement, WideAndScalarGiveTheSameBits) {
+  SceneRequest req;
+  req.volumePath = test::dataPath("vmtk-aorta-cta/aorta.mha");
+  const Volume v = loadScene(req).scene.volume;
+  const VolumeSampler s(v);
+  if (!haveWideMip()) {
+    EXPECT_FALSE(s.wideMip());
+    return;
+  }
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::int64_t* n = s.dims();
+  int wide = 0, handedOver = 0;
+  for (int i = 0; i < 20000; ++i) {
+    // Peaks within a voxel of the volume's box on each side, on rays in any direction.
+    const glm::dvec3 at(u(rng) * (n[0] + 1) - 1, u(rng) * (n[1] + 1) - 1, u(rng) * (n[2] + 1) - 1);
+    const glm::dvec3 d = glm::normalize(glm::dvec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5));
+    const double step = 0.05 + 2 * u(rng), tPeak = 10 * u(rng);
+    const IndexRay r{at - tPeak * d, d};
+    MipSample a;
+    a.t = tPeak;
+    a.value = i % 4 ? s.sample(at) : static_cast<float>(4000 * u(rng));
+    a.samples = 7;
+    const double lo = tPeak - step * (i % 2 ? 0.3 * u(rng) : 1.0), hi = tPeak + step * (i % 3 ? 0.3 * u(rng) : 1.0);
+    MipSample b = a;
+    const bool took = refinePeakWide(s, r, lo, hi, step, a);
+    if (!took) {
+      ++handedOver;
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "peak " << i << ": the wide path changed what it handed over";
+      continue;
+    }
+    ++wide;
+    refinePeakScalar(s, r, lo, hi, step, b);
+    ASSERT_EQ(std::memcmp(&a.value, &b.value, sizeof(float)), 0) << "peak " << i;
+    ASSERT_EQ(a.t, b.t) << "peak " << i;
+    ASSERT_EQ(a.samples, b.samples) << "peak " << i;
+  }
+  EXPECT_GT(wide, 10000);
+  EXPECT_GT(handedOver, 100);
+}
+
+// A run whose first and last positions are clear of the volume's faces is fast from end to end;
+// every run's fast span holds only positions within the voxel centres, and the samples just
+// outside it are not clear of the faces (no fast sample is left to the slow path).
+TEST(WideMip, FastSpanIsEverySampleClearOfTheFaces) {
+  const VolumeSampler s(test::smallPhantom().volume);
+  const std::int64_t* n = s.dims();
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto within = [&](const glm::dvec3& p, double clear) {
+    for (int a = 0; a < 3; ++a)
+      if (!(p[a] >= clear && p[a] <= static_cast<double>(n[a] - 1) - clear)) return false;
+    return true;
+  };
+  int whole = 0, cut = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const glm::dvec3 a(u(rng) * (n[0] + 4) - 2, u(rng) * (n[1] + 4) - 2, u(rng) * (n[2] + 4) - 2);
+    const glm::dvec3 d = glm::normalize(glm::dvec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5));
+    const double step = 0.05 + u(rng), len = 40 * u(rng);
+    const SampleRun run = sampleRun(s, IndexRay{a, d}, 0.0, len, step, -1e9, 1e9);
+    if (run.count <= 0) continue;
+    const auto position = [&](int k) { return run.origin + (run.t0 + k * run.step) * run.direction; };
+    for (int k = run.fastBegin; k < run.fastEnd; ++k) ASSERT_TRUE(within(position(k), 0.0)) << "run " << i << " sample " << k;
+    if (run.fastBegin > 0) {
+      ASSERT_FALSE(within(position(run.fastBegin - 1), 2e-3)) << "run " << i;
+    }
+    if (run.fastEnd < run.count) {
+      ASSERT_FALSE(within(position(run.fastEnd), 2e-3)) << "run " << i;
+    }
+    if (within(position(0), 1e-3) && within(position(run.count - 1), 1e-3)) {
+      ASSERT_TRUE(run.fast) << "run " << i;
+      ++whole;
+    } else {
+      ++cut;
+    }
+  }
+  EXPECT_GT(whole, 1000);
+  EXPECT_GT(cut, 1000);
+}
+
 // Refining the peak between samples only ever raises a ray's maximum, keeps every pixel's ids and
 // coverage, and brings the step-0.5 MIP much closer to the step-1/16 definition (selective
 // and block alike).
