@@ -60,37 +60,36 @@ bool interpolateStretch(int lines, const CoarseErrorLimit& limit, Get get, Stret
 
 bool interpolateFromNeighbours(Footprint& f, std::size_t i, const std::size_t (&lines)[2][4], int n, const CoarseErrorLimit& limit,
                                int store, bool& covered) {
-  const std::size_t first = lines[0][0];
-  const std::int32_t v = f.vessel[first];
-  const std::size_t count = f.hasIntervals() ? f.intervals(first).size() : 0;
+  // Each grid pixel's intervals, fetched once: they lie in the first pass's stores, which the
+  // pixel's own (store `store`, the second pass's) cannot move.
+  std::span<const RayInterval> iv[2][4];
+  const std::int32_t v = f.vessel[lines[0][0]];
+  const std::size_t count = f.intervals(lines[0][0]).size();
   for (int l = 0; l < n; ++l)
-    for (std::size_t j : lines[l])
-      if (f.vessel[j] != v || (f.hasIntervals() && f.intervals(j).size() != count)) return false;
+    for (int j = 0; j < 4; ++j) {
+      iv[l][j] = f.intervals(lines[l][j]);
+      if (f.vessel[lines[l][j]] != v || iv[l][j].size() != count) return false;
+    }
   if (v < 0) return true;  // all uncovered, and so is the pixel (it was cleared)
   Stretch nearest;
   const auto getNearest = [&](int l, int j) { return Stretch{f.tIn[lines[l][j]], f.tOut[lines[l][j]], f.point[lines[l][j]]}; };
   if (!interpolateStretch(n, limit, getNearest, nearest)) return false;
-  if (f.hasIntervals()) {
-    std::vector<RayInterval>& out = f.store(store);
-    const std::size_t start = out.size();
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::int32_t vk = f.intervals(first)[k].vessel;
-      bool same = true;
-      for (int l = 0; l < n; ++l)
-        for (std::size_t j : lines[l]) same = same && f.intervals(j)[k].vessel == vk;
-      const auto get = [&](int l, int j) {
-        const RayInterval& r = f.intervals(lines[l][j])[k];
-        return Stretch{r.tIn, r.tOut, r.point};
-      };
-      Stretch s;
-      if (!same || !interpolateStretch(n, limit, get, s)) {
-        out.resize(start);
-        return false;
-      }
-      out.push_back({s.tIn, s.tOut, vk, s.point});
+  std::vector<RayInterval>& out = f.store(store);
+  const std::size_t start = out.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::int32_t vk = iv[0][0][k].vessel;
+    bool same = true;
+    for (int l = 0; l < n; ++l)
+      for (int j = 0; j < 4; ++j) same = same && iv[l][j][k].vessel == vk;
+    const auto get = [&](int l, int j) { return Stretch{iv[l][j][k].tIn, iv[l][j][k].tOut, iv[l][j][k].point}; };
+    Stretch s;
+    if (!same || !interpolateStretch(n, limit, get, s)) {
+      out.resize(start);
+      return false;
     }
-    f.setIntervalsOf(i, store, start, count);
+    out.push_back({s.tIn, s.tOut, vk, s.point});
   }
+  f.setIntervalsOf(i, store, start, count);
   f.vessel[i] = v;
   f.point[i] = nearest.point;
   f.tIn[i] = nearest.tIn;
@@ -132,21 +131,18 @@ TubeProjector::TileView TubeProjector::listPixels(const Tile& tile, Scratch& s, 
   return t;
 }
 
-void TubeProjector::projectCoarseToFine(const RayGenerator& rays, bool intervals, int tilesX, TilePool& pool, Footprint& out) {
+void TubeProjector::projectCoarseToFine(const RayGenerator& rays, int tilesX, TilePool& pool, Footprint& out) {
   const int ts = pool.tileSize(), threads = pool.threads();
-  // The second pass writes its intervals to stores of its own: it reads the first pass's.
-  if (intervals) out.beginIntervals(2 * threads);
+  // Every interval is kept (project forces them on). The second pass writes its intervals to
+  // stores of its own: it reads the first pass's.
+  const bool intervals = true;
+  out.beginIntervals(2 * threads);
   markThickBlocks(out.width, out.height);
-  const auto binOf = [&](const Tile& tile) { return static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts; };
   resolvedWhole_.assign(binStart_.size() - 1, 0);
   // First the grid's pixels in the thick blocks, and every pixel of the others.
   pool.forEachTile(out.width, out.height, [&](const Tile& tile, int thread) {
-    const std::size_t bin = binOf(tile);
-    if (binStart_[bin] == binStart_[bin + 1]) {  // nothing projects here
-      if (!out.uncoveredTiles.clean(tile)) clearTile(tile, intervals, out);
-      out.uncoveredTiles.set(tile, true);
-      return;
-    }
+    const std::size_t bin = binOf(tile, ts, tilesX);
+    if (clearIfEmpty(bin, tile, intervals, out)) return;
     Scratch& s = scratch_[static_cast<std::size_t>(thread)];
     s.thread = thread;
     int thick = 0, blocks = 0;
@@ -160,7 +156,7 @@ void TubeProjector::projectCoarseToFine(const RayGenerator& rays, bool intervals
   });
   // Then the rest.
   pool.forEachTile(out.width, out.height, [&](const Tile& tile, int thread) {
-    const std::size_t bin = binOf(tile);
+    const std::size_t bin = binOf(tile, ts, tilesX);
     if (binStart_[bin] == binStart_[bin + 1] || resolvedWhole_[bin]) return;
     Scratch& s = scratch_[static_cast<std::size_t>(thread)];
     s.thread = threads + thread;

@@ -50,7 +50,8 @@ class CoarseErrorLimit {
 int coarseLines(int x, int y, int width, int height, std::size_t (&lines)[2][4]);
 
 // Writes pixel i of `f` from the grid's pixels on its lines by the rule above, with its
-// intervals (if on) into store `store`; false if they do not agree (nothing is written).
+// intervals (which `f` must keep) into store `store`, not one of the grid pixels' stores; false
+// if they do not agree (nothing is written).
 // `covered` is set when the pixel is written covered.
 bool interpolateFromNeighbours(Footprint& f, std::size_t i, const std::size_t (&lines)[2][4], int n, const CoarseErrorLimit& limit,
                                int store, bool& covered);

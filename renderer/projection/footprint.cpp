@@ -183,15 +183,11 @@ ProjectStats TubeProjector::project(const VesselTree& tree, std::span<const std:
     s.thread = static_cast<int>(t);
   }
   if (tubes.coarseToFine) {
-    projectCoarseToFine(rays, intervals, tilesX, pool, out);
+    projectCoarseToFine(rays, tilesX, pool, out);
   } else {
     pool.forEachTile(W, H, [&](const Tile& tile, int thread) {
-      const std::size_t bin = static_cast<std::size_t>(tile.y0 / ts) * tilesX + tile.x0 / ts;
-      if (binStart_[bin] == binStart_[bin + 1]) {  // nothing projects here
-        if (!out.uncoveredTiles.clean(tile)) clearTile(tile, intervals, out);
-        out.uncoveredTiles.set(tile, true);
-        return;
-      }
+      const std::size_t bin = binOf(tile, ts, tilesX);
+      if (clearIfEmpty(bin, tile, intervals, out)) return;
       resolveTile(TileView::all(tile), binStart_[bin], binStart_[bin + 1], rays, intervals, scratch_[static_cast<std::size_t>(thread)], out);
     });
   }
@@ -267,6 +263,13 @@ void TubeProjector::clearTile(const Tile& tile, bool intervals, Footprint& out) 
     if (intervals)
       for (int k = 0; k < tw; ++k) out.clearIntervalsOf(static_cast<std::size_t>(i + k));
   }
+}
+
+bool TubeProjector::clearIfEmpty(std::size_t bin, const Tile& tile, bool intervals, Footprint& out) const {
+  if (binStart_[bin] != binStart_[bin + 1]) return false;
+  if (!out.uncoveredTiles.clean(tile)) clearTile(tile, intervals, out);
+  out.uncoveredTiles.set(tile, true);
+  return true;
 }
 
 TubeProjector::TileView TubeProjector::TileView::coarse(const Tile& t) {

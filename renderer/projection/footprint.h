@@ -231,6 +231,13 @@ class TubeProjector {
   void resolveTile(const TileView& t, std::uint32_t binBegin, std::uint32_t binEnd, const RayGenerator& rays, bool intervals,
                    Scratch& s, Footprint& out);
   static void clearTile(const Tile& tile, bool intervals, Footprint& out);
+  // A tile's bin: its index among the frame's tiles of `tileSize`, `tilesX` to a row.
+  static std::size_t binOf(const Tile& tile, int tileSize, int tilesX) {
+    return static_cast<std::size_t>(tile.y0 / tileSize) * static_cast<std::size_t>(tilesX) + static_cast<std::size_t>(tile.x0 / tileSize);
+  }
+  // Whether no primitive reaches the tile of `bin`; if so it is cleared (unless it is still
+  // clean from the last frame) and marked uncovered.
+  bool clearIfEmpty(std::size_t bin, const Tile& tile, bool intervals, Footprint& out) const;
   static void setUpRays(const TileView& t, const RayGenerator& rays, Scratch& s);
   static void resetPixels(std::size_t count, Scratch& s);
   void testPrimitive(const TileView& t, std::uint32_t primIndex, bool wide, Scratch& s, std::uint64_t& tests, std::uint64_t& met);
@@ -243,7 +250,7 @@ class TubeProjector {
   void nameEntryPoint(Scratch& s, std::size_t piece, std::size_t pixel) const;
   static void writeTile(const TileView& t, bool intervals, bool clearFirst, Scratch& s, Footprint& out);
   // Coarse to fine (coarse_to_fine.cpp): the grid's pixels of every tile, then the rest.
-  void projectCoarseToFine(const RayGenerator& rays, bool intervals, int tilesX, TilePool& pool, Footprint& out);
+  void projectCoarseToFine(const RayGenerator& rays, int tilesX, TilePool& pool, Footprint& out);
   void refineTile(const Tile& tile, std::uint32_t binBegin, std::uint32_t binEnd, const RayGenerator& rays, bool intervals,
                   Scratch& s, Footprint& out);
   void markThickBlocks(int width, int height);

@@ -38,7 +38,10 @@ double pixelMm(const Camera& c, double t) {
   return 2.0 * r.halfHeight() / c.height * (c.parallel ? 1.0 : t);
 }
 
-TEST(CoarseToFine, StaysWithinItsToleranceOfTheExactProjectionOn200RandomCameras) {
+// Against the exact projection: at most 0.1 % of covered pixels change vessel, 0.1 % of entries or
+// exits move by over a pixel's width, and 0.01 % of points lie beyond kCoarsePointSpread. The
+// rule aims at a quarter of a pixel, but that is an estimate from second differences, not a bound.
+TEST(CoarseToFine, RarelyDiffersFromTheExactProjectionOn200RandomCameras) {
   TilePool pool(2);
   TubeProjector coarse, exact;
   std::mt19937_64 rng(2003);
