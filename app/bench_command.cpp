@@ -168,6 +168,7 @@ Result runConfig(const BenchScene& scene, const BenchConfig& c, int frames, cons
   std::vector<double> total, project, cast, display;
   double covered = 0, rays = 0, samples = 0, tests = 0;
   DisplayOptions d;
+  std::vector<std::uint8_t> rgb;  // kept from frame to frame, as a window keeps its image
   renderer.render(scene.scene, {}, benchCamera(scene.scene, c, 0, frames), view, frame);  // warm-up: buffers, caches
   for (int k = 0; k < frames; ++k) {
     const Camera camera = benchCamera(scene.scene, c, k, frames);
@@ -175,7 +176,7 @@ Result runConfig(const BenchScene& scene, const BenchConfig& c, int frames, cons
     const RenderStats st = renderer.render(scene.scene, {}, camera, view, frame);
     const auto t1 = std::chrono::steady_clock::now();
     if (k == 0) d = displayForFrame(scene.scene, camera, frame, view.path == RenderPath::Selective, NAN, NAN);
-    const auto rgb = displayFrame(frame, d, &pool);
+    displayFrameInto(frame, d, rgb, &pool);
     const auto t2 = std::chrono::steady_clock::now();
     const double renderMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
     const double displayMs = std::chrono::duration<double, std::milli>(t2 - t1).count();

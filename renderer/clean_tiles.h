@@ -24,6 +24,7 @@ class CleanTiles {
     width_ = height_ = tileSize_ = 0;
     clean_.clear();
   }
+  int tileSize() const { return tileSize_; }  // 0 while it knows no tile
   bool holdsFor(int width, int height, int tileSize) const { return tileSize_ > 0 && width == width_ && height == height_ && tileSize == tileSize_; }
   // Tiles of the grid given to begin; each tile's flag is its own byte, so threads set theirs freely.
   bool clean(const Tile& t) const { return clean_[index(t)] != 0; }

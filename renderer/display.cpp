@@ -64,10 +64,10 @@ namespace {
 // Round half up by hand (the same as std::lround on [0, 255], without a libm call per channel).
 std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(255.0f * std::clamp(c, 0.0f, 1.0f) + 0.5f); }
 
-void displayRows(const Frame& f, const DisplayOptions& o, int y0, int y1, std::uint8_t* rgb) {
-  const std::size_t begin = static_cast<std::size_t>(y0) * static_cast<std::size_t>(f.width), end = static_cast<std::size_t>(y1) * static_cast<std::size_t>(f.width);
+// The pixels [x0, x1) of row y.
+void displayPixels(const Frame& f, const DisplayOptions& o, int y, int x0, int x1, const std::uint8_t (&background)[3], std::uint8_t* rgb) {
   const bool colour = f.hasColour(), lines = f.hasLines();
-  const std::uint8_t background[3] = {toByte(o.background[0]), toByte(o.background[1]), toByte(o.background[2])};
+  const std::size_t begin = f.index(x0, y), end = begin + static_cast<std::size_t>(x1 - x0);
   for (std::size_t i = begin; i < end; ++i) {
     std::uint8_t* out = rgb + 3 * i;
     // Most of a full-window frame: nothing sampled, no line, where displayPixel's background
@@ -83,16 +83,44 @@ void displayRows(const Frame& f, const DisplayOptions& o, int y0, int y1, std::u
   }
 }
 
+// Rows [y0, y1). A tile that the cast left all background (and no line crosses) is filled
+// without reading the frame: most of a full-window frame.
+void displayRows(const Frame& f, const DisplayOptions& o, int y0, int y1, std::uint8_t* rgb) {
+  const std::uint8_t background[3] = {toByte(o.background[0]), toByte(o.background[1]), toByte(o.background[2])};
+  const int ts = f.backgroundTiles.tileSize();
+  const bool knowsTiles = !f.hasLines() && f.backgroundTiles.holdsFor(f.width, f.height, ts);
+  for (int y = y0; y < y1; ++y) {
+    if (!knowsTiles) {
+      displayPixels(f, o, y, 0, f.width, background, rgb);
+      continue;
+    }
+    for (int x0 = 0; x0 < f.width; x0 += ts) {
+      const int x1 = std::min(f.width, x0 + ts);
+      if (!f.backgroundTiles.clean(Tile{x0, y / ts * ts, x1, y / ts * ts + 1})) {
+        displayPixels(f, o, y, x0, x1, background, rgb);
+        continue;
+      }
+      std::uint8_t* out = rgb + 3 * f.index(x0, y);
+      for (int x = x0; x < x1; ++x, out += 3) out[0] = background[0], out[1] = background[1], out[2] = background[2];
+    }
+  }
+}
+
 }  // namespace
 
-std::vector<std::uint8_t> displayFrame(const Frame& f, const DisplayOptions& o, TilePool* pool) {
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height) * 3);
+void displayFrameInto(const Frame& f, const DisplayOptions& o, std::vector<std::uint8_t>& rgb, TilePool* pool) {
+  rgb.resize(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height) * 3);
   constexpr int kRows = 16;  // per task: pixels are independent, so any split gives the same bytes
   if (!pool) {
     displayRows(f, o, 0, f.height, rgb.data());
-    return rgb;
+    return;
   }
   pool->run((f.height + kRows - 1) / kRows, [&](int chunk, int) { displayRows(f, o, chunk * kRows, std::min(f.height, (chunk + 1) * kRows), rgb.data()); });
+}
+
+std::vector<std::uint8_t> displayFrame(const Frame& f, const DisplayOptions& o, TilePool* pool) {
+  std::vector<std::uint8_t> rgb;
+  displayFrameInto(f, o, rgb, pool);
   return rgb;
 }
 

@@ -29,5 +29,8 @@ void displayPixel(float value, float depthMm, int vesselId, const DisplayOptions
 // RGB, 3 bytes per pixel, row-major from the top; rows in parallel on `pool` when given (the
 // same bytes).
 std::vector<std::uint8_t> displayFrame(const Frame& frame, const DisplayOptions& options, TilePool* pool = nullptr);
+// The same into `rgb`, resized to fit: a caller that keeps it from frame to frame allocates and
+// clears no memory (a fresh 1920x1080 buffer is 6 MB of pages to fault in).
+void displayFrameInto(const Frame& frame, const DisplayOptions& options, std::vector<std::uint8_t>& rgb, TilePool* pool = nullptr);
 
 }  // namespace tc

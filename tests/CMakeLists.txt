@@ -32,6 +32,7 @@ add_executable(tubecast_tests
   model/flow_phantom_test.cpp
   renderer/camera_test.cpp
   renderer/tile_pool_test.cpp
+  renderer/display_test.cpp
   renderer/round_cone_test.cpp
   renderer/screen_primitive_test.cpp
   renderer/tube_simplify_test.cpp

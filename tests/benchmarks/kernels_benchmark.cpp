@@ -153,7 +153,8 @@ void BM_SelectiveFramePhantom(benchmark::State& state) {
 BENCHMARK(BM_SelectiveFramePhantom)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The CPU display pass of a full-window selective MIP frame (1920x1080, mostly background), on
-// two threads, as `bench` and headless renders take it.
+// two threads, as headless renders take it (a fresh buffer, argument 0) and `bench` does (its
+// buffer kept, 1).
 void BM_DisplayFrame1080(benchmark::State& state) {
   const Scene& s = phantom();
   TilePool pool(2);
@@ -162,9 +163,14 @@ void BM_DisplayFrame1080(benchmark::State& state) {
   r.render(s, {}, Camera::fitted(s.tree.bounds(true), 30, 20, 1.0, 20, 1920, 1080), ViewSettings{}, f);
   DisplayOptions d;
   d.window = 1000, d.level = 500;
-  for (auto _ : state) benchmark::DoNotOptimize(displayFrame(f, d, &pool).data());
+  std::vector<std::uint8_t> rgb;
+  for (auto _ : state) {
+    if (state.range(0)) displayFrameInto(f, d, rgb, &pool);
+    else rgb = displayFrame(f, d, &pool);
+    benchmark::DoNotOptimize(rgb.data());
+  }
 }
-BENCHMARK(BM_DisplayFrame1080)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DisplayFrame1080)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One thread, the phantom seen at 500x500: what the projection and cast benchmarks share.
 struct PhantomView {
