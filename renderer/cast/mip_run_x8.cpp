@@ -76,38 +76,39 @@ TC_AVX2 void fastSamples8(const VolumeSampler& s, const SampleRun& run, int k, f
   _mm256_storeu_ps(out, trilinear8(s, px, py, pz));
 }
 
+namespace {
+// The lanes whose bit is set in `bits`, as a float mask.
+TC_AVX2 inline __m256 laneMask(int bits) {
+  const __m256i lane = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  return _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(bits), lane), lane));
+}
+}  // namespace
+
 TC_AVX2 bool refinePeakWide(const VolumeSampler& s, const IndexRay& r, double lo, double hi, double step, MipSample& m) {
   const std::int64_t* n = s.dims();
   if (n[0] < 2 || n[1] < 2 || n[2] < 2) return false;
-  // t = m.t + offset step and p = origin + t direction, in double as the scalar path forms them.
-  __m256d t[2], p[2][3];
-  __m256 valid = _mm256_setzero_ps(), inside = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+  // t = m.t + offset step and p = origin + t direction, in double as the scalar path forms
+  // them, four offsets at a time; the float positions, and which lanes are valid and inside.
+  int validBits = 0, insideBits = 0;
   __m128 f[3][2];
   for (int h = 0; h < 2; ++h) {
-    t[h] = _mm256_add_pd(_mm256_set1_pd(m.t), _mm256_mul_pd(_mm256_loadu_pd(kRefineOffsets + 4 * h), _mm256_set1_pd(step)));
-    const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(t[h], _mm256_set1_pd(lo), _CMP_GE_OQ), _mm256_cmp_pd(t[h], _mm256_set1_pd(hi), _CMP_LT_OQ));
-    __m256d in = ok;
+    const __m256d t = _mm256_add_pd(_mm256_set1_pd(m.t), _mm256_mul_pd(_mm256_loadu_pd(kRefineOffsets + 4 * h), _mm256_set1_pd(step)));
+    const __m256d valid = _mm256_and_pd(_mm256_cmp_pd(t, _mm256_set1_pd(lo), _CMP_GE_OQ), _mm256_cmp_pd(t, _mm256_set1_pd(hi), _CMP_LT_OQ));
+    __m256d inside = valid;
     for (int a = 0; a < 3; ++a) {
-      p[h][a] = _mm256_add_pd(_mm256_set1_pd(r.origin[a]), _mm256_mul_pd(t[h], _mm256_set1_pd(r.direction[a])));
-      in = _mm256_and_pd(in, _mm256_and_pd(_mm256_cmp_pd(p[h][a], _mm256_setzero_pd(), _CMP_GE_OQ),
-                                           _mm256_cmp_pd(p[h][a], _mm256_set1_pd(static_cast<double>(n[a] - 1)), _CMP_LE_OQ)));
-      f[a][h] = _mm256_cvtpd_ps(_mm256_and_pd(p[h][a], ok));  // invalid lanes sample at 0
+      const __m256d p = _mm256_add_pd(_mm256_set1_pd(r.origin[a]), _mm256_mul_pd(t, _mm256_set1_pd(r.direction[a])));
+      inside = _mm256_and_pd(inside, _mm256_and_pd(_mm256_cmp_pd(p, _mm256_setzero_pd(), _CMP_GE_OQ),
+                                                   _mm256_cmp_pd(p, _mm256_set1_pd(static_cast<double>(n[a] - 1)), _CMP_LE_OQ)));
+      f[a][h] = _mm256_cvtpd_ps(_mm256_and_pd(p, valid));  // invalid lanes sample at 0
     }
-    // Lanes as floats' masks: each double mask's halves, packed to 32 bits.
-    const __m128 okf = _mm256_cvtpd_ps(_mm256_and_pd(ok, _mm256_set1_pd(1.0)));
-    const __m128 inf = _mm256_cvtpd_ps(_mm256_and_pd(in, _mm256_set1_pd(1.0)));
-    const __m256 okw = _mm256_castps128_ps256(okf), inw = _mm256_castps128_ps256(inf);
-    valid = h == 0 ? okw : _mm256_insertf128_ps(valid, okf, 1);
-    inside = h == 0 ? inw : _mm256_insertf128_ps(inside, inf, 1);
+    validBits |= _mm256_movemask_pd(valid) << (4 * h);
+    insideBits |= _mm256_movemask_pd(inside) << (4 * h);
   }
-  const __m256 one = _mm256_set1_ps(1.0f);
-  const __m256 validMask = _mm256_cmp_ps(valid, one, _CMP_EQ_OQ), insideMask = _mm256_cmp_ps(inside, one, _CMP_EQ_OQ);
   // A valid sample outside the voxel centres needs the clamped scalar sample: the caller's path.
-  if (_mm256_movemask_ps(_mm256_andnot_ps(insideMask, validMask)) != 0) return false;
-  const __m256 px = _mm256_set_m128(f[0][1], f[0][0]), py = _mm256_set_m128(f[1][1], f[1][0]), pz = _mm256_set_m128(f[2][1], f[2][0]);
-  const __m256 v = _mm256_blendv_ps(_mm256_set1_ps(-std::numeric_limits<float>::infinity()), trilinear8(s, px, py, pz), validMask);
-  const int validBits = _mm256_movemask_ps(validMask);
+  if (validBits & ~insideBits) return false;
   m.samples += static_cast<std::uint64_t>(__builtin_popcount(static_cast<unsigned>(validBits)));
+  const __m256 px = _mm256_set_m128(f[0][1], f[0][0]), py = _mm256_set_m128(f[1][1], f[1][0]), pz = _mm256_set_m128(f[2][1], f[2][0]);
+  const __m256 v = _mm256_blendv_ps(_mm256_set1_ps(-std::numeric_limits<float>::infinity()), trilinear8(s, px, py, pz), laneMask(validBits));
   // The first strict maximum in offset order: the largest value at its first lane.
   __m256 top = _mm256_max_ps(v, _mm256_permute_ps(v, 0b10110001));
   top = _mm256_max_ps(top, _mm256_permute_ps(top, 0b01001110));
